@@ -1,0 +1,197 @@
+//! Back ends: a validated naga module out to each target language. One module per language;
+//! each takes the module, its `ModuleInfo` and the entry point to write, never source text.
+
+pub mod glsl;
+pub mod hlsl;
+pub mod msl;
+pub mod spv;
+pub mod wgsl;
+
+use crate::diagnostic::Diagnostic;
+use crate::source::Stage;
+
+/// A target language and its version.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Target {
+    SpirV,
+    Wgsl,
+    Msl(MslVersion),
+    Glsl(GlslVersion),
+    Hlsl(ShaderModel),
+}
+
+impl Target {
+    /// Targets with their default versions, in the order `halfway emit` writes them.
+    pub const ALL: [Target; 5] = [
+        Target::SpirV,
+        Target::Wgsl,
+        Target::Msl(MslVersion::DEFAULT),
+        Target::Glsl(GlslVersion::DEFAULT),
+        Target::Hlsl(ShaderModel::DEFAULT),
+    ];
+
+    /// The file extension outputs of this target get.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Target::SpirV => "spv",
+            Target::Wgsl => "wgsl",
+            Target::Msl(_) => "metal",
+            Target::Glsl(_) => "glsl",
+            Target::Hlsl(_) => "hlsl",
+        }
+    }
+
+    /// The short name used by `--to`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Target::SpirV => "spv",
+            Target::Wgsl => "wgsl",
+            Target::Msl(_) => "msl",
+            Target::Glsl(_) => "glsl",
+            Target::Hlsl(_) => "hlsl",
+        }
+    }
+
+    /// The target an output file's extension names, with default versions.
+    pub fn from_extension(ext: &str) -> Option<Target> {
+        Some(match ext {
+            "spv" => Target::SpirV,
+            "wgsl" => Target::Wgsl,
+            "metal" | "msl" => Target::Msl(MslVersion::DEFAULT),
+            "glsl" | "vert" | "frag" | "comp" => Target::Glsl(GlslVersion::DEFAULT),
+            "hlsl" => Target::Hlsl(ShaderModel::DEFAULT),
+            _ => return None,
+        })
+    }
+}
+
+/// Metal Shading Language version. Default 2.1: what every Metal 2 GPU (macOS 10.14,
+/// iOS 12 and later) compiles; naga's own default, 1.0, lacks features naga uses when it can.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct MslVersion(pub u8, pub u8);
+
+impl MslVersion {
+    pub const DEFAULT: MslVersion = MslVersion(2, 1);
+}
+
+/// GLSL output dialect: the ones naga writes and glslang accepts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum GlslVersion {
+    /// GLSL ES 3.00 (WebGL2, OpenGL ES 3.0): the nearest modern relative of WebGL1's ESSL 1.00.
+    Es300,
+    /// GLSL ES 3.10.
+    Es310,
+    /// Desktop GLSL 3.30 core.
+    Desktop330,
+    /// Desktop GLSL 4.50 core.
+    Desktop450,
+}
+
+impl GlslVersion {
+    pub const DEFAULT: GlslVersion = GlslVersion::Es300;
+
+    pub fn parse(text: &str) -> Option<Self> {
+        Some(match text {
+            "300es" | "300-es" | "es300" | "300 es" => GlslVersion::Es300,
+            "310es" | "310-es" | "es310" | "310 es" => GlslVersion::Es310,
+            "330" => GlslVersion::Desktop330,
+            "450" => GlslVersion::Desktop450,
+            _ => return None,
+        })
+    }
+}
+
+/// HLSL shader model. Default 5.1 (naga's): D3D11 and D3D12 both compile it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ShaderModel(pub naga::back::hlsl::ShaderModel);
+
+impl ShaderModel {
+    pub const DEFAULT: ShaderModel = ShaderModel(naga::back::hlsl::ShaderModel::V5_1);
+
+    pub fn parse(text: &str) -> Option<Self> {
+        use naga::back::hlsl::ShaderModel as Sm;
+        let model = match text.trim_start_matches("sm").replace(['.', '_'], "").as_str() {
+            "50" => Sm::V5_0,
+            "51" => Sm::V5_1,
+            "60" => Sm::V6_0,
+            "61" => Sm::V6_1,
+            "62" => Sm::V6_2,
+            "63" => Sm::V6_3,
+            "64" => Sm::V6_4,
+            "65" => Sm::V6_5,
+            "66" => Sm::V6_6,
+            "67" => Sm::V6_7,
+            "68" => Sm::V6_8,
+            "69" => Sm::V6_9,
+            _ => return None,
+        };
+        Some(ShaderModel(model))
+    }
+}
+
+/// A translated shader.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Output {
+    /// SPIR-V words.
+    SpirV(Vec<u32>),
+    Text(String),
+}
+
+impl Output {
+    /// The bytes a file of this output holds (SPIR-V little-endian).
+    pub fn to_bytes(&self) -> Vec<u8> {
+        match self {
+            Output::SpirV(words) => crate::front::spirv::words_to_bytes(words),
+            Output::Text(text) => text.clone().into_bytes(),
+        }
+    }
+
+    pub fn as_text(&self) -> Option<&str> {
+        match self {
+            Output::Text(text) => Some(text),
+            Output::SpirV(_) => None,
+        }
+    }
+}
+
+/// The one entry point a single-entry back end writes: `wanted` when given, else the module's
+/// only entry point of `stage` (or its only entry point).
+pub fn pick_entry_point<'m>(
+    file: &str,
+    module: &'m naga::Module,
+    stage: Option<Stage>,
+    wanted: Option<&str>,
+) -> Result<&'m naga::EntryPoint, Diagnostic> {
+    let matching: Vec<&naga::EntryPoint> = module
+        .entry_points
+        .iter()
+        .filter(|ep| stage.is_none_or(|s| ep.stage == s.to_naga()))
+        .filter(|ep| wanted.is_none_or(|w| ep.name == w))
+        .collect();
+    match matching.as_slice() {
+        [one] => Ok(one),
+        [] => {
+            let names: Vec<String> = module
+                .entry_points
+                .iter()
+                .map(|ep| format!("{} ({:?})", ep.name, ep.stage))
+                .collect();
+            Err(Diagnostic::error(
+                file,
+                match wanted {
+                    Some(w) => format!("no entry point named `{w}`"),
+                    None => "the shader has no entry point for this stage".to_owned(),
+                },
+            )
+            .with_note(format!("entry points: {}", if names.is_empty() { "none".to_owned() } else { names.join(", ") })))
+        }
+        many => Err(Diagnostic::error(
+            file,
+            format!(
+                "the module has {} entry points ({}); choose one with --entry",
+                many.len(),
+                many.iter().map(|ep| ep.name.as_str()).collect::<Vec<_>>().join(", ")
+            ),
+        )),
+    }
+}

@@ -1,0 +1,179 @@
+//! Located errors, shared by every stage of the pipeline.
+//!
+//! Every failure a user can cause ends as a [`Diagnostic`]: a message, the file it belongs to,
+//! and (where known) the byte range in that file's original text. Front ends that rewrite
+//! source (the legacy lowering) map their spans back to the original before they return, so a
+//! diagnostic always points at what the user wrote. Rendering goes through
+//! `codespan-reporting`, after a one-line `path:line:col: error: message` header that editors
+//! and scripts can match.
+
+use std::ops::Range;
+
+use codespan_reporting::diagnostic::{Diagnostic as CsDiagnostic, Label};
+use codespan_reporting::files::SimpleFile;
+use codespan_reporting::term::{self, termcolor};
+
+/// How bad a diagnostic is. Only errors fail a translation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Severity {
+    Error,
+    Warning,
+    Note,
+}
+
+/// One located message about one input file.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct Diagnostic {
+    pub severity: Severity,
+    pub message: String,
+    /// The name the user knows the file by (a path, `<stdin>`, or an embedded shader's name).
+    pub file: String,
+    /// Byte range in the file's original text; `None` when the error has no place (an empty
+    /// file, a missing entry point, an I/O error).
+    pub span: Option<Range<usize>>,
+    /// Text under the caret; empty for none.
+    pub label: String,
+    /// Further lines printed after the excerpt (hints, the failing stage, ...).
+    pub notes: Vec<String>,
+}
+
+impl Diagnostic {
+    pub fn error(file: impl Into<String>, message: impl Into<String>) -> Self {
+        Diagnostic {
+            severity: Severity::Error,
+            message: message.into(),
+            file: file.into(),
+            span: None,
+            label: String::new(),
+            notes: Vec::new(),
+        }
+    }
+
+    pub fn warning(file: impl Into<String>, message: impl Into<String>) -> Self {
+        Diagnostic {
+            severity: Severity::Warning,
+            ..Diagnostic::error(file, message)
+        }
+    }
+
+    pub fn with_span(mut self, span: Range<usize>) -> Self {
+        self.span = Some(span);
+        self
+    }
+
+    pub fn with_label(mut self, label: impl Into<String>) -> Self {
+        self.label = label.into();
+        self
+    }
+
+    pub fn with_note(mut self, note: impl Into<String>) -> Self {
+        self.notes.push(note.into());
+        self
+    }
+
+    /// 1-based line and column (in characters) of the span's start in `text`.
+    pub fn line_col(&self, text: &str) -> Option<(usize, usize)> {
+        let start = self.span.as_ref()?.start.min(text.len());
+        let start = floor_char_boundary(text, start);
+        let before = &text[..start];
+        let line = before.matches('\n').count() + 1;
+        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+        let col = text[line_start..start].chars().count() + 1;
+        Some((line, col))
+    }
+
+    /// `path:line:col: error: message`, then a source excerpt, then the notes. `text` is the
+    /// original source of `self.file` (empty when it has none, e.g. binary SPIR-V).
+    pub fn render(&self, text: &str, color: bool) -> String {
+        let severity = match self.severity {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+            Severity::Note => "note",
+        };
+        let mut out = match self.line_col(text) {
+            Some((line, col)) => format!("{}:{line}:{col}: {severity}: {}\n", self.file, self.message),
+            None => format!("{}: {severity}: {}\n", self.file, self.message),
+        };
+        if let Some(span) = self.span.clone().filter(|_| !text.is_empty()) {
+            out.push_str(&self.excerpt(text, span, color));
+        }
+        for note in &self.notes {
+            out.push_str(&format!("  = note: {note}\n"));
+        }
+        out
+    }
+
+    fn excerpt(&self, text: &str, span: Range<usize>, color: bool) -> String {
+        // codespan wants char boundaries and a span inside the text; clamp, never panic.
+        let text = text.replace('\0', "\u{2400}");
+        let start = floor_char_boundary(&text, span.start.min(text.len()));
+        let end = floor_char_boundary(&text, span.end.clamp(start, text.len()));
+        let file = SimpleFile::new(self.file.as_str(), text.as_str());
+        let diag = CsDiagnostic::<()>::new(match self.severity {
+            Severity::Error => codespan_reporting::diagnostic::Severity::Error,
+            Severity::Warning => codespan_reporting::diagnostic::Severity::Warning,
+            Severity::Note => codespan_reporting::diagnostic::Severity::Note,
+        })
+        .with_labels(vec![Label::primary((), start..end).with_message(&self.label)]);
+        let mut buffer = if color {
+            termcolor::Buffer::ansi()
+        } else {
+            termcolor::Buffer::no_color()
+        };
+        let config = term::Config {
+            display_style: term::DisplayStyle::Rich,
+            ..term::Config::default()
+        };
+        if term::emit(&mut buffer, &config, &file, &diag).is_err() {
+            return String::new();
+        }
+        let rendered = String::from_utf8_lossy(buffer.as_slice()).into_owned();
+        // The first line codespan prints is a bare severity word: our header already said it.
+        rendered
+            .split_once('\n')
+            .map(|(_, rest)| rest.to_owned())
+            .unwrap_or(rendered)
+    }
+}
+
+/// All the diagnostics of one failed step; never empty.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Diagnostics(pub Vec<Diagnostic>);
+
+impl Diagnostics {
+    /// Renders every diagnostic against `text`, the original source of the file they are about.
+    pub fn render(&self, text: &str, color: bool) -> String {
+        self.0.iter().map(|d| d.render(text, color)).collect()
+    }
+
+    pub fn first_message(&self) -> &str {
+        self.0.first().map_or("", |d| d.message.as_str())
+    }
+}
+
+impl From<Diagnostic> for Diagnostics {
+    fn from(d: Diagnostic) -> Self {
+        Diagnostics(vec![d])
+    }
+}
+
+impl std::fmt::Display for Diagnostics {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for d in &self.0 {
+            writeln!(f, "{}: {}", d.file, d.message)?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for Diagnostics {}
+
+/// `str::floor_char_boundary` is unstable; spans from tools may land inside a UTF-8 sequence.
+pub fn floor_char_boundary(text: &str, mut index: usize) -> usize {
+    index = index.min(text.len());
+    while !text.is_char_boundary(index) {
+        index -= 1;
+    }
+    index
+}

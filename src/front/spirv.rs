@@ -1,0 +1,42 @@
+//! naga's SPIR-V front end.
+
+use crate::diagnostic::{Diagnostic, Diagnostics};
+use crate::guard;
+use crate::valid::full_message;
+
+/// How the SPIR-V's clip space relates to naga's (y up, like WebGPU, Metal and D3D).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ClipSpace {
+    /// Ordinary Vulkan SPIR-V (y down): naga flips `Position.y` on the way in.
+    Vulkan,
+    /// SPIR-V compiled from source already in naga's convention (the legacy lowering's output
+    /// through glslang): read as is.
+    Naga,
+}
+
+pub fn parse(file: &str, bytes: &[u8], clip_space: ClipSpace) -> Result<naga::Module, Diagnostics> {
+    if bytes.len() < 20 || bytes.len() % 4 != 0 {
+        return Err(Diagnostic::error(
+            file,
+            format!(
+                "not a SPIR-V module: {} bytes (a module is a whole number of 4-byte words, at least a 5-word header)",
+                bytes.len()
+            ),
+        )
+        .into());
+    }
+    let options = naga::front::spv::Options {
+        adjust_coordinate_space: clip_space == ClipSpace::Vulkan,
+        strict_capabilities: false,
+        block_ctx_dump_prefix: None,
+    };
+    let result = guard::isolate(file, "naga's SPIR-V front end", || {
+        naga::front::spv::parse_u8_slice(bytes, &options)
+    })?;
+    result.map_err(|error| Diagnostic::error(file, format!("invalid SPIR-V: {}", full_message(&error))).into())
+}
+
+/// SPIR-V words as little-endian bytes, the form `.spv` files hold.
+pub fn words_to_bytes(words: &[u32]) -> Vec<u8> {
+    words.iter().flat_map(|w| w.to_le_bytes()).collect()
+}

@@ -1,0 +1,130 @@
+//! The interface map: what a host needs to feed a translated shader.
+//!
+//! A legacy shader names its inputs (`attribute vec3 inputPosition;`, `uniform vec3 lightPos;`,
+//! `uniform sampler2D tex;`) and leaves locations, bindings and buffer layout to the GL
+//! driver. Vulkan and WebGPU need them explicit, so the legacy lowering chooses them and
+//! reports its choices here; `halfway translate --reflect` prints this as JSON and the runners
+//! build vertex layouts and uniform buffers from it instead of repeating constants by hand.
+//! For inputs that already carry explicit bindings (GLSL 450, HLSL, WGSL, SPIR-V) the same map
+//! is read back from the naga module by [`crate::reflect`].
+
+use serde::{Deserialize, Serialize};
+
+/// GLSL precision qualifiers. The lowering removes them from the code (Vulkan GLSL 450 and
+/// naga ignore them) and keeps them here as information.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Precision {
+    Lowp,
+    Mediump,
+    Highp,
+}
+
+/// A vertex input (`attribute` in legacy GLSL).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Attribute {
+    pub name: String,
+    pub location: u32,
+    /// GLSL type name: `float`, `vec3`, `mat4`, ...
+    #[serde(rename = "type")]
+    pub ty: String,
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub precision: Option<Precision>,
+}
+
+/// A value passed from the vertex to the fragment stage (`varying` in legacy GLSL).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Varying {
+    pub name: String,
+    pub location: u32,
+    #[serde(rename = "type")]
+    pub ty: String,
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub precision: Option<Precision>,
+}
+
+/// A fragment output (`gl_FragColor`, `gl_FragData[n]`, or a named `out`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct FragmentOutput {
+    /// The name in the source: `gl_FragColor`, `gl_FragData[1]`, ...
+    pub name: String,
+    pub location: u32,
+    #[serde(rename = "type")]
+    pub ty: String,
+}
+
+/// One member of the uniform block, std140 layout.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct UniformMember {
+    /// The name in the source (for struct members of a struct uniform: `light.position`).
+    pub name: String,
+    /// Byte offset in the block.
+    pub offset: u32,
+    /// Byte size of the member, std140 (an array counts its padded stride times its length).
+    pub size: u32,
+    #[serde(rename = "type")]
+    pub ty: String,
+    /// Array length, for `uniform vec4 a[4];`.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub array_len: Option<u32>,
+    /// Array stride in bytes (std140 rounds element sizes up to 16).
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub array_stride: Option<u32>,
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub precision: Option<Precision>,
+}
+
+/// A uniform buffer: in legacy GLSL, the block the lowering gathers the loose uniforms into.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct UniformBlock {
+    /// Block name in the generated code.
+    pub name: String,
+    pub set: u32,
+    pub binding: u32,
+    /// Total size in bytes, rounded up to 16 as std140 requires.
+    pub size: u32,
+    pub members: Vec<UniformMember>,
+}
+
+/// What a legacy combined sampler (`uniform sampler2D tex;`) became: a texture and a sampler
+/// at two bindings, since naga reads no combined image-samplers.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SamplerBinding {
+    /// The name in the source.
+    pub name: String,
+    /// `sampler2D`, `samplerCube`, ...
+    #[serde(rename = "type")]
+    pub ty: String,
+    pub set: u32,
+    pub texture_binding: u32,
+    pub sampler_binding: u32,
+    /// The names the generated code gives the texture and the sampler.
+    pub texture_name: String,
+    pub sampler_name: String,
+}
+
+/// Everything a host needs to bind one shader (or one vertex/fragment pair).
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct InterfaceMap {
+    pub attributes: Vec<Attribute>,
+    pub varyings: Vec<Varying>,
+    pub outputs: Vec<FragmentOutput>,
+    pub uniform_blocks: Vec<UniformBlock>,
+    pub samplers: Vec<SamplerBinding>,
+    /// The default float precision a `precision` statement set, per stage, if any.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub default_float_precision: Option<Precision>,
+}
+
+impl InterfaceMap {
+    /// The uniform member with this source name, in any block, with its block.
+    pub fn uniform(&self, name: &str) -> Option<(&UniformBlock, &UniformMember)> {
+        self.uniform_blocks
+            .iter()
+            .find_map(|b| b.members.iter().find(|m| m.name == name).map(|m| (b, m)))
+    }
+
+    pub fn attribute(&self, name: &str) -> Option<&Attribute> {
+        self.attributes.iter().find(|a| a.name == name)
+    }
+}

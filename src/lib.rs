@@ -1,0 +1,24 @@
+//! halfway: canonical Blinn–Phong shaders, a translator built on naga, and the runners and
+//! f64 reference that prove the translated shaders right.
+//!
+//! Data flows one way (see `ARCHITECTURE.md`):
+//! sources ([`source`], [`shaders`]) → front ends ([`front`]: legacy lowering, naga's GLSL,
+//! WGSL and SPIR-V readers, glslang) → a validated naga module ([`valid`]) → back ends
+//! ([`back`]) → runners (`run`) → comparison with the reference (`reference`, `compare`).
+//! [`translate`] is the one entry point that walks the front half of that path.
+
+pub mod back;
+pub mod diagnostic;
+pub mod front;
+pub mod guard;
+pub mod interface;
+pub mod reflect;
+pub mod shaders;
+pub mod source;
+pub mod translate;
+pub mod valid;
+
+pub use diagnostic::{Diagnostic, Diagnostics};
+pub use interface::InterfaceMap;
+pub use source::{Language, Source, Stage};
+pub use translate::{parse, parse_pair, write, FrontOptions, Output, Parsed, Target, Via};

@@ -1,0 +1,257 @@
+//! The translation pipeline: a [`Source`] through its front end to a validated naga module
+//! ([`parse`], [`parse_pair`]), and a module out to a [`Target`] ([`write`]). The CLI, the
+//! runners, the tests and the benchmarks all translate through these three functions.
+
+use crate::diagnostic::{Diagnostic, Diagnostics};
+use crate::front::{self, legacy, SpanMap};
+use crate::interface::InterfaceMap;
+use crate::source::{Language, Source, Stage};
+use crate::{back, reflect, valid};
+
+pub use crate::back::{Output, Target};
+
+/// Which front end reads GLSL (legacy GLSL after lowering, and GLSL 440–460).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Via {
+    /// naga's GLSL front end: fast, in-process, the default.
+    #[default]
+    Naga,
+    /// glslang → SPIR-V → naga's SPIR-V front end (feature `glslang`).
+    Glslang,
+}
+
+/// How to read an input.
+#[derive(Clone, Debug, Default)]
+pub struct FrontOptions {
+    /// The stage, where the file name does not tell it (`.glsl`, `.hlsl`, stdin).
+    pub stage: Option<Stage>,
+    /// The entry point: needed for HLSL; picks one of several for the back ends.
+    pub entry: Option<String>,
+    /// `-D NAME=VALUE` preprocessor definitions (GLSL and HLSL).
+    pub defines: Vec<(String, String)>,
+    pub via: Via,
+    /// Also check GLSL sources with glslang, the reference front end, in their own dialect
+    /// (feature `glslang`). Off by default: glslang costs tens of milliseconds a process.
+    pub reference_check: bool,
+    /// Where glslang runs (feature `glslang`).
+    #[cfg(feature = "glslang")]
+    pub glslang_isolation: front::glslang::Isolation,
+}
+
+/// A validated naga module and what the host needs to know about it.
+#[derive(Debug)]
+pub struct Parsed {
+    /// The input's name, for diagnostics from the back ends.
+    pub file: String,
+    pub language: Language,
+    /// The stage, for single-stage inputs (all but WGSL and SPIR-V, which may hold several).
+    pub stage: Option<Stage>,
+    /// The entry point the back ends write: `--entry`, else the module's only one.
+    pub entry: Option<String>,
+    pub module: naga::Module,
+    pub info: naga::valid::ModuleInfo,
+    /// Locations, bindings and uniform layout: the legacy lowering's choices for legacy GLSL,
+    /// read back from the module for everything else.
+    pub interface: InterfaceMap,
+    /// For legacy GLSL: the Vulkan GLSL 450 the lowering wrote.
+    pub lowered: Option<String>,
+}
+
+/// Reads one source to a validated naga module.
+pub fn parse(source: &Source, options: &FrontOptions) -> Result<Parsed, Diagnostics> {
+    let language = source.language()?;
+    match language {
+        Language::LegacyGlsl => {
+            let text = source.text()?;
+            let stage = stage_of(source, options)?;
+            reference_check(source, stage, options)?;
+            let lowered = legacy::lower(&source.name, text, stage, &options.defines)?;
+            from_lowered(source, lowered, options)
+        }
+        Language::Glsl => {
+            let text = source.text()?;
+            let stage = stage_of(source, options)?;
+            reference_check(source, stage, options)?;
+            let module = match options.via {
+                Via::Naga => front::glsl::parse(&source.name, text, stage, &options.defines, &front::same_span)?,
+                Via::Glslang => glslang_glsl(source, text, stage, options)?,
+            };
+            finish(source, language, Some(stage), module, options, None, None, &front::same_span)
+        }
+        Language::Hlsl => {
+            let stage = stage_of(source, options)?;
+            let module = hlsl(source, stage, options)?;
+            finish(source, language, Some(stage), module, options, None, None, &front::same_span)
+        }
+        Language::Wgsl => {
+            let module = front::wgsl::parse(&source.name, source.text()?)?;
+            finish(source, language, options.stage, module, options, None, None, &front::same_span)
+        }
+        Language::SpirV => {
+            let module = front::spirv::parse(&source.name, &source.bytes, front::spirv::ClipSpace::Vulkan)?;
+            finish(source, language, options.stage, module, options, None, None, &front::same_span)
+        }
+    }
+}
+
+/// Reads a legacy vertex/fragment pair together, so that they link: matching varying
+/// locations and one uniform block layout shared by both stages. Inputs in other languages
+/// are read one by one with [`parse`] (their bindings are already explicit).
+pub fn parse_pair(vert: &Source, frag: &Source, options: &FrontOptions) -> Result<(Parsed, Parsed), Diagnostics> {
+    let legacy_pair = vert.language()? == Language::LegacyGlsl && frag.language()? == Language::LegacyGlsl;
+    if !legacy_pair {
+        let vert_options = FrontOptions { stage: Some(Stage::Vertex), ..options.clone() };
+        let frag_options = FrontOptions { stage: Some(Stage::Fragment), ..options.clone() };
+        return Ok((parse(vert, &vert_options)?, parse(frag, &frag_options)?));
+    }
+    reference_check(vert, Stage::Vertex, options)?;
+    reference_check(frag, Stage::Fragment, options)?;
+    let (lowered_vert, lowered_frag) =
+        legacy::lower_pair((&vert.name, vert.text()?), (&frag.name, frag.text()?), &options.defines)?;
+    Ok((from_lowered(vert, lowered_vert, options)?, from_lowered(frag, lowered_frag, options)?))
+}
+
+/// Writes a parsed module to `target`.
+pub fn write(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {
+    let Parsed { file, module, info, .. } = parsed;
+    let single = || back::pick_entry_point(file, module, parsed.stage, parsed.entry.as_deref());
+    // SPIR-V, MSL and HLSL hold several entry points in one file; write them all when the
+    // input had several and none was chosen.
+    let chosen = || -> Result<Option<&naga::EntryPoint>, Diagnostic> {
+        if parsed.entry.is_none() && parsed.stage.is_none() && module.entry_points.len() > 1 {
+            Ok(None)
+        } else {
+            single().map(Some)
+        }
+    };
+    let output = match target {
+        Target::SpirV => Output::SpirV(back::spv::write(file, module, info, chosen()?)?),
+        Target::Wgsl => Output::Text(back::wgsl::write(file, module, info)?),
+        Target::Msl(version) => Output::Text(back::msl::write(file, module, info, version, chosen()?)?),
+        Target::Glsl(version) => Output::Text(back::glsl::write(file, module, info, version, single()?)?),
+        Target::Hlsl(model) => Output::Text(back::hlsl::write(file, module, info, model, chosen()?)?),
+    };
+    Ok(output)
+}
+
+fn stage_of(source: &Source, options: &FrontOptions) -> Result<Stage, Diagnostic> {
+    options.stage.or_else(|| source.stage_from_extension()).ok_or_else(|| {
+        Diagnostic::error(&source.name, "cannot tell the shader stage from the file name")
+            .with_note("name the file .vert, .frag or .comp, or pass --stage vert|frag|comp")
+    })
+}
+
+fn from_lowered(source: &Source, lowered: legacy::Lowered, options: &FrontOptions) -> Result<Parsed, Diagnostics> {
+    let map = |span: std::ops::Range<usize>| lowered.source_map.original_span(span);
+    let module = match options.via {
+        Via::Naga => front::glsl::parse(&source.name, &lowered.glsl, lowered.stage, &[], &map)?,
+        Via::Glslang => glslang_glsl(source, &lowered.glsl, lowered.stage, options)?,
+    };
+    finish(
+        source,
+        Language::LegacyGlsl,
+        Some(lowered.stage),
+        module,
+        options,
+        Some(lowered.interface.clone()),
+        Some(lowered.glsl.clone()),
+        &map,
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
+fn finish(
+    source: &Source,
+    language: Language,
+    stage: Option<Stage>,
+    module: naga::Module,
+    options: &FrontOptions,
+    interface: Option<InterfaceMap>,
+    lowered: Option<String>,
+    map_span: SpanMap<'_>,
+) -> Result<Parsed, Diagnostics> {
+    let info = valid::validate(&source.name, &module, map_span)?;
+    let interface = interface.unwrap_or_else(|| reflect::interface(&module));
+    let entry = match &options.entry {
+        Some(entry) => Some(entry.clone()),
+        None => module
+            .entry_points
+            .iter()
+            .filter(|ep| stage.is_none_or(|s| ep.stage == s.to_naga()))
+            .map(|ep| ep.name.clone())
+            .next()
+            .filter(|_| stage.is_some() || module.entry_points.len() == 1),
+    };
+    Ok(Parsed {
+        file: source.name.clone(),
+        language,
+        stage,
+        entry,
+        module,
+        info,
+        interface,
+        lowered,
+    })
+}
+
+#[cfg(feature = "glslang")]
+fn reference_check(source: &Source, stage: Stage, options: &FrontOptions) -> Result<(), Diagnostics> {
+    if !options.reference_check {
+        return Ok(());
+    }
+    front::glslang::validate(&source.name, source.text()?, stage, &options.defines, &options.glslang_isolation)
+}
+
+#[cfg(not(feature = "glslang"))]
+fn reference_check(source: &Source, _stage: Stage, options: &FrontOptions) -> Result<(), Diagnostics> {
+    if options.reference_check {
+        return Err(no_glslang(source, "the reference check").into());
+    }
+    Ok(())
+}
+
+#[cfg(feature = "glslang")]
+fn glslang_glsl(source: &Source, text: &str, stage: Stage, options: &FrontOptions) -> Result<naga::Module, Diagnostics> {
+    let words = front::glslang::compile(
+        &source.name,
+        text,
+        stage,
+        front::glslang::Input::Glsl,
+        &options.defines,
+        &options.glslang_isolation,
+    )?;
+    // GLSL in halfway is read in naga's clip space by both paths, so that they agree.
+    front::spirv::parse(&source.name, &front::spirv::words_to_bytes(&words), front::spirv::ClipSpace::Naga)
+}
+
+#[cfg(feature = "glslang")]
+fn hlsl(source: &Source, stage: Stage, options: &FrontOptions) -> Result<naga::Module, Diagnostics> {
+    let entry = options.entry.as_deref().ok_or_else(|| {
+        Diagnostic::error(&source.name, "HLSL needs an entry point").with_note("pass --entry NAME, e.g. --entry PSMain")
+    })?;
+    let words = front::glslang::compile(
+        &source.name,
+        source.text()?,
+        stage,
+        front::glslang::Input::Hlsl { entry },
+        &options.defines,
+        &options.glslang_isolation,
+    )?;
+    // D3D's clip space is naga's (y up).
+    front::spirv::parse(&source.name, &front::spirv::words_to_bytes(&words), front::spirv::ClipSpace::Naga)
+}
+
+#[cfg(not(feature = "glslang"))]
+fn glslang_glsl(source: &Source, _: &str, _: Stage, _: &FrontOptions) -> Result<naga::Module, Diagnostics> {
+    Err(no_glslang(source, "--via glslang").into())
+}
+
+#[cfg(not(feature = "glslang"))]
+fn hlsl(source: &Source, _: Stage, _: &FrontOptions) -> Result<naga::Module, Diagnostics> {
+    Err(no_glslang(source, "HLSL input").into())
+}
+
+#[cfg(not(feature = "glslang"))]
+fn no_glslang(source: &Source, what: &str) -> Diagnostic {
+    Diagnostic::error(&source.name, format!("{what} needs glslang, and halfway was built without the `glslang` feature"))
+}

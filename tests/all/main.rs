@@ -1,0 +1,2 @@
+//! One integration-test binary for the whole suite: one link, shared build artefacts.
+//! Each module tests one room of the crate.
