@@ -11,8 +11,12 @@ pub mod back;
 pub mod diagnostic;
 pub mod front;
 pub mod guard;
+#[cfg(feature = "render")]
+pub mod image;
 pub mod interface;
 pub mod reflect;
+#[cfg(feature = "render")]
+pub mod scene;
 pub mod shaders;
 pub mod source;
 pub mod translate;

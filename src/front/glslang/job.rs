@@ -1,0 +1,56 @@
+//! One request to glslang and its answer, as plain data: what [`super::ffi::run`] takes and
+//! gives, and what travels between halfway and its worker process as JSON.
+
+use serde::{Deserialize, Serialize};
+
+use crate::source::Stage;
+
+/// The language glslang reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Dialect {
+    Glsl,
+    Hlsl,
+}
+
+/// Which API's rules glslang applies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Client {
+    /// No client: GLSL / GLSL ES as the language specification has it (what
+    /// `glslangValidator` without `-V` checks). The only reading of the legacy dialects.
+    None,
+    /// Vulkan GLSL (`GL_KHR_vulkan_glsl`) or HLSL for Vulkan, ready for SPIR-V.
+    Vulkan,
+}
+
+/// One compile.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Job {
+    pub dialect: Dialect,
+    pub client: Client,
+    pub stage: Stage,
+    /// The source as the user wrote it. No NUL byte (checked before a job is made).
+    pub text: String,
+    /// Text glslang reads before `text` without counting its lines (the `-D` defines).
+    pub preamble: String,
+    /// The HLSL entry point function; `None` for GLSL (`main`).
+    pub entry: Option<String>,
+    /// The version assumed when `text` has no `#version` (glslang's `default_version`), and
+    /// whether that default is the ES profile.
+    pub default_version: i32,
+    pub default_es: bool,
+    /// Generate SPIR-V after a successful link (else only parse and link).
+    pub spirv: bool,
+}
+
+/// What glslang said.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Outcome {
+    /// Whether preprocessing, parsing, linking and (if asked) SPIR-V generation all succeeded.
+    pub ok: bool,
+    /// The info logs of every step that ran, in order (glslang's `ERROR: 0:LINE: ...` lines).
+    pub log: String,
+    /// The SPIR-V, when asked for and `ok`.
+    pub words: Vec<u32>,
+}

@@ -1,0 +1,60 @@
+//! The scene's triangles: a UV sphere with analytic normals and a plane, in world space.
+
+use super::Scene;
+
+/// Indexed triangles with per-vertex position and normal (world space, f32 as the GPU gets
+/// them).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Mesh {
+    pub positions: Vec<[f32; 3]>,
+    pub normals: Vec<[f32; 3]>,
+    /// Counter-clockwise seen from outside.
+    pub indices: Vec<u32>,
+}
+
+/// The sphere (and plane, when on) of `scene`.
+pub fn scene_mesh(scene: &Scene) -> Mesh {
+    let g = &scene.geometry;
+    let mut mesh = uv_sphere(g.sphere_radius, g.sphere_stacks, g.sphere_slices);
+    if g.plane {
+        append_plane(&mut mesh, g.plane_y, g.plane_half_size);
+    }
+    mesh
+}
+
+/// A UV sphere at the origin: `stacks` rings of `slices` quads, normals exact.
+pub fn uv_sphere(radius: f64, stacks: u32, slices: u32) -> Mesh {
+    let mut mesh = Mesh::default();
+    for i in 0..=stacks {
+        let theta = std::f64::consts::PI * i as f64 / stacks as f64; // from +Y down
+        for j in 0..=slices {
+            let phi = 2.0 * std::f64::consts::PI * j as f64 / slices as f64;
+            let n = [theta.sin() * phi.sin(), theta.cos(), theta.sin() * phi.cos()];
+            mesh.normals.push(n.map(|x| x as f32));
+            mesh.positions.push(n.map(|x| (x * radius) as f32));
+        }
+    }
+    let row = slices + 1;
+    for i in 0..stacks {
+        for j in 0..slices {
+            let (a, b) = (i * row + j, (i + 1) * row + j);
+            if i != 0 {
+                mesh.indices.extend([a, b, a + 1]);
+            }
+            if i != stacks - 1 {
+                mesh.indices.extend([a + 1, b, b + 1]);
+            }
+        }
+    }
+    mesh
+}
+
+/// A horizontal square at height `y`, facing +Y.
+fn append_plane(mesh: &mut Mesh, y: f64, half: f64) {
+    let base = mesh.positions.len() as u32;
+    for (x, z) in [(-half, -half), (-half, half), (half, half), (half, -half)] {
+        mesh.positions.push([x as f32, y as f32, z as f32]);
+        mesh.normals.push([0.0, 1.0, 0.0]);
+    }
+    mesh.indices.extend([base, base + 1, base + 2, base, base + 2, base + 3]);
+}

@@ -1,0 +1,216 @@
+//! The scene the runners draw and the reference shades: camera, light, material, geometry
+//! and image size. A TOML file (`halfway render --scene FILE`) sets any part of it; every
+//! field has the canonical default, so an empty file is the canonical scene.
+
+pub mod math;
+pub mod mesh;
+
+use serde::{Deserialize, Serialize};
+
+/// Which canonical program shades the scene.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Program {
+    /// `blinn_phong.vert` + `blinn_phong.frag`: lit per fragment.
+    #[default]
+    BlinnPhong,
+    /// `blinn_phong_gouraud.vert` + `.frag`: lit per vertex, colour interpolated.
+    BlinnPhongGouraud,
+    /// `blinn_phong.hlsl`, `VSMain` + `PSMain`.
+    Hlsl,
+}
+
+/// The specular model: the `mode` uniform.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Specular {
+    /// `mode` 0: (N·H)^shininess with the halfway vector H.
+    #[default]
+    BlinnPhong,
+    /// `mode` 1: (R·V)^(shininess/4).
+    Phong,
+}
+
+impl Specular {
+    pub fn mode(self) -> i32 {
+        match self {
+            Specular::BlinnPhong => 0,
+            Specular::Phong => 1,
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Camera {
+    /// World-space eye position.
+    pub eye: [f64; 3],
+    pub target: [f64; 3],
+    pub up: [f64; 3],
+    /// Vertical field of view in degrees.
+    pub fov_y_degrees: f64,
+    pub near: f64,
+    pub far: f64,
+}
+
+impl Default for Camera {
+    fn default() -> Self {
+        Camera {
+            eye: [0.0, 0.0, 3.0],
+            target: [0.0, 0.0, 0.0],
+            up: [0.0, 1.0, 0.0],
+            fov_y_degrees: 45.0,
+            near: 0.1,
+            far: 100.0,
+        }
+    }
+}
+
+/// The point light. Its position is in view space, as the canonical shaders expect it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Light {
+    pub position: [f64; 3],
+    pub color: [f64; 3],
+    /// Power for the diffuse term (and the specular term in the GLSL shaders).
+    pub power: f64,
+    /// Power for the specular term in the HLSL shader (`PointLight.specularPower`).
+    pub specular_power: f64,
+}
+
+impl Default for Light {
+    fn default() -> Self {
+        Light {
+            position: [1.0, 1.0, 1.0],
+            color: [1.0, 1.0, 1.0],
+            power: 40.0,
+            specular_power: 40.0,
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Material {
+    pub ambient: [f64; 3],
+    pub diffuse: [f64; 3],
+    pub specular: [f64; 3],
+    pub shininess: f64,
+    pub specular_model: Specular,
+    pub screen_gamma: f64,
+}
+
+impl Default for Material {
+    fn default() -> Self {
+        Material {
+            ambient: [0.1, 0.0, 0.0],
+            diffuse: [0.5, 0.0, 0.0],
+            specular: [1.0, 1.0, 1.0],
+            shininess: 16.0,
+            specular_model: Specular::BlinnPhong,
+            screen_gamma: 2.2,
+        }
+    }
+}
+
+/// The geometry: a UV sphere at the world origin, and a plane under it for grazing angles.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Geometry {
+    pub sphere_radius: f64,
+    /// Rings from pole to pole.
+    pub sphere_stacks: u32,
+    /// Segments around the axis.
+    pub sphere_slices: u32,
+    pub plane: bool,
+    /// World-space height of the plane (y).
+    pub plane_y: f64,
+    /// Half the plane's side length.
+    pub plane_half_size: f64,
+}
+
+impl Default for Geometry {
+    fn default() -> Self {
+        Geometry {
+            sphere_radius: 1.0,
+            sphere_stacks: 32,
+            sphere_slices: 64,
+            plane: true,
+            plane_y: -1.0,
+            plane_half_size: 4.0,
+        }
+    }
+}
+
+/// Everything one render needs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Scene {
+    pub width: u32,
+    pub height: u32,
+    pub program: Program,
+    pub camera: Camera,
+    pub light: Light,
+    pub material: Material,
+    pub geometry: Geometry,
+    /// Clear colour, linear RGBA.
+    pub background: [f64; 4],
+}
+
+impl Default for Scene {
+    fn default() -> Self {
+        Scene {
+            width: 256,
+            height: 256,
+            program: Program::default(),
+            camera: Camera::default(),
+            light: Light::default(),
+            material: Material::default(),
+            geometry: Geometry::default(),
+            background: [0.0, 0.0, 0.0, 1.0],
+        }
+    }
+}
+
+impl Scene {
+    /// Reads a scene from TOML; absent fields keep their defaults.
+    pub fn from_toml(file: &str, text: &str) -> Result<Scene, crate::Diagnostic> {
+        let scene: Scene = toml::from_str(text).map_err(|e| {
+            let diag = crate::Diagnostic::error(file, format!("invalid scene: {}", e.message()));
+            match e.span() {
+                Some(span) => diag.with_span(span),
+                None => diag,
+            }
+        })?;
+        scene.check(file)?;
+        Ok(scene)
+    }
+
+    /// Rejects scenes no runner can draw, with a message that says which field.
+    pub fn check(&self, file: &str) -> Result<(), crate::Diagnostic> {
+        let err = |m: String| Err(crate::Diagnostic::error(file, m));
+        if !(1..=8192).contains(&self.width) || !(1..=8192).contains(&self.height) {
+            return err(format!("image size {}x{} is outside 1..=8192", self.width, self.height));
+        }
+        if self.geometry.sphere_stacks < 2 || self.geometry.sphere_slices < 3 || self.geometry.sphere_stacks > 4096 || self.geometry.sphere_slices > 4096 {
+            return err("sphere_stacks must be in 2..=4096 and sphere_slices in 3..=4096".into());
+        }
+        let c = &self.camera;
+        if !(c.near > 0.0 && c.far > c.near && c.fov_y_degrees > 0.0 && c.fov_y_degrees < 180.0) {
+            return err("camera needs 0 < near < far and 0 < fov_y_degrees < 180".into());
+        }
+        Ok(())
+    }
+
+    /// The view matrix (world → view space, the camera at the origin looking down −Z).
+    pub fn view(&self) -> math::Mat4 {
+        math::look_at(self.camera.eye, self.camera.target, self.camera.up)
+    }
+
+    /// GL's perspective projection (view space → clip space with z in [−w, w]), as the legacy
+    /// shaders expect it; the lowering remaps z for Vulkan.
+    pub fn projection(&self) -> math::Mat4 {
+        let aspect = self.width as f64 / self.height as f64;
+        math::perspective_gl(self.camera.fov_y_degrees.to_radians(), aspect, self.camera.near, self.camera.far)
+    }
+}
