@@ -1,1 +1,39 @@
-fn main() {}
+//! In-process translation speed: every canonical shader to SPIR-V, WGSL and MSL, and the
+//! headline case, `blinn_phong.frag` to MSL, front end to back end. The whole-process
+//! comparison with naga's CLI and glslang + spirv-cross is `scripts/bench-cli.sh`.
+//!
+//! Run: `cargo bench --bench translate`.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use halfway::back::MslVersion;
+use halfway::{emit, shaders, FrontOptions, Target};
+
+fn canonical_to_three_targets(c: &mut Criterion) {
+    let options = FrontOptions::default();
+    let targets = [Target::SpirV, Target::Wgsl, Target::Msl(MslVersion::DEFAULT)];
+    c.bench_function("all canonical shaders -> spv+wgsl+msl", |b| {
+        b.iter(|| {
+            let stages = emit::canonical_stages(&options).unwrap();
+            emit::emit(&stages, &targets).unwrap()
+        })
+    });
+    let frag = shaders::find("blinn_phong.frag").unwrap().source();
+    c.bench_function("blinn_phong.frag -> msl", |b| {
+        b.iter(|| {
+            let parsed = halfway::parse(&frag, &options).unwrap();
+            halfway::write(&parsed, Target::Msl(MslVersion::DEFAULT)).unwrap()
+        })
+    });
+    let stages = emit::canonical_stages(&options).unwrap();
+    let parsed = &stages.iter().find(|s| s.name == "blinn_phong.frag").unwrap().parsed;
+    c.bench_function("blinn_phong.frag -> msl (back end only)", |b| {
+        b.iter(|| halfway::write(parsed, Target::Msl(MslVersion::DEFAULT)).unwrap())
+    });
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(30).measurement_time(std::time::Duration::from_secs(3));
+    targets = canonical_to_three_targets
+}
+criterion_main!(benches);

@@ -72,6 +72,14 @@ pub struct UniformMember {
     pub array_stride: Option<u32>,
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub precision: Option<Precision>,
+    /// The value of a GLSL 1.20 initializer (`uniform float x = 1.0;`), components in order
+    /// (matrices column by column), as a JSON array of numbers. A uniform buffer has no
+    /// defaults: the host uploads it.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub default: Option<serde_json::Value>,
+    /// What the host must know about a member the lowering added (`halfway_viewportHeight`).
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub note: Option<String>,
 }
 
 /// A uniform buffer: in legacy GLSL, the block the lowering gathers the loose uniforms into.

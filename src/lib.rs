@@ -9,12 +9,19 @@
 
 pub mod back;
 pub mod diagnostic;
+pub mod emit;
 pub mod front;
 pub mod guard;
 #[cfg(feature = "render")]
 pub mod image;
 pub mod interface;
 pub mod reflect;
+#[cfg(feature = "render")]
+pub mod compare;
+#[cfg(feature = "render")]
+pub mod reference;
+#[cfg(feature = "render")]
+pub mod run;
 #[cfg(feature = "render")]
 pub mod scene;
 pub mod shaders;

@@ -238,7 +238,11 @@ fn hlsl(source: &Source, stage: Stage, options: &FrontOptions) -> Result<naga::M
         &options.glslang_isolation,
     )?;
     // D3D's clip space is naga's (y up).
-    front::spirv::parse(&source.name, &front::spirv::words_to_bytes(&words), front::spirv::ClipSpace::Naga)
+    let mut module =
+        front::spirv::parse(&source.name, &front::spirv::words_to_bytes(&words), front::spirv::ClipSpace::Naga)?;
+    // glslang names HLSL functions and entry-point IO after HLSL's overload mangling.
+    front::glslang::hlsl::readable_names(&mut module);
+    Ok(module)
 }
 
 #[cfg(not(feature = "glslang"))]

@@ -18,10 +18,11 @@ pub fn validate(
     })?;
     result.map_err(|error| {
         let mut diag = Diagnostic::error(file, format!("invalid shader: {}", full_message(error.as_inner())));
-        if let Some((span, label)) = error.spans().find_map(|(span, label)| Some((span.to_range()?, label))) {
-            if let Some(span) = map_span(span) {
-                diag = diag.with_span(span).with_label(label.clone());
-            }
+        // naga lists spans outermost first (the function, then the expression): point at the
+        // innermost one that maps into the user's file.
+        let spans: Vec<_> = error.spans().filter_map(|(span, label)| Some((map_span(span.to_range()?)?, label))).collect();
+        if let Some((span, label)) = spans.last() {
+            diag = diag.with_span(span.clone()).with_label(label.clone());
         }
         diag
     })

@@ -1,1 +1,60 @@
-fn main() {}
+//! The `halfway` command line: parses arguments and calls the library. Every subcommand
+//! lives in its own module; none does translation work itself.
+//!
+//! Exit status: 0 success, 1 invalid input (diagnostics on stderr), 2 usage error.
+
+mod emit;
+mod input;
+mod render;
+mod shaders;
+mod translate;
+mod validate;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(name = "halfway", version, about = "Blinn–Phong shaders and a shader translator: legacy GLSL, GLSL, HLSL, WGSL and SPIR-V in; SPIR-V, WGSL, MSL, GLSL and HLSL out, validated")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Translate one shader to another language.
+    Translate(translate::Args),
+    /// Check shaders; exit 0 when all are valid.
+    Validate(validate::Args),
+    /// List the embedded canonical shaders, or print one.
+    Shaders(shaders::Args),
+    /// Write every canonical shader in every (or the chosen) target language.
+    Emit(emit::Args),
+    /// Render the canonical scene on Vulkan (lavapipe), wgpu or the CPU reference.
+    Render(render::Args),
+}
+
+fn main() -> ExitCode {
+    #[cfg(feature = "glslang")]
+    if std::env::args().nth(1).as_deref() == Some(halfway::front::glslang::WORKER_ARG) {
+        return ExitCode::from(halfway::front::glslang::worker_main() as u8);
+    }
+    let cli = Cli::parse();
+    // Last line of defence: the library turns every known failure into a diagnostic, but a
+    // bug must still end as an error message and status 1, not a panic trace.
+    let outcome = std::panic::catch_unwind(|| match cli.command {
+        Command::Translate(args) => translate::run(args),
+        Command::Validate(args) => validate::run(args),
+        Command::Shaders(args) => shaders::run(args),
+        Command::Emit(args) => emit::run(args),
+        Command::Render(args) => render::run(args),
+    });
+    match outcome {
+        Ok(code) => ExitCode::from(code as u8),
+        Err(_) => {
+            eprintln!("halfway: internal error (this is a bug in halfway; please report it with the input)");
+            ExitCode::from(1)
+        }
+    }
+}

@@ -40,6 +40,10 @@ pub struct Job {
     /// whether that default is the ES profile.
     pub default_version: i32,
     pub default_es: bool,
+    /// Enforce ESSL 1.00's Appendix A minimum (WebGL 1's rules): `for` loops only in the
+    /// constant-bounded form, no `while`/`do`, array indexing only with constant-index
+    /// expressions where the appendix says so. glslang's default resource limits waive them.
+    pub appendix_a: bool,
     /// Generate SPIR-V after a successful link (else only parse and link).
     pub spirv: bool,
 }

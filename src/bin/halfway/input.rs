@@ -1,0 +1,119 @@
+//! What the subcommands share: reading inputs, the front-end options every reading command
+//! takes, and printing diagnostics.
+
+use std::io::{IsTerminal, Read, Write};
+use std::path::Path;
+
+use halfway::{Diagnostics, FrontOptions, Source, Stage, Via};
+
+/// Front-end options common to `translate`, `validate` and `emit`.
+#[derive(clap::Args, Clone, Debug)]
+pub struct FrontArgs {
+    /// The stage, where the file name does not tell it (`.glsl`, `.hlsl`, stdin).
+    #[arg(long, value_parser = parse_stage)]
+    pub stage: Option<Stage>,
+    /// Entry point: required for HLSL; picks one of several in WGSL or SPIR-V.
+    #[arg(long)]
+    pub entry: Option<String>,
+    /// Preprocessor definition, NAME or NAME=VALUE (GLSL and HLSL).
+    #[arg(short = 'D', value_name = "NAME[=VALUE]", value_parser = parse_define)]
+    pub define: Vec<(String, String)>,
+    /// Which front end reads GLSL: naga (fast, default) or glslang (glslang → SPIR-V → naga).
+    #[arg(long, value_enum, default_value_t = ViaArg::Naga)]
+    pub via: ViaArg,
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ViaArg {
+    Naga,
+    Glslang,
+}
+
+impl FrontArgs {
+    pub fn options(&self, reference_check: bool) -> FrontOptions {
+        FrontOptions {
+            stage: self.stage,
+            entry: self.entry.clone(),
+            defines: self.define.clone(),
+            via: match self.via {
+                ViaArg::Naga => Via::Naga,
+                ViaArg::Glslang => Via::Glslang,
+            },
+            reference_check,
+            #[cfg(feature = "glslang")]
+            glslang_isolation: glslang_worker(),
+        }
+    }
+}
+
+/// glslang is C++ and may crash on odd input: the CLI runs it in a child process (this
+/// executable, re-run as a worker), so that a crash is reported, not suffered.
+#[cfg(feature = "glslang")]
+pub fn glslang_worker() -> halfway::front::glslang::Isolation {
+    match std::env::current_exe() {
+        Ok(exe) => halfway::front::glslang::Isolation::Worker(exe),
+        Err(_) => halfway::front::glslang::Isolation::InProcess,
+    }
+}
+
+fn parse_stage(text: &str) -> Result<Stage, String> {
+    match text {
+        "vert" | "vertex" => Ok(Stage::Vertex),
+        "frag" | "fragment" | "pixel" => Ok(Stage::Fragment),
+        "comp" | "compute" => Ok(Stage::Compute),
+        _ => Err("expected vert, frag or comp".into()),
+    }
+}
+
+fn parse_define(text: &str) -> Result<(String, String), String> {
+    let (name, value) = text.split_once('=').unwrap_or((text, "1"));
+    if name.is_empty() {
+        return Err("a definition needs a name: -D NAME or -D NAME=VALUE".into());
+    }
+    Ok((name.to_owned(), value.to_owned()))
+}
+
+/// Reads `path` (`-` is stdin) into a [`Source`]. A failure is reported and gives exit 1.
+pub fn read_source(path: &str) -> Result<Source, i32> {
+    if path == "-" {
+        let mut bytes = Vec::new();
+        if let Err(e) = std::io::stdin().read_to_end(&mut bytes) {
+            eprintln!("<stdin>: error: cannot read standard input: {e}");
+            return Err(1);
+        }
+        return Ok(Source::new("<stdin>", bytes));
+    }
+    match std::fs::read(path) {
+        Ok(bytes) => Ok(Source::new(path, bytes)),
+        Err(e) => {
+            eprintln!("{path}: error: cannot read the file: {e}");
+            Err(1)
+        }
+    }
+}
+
+/// Prints diagnostics about `source` to stderr, in colour on a terminal.
+pub fn report(source: &Source, diagnostics: &Diagnostics) {
+    let color = std::io::stderr().is_terminal() && std::env::var_os("NO_COLOR").is_none();
+    eprint!("{}", diagnostics.render(&source.display_text(), color));
+}
+
+/// Writes `bytes` to `path` (`-` is stdout). A failure is reported and gives exit 1.
+pub fn write_output(path: &str, bytes: &[u8]) -> Result<(), i32> {
+    let result = if path == "-" {
+        let mut stdout = std::io::stdout().lock();
+        stdout.write_all(bytes).and_then(|_| stdout.flush())
+    } else {
+        if let Some(parent) = Path::new(path).parent().filter(|p| !p.as_os_str().is_empty()) {
+            if let Err(e) = std::fs::create_dir_all(parent) {
+                eprintln!("{path}: error: cannot create the folder: {e}");
+                return Err(1);
+            }
+        }
+        std::fs::write(path, bytes)
+    };
+    result.map_err(|e| {
+        eprintln!("{path}: error: cannot write: {e}");
+        1
+    })
+}

@@ -1,0 +1,163 @@
+//! `halfway translate INPUT [-o OUTPUT] [--to LANG] ...`
+
+use std::path::Path;
+
+use halfway::back::{GlslVersion, MslVersion, ShaderModel};
+use halfway::{Diagnostic, Target};
+
+use crate::input::{self, FrontArgs};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Input shader (`-` for stdin). The language comes from the extension: .vert .frag .comp
+    /// .glsl (dialect from #version), .hlsl, .wgsl, .spv.
+    input: String,
+    /// Output file (`-` for stdout). Its extension names the target unless --to does.
+    #[arg(short, long)]
+    output: Option<String>,
+    /// Target language.
+    #[arg(long, value_enum)]
+    to: Option<TargetArg>,
+    #[command(flatten)]
+    front: FrontArgs,
+    /// GLSL output version: 300es (default), 310es, 330, 450.
+    #[arg(long, value_parser = parse_glsl_version, default_value = "300es")]
+    glsl_version: GlslVersion,
+    /// MSL version, MAJOR.MINOR (default 2.1).
+    #[arg(long, value_parser = parse_msl_version, default_value = "2.1")]
+    msl_version: MslVersion,
+    /// HLSL shader model, e.g. 5.1 (default) or 6.0.
+    #[arg(long, value_parser = parse_shader_model, default_value = "5.1")]
+    shader_model: ShaderModel,
+    /// Also check GLSL input with glslang, the reference front end, in its own dialect.
+    #[arg(long)]
+    reference: bool,
+    /// Print the interface map (locations, bindings, uniform layout) as JSON on stdout.
+    #[arg(long)]
+    reflect: bool,
+    /// Print the Vulkan GLSL 450 that halfway lowered a legacy shader to, on stdout.
+    #[arg(long)]
+    lowered: bool,
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TargetArg {
+    Spv,
+    Wgsl,
+    Msl,
+    Glsl,
+    Hlsl,
+}
+
+impl Args {
+    fn target(&self) -> Result<Option<Target>, String> {
+        let with_versions = |t: Target| match t {
+            Target::Msl(_) => Target::Msl(self.msl_version),
+            Target::Glsl(_) => Target::Glsl(self.glsl_version),
+            Target::Hlsl(_) => Target::Hlsl(self.shader_model),
+            other => other,
+        };
+        if let Some(to) = self.to {
+            return Ok(Some(with_versions(to.target())));
+        }
+        match self.output.as_deref() {
+            None => Ok(None),
+            Some("-") => Err("writing to stdout needs --to".into()),
+            Some(path) => {
+                let ext = Path::new(path).extension().and_then(|e| e.to_str()).unwrap_or("");
+                match Target::from_extension(ext) {
+                    Some(t) => Ok(Some(with_versions(t))),
+                    None => Err(format!("cannot tell the target language from `{path}`: use --to")),
+                }
+            }
+        }
+    }
+}
+
+impl TargetArg {
+    pub fn target(self) -> Target {
+        match self {
+            TargetArg::Spv => Target::SpirV,
+            TargetArg::Wgsl => Target::Wgsl,
+            TargetArg::Msl => Target::Msl(MslVersion::DEFAULT),
+            TargetArg::Glsl => Target::Glsl(GlslVersion::DEFAULT),
+            TargetArg::Hlsl => Target::Hlsl(ShaderModel::DEFAULT),
+        }
+    }
+}
+
+pub fn run(args: Args) -> i32 {
+    let target = match args.target() {
+        Ok(Some(target)) => Some(target),
+        Ok(None) if args.reflect || args.lowered => None,
+        Ok(None) => {
+            eprintln!("error: choose a target with --to or an output file with -o (or ask for --reflect or --lowered)");
+            return 2;
+        }
+        Err(message) => {
+            eprintln!("error: {message}");
+            return 2;
+        }
+    };
+    let source = match input::read_source(&args.input) {
+        Ok(source) => source,
+        Err(code) => return code,
+    };
+    let parsed = match halfway::parse(&source, &args.front.options(args.reference)) {
+        Ok(parsed) => parsed,
+        Err(diagnostics) => {
+            input::report(&source, &diagnostics);
+            return 1;
+        }
+    };
+    if let Some(target) = target {
+        let output = match halfway::write(&parsed, target) {
+            Ok(output) => output,
+            Err(diagnostics) => {
+                input::report(&source, &diagnostics);
+                return 1;
+            }
+        };
+        let path = args.output.as_deref().unwrap_or("-");
+        if let Err(code) = input::write_output(path, &output.to_bytes()) {
+            return code;
+        }
+    }
+    if args.lowered {
+        match &parsed.lowered {
+            Some(glsl) => print!("{glsl}"),
+            None => {
+                input::report(&source, &Diagnostic::error(&source.name, "--lowered: only legacy GLSL is lowered; this input is read as it is").into());
+                return 1;
+            }
+        }
+    }
+    if args.reflect {
+        match serde_json::to_string_pretty(&parsed.interface) {
+            Ok(json) => println!("{json}"),
+            Err(e) => {
+                input::report(&source, &Diagnostic::error(&source.name, format!("cannot write the interface map: {e}")).into());
+                return 1;
+            }
+        }
+    }
+    0
+}
+
+fn parse_glsl_version(text: &str) -> Result<GlslVersion, String> {
+    GlslVersion::parse(text).ok_or_else(|| "expected 300es, 310es, 330 or 450".into())
+}
+
+fn parse_msl_version(text: &str) -> Result<MslVersion, String> {
+    let (major, minor) = text.split_once('.').ok_or("expected MAJOR.MINOR, e.g. 2.1")?;
+    let major: u8 = major.parse().map_err(|_| "expected MAJOR.MINOR, e.g. 2.1")?;
+    let minor: u8 = minor.parse().map_err(|_| "expected MAJOR.MINOR, e.g. 2.1")?;
+    if !(1..=3).contains(&major) || minor > 9 {
+        return Err("MSL versions run from 1.0 to 3.x".into());
+    }
+    Ok(MslVersion(major, minor))
+}
+
+fn parse_shader_model(text: &str) -> Result<ShaderModel, String> {
+    ShaderModel::parse(text).ok_or_else(|| "expected a shader model from 5.0 to 6.9, e.g. 5.1".into())
+}

@@ -1,0 +1,92 @@
+//! Every canonical shader in every target: what `halfway emit` writes, what the snapshot
+//! tests pin and what the benchmark times. Legacy programs are read as vertex/fragment pairs
+//! so that the emitted stages link; the HLSL file once per entry point.
+
+use crate::back::{Output, Target};
+use crate::diagnostic::Diagnostics;
+use crate::interface::InterfaceMap;
+use crate::shaders;
+use crate::source::Stage;
+use crate::translate::{self, FrontOptions, Parsed};
+
+/// One canonical stage, read and validated.
+#[derive(Debug)]
+pub struct CanonicalStage {
+    /// `blinn_phong.vert`, `blinn_phong.PSMain`, ...: the output file names' stem.
+    pub name: String,
+    /// The canonical file it came from.
+    pub source_name: &'static str,
+    pub parsed: Parsed,
+}
+
+/// Reads every canonical shader with `options` (its `via` and isolation; stage and entry are
+/// set per shader). HLSL is read only where halfway has glslang.
+pub fn canonical_stages(options: &FrontOptions) -> Result<Vec<CanonicalStage>, (String, Diagnostics)> {
+    let mut stages = Vec::new();
+    for &(_, vert, frag) in shaders::PROGRAMS {
+        let (v, f) = (source(vert), source(frag));
+        let (pv, pf) = translate::parse_pair(&v, &f, options).map_err(|d| (v.name.clone(), d))?;
+        stages.push(CanonicalStage { name: vert.into(), source_name: source_name(vert), parsed: pv });
+        stages.push(CanonicalStage { name: frag.into(), source_name: source_name(frag), parsed: pf });
+    }
+    if cfg!(feature = "glslang") {
+        let hlsl = source("blinn_phong.hlsl");
+        for &(entry, stage) in shaders::HLSL_ENTRY_POINTS {
+            let opts = FrontOptions { stage: Some(stage), entry: Some(entry.into()), ..options.clone() };
+            let parsed = translate::parse(&hlsl, &opts).map_err(|d| (hlsl.name.clone(), d))?;
+            stages.push(CanonicalStage {
+                name: format!("blinn_phong.{entry}"),
+                source_name: "blinn_phong.hlsl",
+                parsed,
+            });
+        }
+    }
+    Ok(stages)
+}
+
+/// One output file.
+#[derive(Debug)]
+pub struct Emitted {
+    /// File name, e.g. `blinn_phong.frag.wgsl`.
+    pub file_name: String,
+    pub output: Output,
+    pub target: Target,
+    pub stage: Option<Stage>,
+}
+
+/// Writes each stage to each target; names are `<stage name>.<target extension>`.
+pub fn emit(stages: &[CanonicalStage], targets: &[Target]) -> Result<Vec<Emitted>, (String, Diagnostics)> {
+    let mut files = Vec::new();
+    for stage in stages {
+        for &target in targets {
+            let output = translate::write(&stage.parsed, target).map_err(|d| (stage.parsed.file.clone(), d))?;
+            files.push(Emitted {
+                file_name: format!("{}.{}", stage.name, target.extension()),
+                output,
+                target,
+                stage: stage.parsed.stage,
+            });
+        }
+    }
+    Ok(files)
+}
+
+/// The interface maps of the canonical programs, by file name (`blinn_phong.interface.json`).
+pub fn interfaces(stages: &[CanonicalStage]) -> Vec<(String, &InterfaceMap)> {
+    stages
+        .iter()
+        .filter(|s| s.name.ends_with(".frag") || s.source_name.ends_with(".hlsl"))
+        .map(|s| {
+            let stem = s.name.trim_end_matches(".frag");
+            (format!("{stem}.interface.json"), &s.parsed.interface)
+        })
+        .collect()
+}
+
+fn source(name: &str) -> crate::Source {
+    shaders::find(name).expect("canonical shader list is static").source()
+}
+
+fn source_name(name: &str) -> &'static str {
+    shaders::find(name).expect("canonical shader list is static").name
+}

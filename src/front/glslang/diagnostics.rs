@@ -1,0 +1,131 @@
+//! glslang's info log → located [`Diagnostic`]s.
+//!
+//! glslang writes one line per message: `ERROR: 0:12: 'foo' : undeclared identifier`, i.e.
+//! severity, string number (0: the user's text; the `-D` preamble is not counted, see
+//! `mod.rs`), 1-based line, the offending token in quotes (often empty), and the message.
+//! It gives no column, so the span is the quoted token's first occurrence on that line, or the
+//! line's text when the token is empty or not there (a token glslang rebuilt, e.g. after macro
+//! expansion). Lines without a location (`ERROR: Linking fragment stage: ...`, the SPIR-V
+//! validator's messages) become diagnostics without a span; the summary line
+//! (`ERROR: 2 compilation errors.  No code generated.`) is dropped.
+
+use std::ops::Range;
+
+use crate::diagnostic::{Diagnostic, Diagnostics};
+
+/// One located message from the log.
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct Message<'a> {
+    line: Option<usize>,
+    token: &'a str,
+    text: &'a str,
+}
+
+/// The errors in `log` as diagnostics about `file`, whose text glslang read as `text`.
+/// Returns a generic error (with the whole log as a note) when the log holds no error line,
+/// since the caller only asks when glslang failed.
+pub fn errors(file: &str, text: &str, log: &str) -> Diagnostics {
+    let mut out: Vec<Diagnostic> = log
+        .lines()
+        .filter_map(error_line)
+        .filter(|m| !is_summary(m))
+        .map(|m| to_diagnostic(file, text, &m))
+        .collect();
+    if out.is_empty() {
+        let mut diag = Diagnostic::error(file, "glslang rejected this input");
+        let log = log.trim();
+        if !log.is_empty() {
+            diag = diag.with_note(format!("glslang said: {log}"));
+        }
+        out.push(diag);
+    }
+    Diagnostics(out)
+}
+
+/// Parses an `ERROR:`/`INTERNAL ERROR:`/`UNIMPLEMENTED:` line; `None` for anything else
+/// (warnings, notes, blank lines).
+fn error_line(line: &str) -> Option<Message<'_>> {
+    let line = line.trim_end();
+    let rest = ["ERROR: ", "INTERNAL ERROR: ", "UNIMPLEMENTED: "]
+        .iter()
+        .find_map(|prefix| line.strip_prefix(prefix))
+        .or_else(|| line.strip_prefix("error: "))?;
+    Some(located(rest).unwrap_or(Message {
+        line: None,
+        token: "",
+        text: rest,
+    }))
+}
+
+/// `0:12: 'tok' : message` → line 12, `tok`, `message`.
+fn located(rest: &str) -> Option<Message<'_>> {
+    let (string, rest) = rest.split_once(':')?;
+    string.parse::<u32>().ok()?;
+    let (line, rest) = rest.split_once(':')?;
+    let line: usize = line.parse().ok()?;
+    let rest = rest.trim_start();
+    let (token, text) = match rest.strip_prefix('\'').and_then(|r| r.split_once("' :")) {
+        Some((token, text)) => (token, text.trim()),
+        None => ("", rest),
+    };
+    Some(Message {
+        line: Some(line),
+        token,
+        text,
+    })
+}
+
+fn is_summary(m: &Message<'_>) -> bool {
+    m.line.is_none() && m.text.contains("compilation errors.") && m.text.contains("No code generated")
+}
+
+fn to_diagnostic(file: &str, text: &str, m: &Message<'_>) -> Diagnostic {
+    let message = if m.token.is_empty() {
+        m.text.to_owned()
+    } else {
+        format!("'{}' : {}", m.token, m.text)
+    };
+    let diag = Diagnostic::error(file, message).with_note("reported by glslang, the reference front end");
+    match m.line.and_then(|line| span(text, line, m.token)) {
+        Some(span) => diag.with_span(span).with_label(if m.token.is_empty() { "here" } else { m.token }),
+        None => diag,
+    }
+}
+
+/// The byte range of `token` on 1-based `line` of `text`, else of the line's text; a line
+/// past the end maps to the end of the text.
+pub fn span(text: &str, line: usize, token: &str) -> Option<Range<usize>> {
+    let line = line.max(1);
+    let mut start = 0usize;
+    for _ in 1..line {
+        match text[start..].find('\n') {
+            Some(i) => start += i + 1,
+            None => return Some(text.len()..text.len()),
+        }
+    }
+    let end = text[start..].find('\n').map_or(text.len(), |i| start + i);
+    let this = &text[start..end];
+    if !token.is_empty() {
+        if let Some(i) = find_token(this, token) {
+            return Some(start + i..start + i + token.len());
+        }
+    }
+    let trimmed = this.trim_start();
+    let lead = this.len() - trimmed.len();
+    let body = trimmed.trim_end();
+    Some(start + lead..start + lead + body.len())
+}
+
+/// The first occurrence of `token` that is not inside a longer identifier (so that `x` finds
+/// the variable, not the `x` in `max`); else the first occurrence at all.
+fn find_token(line: &str, token: &str) -> Option<usize> {
+    let ident = |c: char| c.is_ascii_alphanumeric() || c == '_';
+    let whole = line.match_indices(token).find(|&(i, _)| {
+        let before = line[..i].chars().next_back();
+        let after = line[i + token.len()..].chars().next();
+        let starts_ident = token.starts_with(ident);
+        let ends_ident = token.ends_with(ident);
+        !(starts_ident && before.is_some_and(ident)) && !(ends_ident && after.is_some_and(ident))
+    });
+    whole.map(|(i, _)| i).or_else(|| line.find(token))
+}

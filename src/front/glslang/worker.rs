@@ -1,0 +1,187 @@
+//! Isolation: glslang in a child process.
+//!
+//! glslang is C++; an input that makes it abort, overflow its stack or segfault would take the
+//! calling process with it, and no Rust code can catch that. With
+//! [`Isolation::Worker`](super::Isolation::Worker) each compile runs in a child: the halfway
+//! executable run with the hidden argument [`WORKER_ARG`], which calls [`worker_main`]. The
+//! parent writes the [`Job`] as JSON on the child's stdin and reads the [`Outcome`] as one
+//! JSON line from its stdout (the last non-empty line, in case glslang itself prints). A child
+//! that dies on a signal, exits without an answer, or runs past the timeout (then it is
+//! killed) becomes a [`Failure`], which `mod.rs` turns into a located diagnostic.
+
+use std::io::{Read, Write};
+use std::path::Path;
+use std::process::{Command, ExitStatus, Stdio};
+use std::time::{Duration, Instant};
+
+use super::ffi;
+use super::job::{Job, Outcome};
+
+/// The hidden command-line argument that makes the halfway binary a glslang worker:
+/// `halfway __glslang-worker` reads a job on stdin and writes the outcome on stdout.
+pub const WORKER_ARG: &str = "__glslang-worker";
+
+/// How long a worker may run before it is killed. A real shader compiles in milliseconds;
+/// only a pathological input (e.g. exponential macro expansion) takes long.
+pub const DEFAULT_TIMEOUT: Duration = Duration::from_secs(10);
+
+/// Overrides [`DEFAULT_TIMEOUT`], in milliseconds (for slow machines, and for tests).
+pub const TIMEOUT_ENV: &str = "HALFWAY_GLSLANG_TIMEOUT_MS";
+
+/// The worker process's whole job: one [`Job`] from stdin, one [`Outcome`] to stdout. Returns
+/// the process exit code. Call it from `main` when the first argument is [`WORKER_ARG`].
+pub fn worker_main() -> i32 {
+    serve(&mut std::io::stdin().lock(), &mut std::io::stdout().lock())
+}
+
+/// [`worker_main`] over any streams: reads the job as JSON from `input` to its end, runs it
+/// with glslang in this process, writes the outcome as one JSON line. Exit code 0 when an
+/// outcome was written (whatever glslang said), 2 for a malformed job.
+pub fn serve(input: &mut impl Read, output: &mut impl Write) -> i32 {
+    let mut request = String::new();
+    if let Err(error) = input.read_to_string(&mut request) {
+        eprintln!("halfway {WORKER_ARG}: cannot read the job: {error}");
+        return 2;
+    }
+    let job: Job = match serde_json::from_str(&request) {
+        Ok(job) => job,
+        Err(error) => {
+            eprintln!("halfway {WORKER_ARG}: malformed job: {error}");
+            return 2;
+        }
+    };
+    let outcome = ffi::run(&job);
+    let Ok(line) = serde_json::to_string(&outcome) else {
+        return 2;
+    };
+    // A leading newline keeps the answer on its own line even if glslang printed a partial one.
+    match writeln!(output, "\n{line}").and_then(|()| output.flush()) {
+        Ok(()) => 0,
+        Err(_) => 2,
+    }
+}
+
+/// Why a worker gave no outcome.
+#[derive(Debug)]
+pub enum Failure {
+    /// The worker could not be started (no such file, not executable, ...).
+    Spawn(std::io::Error),
+    /// Killed by a signal: glslang crashed (SIGSEGV 11, SIGABRT 6, ...).
+    Signal(i32),
+    /// Killed after running past the timeout.
+    Timeout(Duration),
+    /// Exited without a readable answer (`code` is its exit status; `detail` its stderr or
+    /// what was wrong with its stdout).
+    NoAnswer { code: Option<i32>, detail: String },
+}
+
+/// The timeout: [`TIMEOUT_ENV`] if set to a number of milliseconds, else [`DEFAULT_TIMEOUT`].
+pub fn timeout() -> Duration {
+    std::env::var(TIMEOUT_ENV)
+        .ok()
+        .and_then(|ms| ms.trim().parse::<u64>().ok())
+        .map_or(DEFAULT_TIMEOUT, Duration::from_millis)
+}
+
+/// Runs `job` in `exe WORKER_ARG`, killing it after `timeout`.
+pub fn run(exe: &Path, job: &Job, timeout: Duration) -> Result<Outcome, Failure> {
+    let request = serde_json::to_vec(job).map_err(|e| Failure::NoAnswer {
+        code: None,
+        detail: format!("cannot encode the job: {e}"),
+    })?;
+    let mut child = Command::new(exe)
+        .arg(WORKER_ARG)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .map_err(Failure::Spawn)?;
+    // Writing, reading stdout and reading stderr each on their own thread: a child that fills
+    // one pipe while the parent blocks on another would otherwise deadlock both.
+    let mut stdin = child.stdin.take();
+    let mut stdout = child.stdout.take();
+    let mut stderr = child.stderr.take();
+    let writer = std::thread::spawn(move || {
+        if let Some(stdin) = stdin.as_mut() {
+            // A child that dies early closes the pipe: the write error is expected then.
+            let _ = stdin.write_all(&request);
+        }
+        // Dropping stdin closes it: the child reads to its end.
+    });
+    let read_all = |pipe: Option<Box<dyn Read + Send>>| {
+        std::thread::spawn(move || {
+            let mut bytes = Vec::new();
+            if let Some(mut pipe) = pipe {
+                let _ = pipe.read_to_end(&mut bytes);
+            }
+            bytes
+        })
+    };
+    let out_reader = read_all(stdout.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
+    let err_reader = read_all(stderr.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
+
+    let status = wait(&mut child, timeout);
+    let _ = writer.join();
+    let out = out_reader.join().unwrap_or_default();
+    let err = err_reader.join().unwrap_or_default();
+    let status = status?;
+    if let Some(signal) = signal_of(&status) {
+        return Err(Failure::Signal(signal));
+    }
+    let out = String::from_utf8_lossy(&out);
+    let answer = out.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("");
+    match serde_json::from_str::<Outcome>(answer) {
+        Ok(outcome) if status.success() => Ok(outcome),
+        _ => Err(Failure::NoAnswer {
+            code: status.code(),
+            detail: {
+                let err = String::from_utf8_lossy(&err).trim().to_owned();
+                if err.is_empty() {
+                    format!("its output was {:?}", truncate(answer, 200))
+                } else {
+                    truncate(&err, 500).to_owned()
+                }
+            },
+        }),
+    }
+}
+
+/// Waits for `child`, killing it once `timeout` has passed.
+fn wait(child: &mut std::process::Child, timeout: Duration) -> Result<ExitStatus, Failure> {
+    let start = Instant::now();
+    let mut pause = Duration::from_micros(200);
+    loop {
+        match child.try_wait() {
+            Ok(Some(status)) => return Ok(status),
+            Ok(None) if start.elapsed() >= timeout => {
+                let _ = child.kill();
+                let _ = child.wait();
+                return Err(Failure::Timeout(timeout));
+            }
+            Ok(None) => {
+                std::thread::sleep(pause);
+                pause = (pause * 2).min(Duration::from_millis(20));
+            }
+            Err(error) => {
+                let _ = child.kill();
+                let _ = child.wait();
+                return Err(Failure::Spawn(error));
+            }
+        }
+    }
+}
+
+#[cfg(unix)]
+fn signal_of(status: &ExitStatus) -> Option<i32> {
+    use std::os::unix::process::ExitStatusExt;
+    status.signal()
+}
+
+#[cfg(not(unix))]
+fn signal_of(_: &ExitStatus) -> Option<i32> {
+    None
+}
+
+fn truncate(text: &str, max: usize) -> &str {
+    &text[..crate::diagnostic::floor_char_boundary(text, max)]
+}

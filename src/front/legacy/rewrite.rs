@@ -1,0 +1,364 @@
+//! Rewrites the tokens of functions and ordinary globals into GLSL 450: legacy built-ins
+//! (`gl_FragColor`, `texture2D`, `gl_FragCoord`), uses of uniforms whose storage type differs
+//! from their declared type (bool, mat2), renamed identifiers, dropped precision qualifiers.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::ops::Range;
+
+use pp_rs::token::Punct;
+
+use crate::diagnostic::Diagnostic;
+use crate::source::Stage;
+
+use super::emit::Out;
+use super::names::Namer;
+use super::tokens::{Dialect, Kind, Tok};
+
+/// How a uniform stored under a different type than declared is read back.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Wrap {
+    /// `bool` stored as `int`: read as `(x != 0)`.
+    Bool,
+    /// `bvecN` stored as `ivecN`: read as `notEqual(x, ivecN(0))`.
+    BVec(u32),
+    /// `matCx2` stored as `vec2 x[C]` (naga cannot lay out two-row matrices in std140): read
+    /// as `matCx2(x[0], ..)`.
+    Mat2Rows(u32),
+}
+
+/// What a combined sampler uniform became.
+#[derive(Clone, Debug)]
+pub struct SplitSampler {
+    pub ty: String,
+    /// `2D`, `Cube`, `1D`, `3D`.
+    pub dim: &'static str,
+    pub texture: String,
+    pub sampler: String,
+}
+
+pub struct Rewriter<'a> {
+    pub file: &'a str,
+    pub stage: Stage,
+    pub dialect: Dialect,
+    pub toks: &'a [Tok],
+    pub namer: &'a Namer,
+    pub samplers: &'a BTreeMap<String, SplitSampler>,
+    pub wraps: &'a BTreeMap<String, Wrap>,
+    /// Names that shadow a wrapped uniform or a sampler in the current scopes.
+    scopes: Vec<BTreeSet<String>>,
+    /// Parameters of the function being declared, which go into its body's scope.
+    params: BTreeSet<String>,
+    /// Whether the user's `main` becomes `halfway_main`, called by a generated `main`.
+    pub wrap_main: bool,
+}
+
+/// Legacy lookup → (GLSL 450 function, sampler dimension it takes).
+fn lookup(name: &str) -> Option<(&'static str, &'static str)> {
+    Some(match name {
+        "texture2D" => ("texture", "2D"),
+        "texture2DProj" => ("textureProj", "2D"),
+        "texture2DLod" | "texture2DLodEXT" => ("textureLod", "2D"),
+        "texture2DProjLod" | "texture2DProjLodEXT" => ("textureProjLod", "2D"),
+        "texture2DGradEXT" => ("textureGrad", "2D"),
+        "texture2DProjGradEXT" => ("textureProjGrad", "2D"),
+        "textureCube" => ("texture", "Cube"),
+        "textureCubeLod" | "textureCubeLodEXT" => ("textureLod", "Cube"),
+        "textureCubeGradEXT" => ("textureGrad", "Cube"),
+        "texture1D" => ("texture", "1D"),
+        "texture1DProj" => ("textureProj", "1D"),
+        "texture1DLod" => ("textureLod", "1D"),
+        "texture1DProjLod" => ("textureProjLod", "1D"),
+        "texture3D" => ("texture", "3D"),
+        "texture3DProj" => ("textureProj", "3D"),
+        "texture3DLod" => ("textureLod", "3D"),
+        "texture3DProjLod" => ("textureProjLod", "3D"),
+        _ => return None,
+    })
+}
+
+const SAMPLER_TYPES: &[&str] = &[
+    "sampler1D", "sampler2D", "sampler3D", "samplerCube", "sampler1DShadow", "sampler2DShadow",
+    "sampler2DRect", "sampler2DRectShadow", "samplerExternalOES",
+];
+
+/// Built-ins of GLSL 1.10's compatibility profile that halfway does not map.
+const COMPATIBILITY: &[&str] = &[
+    "gl_Vertex", "gl_Normal", "gl_Color", "gl_SecondaryColor", "gl_FogCoord", "gl_MultiTexCoord0",
+    "gl_MultiTexCoord1", "gl_MultiTexCoord2", "gl_MultiTexCoord3", "gl_MultiTexCoord4",
+    "gl_MultiTexCoord5", "gl_MultiTexCoord6", "gl_MultiTexCoord7", "gl_ModelViewMatrix",
+    "gl_ProjectionMatrix", "gl_ModelViewProjectionMatrix", "gl_TextureMatrix", "gl_NormalMatrix",
+    "gl_ModelViewMatrixInverse", "gl_ProjectionMatrixInverse", "gl_ModelViewProjectionMatrixInverse",
+    "gl_ModelViewMatrixTranspose", "gl_NormalScale", "gl_DepthRange", "gl_ClipPlane", "gl_Point",
+    "gl_FrontMaterial", "gl_BackMaterial", "gl_LightSource", "gl_LightModel", "gl_FrontLightModelProduct",
+    "gl_BackLightModelProduct", "gl_FrontLightProduct", "gl_BackLightProduct", "gl_TextureEnvColor",
+    "gl_EyePlaneS", "gl_EyePlaneT", "gl_EyePlaneR", "gl_EyePlaneQ", "gl_ObjectPlaneS",
+    "gl_ObjectPlaneT", "gl_ObjectPlaneR", "gl_ObjectPlaneQ", "gl_Fog", "gl_FrontColor",
+    "gl_BackColor", "gl_FrontSecondaryColor", "gl_BackSecondaryColor", "gl_TexCoord", "gl_FogFragCoord",
+    "gl_ClipVertex", "gl_SecondaryColor", "gl_MaxLights", "gl_MaxClipPlanes", "gl_MaxTextureUnits",
+    "gl_MaxTextureCoords", "gl_MaxVertexAttribs", "gl_MaxVertexUniformComponents", "gl_MaxVaryingFloats",
+    "gl_MaxVertexTextureImageUnits", "gl_MaxCombinedTextureImageUnits", "gl_MaxTextureImageUnits",
+    "gl_MaxFragmentUniformComponents", "gl_MaxDrawBuffers", "gl_MaxVertexUniformVectors",
+    "gl_MaxVaryingVectors", "gl_MaxFragmentUniformVectors", "gl_DepthRangeParameters",
+];
+
+/// Words after which an identifier is being declared (so it may shadow a uniform).
+fn is_type_word(word: &str) -> bool {
+    super::layout::builtin(word).is_some() || word == "void"
+}
+
+impl<'a> Rewriter<'a> {
+    pub fn new(
+        file: &'a str,
+        stage: Stage,
+        dialect: Dialect,
+        toks: &'a [Tok],
+        namer: &'a Namer,
+        samplers: &'a BTreeMap<String, SplitSampler>,
+        wraps: &'a BTreeMap<String, Wrap>,
+    ) -> Self {
+        Rewriter { file, stage, dialect, toks, namer, samplers, wraps, scopes: Vec::new(), params: BTreeSet::new(), wrap_main: stage == Stage::Vertex }
+    }
+
+    fn shadowed(&self, name: &str) -> bool {
+        self.scopes.iter().any(|s| s.contains(name))
+    }
+
+    fn err(&self, tok: &Tok, message: impl Into<String>, label: &str) -> Diagnostic {
+        Diagnostic::error(self.file, message).with_span(tok.span.clone()).with_label(label)
+    }
+
+    /// Writes one identifier as its new name (renames, the vertex stage's `main`).
+    pub fn name(&self, word: &str) -> String {
+        if word == "main" && self.wrap_main {
+            return "halfway_main".to_owned();
+        }
+        self.namer.get(word).to_owned()
+    }
+
+    /// Rewrites the tokens in `range` (one global construct) into `out`.
+    pub fn rewrite(&mut self, range: Range<usize>, out: &mut Out<'_>) -> Result<(), Diagnostic> {
+        let toks = self.toks;
+        let mut i = range.start;
+        while i < range.end {
+            let tok = &toks[i];
+            match tok.kind {
+                Kind::Punct(Punct::LeftBrace) => {
+                    let params = std::mem::take(&mut self.params);
+                    self.scopes.push(params);
+                }
+                Kind::Punct(Punct::RightBrace) => {
+                    self.scopes.pop();
+                }
+                Kind::Punct(Punct::Semicolon) if self.scopes.is_empty() => self.params.clear(),
+                _ => {}
+            }
+            if tok.kind != Kind::Ident {
+                out.token(tok, &tok.text);
+                i += 1;
+                continue;
+            }
+            i = self.ident(i, range.end, out)?;
+        }
+        Ok(())
+    }
+
+    /// Handles the identifier at `i`; returns the index after what it consumed.
+    fn ident(&mut self, i: usize, end: usize, out: &mut Out<'_>) -> Result<usize, Diagnostic> {
+        let toks = self.toks;
+        let tok = &toks[i];
+        let word = tok.text.as_str();
+        let next = |k: usize| toks.get(i + k).filter(|_| i + k < end);
+        let prev_is_dot = i > 0 && toks[i - 1].is(Punct::Dot);
+        if prev_is_dot {
+            // A member or swizzle: only renames apply.
+            out.token(tok, self.namer.get(word));
+            return Ok(i + 1);
+        }
+        // Declarations shadow uniforms that get special treatment.
+        if i > 0 && toks[i - 1].ident().is_some_and(|w| is_type_word(w) || w == "struct")
+            || (i > 0 && toks[i - 1].kind == Kind::Ident && next(1).is_some_and(|t| t.is(Punct::Equal)))
+        {
+            if self.wraps.contains_key(word) || self.samplers.contains_key(word) {
+                if self.scopes.is_empty() {
+                    self.params.insert(word.to_owned());
+                } else if let Some(scope) = self.scopes.last_mut() {
+                    scope.insert(word.to_owned());
+                }
+            }
+        }
+        match word {
+            "lowp" | "mediump" | "highp" => return Ok(i + 1),
+            "precision" => {
+                // A precision statement inside a function: drop it with its `;`.
+                let mut j = i;
+                while j < end && !toks[j].is(Punct::Semicolon) {
+                    j += 1;
+                }
+                return Ok((j + 1).min(end));
+            }
+            "attribute" | "varying" | "uniform" => {
+                return Err(self.err(tok, format!("`{word}` is only allowed on global declarations"), "not at global scope"))
+            }
+            _ => {}
+        }
+        if SAMPLER_TYPES.contains(&word) {
+            let in_params = self.scopes.is_empty();
+            let message = if in_params {
+                format!("a `{word}` function parameter is not supported by halfway's lowering")
+            } else {
+                format!("`{word}` outside a `uniform` declaration is not supported by halfway's lowering")
+            };
+            return Err(self
+                .err(tok, message, "samplers must be uniforms here")
+                .with_note("Vulkan GLSL splits samplers into a texture and a sampler; halfway rewrites only lookups on `uniform` samplers: use the uniform in the function directly"));
+        }
+        if self.samplers.contains_key(word) && !self.shadowed(word) {
+            return Err(self
+                .err(tok, format!("sampler `{word}` used other than as the first argument of a texture lookup"), "not supported here")
+                .with_note("halfway's lowering splits each sampler uniform into a texture and a sampler and rewrites only `texture2D(s, ..)`-style lookups"));
+        }
+        if let Some((new, dim)) = lookup(word) {
+            if next(1).is_some_and(|t| t.is(Punct::LeftParen)) {
+                return self.texture_call(i, end, new, dim, out);
+            }
+        }
+        if matches!(word, "shadow1D" | "shadow2D" | "shadow1DProj" | "shadow2DProj" | "shadow1DLod" | "shadow2DLod" | "shadow2DProjLod" | "shadow2DEXT" | "shadow2DProjEXT") {
+            return Err(self.err(tok, format!("`{word}` (shadow samplers) is not supported by halfway's lowering"), "not supported"));
+        }
+        if word.starts_with("gl_") {
+            return self.builtin(i, end, out);
+        }
+        if let Some(&wrap) = self.wraps.get(word).filter(|_| !self.shadowed(word)) {
+            return self.wrapped(i, end, wrap, out);
+        }
+        out.token(tok, &self.name(word));
+        Ok(i + 1)
+    }
+
+    /// `texture2D(s, ...)` → `texture(sampler2D(s_texture, s_sampler), ...)`.
+    fn texture_call(&mut self, i: usize, end: usize, new: &str, dim: &str, out: &mut Out<'_>) -> Result<usize, Diagnostic> {
+        let toks = self.toks;
+        let tok = &toks[i];
+        let arg = toks.get(i + 2).filter(|_| i + 2 < end);
+        let after = toks.get(i + 3).filter(|_| i + 3 < end);
+        let sampler = arg
+            .and_then(Tok::ident)
+            .filter(|w| !self.shadowed(w))
+            .and_then(|w| self.samplers.get(w))
+            .filter(|_| after.is_some_and(|t| t.is(Punct::Comma) || t.is(Punct::RightParen)));
+        let Some(sampler) = sampler else {
+            let at = arg.unwrap_or(tok);
+            return Err(self
+                .err(at, format!("the first argument of `{}` must name a `uniform` sampler", tok.text), "expected a sampler uniform")
+                .with_note("halfway's lowering rewrites lookups on `uniform sampler2D`/`samplerCube` variables only (no sampler parameters or arrays)"));
+        };
+        let arg = arg.unwrap_or(tok);
+        if sampler.dim != dim {
+            return Err(self
+                .err(arg, format!("`{}` takes a sampler{dim}, but `{}` is a `{}`", tok.text, arg.text, sampler.ty), "wrong sampler type"));
+        }
+        out.token(tok, new);
+        out.token(&toks[i + 1], "(");
+        out.place(arg, "sampler");
+        out.gen_after(arg, &format!("sampler{dim}({}, {})", sampler.texture, sampler.sampler));
+        Ok(i + 3)
+    }
+
+    /// Uniform stored under another type: wrap the read (with its index, if any).
+    fn wrapped(&mut self, i: usize, end: usize, wrap: Wrap, out: &mut Out<'_>) -> Result<usize, Diagnostic> {
+        let toks = self.toks;
+        let tok = &toks[i];
+        let name = self.namer.get(&tok.text).to_owned();
+        let span = Some(tok.span.clone());
+        match wrap {
+            Wrap::Mat2Rows(columns) => {
+                out.place(tok, "mat");
+                let ty = if columns == 2 { "mat2".to_owned() } else { format!("mat{columns}x2") };
+                let cols: Vec<String> = (0..columns).map(|c| format!("{name}[{c}]")).collect();
+                out.gen_after(tok, &format!("{ty}({})", cols.join(", ")));
+                Ok(i + 1)
+            }
+            Wrap::Bool | Wrap::BVec(_) => {
+                // Take the index expression along: `flags[i]` → `(flags[i] != 0)`.
+                let mut j = i + 1;
+                if toks.get(j).is_some_and(|t| t.is(Punct::LeftBracket)) && j < end {
+                    let mut depth = 0;
+                    while j < end {
+                        if toks[j].is(Punct::LeftBracket) {
+                            depth += 1;
+                        } else if toks[j].is(Punct::RightBracket) {
+                            depth -= 1;
+                            if depth == 0 {
+                                break;
+                            }
+                        }
+                        j += 1;
+                    }
+                }
+                out.place(tok, "(");
+                match wrap {
+                    Wrap::Bool => out.gen("(", span.clone()),
+                    _ => out.gen("notEqual(", span.clone()),
+                }
+                out.gen_after(tok, &name);
+                let after = if j > i + 1 {
+                    self.rewrite(i + 1..(j + 1).min(end), out)?;
+                    (j + 1).min(end)
+                } else {
+                    i + 1
+                };
+                match wrap {
+                    Wrap::BVec(n) => out.gen(&format!(", ivec{n}(0))"), span),
+                    _ => out.gen(" != 0)", span),
+                }
+                Ok(after)
+            }
+        }
+    }
+
+    fn builtin(&mut self, i: usize, end: usize, out: &mut Out<'_>) -> Result<usize, Diagnostic> {
+        let toks = self.toks;
+        let tok = &toks[i];
+        let word = tok.text.as_str();
+        let fragment = self.stage == Stage::Fragment;
+        let vertex = self.stage == Stage::Vertex;
+        let wrong_stage = |what: &str| {
+            Diagnostic::error(self.file, format!("`{word}` is not available in the {what} stage"))
+                .with_span(tok.span.clone())
+                .with_label("wrong stage")
+        };
+        match word {
+            "gl_Position" | "gl_PointSize" if vertex => out.token(tok, word),
+            "gl_FrontFacing" | "gl_PointCoord" if fragment => out.token(tok, word),
+            "gl_FragDepth" if fragment && self.dialect != Dialect::Es100 => out.token(tok, word),
+            "gl_FragDepthEXT" if fragment && self.dialect == Dialect::Es100 => out.token(tok, "gl_FragDepth"),
+            "gl_FragColor" if fragment => out.token(tok, "halfway_FragColor"),
+            "gl_FragData" if fragment => {
+                // The index was checked (and the outputs declared) by the analysis.
+                let index = toks.get(i + 2).map_or("0", |t| t.text.as_str());
+                out.token(tok, &format!("halfway_FragData{index}"));
+                return Ok((i + 4).min(end));
+            }
+            "gl_FragCoord" if fragment => {
+                // GL's window origin is bottom-left, Vulkan's (and naga's) top-left: flip y.
+                out.place(tok, "vec4");
+                out.gen_after(tok, "vec4(gl_FragCoord.x, halfway_viewportHeight - gl_FragCoord.y, gl_FragCoord.zw)");
+            }
+            "gl_Position" | "gl_PointSize" => return Err(wrong_stage("fragment")),
+            "gl_FrontFacing" | "gl_PointCoord" | "gl_FragColor" | "gl_FragData" | "gl_FragCoord" | "gl_FragDepth" => {
+                return Err(wrong_stage("vertex"))
+            }
+            _ if COMPATIBILITY.contains(&word) => {
+                return Err(self
+                    .err(tok, format!("`{word}` is not supported in halfway's lowering"), "compatibility-profile built-in")
+                    .with_note("declare an `attribute` or `uniform` for it instead; the host then binds it through the interface map"))
+            }
+            _ => {
+                return Err(self
+                    .err(tok, format!("undeclared built-in `{word}`"), "not a GLSL ES 1.00 / GLSL 1.20 built-in")
+                    .with_note("names starting with `gl_` are reserved for built-ins"))
+            }
+        }
+        Ok(i + 1)
+    }
+}

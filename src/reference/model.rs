@@ -1,0 +1,362 @@
+//! The canonical shaders' lighting, transcribed operation by operation.
+//!
+//! Each function below follows one shader's source line by line: the same built-ins
+//! (`normalize`, `reflect`, `pow`, `max`, `saturate`), the same association of every `*`,
+//! `/` and `+` (GLSL and HLSL evaluate left to right), the same branches. That is what makes
+//! the generic parameter meaningful: evaluated in `f32` the functions round exactly where a
+//! GPU that honours IEEE order rounds, in [`half::f16`] they show what `mediump` costs, and in
+//! `f64` they are the truth the other two are measured against. Where a GPU compiler is
+//! allowed to differ (reassociating the scalar factors of `diffuseColor * lambertian *
+//! lightColor * lightPower / distance`, fusing multiply-adds, approximating `pow`), this code
+//! keeps the written order; see [`super::real`] for the rounding rules.
+//!
+//! Inputs and outputs are `f64`: inputs are rounded into `R` where the shader receives them
+//! (uniforms, varyings), results are widened back exactly.
+
+use super::real::Real;
+use super::vec3::{self, V3};
+use crate::scene::math::Mat4;
+use crate::scene::{Light, Material, Specular};
+use serde::{Deserialize, Serialize};
+
+/// The fragment shader's varyings, in view space (the eye at the origin, looking down −Z):
+/// exactly what `blinn_phong.vert` writes and `blinn_phong.frag` reads (`normalInterp`,
+/// `vertPos`), and what `blinn_phong.hlsl`'s `VSMain` writes to `normal` and `viewPos`.
+/// `normal_interp` need not be unit length: the fragment shader normalizes it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ShadingInputs {
+    pub normal_interp: [f64; 3],
+    pub vert_pos: [f64; 3],
+}
+
+/// One evaluation of the lighting, with its intermediate terms (widened to `f64`) so that a
+/// mismatch can be traced to the term that caused it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Shade {
+    /// `lambertian` (GLSL) / `diffuseIntensity` (HLSL): max(N·L, 0).
+    pub lambertian: f64,
+    /// `specular` (GLSL) / `specularIntensity` (HLSL): the highlight before colour and
+    /// falloff; 0 where N·L ≤ 0.
+    pub specular: f64,
+    /// `colorLinear`: ambient + diffuse + specular, before gamma. May exceed 1.
+    pub linear: [f64; 3],
+    /// `colorGammaCorrected` / `color`: `pow(colorLinear, 1/screenGamma)`, the RGB the shader
+    /// writes (its alpha is 1). Unclamped: an 8-bit attachment clamps it to [0, 1].
+    pub color: [f64; 3],
+}
+
+/// The uniforms of `blinn_phong.frag` / `blinn_phong_gouraud.vert`, rounded into `R` once, as
+/// uploading them to a `float` of that precision does.
+struct Uniforms<R> {
+    phong: bool,
+    light_pos: V3<R>,
+    light_color: V3<R>,
+    light_power: R,
+    /// HLSL only: `PointLight.specularPower`.
+    specular_power: R,
+    ambient: V3<R>,
+    diffuse: V3<R>,
+    specular: V3<R>,
+    shininess: R,
+    screen_gamma: R,
+}
+
+impl<R: Real> Uniforms<R> {
+    fn new(light: &Light, material: &Material) -> Self {
+        Uniforms {
+            phong: material.specular_model == Specular::Phong,
+            light_pos: vec3::lift(light.position),
+            light_color: vec3::lift(light.color),
+            light_power: R::from_f64(light.power),
+            specular_power: R::from_f64(light.specular_power),
+            ambient: vec3::lift(material.ambient),
+            diffuse: vec3::lift(material.diffuse),
+            specular: vec3::lift(material.specular),
+            shininess: R::from_f64(material.shininess),
+            screen_gamma: R::from_f64(material.screen_gamma),
+        }
+    }
+}
+
+/// The body shared by `blinn_phong.frag` (from `vec3 lightDir = ...` on) and
+/// `blinn_phong_gouraud.vert` (from its `vec3 lightDir = ...` on): the two shaders carry the
+/// same lines, so one transcription serves both. `normal` is already normalized.
+fn glsl_lighting<R: Real>(normal: V3<R>, vert_pos: V3<R>, u: &Uniforms<R>) -> Shade {
+    let light_dir = vec3::sub(u.light_pos, vert_pos);
+    let distance = vec3::dot(light_dir, light_dir);
+    let light_dir = vec3::normalize(light_dir);
+
+    let lambertian = vec3::dot(light_dir, normal).max(R::zero());
+    let mut specular = R::zero();
+
+    if lambertian > R::zero() {
+        let view_dir = vec3::normalize(vec3::neg(vert_pos));
+        if u.phong {
+            let reflect_dir = vec3::reflect(vec3::neg(light_dir), normal);
+            let spec_angle = vec3::dot(reflect_dir, view_dir).max(R::zero());
+            specular = spec_angle.pow(u.shininess / R::from_f64(4.0));
+        } else {
+            let half_dir = vec3::normalize(vec3::add(light_dir, view_dir));
+            let spec_angle = vec3::dot(half_dir, normal).max(R::zero());
+            specular = spec_angle.pow(u.shininess);
+        }
+    }
+
+    // ambientColor + diffuseColor * lambertian * lightColor * lightPower / distance
+    //              + specColor * specular * lightColor * lightPower / distance
+    let term = |color: V3<R>, factor: R| {
+        let v = vec3::mul(vec3::scale(color, factor), u.light_color);
+        vec3::div(vec3::scale(v, u.light_power), distance)
+    };
+    let linear = vec3::add(
+        vec3::add(u.ambient, term(u.diffuse, lambertian)),
+        term(u.specular, specular),
+    );
+    let color = vec3::pow(linear, R::one() / u.screen_gamma);
+    Shade {
+        lambertian: lambertian.to_f64(),
+        specular: specular.to_f64(),
+        linear: vec3::lower(linear),
+        color: vec3::lower(color),
+    }
+}
+
+/// `blinn_phong.frag`'s `main`, evaluated in `R`, with its intermediate terms.
+pub fn shade_fragment_detail<R: Real>(
+    inputs: &ShadingInputs,
+    light: &Light,
+    material: &Material,
+) -> Shade {
+    let u = Uniforms::<R>::new(light, material);
+    let normal = vec3::normalize(vec3::lift::<R>(inputs.normal_interp));
+    glsl_lighting(normal, vec3::lift(inputs.vert_pos), &u)
+}
+
+/// The gamma-corrected RGB `blinn_phong.frag` writes to `gl_FragColor` for these varyings,
+/// computed in `R` and widened to `f64`. `shade_fragment::<f64>` is the truth;
+/// `shade_fragment::<f32>` is what a GPU computing in 32-bit floats in source order gives.
+pub fn shade_fragment<R: Real>(
+    inputs: &ShadingInputs,
+    light: &Light,
+    material: &Material,
+) -> [f64; 3] {
+    shade_fragment_detail::<R>(inputs, light, material).color
+}
+
+/// The linear (pre-gamma) colour of `blinn_phong.frag`, `colorLinear`, computed in `R`.
+pub fn shade_fragment_linear<R: Real>(
+    inputs: &ShadingInputs,
+    light: &Light,
+    material: &Material,
+) -> [f64; 3] {
+    shade_fragment_detail::<R>(inputs, light, material).linear
+}
+
+/// `blinn_phong.vert`'s `main` (without `gl_Position`): the varyings it hands the fragment
+/// stage for one vertex, computed in `R`. `modelview` and `normal_mat` are the uniforms the
+/// runners upload (`Scene::view()` and `math::normal_matrix` of it: the scene's model matrix
+/// is the identity).
+pub fn vertex_stage<R: Real>(
+    position_object: [f64; 3],
+    normal_object: [f64; 3],
+    modelview: &Mat4,
+    normal_mat: &Mat4,
+) -> ShadingInputs {
+    let (vert_pos, normal) =
+        transform_vertex::<R>(position_object, normal_object, modelview, normal_mat);
+    ShadingInputs {
+        normal_interp: vec3::lower(normal),
+        vert_pos: vec3::lower(vert_pos),
+    }
+}
+
+/// `vertPos = vec3(modelview * vec4(p, 1)) / w` and `vec3(normalMat * vec4(n, 0))`, shared by
+/// both GLSL vertex shaders.
+fn transform_vertex<R: Real>(
+    position: [f64; 3],
+    normal: [f64; 3],
+    modelview: &Mat4,
+    normal_mat: &Mat4,
+) -> (V3<R>, V3<R>) {
+    let p: V3<R> = vec3::lift(position);
+    let n: V3<R> = vec3::lift(normal);
+    let p4 = vec3::transform(modelview, [p[0], p[1], p[2], R::one()]);
+    let vert_pos = vec3::div([p4[0], p4[1], p4[2]], p4[3]);
+    let n4 = vec3::transform(normal_mat, [n[0], n[1], n[2], R::zero()]);
+    (vert_pos, [n4[0], n4[1], n4[2]])
+}
+
+/// What `blinn_phong_gouraud.vert` writes to `color` for one vertex (object-space position
+/// and normal), computed in `R`: the per-vertex colour the rasterizer then interpolates.
+pub fn shade_vertex_gouraud<R: Real>(
+    position_object: [f64; 3],
+    normal_object: [f64; 3],
+    modelview: &Mat4,
+    normal_mat: &Mat4,
+    light: &Light,
+    material: &Material,
+) -> [f64; 3] {
+    let u = Uniforms::<R>::new(light, material);
+    let (vert_pos, normal) =
+        transform_vertex::<R>(position_object, normal_object, modelview, normal_mat);
+    glsl_lighting(vec3::normalize(normal), vert_pos, &u).color
+}
+
+/// `blinn_phong.hlsl`'s `PSMain` (with `GetPointLight` inlined), evaluated in `R`, with its
+/// intermediate terms. The host's mapping of the scene onto the HLSL constant buffer:
+/// `light.diffuseColor` = `light.specularColor` = [`Light::color`], `diffusePower` =
+/// [`Light::power`], `specularPower` = [`Light::specular_power`], `diffuseMaterial` =
+/// [`Material::diffuse`], `specularMaterial` = [`Material::specular`], `specularHardness` =
+/// [`Material::shininess`]. `inputs` are `VSMain`'s `normal` and `viewPos`.
+pub fn shade_hlsl_detail<R: Real>(
+    inputs: &ShadingInputs,
+    light: &Light,
+    material: &Material,
+) -> Shade {
+    let u = Uniforms::<R>::new(light, material);
+    let pos: V3<R> = vec3::lift(inputs.vert_pos);
+    let normal = vec3::normalize(vec3::lift::<R>(inputs.normal_interp));
+    let view_dir = vec3::normalize(vec3::neg(pos));
+
+    // GetPointLight(light, input.viewPos, viewDir, normal)
+    let mut diffuse = [R::zero(); 3];
+    let mut specular = [R::zero(); 3];
+    let mut diffuse_intensity = R::zero();
+    let mut specular_intensity = R::zero();
+    if u.light_power > R::zero() {
+        let light_dir = vec3::sub(u.light_pos, pos);
+        let distance = vec3::dot(light_dir, light_dir).sqrt(); // length(lightDir)
+        let light_dir = vec3::div(light_dir, distance);
+        let distance = distance * distance;
+
+        let n_dot_l = vec3::dot(normal, light_dir);
+        diffuse_intensity = saturate(n_dot_l);
+        diffuse = vec3::div(
+            vec3::scale(vec3::scale(u.light_color, diffuse_intensity), u.light_power),
+            distance,
+        );
+
+        if n_dot_l > R::zero() {
+            specular_intensity = if u.phong {
+                let r = vec3::reflect(vec3::neg(light_dir), normal);
+                saturate(vec3::dot(r, view_dir)).pow(u.shininess / R::from_f64(4.0))
+            } else {
+                let h = vec3::normalize(vec3::add(light_dir, view_dir));
+                saturate(vec3::dot(normal, h)).pow(u.shininess)
+            };
+            specular = vec3::div(
+                vec3::scale(
+                    vec3::scale(u.light_color, specular_intensity),
+                    u.specular_power,
+                ),
+                distance,
+            );
+        }
+    }
+
+    let linear = vec3::add(
+        vec3::add(u.ambient, vec3::mul(u.diffuse, diffuse)),
+        vec3::mul(u.specular, specular),
+    );
+    let color = vec3::pow(linear, R::one() / u.screen_gamma);
+    Shade {
+        lambertian: diffuse_intensity.to_f64(),
+        specular: specular_intensity.to_f64(),
+        linear: vec3::lower(linear),
+        color: vec3::lower(color),
+    }
+}
+
+/// The gamma-corrected RGB `blinn_phong.hlsl`'s `PSMain` returns, computed in `R`.
+pub fn shade_hlsl<R: Real>(inputs: &ShadingInputs, light: &Light, material: &Material) -> [f64; 3] {
+    shade_hlsl_detail::<R>(inputs, light, material).color
+}
+
+/// HLSL's `saturate`: clamp to [0, 1].
+fn saturate<R: Real>(x: R) -> R {
+    x.max(R::zero()).min(R::one())
+}
+
+/// `blinn_phong.frag` in `f64` for every record: the truth for probe-mode comparisons, where
+/// a runner feeds the shader chosen varyings and reads back its output per record.
+pub fn shade_records(
+    records: &[ShadingInputs],
+    light: &Light,
+    material: &Material,
+) -> Vec<[f64; 3]> {
+    records
+        .iter()
+        .map(|r| shade_fragment::<f64>(r, light, material))
+        .collect()
+}
+
+/// `blinn_phong.hlsl`'s `PSMain` in `f64` for every record (see [`shade_records`]).
+pub fn shade_records_hlsl(
+    records: &[ShadingInputs],
+    light: &Light,
+    material: &Material,
+) -> Vec<[f64; 3]> {
+    records
+        .iter()
+        .map(|r| shade_hlsl::<f64>(r, light, material))
+        .collect()
+}
+
+/// A float type chosen at run time (e.g. from a CLI flag), for callers that cannot name `R`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Precision {
+    /// The truth.
+    #[default]
+    F64,
+    /// `highp` / 32-bit IEEE.
+    F32,
+    /// `mediump` computed in 16 bits.
+    F16,
+}
+
+impl Precision {
+    pub const ALL: [Precision; 3] = [Precision::F64, Precision::F32, Precision::F16];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Precision::F64 => f64::NAME,
+            Precision::F32 => f32::NAME,
+            Precision::F16 => half::f16::NAME,
+        }
+    }
+
+    /// [`shade_fragment`] in this precision.
+    pub fn shade_fragment(
+        self,
+        inputs: &ShadingInputs,
+        light: &Light,
+        material: &Material,
+    ) -> [f64; 3] {
+        match self {
+            Precision::F64 => shade_fragment::<f64>(inputs, light, material),
+            Precision::F32 => shade_fragment::<f32>(inputs, light, material),
+            Precision::F16 => shade_fragment::<half::f16>(inputs, light, material),
+        }
+    }
+
+    /// [`shade_hlsl`] in this precision.
+    pub fn shade_hlsl(
+        self,
+        inputs: &ShadingInputs,
+        light: &Light,
+        material: &Material,
+    ) -> [f64; 3] {
+        match self {
+            Precision::F64 => shade_hlsl::<f64>(inputs, light, material),
+            Precision::F32 => shade_hlsl::<f32>(inputs, light, material),
+            Precision::F16 => shade_hlsl::<half::f16>(inputs, light, material),
+        }
+    }
+}
+
+impl std::fmt::Display for Precision {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}

@@ -1,0 +1,75 @@
+//! The runners: the translated shaders drawn on a real driver (Vulkan through ash, and wgpu
+//! on its Vulkan back end), headless and offscreen, on lavapipe by default.
+//!
+//! - [`program`]: a canonical program (or any vertex/fragment pair) through the translator to
+//!   SPIR-V, with the interface maps that say how to feed it.
+//! - [`uniforms`]: scene + interface map → uniform-buffer bytes and vertex streams.
+//! - [`capture`]: the small GLSL 450 helpers (capture fragment shader, probe vertex shader),
+//!   written from the interface map and compiled by halfway's own translator.
+//! - [`vulkan`]: the ash runner: render, capture of the varyings, probe mode.
+//! - [`wgpu`]: the wgpu runner for the translator's WGSL.
+//! - [`accuracy`]: GPU output against the f64 reference, on identical inputs.
+
+pub mod capture;
+pub mod program;
+pub mod uniforms;
+pub mod vulkan;
+
+pub use program::{CompiledProgram, CompiledStage};
+pub use uniforms::ClipDepth;
+
+/// What the driver spent on one render.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct RenderStats {
+    /// From timestamp queries around the render pass: the GPU's own clock. `None` where the
+    /// queue has no timestamps.
+    pub gpu_ms: Option<f64>,
+    /// Host wall time from submit to fence: what the GPU work cost the caller.
+    pub submit_ms: f64,
+    /// Host wall time of the whole call: resources, pipeline compile, draw, readback.
+    pub wall_ms: f64,
+}
+
+/// Why a run failed. Every message says what to do about it.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// No Vulkan loader or no driver.
+    #[error("{0}")]
+    NoVulkan(String),
+    /// The device asked for is not there.
+    #[error("{0}")]
+    NoDevice(String),
+    #[error("the Vulkan validation layer VK_LAYER_KHRONOS_validation is missing: install vulkan-validationlayers (apt-get install vulkan-validationlayers)")]
+    NoValidationLayer,
+    /// A Vulkan call failed.
+    #[error("Vulkan: {call} failed: {result}")]
+    Vulkan { call: &'static str, result: ash::vk::Result },
+    /// wgpu failed.
+    #[error("wgpu: {0}")]
+    Wgpu(String),
+    /// The translator rejected a shader.
+    #[error("{0}")]
+    Shader(#[from] crate::Diagnostics),
+    /// The interface map and the scene do not fit together.
+    #[error("interface: {0}")]
+    Interface(String),
+}
+
+impl From<crate::Diagnostic> for Error {
+    fn from(d: crate::Diagnostic) -> Self {
+        Error::Shader(d.into())
+    }
+}
+
+/// Turns an ash result into [`Error::Vulkan`] naming the call.
+pub(crate) fn vk_check<T>(call: &'static str, result: ash::prelude::VkResult<T>) -> Result<T, Error> {
+    result.map_err(|result| Error::Vulkan { call, result })
+}
+
+/// The loader warns on stderr when `XDG_RUNTIME_DIR` is unset (NOTES): point it at the temp
+/// folder first, so that tools and tests print only what matters.
+pub(crate) fn quiet_loader() {
+    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
+        std::env::set_var("XDG_RUNTIME_DIR", std::env::temp_dir());
+    }
+}

@@ -1,0 +1,454 @@
+//! One offscreen draw, described by data: shaders, vertex streams, uniform buffers, colour
+//! targets. The scene render, the varying capture and the probe are all this one function
+//! with different descriptions, so that they share every Vulkan rule they must keep.
+
+use std::time::Instant;
+
+use ash::vk;
+
+use super::buffers::Resources;
+use super::Gpu;
+use crate::run::uniforms::{UniformBuffer, VertexStream};
+use crate::run::{vk_check, Error};
+
+/// A colour target's format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    Rgba8Unorm,
+    /// The framebuffer encodes linear → sRGB on store.
+    Rgba8Srgb,
+    Rgba32Float,
+}
+
+impl Format {
+    fn vk(self) -> vk::Format {
+        match self {
+            Format::Rgba8Unorm => vk::Format::R8G8B8A8_UNORM,
+            Format::Rgba8Srgb => vk::Format::R8G8B8A8_SRGB,
+            Format::Rgba32Float => vk::Format::R32G32B32A32_SFLOAT,
+        }
+    }
+
+    pub fn bytes_per_pixel(self) -> usize {
+        match self {
+            Format::Rgba8Unorm | Format::Rgba8Srgb => 4,
+            Format::Rgba32Float => 16,
+        }
+    }
+}
+
+/// SPIR-V and the entry point to run.
+#[derive(Clone, Copy, Debug)]
+pub struct Shader<'a> {
+    pub spirv: &'a [u32],
+    pub entry: &'a str,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Topology {
+    Triangles,
+    /// One pixel per vertex; the vertex shader must write `PointSize`.
+    Points,
+}
+
+/// Everything one draw needs.
+#[derive(Clone, Debug)]
+pub struct Draw<'a> {
+    pub vertex: Shader<'a>,
+    pub fragment: Shader<'a>,
+    pub streams: &'a [VertexStream],
+    pub vertex_count: u32,
+    pub indices: Option<&'a [u32]>,
+    pub topology: Topology,
+    pub uniforms: &'a [UniformBuffer],
+    pub width: u32,
+    pub height: u32,
+    /// Colour targets at locations 0, 1, ... with their clear colours.
+    pub targets: &'a [(Format, [f32; 4])],
+    /// A D32 depth buffer, cleared to 1, LESS test.
+    pub depth: bool,
+}
+
+/// The targets' pixels, tightly packed rows, top row first.
+#[derive(Clone, Debug)]
+pub struct DrawOutput {
+    pub targets: Vec<Vec<u8>>,
+    pub gpu_ms: Option<f64>,
+    pub submit_ms: f64,
+}
+
+/// Records, submits and reads back one draw; waits for it to finish.
+pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
+    let gpu: &Gpu = gpu;
+    let mut r = Resources::new(gpu);
+    let device = &gpu.device;
+
+    // Shaders.
+    for shader in [d.vertex, d.fragment] {
+        let info = vk::ShaderModuleCreateInfo::default().code(shader.spirv);
+        // SAFETY: the code is whole SPIR-V words from halfway's SPIR-V writer.
+        let module = vk_check("vkCreateShaderModule", unsafe { device.create_shader_module(&info, None) })?;
+        r.modules.push(module);
+    }
+    let (vs, fs) = (r.modules[0], r.modules[1]);
+
+    // Descriptor sets: one layout per set number 0..=max, uniform buffers at their bindings.
+    let set_count = d.uniforms.iter().map(|u| u.set + 1).max().unwrap_or(0);
+    let stages = vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT;
+    for set in 0..set_count {
+        let bindings: Vec<vk::DescriptorSetLayoutBinding> = d
+            .uniforms
+            .iter()
+            .filter(|u| u.set == set)
+            .map(|u| {
+                vk::DescriptorSetLayoutBinding::default()
+                    .binding(u.binding)
+                    .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
+                    .descriptor_count(1)
+                    .stage_flags(stages)
+            })
+            .collect();
+        let info = vk::DescriptorSetLayoutCreateInfo::default().bindings(&bindings);
+        // SAFETY: binding numbers are unique per set (the interface map's blocks are keyed by
+        // set and binding).
+        let layout = vk_check("vkCreateDescriptorSetLayout", unsafe { device.create_descriptor_set_layout(&info, None) })?;
+        r.set_layouts.push(layout);
+    }
+    let layout_info = vk::PipelineLayoutCreateInfo::default().set_layouts(&r.set_layouts);
+    // SAFETY: the set layouts are live.
+    let pipeline_layout = vk_check("vkCreatePipelineLayout", unsafe { device.create_pipeline_layout(&layout_info, None) })?;
+    r.layouts.push(pipeline_layout);
+
+    let mut sets = Vec::new();
+    if set_count > 0 {
+        let sizes = [vk::DescriptorPoolSize::default()
+            .ty(vk::DescriptorType::UNIFORM_BUFFER)
+            .descriptor_count(d.uniforms.len().max(1) as u32)];
+        let info = vk::DescriptorPoolCreateInfo::default().max_sets(set_count).pool_sizes(&sizes);
+        // SAFETY: a valid pool description.
+        let pool = vk_check("vkCreateDescriptorPool", unsafe { device.create_descriptor_pool(&info, None) })?;
+        r.pools.push(pool);
+        let alloc = vk::DescriptorSetAllocateInfo::default().descriptor_pool(pool).set_layouts(&r.set_layouts);
+        // SAFETY: the pool holds exactly enough for these layouts.
+        sets = vk_check("vkAllocateDescriptorSets", unsafe { device.allocate_descriptor_sets(&alloc) })?;
+        let mut buffers = Vec::new();
+        for u in d.uniforms {
+            buffers.push((u, r.buffer_with(&u.bytes, vk::BufferUsageFlags::UNIFORM_BUFFER)?));
+        }
+        let infos: Vec<[vk::DescriptorBufferInfo; 1]> = buffers
+            .iter()
+            .map(|(_, b)| [vk::DescriptorBufferInfo::default().buffer(*b).offset(0).range(vk::WHOLE_SIZE)])
+            .collect();
+        let writes: Vec<vk::WriteDescriptorSet> = buffers
+            .iter()
+            .zip(&infos)
+            .map(|((u, _), info)| {
+                vk::WriteDescriptorSet::default()
+                    .dst_set(sets[u.set as usize])
+                    .dst_binding(u.binding)
+                    .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
+                    .buffer_info(info)
+            })
+            .collect();
+        // SAFETY: the sets are not in use by any command buffer yet; buffers are live.
+        unsafe { device.update_descriptor_sets(&writes, &[]) };
+    }
+
+    // Targets, render pass, framebuffer.
+    let color_usage = vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC;
+    let mut views = Vec::new();
+    let mut images = Vec::new();
+    for (format, _) in d.targets {
+        let (image, view) = r.image(format.vk(), d.width, d.height, color_usage, vk::ImageAspectFlags::COLOR)?;
+        images.push(image);
+        views.push(view);
+    }
+    let depth_format = vk::Format::D32_SFLOAT;
+    if d.depth {
+        let (_, view) = r.image(
+            depth_format,
+            d.width,
+            d.height,
+            vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
+            vk::ImageAspectFlags::DEPTH,
+        )?;
+        views.push(view);
+    }
+    let mut attachments: Vec<vk::AttachmentDescription> = d
+        .targets
+        .iter()
+        .map(|(format, _)| {
+            vk::AttachmentDescription::default()
+                .format(format.vk())
+                .samples(vk::SampleCountFlags::TYPE_1)
+                .load_op(vk::AttachmentLoadOp::CLEAR)
+                .store_op(vk::AttachmentStoreOp::STORE)
+                .stencil_load_op(vk::AttachmentLoadOp::DONT_CARE)
+                .stencil_store_op(vk::AttachmentStoreOp::DONT_CARE)
+                .initial_layout(vk::ImageLayout::UNDEFINED)
+                .final_layout(vk::ImageLayout::TRANSFER_SRC_OPTIMAL)
+        })
+        .collect();
+    if d.depth {
+        attachments.push(
+            vk::AttachmentDescription::default()
+                .format(depth_format)
+                .samples(vk::SampleCountFlags::TYPE_1)
+                .load_op(vk::AttachmentLoadOp::CLEAR)
+                .store_op(vk::AttachmentStoreOp::DONT_CARE)
+                .stencil_load_op(vk::AttachmentLoadOp::DONT_CARE)
+                .stencil_store_op(vk::AttachmentStoreOp::DONT_CARE)
+                .initial_layout(vk::ImageLayout::UNDEFINED)
+                .final_layout(vk::ImageLayout::DEPTH_STENCIL_ATTACHMENT_OPTIMAL),
+        );
+    }
+    let color_refs: Vec<vk::AttachmentReference> = (0..d.targets.len() as u32)
+        .map(|i| vk::AttachmentReference::default().attachment(i).layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL))
+        .collect();
+    let depth_ref = vk::AttachmentReference::default()
+        .attachment(d.targets.len() as u32)
+        .layout(vk::ImageLayout::DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
+    let mut subpass = vk::SubpassDescription::default()
+        .pipeline_bind_point(vk::PipelineBindPoint::GRAPHICS)
+        .color_attachments(&color_refs);
+    if d.depth {
+        subpass = subpass.depth_stencil_attachment(&depth_ref);
+    }
+    let subpasses = [subpass];
+    // The copy to the readback buffer reads what the subpass wrote: the implicit external
+    // dependency at the end of a render pass has no transfer in its destination scope.
+    let dependencies = [vk::SubpassDependency::default()
+        .src_subpass(0)
+        .dst_subpass(vk::SUBPASS_EXTERNAL)
+        .src_stage_mask(vk::PipelineStageFlags::COLOR_ATTACHMENT_OUTPUT)
+        .src_access_mask(vk::AccessFlags::COLOR_ATTACHMENT_WRITE)
+        .dst_stage_mask(vk::PipelineStageFlags::TRANSFER)
+        .dst_access_mask(vk::AccessFlags::TRANSFER_READ)];
+    let pass_info = vk::RenderPassCreateInfo::default()
+        .attachments(&attachments)
+        .subpasses(&subpasses)
+        .dependencies(&dependencies);
+    // SAFETY: attachment references index `attachments`; layouts fit their usages.
+    let render_pass = vk_check("vkCreateRenderPass", unsafe { device.create_render_pass(&pass_info, None) })?;
+    r.render_passes.push(render_pass);
+    let fb_info = vk::FramebufferCreateInfo::default()
+        .render_pass(render_pass)
+        .attachments(&views)
+        .width(d.width)
+        .height(d.height)
+        .layers(1);
+    // SAFETY: the views match the render pass's attachments in number, format and size.
+    let framebuffer = vk_check("vkCreateFramebuffer", unsafe { device.create_framebuffer(&fb_info, None) })?;
+    r.framebuffers.push(framebuffer);
+
+    // Pipeline.
+    let entries: Vec<std::ffi::CString> = [d.vertex.entry, d.fragment.entry]
+        .iter()
+        .map(|e| std::ffi::CString::new(*e).map_err(|_| Error::Interface(format!("entry point name `{e}` holds a NUL"))))
+        .collect::<Result<_, _>>()?;
+    let stage_infos = [
+        vk::PipelineShaderStageCreateInfo::default().stage(vk::ShaderStageFlags::VERTEX).module(vs).name(&entries[0]),
+        vk::PipelineShaderStageCreateInfo::default().stage(vk::ShaderStageFlags::FRAGMENT).module(fs).name(&entries[1]),
+    ];
+    let bindings: Vec<vk::VertexInputBindingDescription> = (0..d.streams.len() as u32)
+        .map(|i| {
+            vk::VertexInputBindingDescription::default()
+                .binding(i)
+                .stride(d.streams[i as usize].components * 4)
+                .input_rate(vk::VertexInputRate::VERTEX)
+        })
+        .collect();
+    let attributes: Vec<vk::VertexInputAttributeDescription> = d
+        .streams
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let format = match s.components {
+                1 => vk::Format::R32_SFLOAT,
+                2 => vk::Format::R32G32_SFLOAT,
+                3 => vk::Format::R32G32B32_SFLOAT,
+                _ => vk::Format::R32G32B32A32_SFLOAT,
+            };
+            vk::VertexInputAttributeDescription::default().location(s.location).binding(i as u32).format(format).offset(0)
+        })
+        .collect();
+    let vertex_input = vk::PipelineVertexInputStateCreateInfo::default()
+        .vertex_binding_descriptions(&bindings)
+        .vertex_attribute_descriptions(&attributes);
+    let assembly = vk::PipelineInputAssemblyStateCreateInfo::default().topology(match d.topology {
+        Topology::Triangles => vk::PrimitiveTopology::TRIANGLE_LIST,
+        Topology::Points => vk::PrimitiveTopology::POINT_LIST,
+    });
+    // An ordinary positive-height viewport: the SPIR-V writer already flipped y, so row 0 of
+    // the target is the top of GL's picture.
+    let viewports = [vk::Viewport { x: 0.0, y: 0.0, width: d.width as f32, height: d.height as f32, min_depth: 0.0, max_depth: 1.0 }];
+    let scissors = [vk::Rect2D { offset: vk::Offset2D { x: 0, y: 0 }, extent: vk::Extent2D { width: d.width, height: d.height } }];
+    let viewport = vk::PipelineViewportStateCreateInfo::default().viewports(&viewports).scissors(&scissors);
+    // GL draws both faces by default and calls counter-clockwise front; the scene's plane
+    // and sphere are seen from one side only, so culling would change nothing but risk.
+    let raster = vk::PipelineRasterizationStateCreateInfo::default()
+        .polygon_mode(vk::PolygonMode::FILL)
+        .cull_mode(vk::CullModeFlags::NONE)
+        .front_face(vk::FrontFace::COUNTER_CLOCKWISE)
+        .line_width(1.0);
+    let multisample = vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(vk::SampleCountFlags::TYPE_1);
+    let depth_state = vk::PipelineDepthStencilStateCreateInfo::default()
+        .depth_test_enable(d.depth)
+        .depth_write_enable(d.depth)
+        .depth_compare_op(vk::CompareOp::LESS);
+    let blend_attachments: Vec<vk::PipelineColorBlendAttachmentState> = d
+        .targets
+        .iter()
+        .map(|_| vk::PipelineColorBlendAttachmentState::default().color_write_mask(vk::ColorComponentFlags::RGBA))
+        .collect();
+    let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&blend_attachments);
+    let mut pipeline_info = vk::GraphicsPipelineCreateInfo::default()
+        .stages(&stage_infos)
+        .vertex_input_state(&vertex_input)
+        .input_assembly_state(&assembly)
+        .viewport_state(&viewport)
+        .rasterization_state(&raster)
+        .multisample_state(&multisample)
+        .color_blend_state(&blend)
+        .layout(pipeline_layout)
+        .render_pass(render_pass)
+        .subpass(0);
+    if d.depth {
+        pipeline_info = pipeline_info.depth_stencil_state(&depth_state);
+    }
+    // SAFETY: every state the pipeline needs is given and outlives the call; the render pass
+    // and layout are live and compatible with the shaders' interfaces (the interface map).
+    let pipeline = unsafe { device.create_graphics_pipelines(vk::PipelineCache::null(), &[pipeline_info], None) }
+        .map_err(|(_, result)| Error::Vulkan { call: "vkCreateGraphicsPipelines", result })?[0];
+    r.pipelines.push(pipeline);
+
+    // Vertex, index and readback buffers.
+    let mut vertex_buffers = Vec::new();
+    for s in d.streams {
+        let bytes: Vec<u8> = s.data.iter().flat_map(|x| x.to_le_bytes()).collect();
+        vertex_buffers.push(r.buffer_with(&bytes, vk::BufferUsageFlags::VERTEX_BUFFER)?);
+    }
+    let index_buffer = match d.indices {
+        Some(indices) => {
+            let bytes: Vec<u8> = indices.iter().flat_map(|x| x.to_le_bytes()).collect();
+            Some(r.buffer_with(&bytes, vk::BufferUsageFlags::INDEX_BUFFER)?)
+        }
+        None => None,
+    };
+    let mut readback = Vec::new();
+    for (format, _) in d.targets {
+        let len = d.width as usize * d.height as usize * format.bytes_per_pixel();
+        readback.push((r.buffer(len as u64, vk::BufferUsageFlags::TRANSFER_DST)?, len));
+    }
+
+    // Commands.
+    let pool_info = vk::CommandPoolCreateInfo::default()
+        .flags(vk::CommandPoolCreateFlags::TRANSIENT)
+        .queue_family_index(gpu.queue_family);
+    // SAFETY: the family index is the queue's.
+    let command_pool = vk_check("vkCreateCommandPool", unsafe { device.create_command_pool(&pool_info, None) })?;
+    r.command_pools.push(command_pool);
+    let alloc = vk::CommandBufferAllocateInfo::default()
+        .command_pool(command_pool)
+        .level(vk::CommandBufferLevel::PRIMARY)
+        .command_buffer_count(1);
+    // SAFETY: the pool is live and used by this thread only.
+    let cmd = vk_check("vkAllocateCommandBuffers", unsafe { device.allocate_command_buffers(&alloc) })?[0];
+    let queries = match gpu.timestamp_period_ns {
+        Some(_) => {
+            let info = vk::QueryPoolCreateInfo::default().query_type(vk::QueryType::TIMESTAMP).query_count(2);
+            // SAFETY: timestamps are supported on this queue (checked when the Gpu opened).
+            let pool = vk_check("vkCreateQueryPool", unsafe { device.create_query_pool(&info, None) })?;
+            r.query_pools.push(pool);
+            Some(pool)
+        }
+        None => None,
+    };
+    let mut clears: Vec<vk::ClearValue> =
+        d.targets.iter().map(|(_, c)| vk::ClearValue { color: vk::ClearColorValue { float32: *c } }).collect();
+    if d.depth {
+        clears.push(vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: 1.0, stencil: 0 } });
+    }
+    // SAFETY: recording into a freshly allocated primary command buffer; every handle used
+    // is live until the fence wait below; queries are reset before they are written; the
+    // images are in TRANSFER_SRC_OPTIMAL (the render pass's final layout) when copied; the
+    // host reads the readback buffers only after the HOST_READ barrier and the fence.
+    unsafe {
+        let begin = vk::CommandBufferBeginInfo::default().flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT);
+        vk_check("vkBeginCommandBuffer", device.begin_command_buffer(cmd, &begin))?;
+        if let Some(q) = queries {
+            device.cmd_reset_query_pool(cmd, q, 0, 2);
+            device.cmd_write_timestamp(cmd, vk::PipelineStageFlags::TOP_OF_PIPE, q, 0);
+        }
+        let pass_begin = vk::RenderPassBeginInfo::default()
+            .render_pass(render_pass)
+            .framebuffer(framebuffer)
+            .render_area(scissors[0])
+            .clear_values(&clears);
+        device.cmd_begin_render_pass(cmd, &pass_begin, vk::SubpassContents::INLINE);
+        device.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline);
+        if !sets.is_empty() {
+            device.cmd_bind_descriptor_sets(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline_layout, 0, &sets, &[]);
+        }
+        if !vertex_buffers.is_empty() {
+            let offsets = vec![0u64; vertex_buffers.len()];
+            device.cmd_bind_vertex_buffers(cmd, 0, &vertex_buffers, &offsets);
+        }
+        match (index_buffer, d.indices) {
+            (Some(ib), Some(indices)) => {
+                device.cmd_bind_index_buffer(cmd, ib, 0, vk::IndexType::UINT32);
+                device.cmd_draw_indexed(cmd, indices.len() as u32, 1, 0, 0, 0);
+            }
+            _ => device.cmd_draw(cmd, d.vertex_count, 1, 0, 0),
+        }
+        device.cmd_end_render_pass(cmd);
+        if let Some(q) = queries {
+            device.cmd_write_timestamp(cmd, vk::PipelineStageFlags::BOTTOM_OF_PIPE, q, 1);
+        }
+        for (image, ((buffer, _), _)) in images.iter().zip(&readback) {
+            let region = vk::BufferImageCopy::default()
+                .image_subresource(vk::ImageSubresourceLayers::default().aspect_mask(vk::ImageAspectFlags::COLOR).layer_count(1))
+                .image_extent(vk::Extent3D { width: d.width, height: d.height, depth: 1 });
+            device.cmd_copy_image_to_buffer(cmd, *image, vk::ImageLayout::TRANSFER_SRC_OPTIMAL, *buffer, &[region]);
+        }
+        let to_host = [vk::MemoryBarrier::default()
+            .src_access_mask(vk::AccessFlags::TRANSFER_WRITE)
+            .dst_access_mask(vk::AccessFlags::HOST_READ)];
+        device.cmd_pipeline_barrier(
+            cmd,
+            vk::PipelineStageFlags::TRANSFER,
+            vk::PipelineStageFlags::HOST,
+            vk::DependencyFlags::empty(),
+            &to_host,
+            &[],
+            &[],
+        );
+        vk_check("vkEndCommandBuffer", device.end_command_buffer(cmd))?;
+    }
+    // SAFETY: a fresh unsignalled fence.
+    let fence = vk_check("vkCreateFence", unsafe { device.create_fence(&vk::FenceCreateInfo::default(), None) })?;
+    r.fences.push(fence);
+    let cmds = [cmd];
+    let submit = [vk::SubmitInfo::default().command_buffers(&cmds)];
+    let started = Instant::now();
+    // SAFETY: the queue is externally synchronized (`&mut Gpu`); the command buffer is
+    // recorded and not pending; the fence is unsignalled.
+    unsafe {
+        vk_check("vkQueueSubmit", device.queue_submit(gpu.queue, &submit, fence))?;
+        vk_check("vkWaitForFences", device.wait_for_fences(&[fence], true, u64::MAX))?;
+    }
+    let submit_ms = started.elapsed().as_secs_f64() * 1e3;
+    let gpu_ms = match (queries, gpu.timestamp_period_ns) {
+        (Some(q), Some(period)) => {
+            let mut ticks = [0u64; 2];
+            // SAFETY: both queries were written by the finished submit; 64-bit results.
+            vk_check("vkGetQueryPoolResults", unsafe {
+                device.get_query_pool_results(q, 0, &mut ticks, vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT)
+            })?;
+            Some(ticks[1].wrapping_sub(ticks[0]) as f64 * period / 1e6)
+        }
+        _ => None,
+    };
+    let targets = readback.iter().map(|((_, memory), len)| r.read(*memory, *len)).collect::<Result<Vec<_>, _>>()?;
+    Ok(DrawOutput { targets, gpu_ms, submit_ms })
+}

@@ -1,0 +1,59 @@
+//! The external checkers the tests hold outputs to: Debian's `spirv-val` and
+//! `glslangValidator`. A missing tool fails the test with the package to install; it never
+//! skips.
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+use halfway::Stage;
+
+fn run_tool(program: &str, package: &str, args: &[&str], stdin: Option<&[u8]>) -> (bool, String) {
+    let mut child = Command::new(program)
+        .args(args)
+        .stdin(if stdin.is_some() { Stdio::piped() } else { Stdio::null() })
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("cannot run `{program}` ({e}): install it with `apt-get install {package}` (scripts/setup.sh does)"));
+    if let Some(bytes) = stdin {
+        child.stdin.take().unwrap().write_all(bytes).unwrap();
+    }
+    let out = child.wait_with_output().unwrap();
+    let text = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    (out.status.success(), text)
+}
+
+/// Checks a SPIR-V module with `spirv-val` (Vulkan 1.0 rules); panics with its report.
+pub fn spirv_val(words: &[u32]) {
+    let bytes = halfway::front::spirv::words_to_bytes(words);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("module.spv");
+    std::fs::write(&path, bytes).unwrap();
+    let (ok, report) = run_tool("spirv-val", "spirv-tools", &["--target-env", "vulkan1.0", path.to_str().unwrap()], None);
+    assert!(ok, "spirv-val rejected the module:\n{report}");
+}
+
+/// Disassembles SPIR-V with `spirv-dis`, for snapshots a reviewer can read.
+pub fn spirv_dis(words: &[u32]) -> String {
+    let bytes = halfway::front::spirv::words_to_bytes(words);
+    let (ok, text) = run_tool("spirv-dis", "spirv-tools", &["--no-color", "-"], Some(&bytes));
+    assert!(ok, "spirv-dis failed:\n{text}");
+    text
+}
+
+/// Checks GLSL text with `glslangValidator` as a `stage` shader; panics with its report.
+pub fn glslang_validator(text: &str, stage: Stage) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join(format!("shader.{}", stage.extension()));
+    std::fs::write(&path, text).unwrap();
+    let (ok, report) = run_tool("glslangValidator", "glslang-tools", &[path.to_str().unwrap()], None);
+    assert!(ok, "glslangValidator rejected:\n{report}\n--- source ---\n{text}");
+}
+
+/// Parses and validates WGSL with naga again: a WGSL output must be valid WGSL input.
+pub fn wgsl_roundtrip(text: &str) {
+    let module = naga::front::wgsl::parse_str(text).unwrap_or_else(|e| panic!("WGSL does not parse again: {}\n{text}", e.emit_to_string(text)));
+    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("WGSL does not validate again: {e:?}\n{text}"));
+}
