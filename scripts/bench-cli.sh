@@ -21,7 +21,7 @@ now() { date +%s%N; }
 declare -A samples
 for ((i = 0; i < runs; i++)); do
   t=$(now); $halfway translate "$work/blinn_phong.frag" -o "$work/h.metal"; samples[halfway]+="$(( $(now) - t )) "
-  t=$(now); naga "$work/lowered.frag" "$work/n.metal" >/dev/null; samples[naga]+="$(( $(now) - t )) "
+  t=$(now); naga --input-kind glsl --shader-stage frag --metal-version 2.1 "$work/lowered.frag" "$work/n.metal" >/dev/null; samples[naga]+="$(( $(now) - t )) "
   t=$(now); glslangValidator -V -o "$work/g.spv" "$work/lowered.frag" >/dev/null && spirv-cross --msl "$work/g.spv" --output "$work/g.metal"; samples[glslang]+="$(( $(now) - t )) "
 done
 median() { tr ' ' '\n' | grep -v '^$' | sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }

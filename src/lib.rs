@@ -7,6 +7,11 @@
 //! ([`back`]) → runners (`run`) → comparison with the reference (`reference`, `compare`).
 //! [`translate`] is the one entry point that walks the front half of that path.
 
+// A `Diagnostic` (message, file, span, notes) is large, and it is the error type of nearly
+// every function here. Errors are the cold path of a translator; boxing them all would only
+// add noise.
+#![allow(clippy::result_large_err)]
+
 pub mod back;
 pub mod diagnostic;
 pub mod emit;

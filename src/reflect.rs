@@ -10,7 +10,9 @@
 
 use naga::{AddressSpace, Binding, Expression, Handle, Module, ScalarKind, ShaderStage, TypeInner};
 
-use crate::interface::{Attribute, FragmentOutput, InterfaceMap, SamplerBinding, UniformBlock, UniformMember, Varying};
+use crate::interface::{
+    Attribute, FragmentOutput, InterfaceMap, SamplerBinding, UniformBlock, UniformMember, Varying,
+};
 
 /// The interface of `module`'s entry points.
 ///
@@ -19,34 +21,72 @@ use crate::interface::{Attribute, FragmentOutput, InterfaceMap, SamplerBinding, 
 /// host where its inputs are.
 pub fn interface(module: &Module) -> InterfaceMap {
     let mut map = InterfaceMap::default();
-    let has_vertex = module.entry_points.iter().any(|ep| ep.stage == ShaderStage::Vertex);
+    let has_vertex = module
+        .entry_points
+        .iter()
+        .any(|ep| ep.stage == ShaderStage::Vertex);
     for ep in &module.entry_points {
         let mut inputs = Vec::new();
         for arg in &ep.function.arguments {
-            located(module, arg.name.as_deref(), arg.ty, arg.binding.as_ref(), &mut inputs);
+            located(
+                module,
+                arg.name.as_deref(),
+                arg.ty,
+                arg.binding.as_ref(),
+                &mut inputs,
+            );
         }
         let mut outputs = Vec::new();
         if let Some(result) = &ep.function.result {
-            located(module, None, result.ty, result.binding.as_ref(), &mut outputs);
+            located(
+                module,
+                None,
+                result.ty,
+                result.binding.as_ref(),
+                &mut outputs,
+            );
         }
         match ep.stage {
             ShaderStage::Vertex => {
                 for (name, location, ty) in inputs {
-                    push_unique(&mut map.attributes, location, || Attribute { name, location, ty, precision: None });
+                    push_unique(&mut map.attributes, location, || Attribute {
+                        name,
+                        location,
+                        ty,
+                        precision: None,
+                    });
                 }
                 for (name, location, ty) in outputs {
-                    push_unique(&mut map.varyings, location, || Varying { name, location, ty, precision: None });
+                    push_unique(&mut map.varyings, location, || Varying {
+                        name,
+                        location,
+                        ty,
+                        precision: None,
+                    });
                 }
             }
             ShaderStage::Fragment => {
                 if !has_vertex {
                     for (name, location, ty) in inputs {
-                        push_unique(&mut map.varyings, location, || Varying { name, location, ty, precision: None });
+                        push_unique(&mut map.varyings, location, || Varying {
+                            name,
+                            location,
+                            ty,
+                            precision: None,
+                        });
                     }
                 }
                 for (name, location, ty) in outputs {
-                    let name = if name.is_empty() { format!("out{location}") } else { name };
-                    push_unique(&mut map.outputs, location, || FragmentOutput { name, location, ty });
+                    let name = if name.is_empty() {
+                        format!("out{location}")
+                    } else {
+                        name
+                    };
+                    push_unique(&mut map.outputs, location, || FragmentOutput {
+                        name,
+                        location,
+                        ty,
+                    });
                 }
             }
             _ => {}
@@ -57,10 +97,16 @@ pub fn interface(module: &Module) -> InterfaceMap {
             continue;
         };
         let ty = &module.types[var.ty];
-        let name = var.name.clone().or_else(|| ty.name.clone()).unwrap_or_else(|| format!("block{}", binding.binding));
+        let name = var
+            .name
+            .clone()
+            .or_else(|| ty.name.clone())
+            .unwrap_or_else(|| format!("block{}", binding.binding));
         let mut members = Vec::new();
         match &ty.inner {
-            TypeInner::Struct { members: fields, .. } => {
+            TypeInner::Struct {
+                members: fields, ..
+            } => {
                 for field in fields {
                     let field_name = field.name.clone().unwrap_or_default();
                     flatten(module, &field_name, field.ty, field.offset, &mut members);
@@ -122,7 +168,11 @@ fn located(
 ) {
     match binding {
         Some(Binding::Location { location, .. }) => {
-            out.push((name.unwrap_or_default().to_owned(), *location, type_name(module, ty)));
+            out.push((
+                name.unwrap_or_default().to_owned(),
+                *location,
+                type_name(module, ty),
+            ));
         }
         Some(Binding::BuiltIn(_)) => {}
         None => {
@@ -137,7 +187,13 @@ fn located(
 
 /// One uniform member, or the leaves of a struct member (`light.position`): the host sets
 /// values, and values live at the leaves.
-fn flatten(module: &Module, name: &str, ty: Handle<naga::Type>, offset: u32, out: &mut Vec<UniformMember>) {
+fn flatten(
+    module: &Module,
+    name: &str,
+    ty: Handle<naga::Type>,
+    offset: u32,
+    out: &mut Vec<UniformMember>,
+) {
     let inner = &module.types[ty].inner;
     match inner {
         TypeInner::Struct { members, .. } => {
@@ -195,9 +251,14 @@ fn type_name(module: &Module, ty: Handle<naga::Type>) -> String {
             _ => "float".into(),
         },
         TypeInner::Vector { size, scalar } => format!("{}vec{}", prefix(scalar.kind), *size as u8),
-        TypeInner::Matrix { columns, rows, .. } if *columns as u8 == *rows as u8 => format!("mat{}", *columns as u8),
+        TypeInner::Matrix { columns, rows, .. } if *columns as u8 == *rows as u8 => {
+            format!("mat{}", *columns as u8)
+        }
         TypeInner::Matrix { columns, rows, .. } => format!("mat{}x{}", *columns as u8, *rows as u8),
-        TypeInner::Struct { .. } => module.types[ty].name.clone().unwrap_or_else(|| "struct".into()),
+        TypeInner::Struct { .. } => module.types[ty]
+            .name
+            .clone()
+            .unwrap_or_else(|| "struct".into()),
         TypeInner::Image { .. } => "texture".into(),
         TypeInner::Sampler { .. } => "sampler".into(),
         other => format!("{other:?}"),
@@ -207,13 +268,18 @@ fn type_name(module: &Module, ty: Handle<naga::Type>) -> String {
 /// Texture/sampler pairs as the code combines them in `ImageSample` expressions.
 fn samplers(module: &Module) -> Vec<SamplerBinding> {
     let mut pairs: Vec<(Handle<naga::GlobalVariable>, Handle<naga::GlobalVariable>)> = Vec::new();
-    let functions = module.functions.iter().map(|(_, f)| f).chain(module.entry_points.iter().map(|ep| &ep.function));
+    let functions = module
+        .functions
+        .iter()
+        .map(|(_, f)| f)
+        .chain(module.entry_points.iter().map(|ep| &ep.function));
     for function in functions {
         for (_, expr) in function.expressions.iter() {
             if let Expression::ImageSample { image, sampler, .. } = expr {
-                if let (Expression::GlobalVariable(t), Expression::GlobalVariable(s)) =
-                    (&function.expressions[*image], &function.expressions[*sampler])
-                {
+                if let (Expression::GlobalVariable(t), Expression::GlobalVariable(s)) = (
+                    &function.expressions[*image],
+                    &function.expressions[*sampler],
+                ) {
                     if !pairs.contains(&(*t, *s)) {
                         pairs.push((*t, *s));
                     }
@@ -227,9 +293,18 @@ fn samplers(module: &Module) -> Vec<SamplerBinding> {
             let (texture, sampler) = (&module.global_variables[t], &module.global_variables[s]);
             let (tb, sb) = (texture.binding.as_ref()?, sampler.binding.as_ref()?);
             let dim = match module.types[texture.ty].inner {
-                TypeInner::Image { dim: naga::ImageDimension::Cube, .. } => "samplerCube",
-                TypeInner::Image { dim: naga::ImageDimension::D3, .. } => "sampler3D",
-                TypeInner::Image { dim: naga::ImageDimension::D1, .. } => "sampler1D",
+                TypeInner::Image {
+                    dim: naga::ImageDimension::Cube,
+                    ..
+                } => "samplerCube",
+                TypeInner::Image {
+                    dim: naga::ImageDimension::D3,
+                    ..
+                } => "sampler3D",
+                TypeInner::Image {
+                    dim: naga::ImageDimension::D1,
+                    ..
+                } => "sampler1D",
                 _ => "sampler2D",
             };
             let texture_name = texture.name.clone().unwrap_or_default();

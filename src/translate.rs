@@ -221,7 +221,10 @@ fn glslang_glsl(source: &Source, text: &str, stage: Stage, options: &FrontOption
         &options.glslang_isolation,
     )?;
     // GLSL in halfway is read in naga's clip space by both paths, so that they agree.
-    front::spirv::parse(&source.name, &front::spirv::words_to_bytes(&words), front::spirv::ClipSpace::Naga)
+    let mut module =
+        front::spirv::parse(&source.name, &front::spirv::words_to_bytes(&words), front::spirv::ClipSpace::Naga)?;
+    front::glslang::hlsl::unname_empty_globals(&mut module);
+    Ok(module)
 }
 
 #[cfg(feature = "glslang")]

@@ -22,7 +22,7 @@ pub fn validate(
         // innermost one that maps into the user's file.
         let spans: Vec<_> = error.spans().filter_map(|(span, label)| Some((map_span(span.to_range()?)?, label))).collect();
         if let Some((span, label)) = spans.last() {
-            diag = diag.with_span(span.clone()).with_label(label.clone());
+            diag = diag.with_span(span.clone()).with_label(label.as_str());
         }
         diag
     })

@@ -1,5 +1,5 @@
 //! How far a GPU image is from the reference: error metrics ([`Metrics`], [`compare`] and its
-//! per-format shorthands) and an error heatmap ([`heatmap`]).
+//! per-format shorthands) and an error heatmap ([`heatmap()`]).
 //!
 //! The runners call these with the image they read back and an
 //! [`AnalyticRender`](crate::reference::AnalyticRender) (or probe records shaded by

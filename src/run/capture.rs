@@ -24,7 +24,10 @@ fn components(v: &Varying) -> Result<u32, Error> {
         "vec2" => Ok(2),
         "vec3" => Ok(3),
         "vec4" => Ok(4),
-        other => Err(Error::Interface(format!("varying `{}` has type {other}; the capture reads float vectors only", v.name))),
+        other => Err(Error::Interface(format!(
+            "varying `{}` has type {other}; the capture reads float vectors only",
+            v.name
+        ))),
     }
 }
 
@@ -42,7 +45,9 @@ fn padded(name: &str, n: u32) -> String {
 /// output `varyings.len()` holds `gl_PrimitiveID` in x and 1 in w. Smooth interpolation, as
 /// the canonical shaders' varyings have.
 pub fn capture_fragment_source(varyings: &[Varying]) -> Result<String, Error> {
-    let mut s = String::from("#version 450\n// halfway: captures the varyings a fragment shader receives.\n");
+    let mut s = String::from(
+        "#version 450\n// halfway: captures the varyings a fragment shader receives.\n",
+    );
     for (i, v) in varyings.iter().enumerate() {
         s += &format!("layout(location = {}) in {} v{i};\n", v.location, v.ty);
         s += &format!("layout(location = {i}) out vec4 o{i};\n");
@@ -68,7 +73,9 @@ pub fn probe_vertex_source(varyings: &[Varying], width: u32, height: u32) -> Res
         s += &format!("layout(location = {}) out {} v{i};\n", v.location, v.ty);
     }
     s += "void main() {\n";
-    s += &format!("    int x = gl_VertexIndex % {width};\n    int y = gl_VertexIndex / {width};\n");
+    s += &format!(
+        "    int i = int(gl_VertexIndex);\n    int x = i % {width};\n    int y = i / {width};\n"
+    );
     s += &format!(
         "    gl_Position = vec4((2.0 * float(x) + 1.0) / {width}.0 - 1.0, 1.0 - (2.0 * float(y) + 1.0) / {height}.0, 0.5, 1.0);\n"
     );
@@ -83,7 +90,13 @@ pub fn probe_vertex_source(varyings: &[Varying], width: u32, height: u32) -> Res
 /// Compiles a helper through the translator.
 pub fn compile(name: &str, text: &str, stage: Stage) -> Result<CompiledStage, Error> {
     let source = Source::new(name, text);
-    let parsed = translate::parse(&source, &FrontOptions { stage: Some(stage), ..FrontOptions::default() })?;
+    let parsed = translate::parse(
+        &source,
+        &FrontOptions {
+            stage: Some(stage),
+            ..FrontOptions::default()
+        },
+    )?;
     CompiledStage::new(parsed, stage)
 }
 
@@ -93,8 +106,12 @@ pub fn varying_streams(varyings: &[Varying]) -> Result<Vec<Stream>, Error> {
     varyings
         .iter()
         .map(|v| {
-            stream_of(&v.name)
-                .ok_or_else(|| Error::Interface(format!("varying `{}` is neither a normal nor a position", v.name)))
+            stream_of(&v.name).ok_or_else(|| {
+                Error::Interface(format!(
+                    "varying `{}` is neither a normal nor a position",
+                    v.name
+                ))
+            })
         })
         .collect()
 }

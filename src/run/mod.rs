@@ -9,11 +9,15 @@
 //! - [`vulkan`]: the ash runner: render, capture of the varyings, probe mode.
 //! - [`wgpu`]: the wgpu runner for the translator's WGSL.
 //! - [`accuracy`]: GPU output against the f64 reference, on identical inputs.
+//! - [`report`]: one render as `halfway render` asks for it.
 
+pub mod accuracy;
 pub mod capture;
 pub mod program;
+pub mod report;
 pub mod uniforms;
 pub mod vulkan;
+pub mod wgpu;
 
 pub use program::{CompiledProgram, CompiledStage};
 pub use uniforms::ClipDepth;
@@ -43,7 +47,10 @@ pub enum Error {
     NoValidationLayer,
     /// A Vulkan call failed.
     #[error("Vulkan: {call} failed: {result}")]
-    Vulkan { call: &'static str, result: ash::vk::Result },
+    Vulkan {
+        call: &'static str,
+        result: ash::vk::Result,
+    },
     /// wgpu failed.
     #[error("wgpu: {0}")]
     Wgpu(String),
@@ -62,7 +69,10 @@ impl From<crate::Diagnostic> for Error {
 }
 
 /// Turns an ash result into [`Error::Vulkan`] naming the call.
-pub(crate) fn vk_check<T>(call: &'static str, result: ash::prelude::VkResult<T>) -> Result<T, Error> {
+pub(crate) fn vk_check<T>(
+    call: &'static str,
+    result: ash::prelude::VkResult<T>,
+) -> Result<T, Error> {
     result.map_err(|result| Error::Vulkan { call, result })
 }
 

@@ -22,13 +22,21 @@ impl CompiledStage {
     pub fn new(parsed: Parsed, stage: Stage) -> Result<CompiledStage, Error> {
         let entry = match &parsed.entry {
             Some(e) => e.clone(),
-            None => crate::back::pick_entry_point(&parsed.file, &parsed.module, Some(stage), None)?.name.clone(),
+            None => crate::back::pick_entry_point(&parsed.file, &parsed.module, Some(stage), None)?
+                .name
+                .clone(),
         };
         let spirv = match translate::write(&parsed, Target::SpirV)? {
             Output::SpirV(words) => words,
-            Output::Text(_) => return Err(Error::Interface("the SPIR-V back end wrote text".into())),
+            Output::Text(_) => {
+                return Err(Error::Interface("the SPIR-V back end wrote text".into()))
+            }
         };
-        Ok(CompiledStage { parsed, spirv, entry })
+        Ok(CompiledStage {
+            parsed,
+            spirv,
+            entry,
+        })
     }
 
     /// The translator's WGSL for this stage (what the wgpu runner draws with).
@@ -66,7 +74,13 @@ pub fn program_name(program: Program) -> &'static str {
 
 /// The canonical program with this command-line name.
 pub fn program_by_name(name: &str) -> Option<Program> {
-    [Program::BlinnPhong, Program::BlinnPhongGouraud, Program::Hlsl].into_iter().find(|p| program_name(*p) == name)
+    [
+        Program::BlinnPhong,
+        Program::BlinnPhongGouraud,
+        Program::Hlsl,
+    ]
+    .into_iter()
+    .find(|p| program_name(*p) == name)
 }
 
 fn canonical(name: &str) -> Result<crate::Source, Error> {
@@ -79,13 +93,18 @@ impl CompiledProgram {
     /// A canonical program through `via`. HLSL always goes through glslang (naga reads no
     /// HLSL), so `via` does not apply to it.
     pub fn canonical(program: Program, via: Via) -> Result<CompiledProgram, Error> {
-        let options = FrontOptions { via, ..FrontOptions::default() };
+        let options = FrontOptions {
+            via,
+            ..FrontOptions::default()
+        };
         match program {
             Program::BlinnPhong | Program::BlinnPhongGouraud => {
                 let (_, v, f) = crate::shaders::PROGRAMS
                     .iter()
                     .find(|(n, _, _)| *n == program_name(program))
-                    .ok_or_else(|| Error::Interface(format!("no canonical program {}", program_name(program))))?;
+                    .ok_or_else(|| {
+                        Error::Interface(format!("no canonical program {}", program_name(program)))
+                    })?;
                 let (vert, frag) = translate::parse_pair(&canonical(v)?, &canonical(f)?, &options)?;
                 CompiledProgram::new(program_name(program), vert, frag, ClipDepth::MinusOneToOne)
             }
@@ -94,7 +113,12 @@ impl CompiledProgram {
                 let stage = |stage: Stage, entry: &str| {
                     translate::parse(
                         &source,
-                        &FrontOptions { stage: Some(stage), entry: Some(entry.into()), via: Via::Glslang, ..FrontOptions::default() },
+                        &FrontOptions {
+                            stage: Some(stage),
+                            entry: Some(entry.into()),
+                            via: Via::Glslang,
+                            ..FrontOptions::default()
+                        },
                     )
                 };
                 let vert = stage(Stage::Vertex, "VSMain")?;
@@ -106,7 +130,12 @@ impl CompiledProgram {
     }
 
     /// Any parsed pair.
-    pub fn new(name: &str, vertex: Parsed, fragment: Parsed, clip: ClipDepth) -> Result<CompiledProgram, Error> {
+    pub fn new(
+        name: &str,
+        vertex: Parsed,
+        fragment: Parsed,
+        clip: ClipDepth,
+    ) -> Result<CompiledProgram, Error> {
         Ok(CompiledProgram {
             name: name.to_owned(),
             vertex: CompiledStage::new(vertex, Stage::Vertex)?,

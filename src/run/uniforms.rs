@@ -64,7 +64,12 @@ pub fn projection(scene: &Scene, clip: ClipDepth) -> Mat4 {
     match clip {
         ClipDepth::MinusOneToOne => gl,
         ClipDepth::ZeroToOne => {
-            let remap = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 0.5, 0.0], [0.0, 0.0, 0.5, 1.0]];
+            let remap = [
+                [1.0, 0.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0, 0.0],
+                [0.0, 0.0, 0.5, 0.0],
+                [0.0, 0.0, 0.5, 1.0],
+            ];
             math::mul(&remap, &gl)
         }
     }
@@ -101,7 +106,10 @@ pub fn program_blocks(stages: &[&InterfaceMap]) -> Result<Vec<UniformBlock>, Err
     let mut blocks: Vec<UniformBlock> = Vec::new();
     for map in stages {
         for block in &map.uniform_blocks {
-            match blocks.iter_mut().find(|b| (b.set, b.binding) == (block.set, block.binding)) {
+            match blocks
+                .iter_mut()
+                .find(|b| (b.set, b.binding) == (block.set, block.binding))
+            {
                 None => blocks.push(block.clone()),
                 Some(known) => {
                     for member in &block.members {
@@ -126,7 +134,11 @@ pub fn program_blocks(stages: &[&InterfaceMap]) -> Result<Vec<UniformBlock>, Err
 }
 
 /// Lays out every block's members from the scene.
-pub fn uniform_buffers(scene: &Scene, blocks: &[UniformBlock], clip: ClipDepth) -> Result<Vec<UniformBuffer>, Error> {
+pub fn uniform_buffers(
+    scene: &Scene,
+    blocks: &[UniformBlock],
+    clip: ClipDepth,
+) -> Result<Vec<UniformBuffer>, Error> {
     blocks
         .iter()
         .map(|block| {
@@ -170,7 +182,8 @@ fn initializer(member: &UniformMember) -> Option<Vec<f64>> {
 
 /// Writes one member at its offset, in the form its type names.
 fn write_member(bytes: &mut [u8], member: &UniformMember, value: &Value) -> Result<(), Error> {
-    let bad = |why: &str| Error::Interface(format!("uniform `{}` ({}): {why}", member.name, member.ty));
+    let bad =
+        |why: &str| Error::Interface(format!("uniform `{}` ({}): {why}", member.name, member.ty));
     if member.array_len.is_some() {
         return Err(bad("arrays have no scene value"));
     }
@@ -182,9 +195,14 @@ fn write_member(bytes: &mut [u8], member: &UniformMember, value: &Value) -> Resu
     let ty = member.ty.as_str();
     match (ty, value) {
         ("int" | "uint" | "bool", Value::Int(i)) => put(0, i.to_le_bytes()),
-        ("int", Value::Floats(f)) if f.len() == 1 => put(0, (f[0] as i32).to_le_bytes()),
+        ("int" | "bool", Value::Floats(f)) if f.len() == 1 => put(0, (f[0] as i32).to_le_bytes()),
+        ("uint", Value::Floats(f)) if f.len() == 1 => put(0, (f[0] as u32).to_le_bytes()),
         ("float" | "vec2" | "vec3" | "vec4", Value::Floats(f)) => {
-            let n = if ty == "float" { 1 } else { ty[3..].parse::<usize>().unwrap_or(0) };
+            let n = if ty == "float" {
+                1
+            } else {
+                ty[3..].parse::<usize>().unwrap_or(0)
+            };
             if f.len() != n {
                 return Err(bad(&format!("the scene gives {} components", f.len())));
             }
@@ -197,9 +215,12 @@ fn write_member(bytes: &mut [u8], member: &UniformMember, value: &Value) -> Resu
             // Column stride from the map itself: std140 pads every column to 16 bytes, WGSL
             // packs mat2x2 columns at 8; size / columns is right for both.
             let stride = (member.size / cols) as usize;
-            for c in 0..cols as usize {
-                for r in 0..rows as usize {
-                    put(c * stride + 4 * r, (m[c][r] as f32).to_le_bytes());
+            if cols > 4 || rows > 4 {
+                return Err(bad("matrices have at most 4 columns and rows"));
+            }
+            for (c, column) in m.iter().take(cols as usize).enumerate() {
+                for (r, x) in column.iter().take(rows as usize).enumerate() {
+                    put(c * stride + 4 * r, (*x as f32).to_le_bytes());
                 }
             }
         }
@@ -235,12 +256,20 @@ pub fn vertex_streams(mesh: &Mesh, attributes: &[Attribute]) -> Result<Vec<Verte
         .iter()
         .map(|a| {
             let stream = stream_of(&a.name).ok_or_else(|| {
-                Error::Interface(format!("vertex attribute `{}` is neither a position nor a normal", a.name))
+                Error::Interface(format!(
+                    "vertex attribute `{}` is neither a position nor a normal",
+                    a.name
+                ))
             })?;
             let components = match a.ty.as_str() {
                 "vec3" => 3,
                 "vec4" => 4,
-                other => return Err(Error::Interface(format!("vertex attribute `{}` has type {other}; expected vec3 or vec4", a.name))),
+                other => {
+                    return Err(Error::Interface(format!(
+                        "vertex attribute `{}` has type {other}; expected vec3 or vec4",
+                        a.name
+                    )))
+                }
             };
             let source = match stream {
                 Stream::Position => &mesh.positions,
@@ -259,7 +288,11 @@ pub fn vertex_streams(mesh: &Mesh, attributes: &[Attribute]) -> Result<Vec<Verte
                     x
                 })
                 .collect();
-            Ok(VertexStream { location: a.location, components, data })
+            Ok(VertexStream {
+                location: a.location,
+                components,
+                data,
+            })
         })
         .collect()
 }

@@ -1,10 +1,14 @@
 //! One integration-test binary for the whole suite: one link, shared build artefacts.
-//! Each module tests one room of the crate.
+//! Each module tests one room of the crate; rooms behind a feature are tested with it.
 
+#[cfg(feature = "cli")]
 mod cli;
+#[cfg(feature = "glslang")]
+mod glslang;
+mod legacy;
+#[cfg(feature = "render")]
+mod reference;
+#[cfg(feature = "render")]
+mod render;
 mod tools;
 mod translate;
-mod legacy;
-mod glslang;
-mod reference;
-mod render;

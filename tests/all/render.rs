@@ -1,33 +1,496 @@
-//! The Vulkan smoke tests: every canonical program on lavapipe, with validation on.
+//! The Vulkan smoke tests: every canonical program through every compile path, drawn on
+//! lavapipe with the validation layer on, against the f64 reference.
+//!
+//! A missing driver or layer fails these tests with the package to install; nothing here
+//! skips. Tests of the glslang paths need the `glslang` feature, tests of the binary the
+//! `cli` feature (both default).
+#![cfg(feature = "render")]
 
 use std::sync::{Mutex, MutexGuard, OnceLock};
 
-use halfway::run::vulkan::{self, Gpu, GpuOptions};
-use halfway::run::CompiledProgram;
+#[cfg(feature = "cli")]
+use assert_cmd::Command;
+use halfway::image::Image;
+use halfway::reference::{self, ShadingInputs};
+use halfway::run::accuracy::{self, Measured};
+use halfway::run::uniforms::{self, ClipDepth};
+use halfway::run::vulkan::{self, probe::as_uploaded, Gpu, GpuOptions};
+use halfway::run::wgpu::{self as wgpu_runner, WgpuGpu};
+use halfway::run::{CompiledProgram, Error};
 use halfway::scene::{Program, Scene};
 use halfway::Via;
 
 /// One instance and device per test process: creating them costs more than a small render.
+/// Validation is always on.
 fn gpu() -> MutexGuard<'static, Gpu> {
     static GPU: OnceLock<Mutex<Gpu>> = OnceLock::new();
     GPU.get_or_init(|| {
-        let options = GpuOptions { device: None, validation: true };
-        Mutex::new(Gpu::new(&options).unwrap_or_else(|e| panic!("cannot open the Vulkan device: {e}")))
+        let options = GpuOptions {
+            device: None,
+            validation: true,
+        };
+        Mutex::new(
+            Gpu::new(&options).unwrap_or_else(|e| panic!("cannot open the Vulkan device: {e}")),
+        )
     })
     .lock()
     .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
-fn small_scene(program: Program) -> Scene {
-    Scene { width: 64, height: 64, program, ..Scene::default() }
+fn wgpu_gpu() -> &'static WgpuGpu {
+    static GPU: OnceLock<WgpuGpu> = OnceLock::new();
+    GPU.get_or_init(|| {
+        WgpuGpu::new(None).unwrap_or_else(|e| panic!("cannot open wgpu's Vulkan adapter: {e}"))
+    })
+}
+
+fn scene(program: Program, size: u32) -> Scene {
+    Scene {
+        width: size,
+        height: size,
+        program,
+        ..Scene::default()
+    }
+}
+
+fn compile(program: Program, via: Via) -> CompiledProgram {
+    CompiledProgram::canonical(program, via)
+        .unwrap_or_else(|e| panic!("{program:?} via {via:?}: {e}"))
+}
+
+fn measure(program: Program, via: Via, size: u32) -> Measured {
+    let compiled = compile(program, via);
+    accuracy::measure(&mut gpu(), &compiled, program, via, &scene(program, size))
+        .unwrap_or_else(|e| panic!("{program:?} via {via:?}: {e}"))
+}
+
+/// The requirement on identical inputs: no validation message, nothing non-finite, at least
+/// 99.9% of covered pixels within 1 LSB of the f64 reference. Measured on lavapipe: 100%
+/// exact (max 0 LSB) for every program and path at 64×64 and 128×128.
+fn assert_identical_inputs(m: &Measured) {
+    let a = &m.accuracy;
+    let what = format!(
+        "{} ({})",
+        a.program,
+        serde_json::to_string(a).unwrap_or_default()
+    );
+    assert!(
+        a.messages.is_empty(),
+        "validation messages for {what}: {:#?}",
+        a.messages
+    );
+    assert!(a.covered_pixels > 1000, "too few covered pixels for {what}");
+    assert_eq!(a.coverage_mismatch, 0, "{what}");
+    for metrics in [&a.identical, &a.identical_f32] {
+        assert_eq!(
+            (
+                metrics.nan_count,
+                metrics.inf_count,
+                metrics.reference_nonfinite
+            ),
+            (0, 0, 0),
+            "{what}"
+        );
+        assert_eq!(metrics.pixels_compared, a.covered_pixels, "{what}");
+        assert!(metrics.share_within_1_lsb >= 0.999, "{what}");
+    }
+    assert!(
+        m.frame.float.pixels.iter().flatten().all(|v| v.is_finite()),
+        "non-finite RGBA32F output for {what}"
+    );
+}
+
+/// The whole pipeline against the analytic ray cast, away from silhouettes: tessellation
+/// and rasterization cost a few LSB (measured at 64×64: 98.0% within 1 LSB, max 3 LSB). A
+/// flipped or mirrored image fails this by far.
+fn assert_analytic_close(m: &Measured) {
+    let a = &m.accuracy.analytic;
+    assert!(a.pixels_compared > 1000);
+    assert!(
+        a.share_within_1_lsb >= 0.95 && a.max_lsb <= 8,
+        "{}: {a:?}",
+        m.accuracy.program
+    );
 }
 
 #[test]
-fn render_blinn_phong_naga_smoke() {
-    let program = CompiledProgram::canonical(Program::BlinnPhong, Via::Naga).unwrap_or_else(|e| panic!("{e}"));
-    let scene = small_scene(Program::BlinnPhong);
-    let frame = vulkan::render(&mut gpu(), &program, &scene, false).unwrap_or_else(|e| panic!("{e}"));
+fn render_blinn_phong_naga_identical_inputs() {
+    let m = measure(Program::BlinnPhong, Via::Naga, 64);
+    assert_identical_inputs(&m);
+    assert_analytic_close(&m);
+}
+
+#[test]
+#[cfg(feature = "glslang")]
+fn render_blinn_phong_glslang_identical_inputs() {
+    let m = measure(Program::BlinnPhong, Via::Glslang, 64);
+    assert_identical_inputs(&m);
+    assert_analytic_close(&m);
+}
+
+#[test]
+fn render_gouraud_naga_identical_inputs() {
+    let m = measure(Program::BlinnPhongGouraud, Via::Naga, 64);
+    assert_identical_inputs(&m);
+    // Gouraud interpolates colours: far from the per-fragment truth in the highlight
+    // (measured: max 33 LSB), but the same picture.
+    assert!(
+        m.accuracy.analytic.psnr_db > 25.0,
+        "{:?}",
+        m.accuracy.analytic
+    );
+}
+
+#[test]
+#[cfg(feature = "glslang")]
+fn render_gouraud_glslang_identical_inputs() {
+    let m = measure(Program::BlinnPhongGouraud, Via::Glslang, 64);
+    assert_identical_inputs(&m);
+}
+
+#[test]
+#[cfg(feature = "glslang")]
+fn render_hlsl_glslang_identical_inputs() {
+    let m = measure(Program::Hlsl, Via::Glslang, 64);
+    assert_identical_inputs(&m);
+    assert_analytic_close(&m);
+}
+
+/// GL's picture, the right way up: the light at view-space (1, 1, 1) lights the upper right
+/// of the sphere, and the plane below the sphere fills the bottom rows.
+#[test]
+fn render_orientation_is_gl() {
+    let program = compile(Program::BlinnPhong, Via::Naga);
+    let s = scene(Program::BlinnPhong, 64);
+    let frame = vulkan::render(&mut gpu(), &program, &s, false).unwrap_or_else(|e| panic!("{e}"));
     assert!(frame.messages.is_empty(), "{:#?}", frame.messages);
-    frame.unorm.save_png(std::path::Path::new("/tmp/hw_bp.png")).unwrap();
-    eprintln!("{:?}", frame.stats);
+    let red = |x: u32, y: u32| frame.float.get(x, y)[0];
+    // The sphere spans about x, y in 16..48; compare points at ±8 px from its centre.
+    let (upper_right, lower_left) = (red(40, 24), red(24, 40));
+    assert!(
+        upper_right > lower_left + 0.2,
+        "upper right {upper_right}, lower left {lower_left}"
+    );
+    let background = s.background.map(|c| c as f32);
+    assert_eq!(
+        frame.float.get(2, 2),
+        background,
+        "top-left corner must be background"
+    );
+    assert_ne!(
+        frame.float.get(2, 62),
+        background,
+        "bottom-left corner must be the plane"
+    );
+}
+
+fn max_lsb(a: &Image<u8>, b: &Image<u8>) -> u8 {
+    assert_eq!((a.width, a.height), (b.width, b.height));
+    a.pixels
+        .iter()
+        .zip(&b.pixels)
+        .flat_map(|(p, q)| (0..4).map(move |c| p[c].abs_diff(q[c])))
+        .max()
+        .unwrap_or(0)
+}
+
+#[test]
+#[cfg(feature = "glslang")]
+fn render_glsl_paths_agree() {
+    for program in [Program::BlinnPhong, Program::BlinnPhongGouraud] {
+        let s = scene(program, 64);
+        let naga = vulkan::render(&mut gpu(), &compile(program, Via::Naga), &s, false)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let glslang = vulkan::render(&mut gpu(), &compile(program, Via::Glslang), &s, false)
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            naga.messages.is_empty() && glslang.messages.is_empty(),
+            "{:?} {:?}",
+            naga.messages,
+            glslang.messages
+        );
+        let d = max_lsb(&naga.unorm, &glslang.unorm);
+        assert!(
+            d <= 1,
+            "{program:?}: naga and glslang images differ by {d} LSB"
+        );
+    }
+}
+
+#[test]
+fn render_wgpu_matches_ash() {
+    let mut programs = vec![
+        (Program::BlinnPhong, Via::Naga),
+        (Program::BlinnPhongGouraud, Via::Naga),
+    ];
+    if cfg!(feature = "glslang") {
+        programs.push((Program::Hlsl, Via::Glslang));
+    }
+    for (program, via) in programs {
+        let compiled = compile(program, via);
+        let s = scene(program, 64);
+        let ash =
+            vulkan::render(&mut gpu(), &compiled, &s, false).unwrap_or_else(|e| panic!("{e}"));
+        assert!(ash.messages.is_empty(), "{:?}", ash.messages);
+        let (image, _) = wgpu_runner::render(wgpu_gpu(), &compiled, &s)
+            .unwrap_or_else(|e| panic!("{program:?}: {e}"));
+        let d = max_lsb(&ash.unorm, &image);
+        assert!(d <= 1, "{program:?}: wgpu and ash images differ by {d} LSB");
+        assert!(
+            image.pixels.iter().any(|p| p[0] > 200),
+            "{program:?}: the wgpu image has no lit pixel"
+        );
+    }
+}
+
+/// The framebuffer's sRGB encoding on top of the shader's own gamma: the shader's output
+/// treated as linear, as `compare_srgb8` models it.
+#[test]
+fn render_srgb_attachment_encodes() {
+    let program = compile(Program::BlinnPhong, Via::Naga);
+    let s = scene(Program::BlinnPhong, 64);
+    let frame = vulkan::render(&mut gpu(), &program, &s, true).unwrap_or_else(|e| panic!("{e}"));
+    assert!(frame.messages.is_empty(), "{:#?}", frame.messages);
+    let srgb = frame.srgb.as_ref().expect("asked for sRGB");
+    let reference = Image {
+        width: 64,
+        height: 64,
+        pixels: frame
+            .float
+            .pixels
+            .iter()
+            .map(|p| p.map(f64::from))
+            .collect(),
+    };
+    let m = halfway::compare::compare_srgb8(srgb, &reference, None);
+    assert!(m.share_within_1_lsb >= 0.999 && m.max_lsb <= 1, "{m:?}");
+}
+
+fn record(n: [f64; 3], p: [f64; 3]) -> ShadingInputs {
+    ShadingInputs {
+        normal_interp: n,
+        vert_pos: p,
+    }
+}
+
+/// Probe records: facing the light, light behind, grazing, an unnormalized normal, tiny and
+/// huge distances, the eye direction degenerate-adjacent. The light is at (1, 1, 1).
+fn probe_records() -> Vec<ShadingInputs> {
+    vec![
+        record([0.0, 0.0, 1.0], [0.0, 0.0, -2.0]), // facing the light and the eye
+        record([0.577, 0.577, 0.577], [0.0, 0.0, -2.0]), // normal toward the light
+        record([0.0, 0.0, -1.0], [0.0, 0.0, -2.0]), // light behind: ambient only
+        record([1.0, -1.0, 0.0], [0.0, 0.0, -2.0]), // grazing: N·L ≈ 0
+        record([0.0, 0.0, 40.0], [0.0, 0.0, -2.0]), // unnormalized normal
+        record([0.0, 0.0, 1.0], [1.0, 1.0, 0.999]), // tiny distance to the light
+        record([0.0, 0.0, 1.0], [0.0, 0.0, -1.0e6]), // huge distance
+        record([0.0, 0.0, 1.0], [1.0e-3, 1.0e-3, -1.0e-3]), // near the eye
+        record([0.3, 0.9, 0.2], [-0.5, 0.4, -2.5]), // ordinary
+    ]
+}
+
+/// The real fragment shader on chosen records against the f64 reference on the same
+/// (f32-rounded) records. Tolerance: 1e-5 relative (colour values reach 10^4 at tiny
+/// distances); measured on lavapipe: below 1e-6.
+#[test]
+fn render_probe_matches_reference() {
+    let mut programs = vec![(Program::BlinnPhong, Via::Naga)];
+    if cfg!(feature = "glslang") {
+        programs.push((Program::Hlsl, Via::Glslang));
+    }
+    for (program, via) in programs {
+        let compiled = compile(program, via);
+        let s = scene(program, 64);
+        let records = probe_records();
+        let out =
+            vulkan::probe(&mut gpu(), &compiled, &records, &s).unwrap_or_else(|e| panic!("{e}"));
+        assert!(out.messages.is_empty(), "{:#?}", out.messages);
+        let uploaded: Vec<ShadingInputs> = records.iter().map(as_uploaded).collect();
+        let truth = match program {
+            Program::Hlsl => reference::shade_records_hlsl(&uploaded, &s.light, &s.material),
+            _ => reference::shade_records(&uploaded, &s.light, &s.material),
+        };
+        assert_eq!(out.colors.len(), records.len());
+        let mut worst = 0.0f64;
+        for (i, (gpu_rgba, want)) in out.colors.iter().zip(&truth).enumerate() {
+            assert_eq!(gpu_rgba[3], 1.0, "{program:?} record {i}: alpha");
+            for c in 0..3 {
+                let (g, w) = (gpu_rgba[c] as f64, want[c]);
+                assert!(g.is_finite(), "{program:?} record {i}: {gpu_rgba:?}");
+                worst = worst.max((g - w).abs() / w.abs().max(1.0));
+                assert!(
+                    (g - w).abs() <= 1e-5 * w.abs().max(1.0),
+                    "{program:?} record {i} channel {c}: GPU {g}, reference {w}"
+                );
+            }
+        }
+        eprintln!("{program:?}: probe max relative error {worst:.3e}");
+        // Light behind the surface: the ambient term alone, gamma-corrected.
+        let ambient = s.material.ambient[0].powf(1.0 / s.material.screen_gamma);
+        assert!(
+            (out.colors[2][0] as f64 - ambient).abs() < 1e-6 && out.colors[2][1] == 0.0,
+            "{:?}",
+            out.colors[2]
+        );
+    }
+}
+
+/// The uniform bytes come from the interface map: each value sits at the offset the map
+/// gives (legacy GLSL: the lowering's std140 block; HLSL: reflected cbuffers with struct
+/// members), and a member the scene cannot fill is an error, not a zero.
+#[test]
+fn render_uniforms_follow_the_interface_map() {
+    let mut cases = vec![(
+        Program::BlinnPhong,
+        Via::Naga,
+        "lightPower",
+        ClipDepth::MinusOneToOne,
+    )];
+    if cfg!(feature = "glslang") {
+        cases.push((
+            Program::Hlsl,
+            Via::Glslang,
+            "light.diffusePower",
+            ClipDepth::ZeroToOne,
+        ));
+    }
+    for (program, via, name, clip) in cases {
+        let compiled = compile(program, via);
+        assert_eq!(compiled.clip, clip);
+        let s = scene(program, 64);
+        let blocks =
+            uniforms::program_blocks(&compiled.interfaces()).unwrap_or_else(|e| panic!("{e}"));
+        let buffers =
+            uniforms::uniform_buffers(&s, &blocks, clip).unwrap_or_else(|e| panic!("{e}"));
+        let (block, member) = compiled
+            .fragment
+            .interface()
+            .uniform(name)
+            .unwrap_or_else(|| panic!("{program:?}: no `{name}`"));
+        let buffer = buffers
+            .iter()
+            .find(|b| (b.set, b.binding) == (block.set, block.binding))
+            .expect("a buffer per block");
+        let at = member.offset as usize;
+        assert_eq!(
+            f32::from_le_bytes(buffer.bytes[at..at + 4].try_into().unwrap()),
+            s.light.power as f32,
+            "{program:?}"
+        );
+
+        let mut odd = blocks.clone();
+        odd[0].members[0].name = "notInTheScene".into();
+        match uniforms::uniform_buffers(&s, &odd, clip) {
+            Err(Error::Interface(message)) => {
+                assert!(message.contains("notInTheScene"), "{message}")
+            }
+            other => panic!("expected an interface error, got {other:?}"),
+        }
+    }
+}
+
+/// A device that is not there: the error names the packages.
+#[test]
+fn render_bogus_device_names_the_package() {
+    let error = match Gpu::new(&GpuOptions {
+        device: Some("no-such-gpu".into()),
+        validation: false,
+    }) {
+        Ok(_) => panic!("a device named no-such-gpu was found"),
+        Err(e) => e.to_string(),
+    };
+    assert!(
+        error.contains("apt-get install mesa-vulkan-drivers libvulkan1"),
+        "{error}"
+    );
+}
+
+/// No Vulkan driver at all (the loader pointed at a driver file that does not exist): the
+/// CLI fails with the packages to install, and so would every test here.
+#[test]
+#[cfg(feature = "cli")]
+fn render_missing_driver_fails_with_package_name() {
+    Command::cargo_bin("halfway")
+        .expect("the halfway binary")
+        .args(["render", "--size", "16x16", "--compare"])
+        .env("VK_ICD_FILENAMES", "/nonexistent/halfway_icd.json")
+        .env("VK_DRIVER_FILES", "/nonexistent/halfway_icd.json")
+        .assert()
+        .code(1)
+        .stderr(predicates::str::contains(
+            "install mesa-vulkan-drivers and libvulkan1",
+        ));
+}
+
+/// No validation layer: the error names the package.
+#[test]
+#[cfg(feature = "cli")]
+fn render_missing_validation_layer_fails_with_package_name() {
+    Command::cargo_bin("halfway")
+        .expect("the halfway binary")
+        .args(["render", "--size", "16x16", "--compare", "--validation"])
+        .env("VK_LAYER_PATH", "/nonexistent")
+        .env("XDG_DATA_DIRS", "/nonexistent")
+        .env("XDG_DATA_HOME", "/nonexistent")
+        .assert()
+        .code(1)
+        .stderr(predicates::str::contains("install vulkan-validationlayers"));
+}
+
+#[test]
+#[cfg(feature = "cli")]
+fn render_cli_writes_png_and_json() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let png = dir.path().join("out.png");
+    let out = Command::cargo_bin("halfway")
+        .expect("the halfway binary")
+        .args([
+            "render",
+            "--size",
+            "32x32",
+            "--shader",
+            "blinn_phong_gouraud",
+            "--json",
+            "--validation",
+            "-o",
+        ])
+        .arg(&png)
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
+    assert_eq!(json["program"], "blinn_phong_gouraud");
+    let bytes = std::fs::read(&png).expect("the PNG");
+    assert_eq!(&bytes[1..4], b"PNG");
+
+    let cpu = Command::cargo_bin("halfway")
+        .expect("the halfway binary")
+        .args(["render", "--backend", "cpu", "--size", "16x16", "--compare"])
+        .output()
+        .expect("runs");
+    assert!(
+        cpu.status.success(),
+        "{}",
+        String::from_utf8_lossy(&cpu.stderr)
+    );
+}
+
+#[test]
+#[cfg(feature = "cli")]
+fn render_cli_rejects_bad_arguments() {
+    Command::cargo_bin("halfway")
+        .expect("the halfway binary")
+        .args(["render", "--shader", "toon", "-o", "/tmp/never.png"])
+        .assert()
+        .code(1)
+        .stderr(predicates::str::contains("unknown shader `toon`"));
+    Command::cargo_bin("halfway")
+        .expect("the halfway binary")
+        .args(["render", "--size", "0x10", "-o", "/tmp/never.png"])
+        .assert()
+        .code(1);
 }

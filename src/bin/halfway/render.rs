@@ -1,9 +1,155 @@
-//! `halfway render`: placeholder until the runners land (the runners' engineer replaces this file).
+//! `halfway render [--scene FILE] [--backend vulkan|wgpu|cpu] [--shader NAME] -o out.png ...`:
+//! parses arguments, calls `halfway::run::report`, writes and prints what it returns.
+
+use std::path::PathBuf;
+
+use halfway::run::program::program_by_name;
+use halfway::run::report::{self, Backend, Request};
+use halfway::scene::Scene;
+use halfway::Via;
 
 #[derive(clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// Scene file (TOML); absent fields keep the canonical defaults.
+    #[arg(long)]
+    scene: Option<PathBuf>,
+    /// Where to draw: vulkan (ash, the translator's SPIR-V), wgpu (its WGSL), cpu (the f64
+    /// reference's analytic render).
+    #[arg(long, value_enum, default_value_t = BackendArg::Vulkan)]
+    backend: BackendArg,
+    /// Which front end reads the GLSL shaders (HLSL always goes through glslang).
+    #[arg(long, value_enum, default_value_t = ViaArg::Naga)]
+    via: ViaArg,
+    /// The program: blinn_phong, blinn_phong_gouraud or hlsl (default: the scene's, else
+    /// blinn_phong).
+    #[arg(long)]
+    shader: Option<String>,
+    /// Image size, WxH (default: the scene's, 256x256 for the canonical scene).
+    #[arg(long, value_parser = parse_size)]
+    size: Option<(u32, u32)>,
+    /// Output PNG.
+    #[arg(short, long)]
+    output: Option<PathBuf>,
+    /// Print the error against the f64 reference (identical inputs and analytic).
+    #[arg(long)]
+    compare: bool,
+    /// Print the comparison (or the render's facts) as JSON on stdout.
+    #[arg(long)]
+    json: bool,
+    /// Write the error heatmap (implies --compare).
+    #[arg(long)]
+    heatmap: Option<PathBuf>,
+    /// Vulkan device: an index or a name substring (default: lavapipe, `llvmpipe`).
+    #[arg(long)]
+    device: Option<String>,
+    /// Turn on the Vulkan validation layer (needs vulkan-validationlayers).
+    #[arg(long)]
+    validation: bool,
+}
 
-pub fn run(_args: Args) -> i32 {
-    eprintln!("error: render is not built yet");
-    1
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum BackendArg {
+    Vulkan,
+    Wgpu,
+    Cpu,
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum ViaArg {
+    Naga,
+    Glslang,
+}
+
+fn parse_size(text: &str) -> Result<(u32, u32), String> {
+    let (w, h) = text
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("expected WxH, e.g. 256x256, not `{text}`"))?;
+    let n = |s: &str| {
+        s.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("`{s}` is not a whole number"))
+    };
+    Ok((n(w)?, n(h)?))
+}
+
+fn request(args: &Args) -> Result<Request, String> {
+    let mut scene = match &args.scene {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            let name = path.display().to_string();
+            Scene::from_toml(&name, &text).map_err(|d| d.render(&text, false))?
+        }
+        None => Scene::default(),
+    };
+    if let Some(name) = &args.shader {
+        scene.program = program_by_name(name).ok_or_else(|| {
+            format!("unknown shader `{name}`: expected blinn_phong, blinn_phong_gouraud or hlsl")
+        })?;
+    }
+    if let Some((w, h)) = args.size {
+        scene.width = w;
+        scene.height = h;
+    }
+    scene.check("--size").map_err(|d| d.render("", false))?;
+    let compare = args.compare || args.heatmap.is_some();
+    if args.output.is_none() && !compare && !args.json {
+        return Err("nothing to do: pass -o FILE.png, --compare or --json".into());
+    }
+    Ok(Request {
+        scene,
+        backend: match args.backend {
+            BackendArg::Vulkan => Backend::Vulkan,
+            BackendArg::Wgpu => Backend::Wgpu,
+            BackendArg::Cpu => Backend::Cpu,
+        },
+        via: match args.via {
+            ViaArg::Naga => Via::Naga,
+            ViaArg::Glslang => Via::Glslang,
+        },
+        device: args.device.clone(),
+        compare,
+        validation: args.validation,
+    })
+}
+
+pub fn run(args: Args) -> i32 {
+    let request = match request(&args) {
+        Ok(r) => r,
+        Err(message) => {
+            eprintln!("error: {}", message.trim_end());
+            return 1;
+        }
+    };
+    let report = match report::render(&request) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return 1;
+        }
+    };
+    if let Some(path) = &args.output {
+        if let Err(e) = report.image.save_png(path) {
+            eprintln!("error: {e}");
+            return 1;
+        }
+    }
+    if let (Some(path), Some(map)) = (&args.heatmap, &report.heatmap) {
+        if let Err(e) = map.save_png(path) {
+            eprintln!("error: {e}");
+            return 1;
+        }
+    }
+    if args.json {
+        match serde_json::to_string_pretty(&report) {
+            Ok(text) => println!("{text}"),
+            Err(e) => {
+                eprintln!("error: cannot write JSON: {e}");
+                return 1;
+            }
+        }
+    } else if request.compare {
+        print!("{}", report.summary());
+    }
+    0
 }

@@ -7,7 +7,8 @@
 //! line's text when the token is empty or not there (a token glslang rebuilt, e.g. after macro
 //! expansion). Lines without a location (`ERROR: Linking fragment stage: ...`, the SPIR-V
 //! validator's messages) become diagnostics without a span; the summary line
-//! (`ERROR: 2 compilation errors.  No code generated.`) is dropped.
+//! (`ERROR: 2 compilation errors.  No code generated.`) and `compilation terminated` are
+//! dropped.
 
 use std::ops::Range;
 
@@ -75,8 +76,13 @@ fn located(rest: &str) -> Option<Message<'_>> {
     })
 }
 
+/// Lines that repeat what other lines said: the error count, and the `compilation
+/// terminated` that follows an error glslang does not recover from.
 fn is_summary(m: &Message<'_>) -> bool {
-    m.line.is_none() && m.text.contains("compilation errors.") && m.text.contains("No code generated")
+    (m.line.is_none()
+        && m.text.contains("compilation errors.")
+        && m.text.contains("No code generated"))
+        || (m.token.is_empty() && m.text == "compilation terminated")
 }
 
 fn to_diagnostic(file: &str, text: &str, m: &Message<'_>) -> Diagnostic {
@@ -85,9 +91,15 @@ fn to_diagnostic(file: &str, text: &str, m: &Message<'_>) -> Diagnostic {
     } else {
         format!("'{}' : {}", m.token, m.text)
     };
-    let diag = Diagnostic::error(file, message).with_note("reported by glslang, the reference front end");
-    match m.line.and_then(|line| span(text, line, m.token)) {
-        Some(span) => diag.with_span(span).with_label(if m.token.is_empty() { "here" } else { m.token }),
+    let diag =
+        Diagnostic::error(file, message).with_note("reported by glslang, the reference front end");
+    // In `';' : Expected` the token is what is missing, not what is on the line.
+    let token = if m.text == "Expected" { "" } else { m.token };
+    match m.line.and_then(|line| span(text, line, token)) {
+        Some(span) => {
+            diag.with_span(span)
+                .with_label(if m.token.is_empty() { "here" } else { m.token })
+        }
         None => diag,
     }
 }
@@ -125,7 +137,18 @@ fn find_token(line: &str, token: &str) -> Option<usize> {
         let after = line[i + token.len()..].chars().next();
         let starts_ident = token.starts_with(ident);
         let ends_ident = token.ends_with(ident);
-        !(starts_ident && before.is_some_and(ident)) && !(ends_ident && after.is_some_and(ident))
+        let glued_before = starts_ident && before.is_some_and(ident);
+        let glued_after = ends_ident && after.is_some_and(ident);
+        !(glued_before || glued_after)
     });
     whole.map(|(i, _)| i).or_else(|| line.find(token))
+}
+
+/// glslang only warns when the HLSL entry point is missing, and then compiles an empty
+/// `main` (`WARNING: Linking fragment stage: Entry point not found`); halfway makes it an error.
+pub fn missing_entry_point(file: &str, entry: &str, log: &str) -> Option<Diagnostic> {
+    log.lines().any(|l| l.starts_with("WARNING:") && l.contains("Entry point not found")).then(|| {
+        Diagnostic::error(file, format!("entry point `{entry}` not found"))
+            .with_note("the entry point is the HLSL function the stage starts in: pass --entry with its name")
+    })
 }

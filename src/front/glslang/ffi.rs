@@ -39,10 +39,16 @@ extern "C" {
     fn glslang_default_resource() -> *const sys::glslang_resource_t;
     /// `shim.cpp`: `TShader::setEntryPoint(name)`; the string is copied.
     #[cfg(halfway_glslang_shim)]
-    fn halfway_glslang_shader_set_entry_point(shader: *mut sys::glslang_shader_t, name: *const c_char);
+    fn halfway_glslang_shader_set_entry_point(
+        shader: *mut sys::glslang_shader_t,
+        name: *const c_char,
+    );
     /// `shim.cpp`: `TShader::setSourceEntryPoint(name)`; the string is copied.
     #[cfg(halfway_glslang_shim)]
-    fn halfway_glslang_shader_set_source_entry_point(shader: *mut sys::glslang_shader_t, name: *const c_char);
+    fn halfway_glslang_shader_set_source_entry_point(
+        shader: *mut sys::glslang_shader_t,
+        name: *const c_char,
+    );
 }
 
 /// `glslang_resource_t` as data: 101 `int` limits, the `int` union
@@ -54,8 +60,11 @@ struct ResourceTable {
     limits: sys::glslang_limits_t,
 }
 
-const _: () = assert!(std::mem::size_of::<ResourceTable>() == std::mem::size_of::<sys::glslang_resource_t>());
-const _: () = assert!(std::mem::align_of::<ResourceTable>() == std::mem::align_of::<sys::glslang_resource_t>());
+const _: () =
+    assert!(std::mem::size_of::<ResourceTable>() == std::mem::size_of::<sys::glslang_resource_t>());
+const _: () = assert!(
+    std::mem::align_of::<ResourceTable>() == std::mem::align_of::<sys::glslang_resource_t>()
+);
 
 /// glslang's `DefaultTBuiltInResource` (glslang/ResourceLimits/ResourceLimits.cpp, the same
 /// values in 12.0.0 and 16.x), in field order. For glslang-sys's own build, which lacks
@@ -63,10 +72,11 @@ const _: () = assert!(std::mem::align_of::<ResourceTable>() == std::mem::align_o
 /// it against the library's.
 static DEFAULT_RESOURCE: ResourceTable = ResourceTable {
     ints: [
-        32, 6, 32, 32, 64, 4096, 64, 32, 80, 32, 4096, 32, 128, 8, 16, 16, 15, -8, 7, 8, 65535, 65535, 65535, 1024,
-        1024, 64, 1024, 16, 8, 8, 1, 60, 64, 64, 128, 128, 8, 8, 8, 0, 0, 0, 0, 0, 8, 8, 16, 256, 1024, 1024, 64, 128,
-        128, 16, 1024, 4096, 128, 128, 16, 1024, 120, 32, 64, 16, 0, 0, 0, 0, 8, 8, 1, 0, 0, 0, 0, 1, 1, 16384, 4, 64,
-        8, 8, 4, 256, 512, 32, 1, 1, 32, 1, 1, 4, 256, 256, 128, 128, 128, 128, 128, 128, 4, 1,
+        32, 6, 32, 32, 64, 4096, 64, 32, 80, 32, 4096, 32, 128, 8, 16, 16, 15, -8, 7, 8, 65535,
+        65535, 65535, 1024, 1024, 64, 1024, 16, 8, 8, 1, 60, 64, 64, 128, 128, 8, 8, 8, 0, 0, 0, 0,
+        0, 8, 8, 16, 256, 1024, 1024, 64, 128, 128, 16, 1024, 4096, 128, 128, 16, 1024, 120, 32,
+        64, 16, 0, 0, 0, 0, 8, 8, 1, 0, 0, 0, 0, 1, 1, 16384, 4, 64, 8, 8, 4, 256, 512, 32, 1, 1,
+        32, 1, 1, 4, 256, 256, 128, 128, 128, 128, 128, 128, 4, 1,
     ],
     limits: sys::glslang_limits_t::default(),
 };
@@ -128,7 +138,10 @@ pub(super) fn default_table_matches_library() -> Option<bool> {
                 l.general_constant_matrix_vector_indexing,
             ]
         };
-        Some(library.ints == DEFAULT_RESOURCE.ints && limits(&library.limits) == limits(&DEFAULT_RESOURCE.limits))
+        Some(
+            library.ints == DEFAULT_RESOURCE.ints
+                && limits(&library.limits) == limits(&DEFAULT_RESOURCE.limits),
+        )
     }
     #[cfg(not(halfway_glslang_shim))]
     {
@@ -165,7 +178,9 @@ fn copy_log(ptr: *const c_char) -> String {
     }
     // SAFETY: glslang returns NUL-terminated logs owned by the shader or program, alive until
     // that object is next used or deleted; the caller copies at once, still holding it.
-    unsafe { CStr::from_ptr(ptr) }.to_string_lossy().into_owned()
+    unsafe { CStr::from_ptr(ptr) }
+        .to_string_lossy()
+        .into_owned()
 }
 
 /// An owned `glslang_shader_t`. Fields drop in order: the shader first, then the strings and
@@ -229,6 +244,26 @@ impl<'a> Shader<'a> {
         }
     }
 
+    /// Shifts each HLSL register class to its own binding range
+    /// ([`hlsl_bindings`](super::job::hlsl_bindings)); applied by `map_io` after linking.
+    fn shift_hlsl_bindings(&mut self) {
+        use super::job::hlsl_bindings;
+        use sys::glslang_resource_type_t as R;
+        for (class, base) in [
+            (R::UBO, hlsl_bindings::CBUFFER),
+            (R::Sampler, hlsl_bindings::SAMPLER),
+            (R::Texture, hlsl_bindings::TEXTURE),
+            // StructuredBuffer / ByteAddressBuffer live in `t` registers too.
+            (R::SSBO, hlsl_bindings::TEXTURE),
+            (R::Image, hlsl_bindings::UAV),
+            (R::UAV, hlsl_bindings::UAV),
+        ] {
+            // SAFETY: a live shader; the values (enum values 0..=5, equal in 12.0.0 and 16.x)
+            // are copied.
+            unsafe { sys::glslang_shader_shift_binding(self.raw.as_ptr(), class, base) };
+        }
+    }
+
     /// Preprocesses, then parses the preprocessed text (the C interface's `parse` reads what
     /// `preprocess` stored in the shader, so the order is required).
     fn preprocess_and_parse(&mut self, log: &mut String) -> bool {
@@ -239,7 +274,9 @@ impl<'a> Shader<'a> {
             unsafe { sys::glslang_shader_parse(self.raw.as_ptr(), &*self.input) != 0 }
         };
         // SAFETY: a live shader; the log is copied at once.
-        log.push_str(&copy_log(unsafe { sys::glslang_shader_get_info_log(self.raw.as_ptr()) }));
+        log.push_str(&copy_log(unsafe {
+            sys::glslang_shader_get_info_log(self.raw.as_ptr())
+        }));
         ok
     }
 }
@@ -261,7 +298,11 @@ struct Program<'s> {
 }
 
 impl<'s> Program<'s> {
-    fn link(shader: &'s mut Shader<'_>, messages: c_int, log: &mut String) -> Option<(Program<'s>, bool)> {
+    fn link(
+        shader: &'s mut Shader<'_>,
+        messages: c_int,
+        log: &mut String,
+    ) -> Option<(Program<'s>, bool)> {
         // SAFETY: no arguments.
         let raw = NonNull::new(unsafe { sys::glslang_program_create() })?;
         let program = Program {
@@ -274,8 +315,23 @@ impl<'s> Program<'s> {
             sys::glslang_program_link(raw.as_ptr(), messages) != 0
         };
         // SAFETY: a live program; the log is copied at once.
-        log.push_str(&copy_log(unsafe { sys::glslang_program_get_info_log(raw.as_ptr()) }));
+        log.push_str(&copy_log(unsafe {
+            sys::glslang_program_get_info_log(raw.as_ptr())
+        }));
         Some((program, ok))
+    }
+
+    /// Runs glslang's I/O mapper (binding shifts); after a successful link.
+    fn map_io(&self, log: &mut String) -> bool {
+        // SAFETY: a live, linked program.
+        let ok = unsafe { sys::glslang_program_map_io(self.raw.as_ptr()) } != 0;
+        if !ok {
+            // SAFETY: a live program; the log (which repeats the link's) is copied at once.
+            log.push_str(&copy_log(unsafe {
+                sys::glslang_program_get_info_log(self.raw.as_ptr())
+            }));
+        }
+        ok
     }
 
     /// SPIR-V for `stage`; call only after a successful link (the stage's intermediate exists).
@@ -292,7 +348,9 @@ impl<'s> Program<'s> {
         // SAFETY: `words` has exactly `size` words, which is what SPIRV_get copies.
         unsafe { sys::glslang_program_SPIRV_get(raw, words.as_mut_ptr()) };
         // SAFETY: a live program; the messages are copied at once.
-        log.push_str(&copy_log(unsafe { sys::glslang_program_SPIRV_get_messages(raw) }));
+        log.push_str(&copy_log(unsafe {
+            sys::glslang_program_SPIRV_get_messages(raw)
+        }));
         words
     }
 }
@@ -325,10 +383,44 @@ fn messages(job: &Job) -> sys::glslang_messages_t {
     messages
 }
 
-/// Runs one job in this process. A text with a NUL byte is refused (the caller checks first:
-/// C strings end there).
-pub(super) fn run(job: &Job) -> Outcome {
-    let (Ok(text), Ok(preamble)) = (CString::new(job.text.as_str()), CString::new(job.preamble.as_str())) else {
+/// The stack glslang runs on. Its tree walks recurse once per operand of a long expression:
+/// on an 8 MiB main thread, `c = x+x+...+x` with 20 000 terms (a 40 KB shader) overflows the
+/// stack and the process dies of SIGSEGV (found by fuzzing; `glslangValidator` itself
+/// crashes the same way). 256 MiB (reserved address space, touched only as used) moves that
+/// limit far beyond any real shader; [`Isolation::Worker`](super::Isolation::Worker) survives
+/// the rest.
+pub const STACK_BYTES: usize = 256 << 20;
+
+/// Runs one job in this process, on a thread of its own with a `stack_bytes` stack. A text
+/// with a NUL byte is refused (the caller checks first: C strings end there).
+pub(super) fn run(job: &Job, stack_bytes: usize) -> Outcome {
+    let outcome = std::thread::scope(|scope| {
+        std::thread::Builder::new()
+            .name("halfway-glslang".into())
+            .stack_size(stack_bytes)
+            .spawn_scoped(scope, || run_here(job))
+            .map(|thread| thread.join())
+    });
+    match outcome {
+        Ok(Ok(outcome)) => outcome,
+        Ok(Err(_)) => Outcome {
+            ok: false,
+            log: "ERROR: internal error: the glslang thread panicked\n".into(),
+            words: Vec::new(),
+        },
+        Err(error) => Outcome {
+            ok: false,
+            log: format!("ERROR: cannot start a thread for glslang: {error}\n"),
+            words: Vec::new(),
+        },
+    }
+}
+
+fn run_here(job: &Job) -> Outcome {
+    let (Ok(text), Ok(preamble)) = (
+        CString::new(job.text.as_str()),
+        CString::new(job.preamble.as_str()),
+    ) else {
         return Outcome {
             ok: false,
             log: "ERROR: the source or a define holds a NUL byte\n".into(),
@@ -354,7 +446,11 @@ pub(super) fn run(job: &Job) -> Outcome {
             Dialect::Hlsl => sys::glslang_source_t::HLSL,
         },
         stage: stage(job.stage),
-        client: if vulkan { sys::glslang_client_t::Vulkan } else { sys::glslang_client_t::None },
+        client: if vulkan {
+            sys::glslang_client_t::Vulkan
+        } else {
+            sys::glslang_client_t::None
+        },
         // Ignored with no client.
         client_version: sys::glslang_target_client_version_t::Vulkan1_0,
         target_language: if vulkan {
@@ -400,6 +496,9 @@ pub(super) fn run(job: &Job) -> Outcome {
     if let Some(entry) = &entry {
         shader.set_entry_point(entry);
     }
+    if job.dialect == Dialect::Hlsl {
+        shader.shift_hlsl_bindings();
+    }
     if !shader.preprocess_and_parse(&mut log) {
         return failed(log);
     }
@@ -409,12 +508,24 @@ pub(super) fn run(job: &Job) -> Outcome {
     if !linked {
         return failed(log);
     }
-    let words = if job.spirv { program.spirv(stage(job.stage), &mut log) } else { Vec::new() };
+    // HLSL: apply the register shifts (glslang's I/O mapper; GLSL's bindings are explicit).
+    if job.dialect == Dialect::Hlsl && !program.map_io(&mut log) {
+        return failed(log);
+    }
+    let words = if job.spirv {
+        program.spirv(stage(job.stage), &mut log)
+    } else {
+        Vec::new()
+    };
     if job.spirv && words.is_empty() {
         return failed(log + "ERROR: glslang generated no SPIR-V\n");
     }
     drop(program);
     drop(shader);
     drop(session);
-    Outcome { ok: true, log, words }
+    Outcome {
+        ok: true,
+        log,
+        words,
+    }
 }

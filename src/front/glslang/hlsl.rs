@@ -23,8 +23,15 @@ pub fn readable_names(module: &mut naga::Module) {
     for (_, function) in module.functions.iter_mut() {
         let entry = function.name.as_deref().and_then(|name| {
             let mangled = name.starts_with('@') && name.contains('(');
-            let base = name.trim_start_matches('@').split('(').next().unwrap_or(name);
-            entries.iter().find(|e| e.as_str() == base).map(|e| (e.clone(), mangled))
+            let base = name
+                .trim_start_matches('@')
+                .split('(')
+                .next()
+                .unwrap_or(name);
+            entries
+                .iter()
+                .find(|e| e.as_str() == base)
+                .map(|e| (e.clone(), mangled))
         });
         match entry {
             Some((entry, true)) => function.name = Some(format!("{entry}_body")),
@@ -94,7 +101,13 @@ pub fn readable(name: &str) -> Option<String> {
     };
     let mut out: String = base
         .chars()
-        .map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
         .collect();
     if out.is_empty() || out.starts_with(|c: char| c.is_ascii_digit()) {
         out.insert(0, '_');
@@ -104,5 +117,18 @@ pub fn readable(name: &str) -> Option<String> {
 
 fn lower_first(name: &str) -> String {
     let mut chars = name.chars();
-    chars.next().map_or_else(String::new, |first| first.to_lowercase().chain(chars).collect())
+    chars.next().map_or_else(String::new, |first| {
+        first.to_lowercase().chain(chars).collect()
+    })
+}
+
+/// For modules glslang made from GLSL: glslang names an instance-less uniform block's
+/// variable `""`, where naga's own GLSL front end leaves it nameless. Both paths then report
+/// the block by its type name (`Material`), and the back ends name the variable themselves.
+pub fn unname_empty_globals(module: &mut naga::Module) {
+    for (_, var) in module.global_variables.iter_mut() {
+        if var.name.as_deref() == Some("") {
+            var.name = None;
+        }
+    }
 }

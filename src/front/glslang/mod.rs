@@ -78,7 +78,9 @@ pub fn validate(
     let essl_100 = version.is_none_or(|v| v.number == 100);
     let (client, default_version, default_es) = match version {
         None => (Client::None, 100, true),
-        Some(v) if (v.es && v.number >= 310) || (!v.es && v.number >= 140) => (Client::Vulkan, 100, false),
+        Some(v) if (v.es && v.number >= 310) || (!v.es && v.number >= 140) => {
+            (Client::Vulkan, 100, false)
+        }
         Some(_) => (Client::None, 100, false),
     };
     let job = Job {
@@ -169,9 +171,16 @@ fn preamble(file: &str, defines: &[(String, String)]) -> Result<String, Diagnost
 fn execute(file: &str, job: &Job, isolation: &Isolation) -> Result<Outcome, Diagnostics> {
     precheck(file, &job.text)?;
     let outcome = match isolation {
-        Isolation::InProcess => ffi::run(job),
-        Isolation::Worker(exe) => worker::run(exe, job, worker::timeout()).map_err(|f| worker_failure(file, exe, f))?,
+        Isolation::InProcess => ffi::run(job, ffi::STACK_BYTES),
+        Isolation::Worker(exe) => {
+            worker::run(exe, job, worker::timeout()).map_err(|f| worker_failure(file, exe, f))?
+        }
     };
+    if let Some(entry) = &job.entry {
+        if let Some(missing) = diagnostics::missing_entry_point(file, entry, &outcome.log) {
+            return Err(missing.into());
+        }
+    }
     if outcome.ok {
         Ok(outcome)
     } else {
@@ -219,7 +228,9 @@ fn worker_failure(file: &str, exe: &std::path::Path, failure: worker::Failure) -
     match failure {
         worker::Failure::Signal(signal) => crashed(format!(
             "glslang crashed on this input (signal {signal}{})",
-            signal_name(signal).map(|n| format!(", {n}")).unwrap_or_default()
+            signal_name(signal)
+                .map(|n| format!(", {n}"))
+                .unwrap_or_default()
         )),
         worker::Failure::Timeout(after) => crashed(format!(
             "glslang did not finish on this input within {} ms; it was stopped",
@@ -233,7 +244,10 @@ fn worker_failure(file: &str, exe: &std::path::Path, failure: worker::Failure) -
         .with_note(format!("`{} {WORKER_ARG}`: {detail}", exe.display())),
         worker::Failure::Spawn(error) => Diagnostic::error(
             file,
-            format!("cannot start the glslang worker `{} {WORKER_ARG}`: {error}", exe.display()),
+            format!(
+                "cannot start the glslang worker `{} {WORKER_ARG}`: {error}",
+                exe.display()
+            ),
         ),
     }
 }

@@ -38,6 +38,13 @@ pub fn worker_main() -> i32 {
 /// with glslang in this process, writes the outcome as one JSON line. Exit code 0 when an
 /// outcome was written (whatever glslang said), 2 for a malformed job.
 pub fn serve(input: &mut impl Read, output: &mut impl Write) -> i32 {
+    serve_with_stack(input, output, ffi::STACK_BYTES)
+}
+
+/// [`serve`] with glslang on a `stack_bytes` stack instead of [`ffi::STACK_BYTES`]: lets a
+/// test make a real glslang stack overflow with a small input, to prove the isolation.
+#[doc(hidden)]
+pub fn serve_with_stack(input: &mut impl Read, output: &mut impl Write, stack_bytes: usize) -> i32 {
     let mut request = String::new();
     if let Err(error) = input.read_to_string(&mut request) {
         eprintln!("halfway {WORKER_ARG}: cannot read the job: {error}");
@@ -50,7 +57,7 @@ pub fn serve(input: &mut impl Read, output: &mut impl Write) -> i32 {
             return 2;
         }
     };
-    let outcome = ffi::run(&job);
+    let outcome = ffi::run(&job, stack_bytes);
     let Ok(line) = serde_json::to_string(&outcome) else {
         return 2;
     };
@@ -129,7 +136,11 @@ pub fn run(exe: &Path, job: &Job, timeout: Duration) -> Result<Outcome, Failure>
         return Err(Failure::Signal(signal));
     }
     let out = String::from_utf8_lossy(&out);
-    let answer = out.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("");
+    let answer = out
+        .lines()
+        .rev()
+        .find(|l| !l.trim().is_empty())
+        .unwrap_or("");
     match serde_json::from_str::<Outcome>(answer) {
         Ok(outcome) if status.success() => Ok(outcome),
         _ => Err(Failure::NoAnswer {

@@ -73,7 +73,9 @@ pub enum ItemKind {
     /// `invariant name, ...;` redeclarations (token indices of the names).
     Invariant(Vec<usize>),
     /// Anything else, rewritten token by token. `defines_struct` names a struct it defines.
-    Other { defines_struct: Option<String> },
+    Other {
+        defines_struct: Option<String>,
+    },
 }
 
 #[derive(Clone, Debug)]
@@ -153,8 +155,21 @@ fn split(toks: &[Tok]) -> Vec<Range<usize>> {
 }
 
 const QUALIFIERS: &[&str] = &[
-    "attribute", "varying", "uniform", "invariant", "centroid", "const", "lowp", "mediump", "highp",
-    "in", "out", "inout", "flat", "smooth", "noperspective",
+    "attribute",
+    "varying",
+    "uniform",
+    "invariant",
+    "centroid",
+    "const",
+    "lowp",
+    "mediump",
+    "highp",
+    "in",
+    "out",
+    "inout",
+    "flat",
+    "smooth",
+    "noperspective",
 ];
 
 fn classify(
@@ -164,7 +179,10 @@ fn classify(
     consts: &BTreeMap<String, u32>,
     globals: &mut Globals,
 ) -> Result<Item, Diagnostic> {
-    let item = |kind| Item { kind, tokens: range.clone() };
+    let item = |kind| Item {
+        kind,
+        tokens: range.clone(),
+    };
     let t = &toks[range.clone()];
     let at = |k: usize| -> Option<&Tok> { t.get(k) };
     if at(0).is_some_and(|t| t.is_ident("precision")) {
@@ -180,7 +198,10 @@ fn classify(
     let mut invariant = false;
     let mut centroid = false;
     let mut precision = None;
-    while let Some(word) = at(k).and_then(Tok::ident).filter(|w| QUALIFIERS.contains(w)) {
+    while let Some(word) = at(k)
+        .and_then(Tok::ident)
+        .filter(|w| QUALIFIERS.contains(w))
+    {
         let index = range.start + k;
         match word {
             "attribute" => storage = Some((Storage::Attribute, index)),
@@ -225,15 +246,20 @@ fn classify(
         if let Some(def) = defines_struct {
             globals.structs.insert(def.name.clone(), def);
         }
-        return Ok(item(ItemKind::Other { defines_struct: name }));
+        return Ok(item(ItemKind::Other {
+            defines_struct: name,
+        }));
     };
     let ty_tok = range.start + k;
     let ty = match toks.get(ty_tok).filter(|_| ty_tok < range.end) {
         Some(t) if t.is_ident("struct") => {
-            return Err(Diagnostic::error(file, "a struct defined inside a declaration is not supported by halfway's lowering")
-                .with_span(t.span.clone())
-                .with_label("define the struct first, then declare the variable")
-                .with_note("e.g. `struct Light { vec3 position; }; uniform Light light;`"))
+            return Err(Diagnostic::error(
+                file,
+                "a struct defined inside a declaration is not supported by halfway's lowering",
+            )
+            .with_span(t.span.clone())
+            .with_label("define the struct first, then declare the variable")
+            .with_note("e.g. `struct Light { vec3 position; }; uniform Light light;`"))
         }
         Some(t) if t.kind == Kind::Ident => t.text.clone(),
         Some(t) => return Err(expected(file, t, "a type name")),
@@ -241,9 +267,12 @@ fn classify(
     };
     let mut j = ty_tok + 1;
     if toks.get(j).is_some_and(|t| t.is(Punct::LeftBracket)) && j < range.end {
-        return Err(Diagnostic::error(file, "array types before the name (`float[4] x`) are not supported by halfway's lowering")
-            .with_span(toks[j].span.clone())
-            .with_label("write the size after the name: `float x[4]`"));
+        return Err(Diagnostic::error(
+            file,
+            "array types before the name (`float[4] x`) are not supported by halfway's lowering",
+        )
+        .with_span(toks[j].span.clone())
+        .with_label("write the size after the name: `float x[4]`"));
     }
     let mut declarators = Vec::new();
     loop {
@@ -269,8 +298,12 @@ fn classify(
             let mut depth = 0i32;
             while j < range.end {
                 match toks[j].kind {
-                    Kind::Punct(Punct::LeftParen | Punct::LeftBracket | Punct::LeftBrace) => depth += 1,
-                    Kind::Punct(Punct::RightParen | Punct::RightBracket | Punct::RightBrace) => depth -= 1,
+                    Kind::Punct(Punct::LeftParen | Punct::LeftBracket | Punct::LeftBrace) => {
+                        depth += 1
+                    }
+                    Kind::Punct(Punct::RightParen | Punct::RightBracket | Punct::RightBrace) => {
+                        depth -= 1
+                    }
                     Kind::Punct(Punct::Comma | Punct::Semicolon) if depth == 0 => break,
                     _ => {}
                 }
@@ -281,15 +314,24 @@ fn classify(
         match toks.get(j).filter(|_| j < range.end) {
             Some(t) if t.is(Punct::Comma) || t.is(Punct::Semicolon) => {
                 let last = t.is(Punct::Semicolon);
-                declarators.push(Declarator { name, name_tok, array, init, end_tok: j });
+                declarators.push(Declarator {
+                    name,
+                    name_tok,
+                    array,
+                    init,
+                    end_tok: j,
+                });
                 j += 1;
                 if last {
                     break;
                 }
             }
             Some(t) if t.is(Punct::LeftParen) => {
-                return Err(Diagnostic::error(file, "a function cannot be an attribute, varying or uniform")
-                    .with_span(toks[storage_tok].span.clone()))
+                return Err(Diagnostic::error(
+                    file,
+                    "a function cannot be an attribute, varying or uniform",
+                )
+                .with_span(toks[storage_tok].span.clone()))
             }
             Some(t) => return Err(expected(file, t, "`,` or `;`")),
             None => return Err(end(file, toks, range.end, "`;`")),
@@ -318,7 +360,11 @@ fn struct_def(
     if !toks.get(start).is_some_and(|t| t.is_ident("struct")) || start >= end_ {
         return Ok(None);
     }
-    let Some(name) = toks.get(start + 1).and_then(Tok::ident).filter(|_| start + 1 < end_) else {
+    let Some(name) = toks
+        .get(start + 1)
+        .and_then(Tok::ident)
+        .filter(|_| start + 1 < end_)
+    else {
         return Ok(None);
     };
     if !toks.get(start + 2).is_some_and(|t| t.is(Punct::LeftBrace)) {
@@ -327,7 +373,11 @@ fn struct_def(
     let mut members = Vec::new();
     let mut j = start + 3;
     loop {
-        while toks.get(j).and_then(Tok::ident).is_some_and(|w| precision_of(w).is_some()) {
+        while toks
+            .get(j)
+            .and_then(Tok::ident)
+            .is_some_and(|w| precision_of(w).is_some())
+        {
             j += 1;
         }
         match toks.get(j).filter(|_| j < end_) {
@@ -354,7 +404,11 @@ fn struct_def(
                 array = Some(array_len(file, toks, j + 1..close, consts)?);
                 j = close + 1;
             }
-            members.push(Member { ty: ty.clone(), name, array });
+            members.push(Member {
+                ty: ty.clone(),
+                name,
+                array,
+            });
             match toks.get(j).filter(|_| j < end_) {
                 Some(t) if t.is(Punct::Comma) => j += 1,
                 Some(t) if t.is(Punct::Semicolon) => {
@@ -366,12 +420,19 @@ fn struct_def(
             }
         }
     }
-    Ok(Some(StructDef { name: name.to_owned(), members, tokens: start..j + 1 }))
+    Ok(Some(StructDef {
+        name: name.to_owned(),
+        members,
+        tokens: start..j + 1,
+    }))
 }
 
 /// `const int NAME = 4;`, the one kind of constant legacy array sizes use besides literals.
 fn int_const(t: &[Tok]) -> Option<(String, u32)> {
-    let words: Vec<&Tok> = t.iter().filter(|t| t.ident().and_then(precision_of).is_none()).collect();
+    let words: Vec<&Tok> = t
+        .iter()
+        .filter(|t| t.ident().and_then(precision_of).is_none())
+        .collect();
     match words.as_slice() {
         [c, ty, name, eq, value, semi]
             if c.is_ident("const")
@@ -387,7 +448,12 @@ fn int_const(t: &[Tok]) -> Option<(String, u32)> {
     }
 }
 
-fn array_len(file: &str, toks: &[Tok], range: Range<usize>, consts: &BTreeMap<String, u32>) -> Result<u32, Diagnostic> {
+fn array_len(
+    file: &str,
+    toks: &[Tok],
+    range: Range<usize>,
+    consts: &BTreeMap<String, u32>,
+) -> Result<u32, Diagnostic> {
     let t = &toks[range.clone()];
     let value = match t {
         [n] if n.kind == Kind::Int => n.text.trim_end_matches(['u', 'U']).parse::<u32>().ok(),
@@ -396,13 +462,18 @@ fn array_len(file: &str, toks: &[Tok], range: Range<usize>, consts: &BTreeMap<St
     };
     let span = match (t.first(), t.last()) {
         (Some(a), Some(b)) => a.span.start..b.span.end.max(a.span.start),
-        _ => toks.get(range.start.saturating_sub(1)).map_or(0..0, |t| t.span.clone()),
+        _ => toks
+            .get(range.start.saturating_sub(1))
+            .map_or(0..0, |t| t.span.clone()),
     };
     match value {
         Some(n) if n > 0 && n <= 1 << 16 => Ok(n),
-        _ => Err(Diagnostic::error(file, "array size must be a positive integer literal or `const int`")
-            .with_span(span)
-            .with_label("halfway's lowering cannot evaluate this size")),
+        _ => Err(Diagnostic::error(
+            file,
+            "array size must be a positive integer literal or `const int`",
+        )
+        .with_span(span)
+        .with_label("halfway's lowering cannot evaluate this size")),
     }
 }
 
@@ -416,7 +487,10 @@ fn end(file: &str, toks: &[Tok], at: usize, what: &str) -> Diagnostic {
     let span = toks
         .get(at.saturating_sub(1))
         .map_or(0..0, |t| t.span.end..t.span.end);
-    Diagnostic::error(file, format!("expected {what}, found the end of the declaration"))
-        .with_span(span)
-        .with_label(format!("expected {what}"))
+    Diagnostic::error(
+        file,
+        format!("expected {what}, found the end of the declaration"),
+    )
+    .with_span(span)
+    .with_label(format!("expected {what}"))
 }

@@ -17,7 +17,9 @@ impl Map {
     /// touches only generated text with no origin, the nearest piece before it.
     pub fn original_span(&self, lowered: Range<usize>) -> Option<Range<usize>> {
         let end = lowered.end.max(lowered.start + 1);
-        let first = self.entries.partition_point(|(out, _)| out.end <= lowered.start);
+        let first = self
+            .entries
+            .partition_point(|(out, _)| out.end <= lowered.start);
         let mut union: Option<Range<usize>> = None;
         for (out, orig) in &self.entries[first..] {
             if out.start >= end {
@@ -47,7 +49,14 @@ pub struct Out<'a> {
 
 impl<'a> Out<'a> {
     pub fn new(original: &'a str, lines: &'a Lines) -> Self {
-        Out { original, lines, text: String::new(), map: Map::default(), last_line: None, last_end: None }
+        Out {
+            original,
+            lines,
+            text: String::new(),
+            map: Map::default(),
+            last_line: None,
+            last_end: None,
+        }
     }
 
     /// Writes generated text that stands for `origin` (or for nothing).
@@ -99,14 +108,19 @@ impl<'a> Out<'a> {
                 self.newline();
             }
             self.last_line = Some(tok.line);
-            self.text.push_str(self.lines.indent(self.original, tok.line));
+            self.text
+                .push_str(self.lines.indent(self.original, tok.line));
             return;
         }
         if self.text.ends_with(['\n', ' ', '\t']) || self.text.is_empty() {
             return;
         }
         let space = match self.last_end.filter(|_| tok.direct) {
-            Some(end) if end <= tok.span.start && self.original.is_char_boundary(tok.span.start) && self.original.is_char_boundary(end) => {
+            Some(end)
+                if end <= tok.span.start
+                    && self.original.is_char_boundary(tok.span.start)
+                    && self.original.is_char_boundary(end) =>
+            {
                 end < tok.span.start || glued(&self.text, text)
             }
             _ => default_space(&self.text, text),
@@ -116,10 +130,10 @@ impl<'a> Out<'a> {
         }
     }
 
-    /// Forgets the last token's line so that the next one starts a new line.
+    /// Ends the line before generated lines (the next token then starts a line of its own,
+    /// after a blank one where the original had one).
     pub fn break_line(&mut self) {
         self.newline();
-        self.last_line = None;
     }
 }
 
@@ -129,7 +143,10 @@ fn glued(before: &str, next: &str) -> bool {
         return false;
     };
     let word = |c: char| c.is_alphanumeric() || c == '_';
-    let last_word = before.rsplit(|c: char| !(word(c) || c == '.')).next().unwrap_or("");
+    let last_word = before
+        .rsplit(|c: char| !(word(c) || c == '.'))
+        .next()
+        .unwrap_or("");
     let number = last_word.starts_with(|c: char| c.is_ascii_digit());
     (word(a) && word(b))
         || (number && b == '.')

@@ -23,7 +23,13 @@ pub struct Builtin {
 }
 
 pub fn builtin(ty: &str) -> Option<Builtin> {
-    let b = |kind, columns, rows| Some(Builtin { kind, columns, rows });
+    let b = |kind, columns, rows| {
+        Some(Builtin {
+            kind,
+            columns,
+            rows,
+        })
+    };
     match ty {
         "float" => b('f', 1, 1),
         "int" => b('i', 1, 1),
@@ -75,7 +81,11 @@ pub fn std140(ty: &str, structs: &BTreeMap<String, StructDef>) -> Result<(u32, u
     std140_depth(ty, structs, 0)
 }
 
-fn std140_depth(ty: &str, structs: &BTreeMap<String, StructDef>, depth: u32) -> Result<(u32, u32), String> {
+fn std140_depth(
+    ty: &str,
+    structs: &BTreeMap<String, StructDef>,
+    depth: u32,
+) -> Result<(u32, u32), String> {
     if let Some(b) = builtin(ty) {
         let vector = |rows: u32| match rows {
             1 => (4, 4),
@@ -90,7 +100,9 @@ fn std140_depth(ty: &str, structs: &BTreeMap<String, StructDef>, depth: u32) -> 
             (16, 16 * b.columns)
         });
     }
-    let def = structs.get(ty).ok_or_else(|| format!("unknown type `{ty}`"))?;
+    let def = structs
+        .get(ty)
+        .ok_or_else(|| format!("unknown type `{ty}`"))?;
     if depth > 16 {
         return Err(format!("struct `{ty}` nests too deeply"));
     }
@@ -104,7 +116,11 @@ fn std140_depth(ty: &str, structs: &BTreeMap<String, StructDef>, depth: u32) -> 
     Ok((align, round_up(offset, align)))
 }
 
-fn member_std140(m: &Member, structs: &BTreeMap<String, StructDef>, depth: u32) -> Result<(u32, u32), String> {
+fn member_std140(
+    m: &Member,
+    structs: &BTreeMap<String, StructDef>,
+    depth: u32,
+) -> Result<(u32, u32), String> {
     let (align, size) = std140_depth(&m.ty, structs, depth)?;
     Ok(match m.array {
         Some(n) => {
@@ -134,7 +150,10 @@ pub struct BlockEntry {
 
 /// Lays out the block: the interface members (flattened, struct members as `s.m`) and the
 /// block's size.
-pub fn block(entries: &[BlockEntry], structs: &BTreeMap<String, StructDef>) -> Result<(Vec<UniformMember>, u32), String> {
+pub fn block(
+    entries: &[BlockEntry],
+    structs: &BTreeMap<String, StructDef>,
+) -> Result<(Vec<UniformMember>, u32), String> {
     let mut members = Vec::new();
     let mut offset = 0;
     for e in entries {
@@ -154,7 +173,13 @@ pub fn block(entries: &[BlockEntry], structs: &BTreeMap<String, StructDef>) -> R
                     Some(_) => format!("{}[{i}]", e.name),
                     None => e.name.clone(),
                 };
-                flatten_struct(&prefix, &e.ty, offset + i * stride.unwrap_or(0), structs, &mut members)?;
+                flatten_struct(
+                    &prefix,
+                    &e.ty,
+                    offset + i * stride.unwrap_or(0),
+                    structs,
+                    &mut members,
+                )?;
             }
         } else {
             members.push(UniformMember {
@@ -181,7 +206,9 @@ fn flatten_struct(
     structs: &BTreeMap<String, StructDef>,
     out: &mut Vec<UniformMember>,
 ) -> Result<(), String> {
-    let def = structs.get(ty).ok_or_else(|| format!("unknown type `{ty}`"))?;
+    let def = structs
+        .get(ty)
+        .ok_or_else(|| format!("unknown type `{ty}`"))?;
     let mut offset = 0;
     for m in &def.members {
         let (align, size) = std140(&m.ty, structs)?;
@@ -200,7 +227,13 @@ fn flatten_struct(
                     Some(_) => format!("{name}[{i}]"),
                     None => name.clone(),
                 };
-                flatten_struct(&inner, &m.ty, base + offset + i * stride.unwrap_or(0), structs, out)?;
+                flatten_struct(
+                    &inner,
+                    &m.ty,
+                    base + offset + i * stride.unwrap_or(0),
+                    structs,
+                    out,
+                )?;
             }
         } else {
             out.push(UniformMember {
@@ -220,12 +253,97 @@ fn flatten_struct(
     Ok(())
 }
 
+/// (alignment, size) as naga's GLSL reader lays `ty` out in a std140 block: like std140, but
+/// a struct aligns only to its largest member and rounds its size only to that.
+fn naga_std140(
+    ty: &str,
+    structs: &BTreeMap<String, StructDef>,
+    depth: u32,
+) -> Result<(u32, u32), String> {
+    let Some(def) = structs.get(ty) else {
+        return std140_depth(ty, structs, depth);
+    };
+    if depth > 16 {
+        return Err(format!("struct `{ty}` nests too deeply"));
+    }
+    let mut offset = 0;
+    let mut align = 1;
+    for m in &def.members {
+        let (a, size) = naga_std140(&m.ty, structs, depth + 1)?;
+        let (a, size) = match m.array {
+            Some(n) => {
+                let (a, stride) = array(a, size);
+                (a, stride * n)
+            }
+            None => (a, size),
+        };
+        align = align.max(a);
+        offset = round_up(offset, a) + size;
+    }
+    Ok((align, round_up(offset, align)))
+}
+
+/// Checks that naga lays out the members of struct `ty` (and of the structs inside it) at
+/// their std140 offsets; padding can fix the block's own members but not a struct's.
+fn check_struct(ty: &str, structs: &BTreeMap<String, StructDef>, depth: u32) -> Result<(), String> {
+    let Some(def) = structs.get(ty) else {
+        return Ok(());
+    };
+    if depth > 16 {
+        return Err(format!("struct `{ty}` nests too deeply"));
+    }
+    let (mut ours, mut naga) = (0, 0);
+    for m in &def.members {
+        let (a, size) = std140_depth(&m.ty, structs, depth + 1)?;
+        let (na, nsize) = naga_std140(&m.ty, structs, depth + 1)?;
+        let ((a, size), (na, nsize)) = match m.array {
+            Some(n) => {
+                let ((a, s), (na, ns)) = (array(a, size), array(na, nsize));
+                ((a, s * n), (na, ns * n))
+            }
+            None => ((a, size), (na, nsize)),
+        };
+        ours = round_up(ours, a);
+        naga = round_up(naga, na);
+        if ours != naga || size != nsize {
+            return Err(format!(
+                "member `{}` of struct `{ty}` would not be at its std140 offset in naga; halfway's lowering does not support this uniform struct layout",
+                m.name
+            ));
+        }
+        check_struct(&m.ty, structs, depth + 1)?;
+        ours += size;
+        naga += nsize;
+    }
+    Ok(())
+}
+
+/// Checks that naga lays out every struct the block holds as std140 does. (A struct entry
+/// itself is stored as a one-element array, which naga aligns and strides to 16 like std140;
+/// the members of a struct cannot be fixed that way.)
+pub fn check_naga_layout(
+    entries: &[BlockEntry],
+    structs: &BTreeMap<String, StructDef>,
+) -> Result<(), String> {
+    for e in entries {
+        check_struct(&e.ty, structs, 0)?;
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn entry(name: &str, ty: &str, array: Option<u32>) -> BlockEntry {
-        BlockEntry { name: name.into(), ty: ty.into(), array, precision: None, default: None, note: None }
+        BlockEntry {
+            name: name.into(),
+            ty: ty.into(),
+            array,
+            precision: None,
+            default: None,
+            note: None,
+        }
     }
 
     #[test]

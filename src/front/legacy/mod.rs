@@ -29,7 +29,7 @@ use pp_rs::token::Punct;
 use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::guard;
 use crate::interface::{
-    Attribute, FragmentOutput, InterfaceMap, Precision, SamplerBinding, UniformBlock, UniformMember, Varying,
+    Attribute, FragmentOutput, InterfaceMap, SamplerBinding, UniformBlock, UniformMember, Varying,
 };
 use crate::source::Stage;
 
@@ -38,8 +38,6 @@ use layout::BlockEntry;
 use names::Namer;
 use rewrite::{Rewriter, SplitSampler, Wrap};
 use tokens::{Dialect, Kind, Preprocessed, Tok};
-
-pub use tokens::Dialect as LegacyDialect;
 
 /// Name of the uniform block the loose uniforms are gathered into.
 pub const BLOCK_NAME: &str = "halfway_Uniforms";
@@ -70,7 +68,12 @@ impl SourceMap {
 }
 
 /// Lowers one legacy shader of one stage. `file` names the source in diagnostics.
-pub fn lower(file: &str, text: &str, stage: Stage, defines: &[(String, String)]) -> Result<Lowered, Diagnostics> {
+pub fn lower(
+    file: &str,
+    text: &str,
+    stage: Stage,
+    defines: &[(String, String)],
+) -> Result<Lowered, Diagnostics> {
     let analysis = analyze(file, text, stage, defines)?;
     let program = Program::build(&[&analysis])?;
     emit_stage(&analysis, 0, &program)
@@ -110,7 +113,12 @@ struct Analysis<'t> {
     frag_coord: bool,
 }
 
-fn analyze<'t>(file: &'t str, text: &'t str, stage: Stage, defines: &[(String, String)]) -> Result<Analysis<'t>, Diagnostics> {
+fn analyze<'t>(
+    file: &'t str,
+    text: &'t str,
+    stage: Stage,
+    defines: &[(String, String)],
+) -> Result<Analysis<'t>, Diagnostics> {
     guard::check_nesting(file, text)?;
     if stage == Stage::Compute {
         return Err(Diagnostic::error(file, "legacy GLSL has no compute stage")
@@ -118,7 +126,9 @@ fn analyze<'t>(file: &'t str, text: &'t str, stage: Stage, defines: &[(String, S
             .into());
     }
     let defines = defines.to_vec();
-    let pre = guard::isolate(file, "the GLSL preprocessor (pp-rs)", move || tokens::preprocess(file, text, &defines))??;
+    let pre = guard::isolate(file, "the GLSL preprocessor (pp-rs)", move || {
+        tokens::preprocess(file, text, &defines)
+    })??;
     let globals = decl::globals(file, &pre.tokens)?;
     let mut a = Analysis {
         file,
@@ -138,7 +148,9 @@ fn analyze<'t>(file: &'t str, text: &'t str, stage: Stage, defines: &[(String, S
     if !has_main {
         let diag = Diagnostic::error(file, "the shader has no `main` function");
         return Err(match toks.last() {
-            Some(t) => diag.with_span(t.span.end..t.span.end).with_label("expected `void main() { ... }`"),
+            Some(t) => diag
+                .with_span(t.span.end..t.span.end)
+                .with_label("expected `void main() { ... }`"),
             None => diag.with_note("the file has no code (after preprocessing)"),
         }
         .into());
@@ -166,9 +178,15 @@ fn scan_outputs(a: &mut Analysis<'_>) -> Result<(), Diagnostic> {
                 first_data.get_or_insert(t.span.clone());
                 let index = match (toks.get(i + 1), toks.get(i + 2), toks.get(i + 3)) {
                     (Some(open), Some(n), Some(close))
-                        if open.is(Punct::LeftBracket) && n.kind == Kind::Int && close.is(Punct::RightBracket) =>
+                        if open.is(Punct::LeftBracket)
+                            && n.kind == Kind::Int
+                            && close.is(Punct::RightBracket) =>
                     {
-                        n.text.trim_end_matches(['u', 'U']).parse::<u32>().ok().filter(|&n| n < 8)
+                        n.text
+                            .trim_end_matches(['u', 'U'])
+                            .parse::<u32>()
+                            .ok()
+                            .filter(|&n| n < 8)
                     }
                     _ => None,
                 };
@@ -179,7 +197,8 @@ fn scan_outputs(a: &mut Analysis<'_>) -> Result<(), Diagnostic> {
                     None => {
                         let span = match toks.get(i + 1) {
                             Some(open) if open.is(Punct::LeftBracket) => {
-                                let close = (i + 2..toks.len()).find(|&k| toks[k].is(Punct::RightBracket));
+                                let close =
+                                    (i + 2..toks.len()).find(|&k| toks[k].is(Punct::RightBracket));
                                 let last = close.map_or(open.span.end, |k| toks[k].span.end);
                                 open.span.start..last
                             }
@@ -196,9 +215,12 @@ fn scan_outputs(a: &mut Analysis<'_>) -> Result<(), Diagnostic> {
         }
     }
     if let (Some(_), Some(data)) = (first_color, first_data) {
-        return Err(Diagnostic::error(a.file, "a shader may write `gl_FragColor` or `gl_FragData`, not both")
-            .with_span(data)
-            .with_label("`gl_FragData` here, `gl_FragColor` elsewhere"));
+        return Err(Diagnostic::error(
+            a.file,
+            "a shader may write `gl_FragColor` or `gl_FragData`, not both",
+        )
+        .with_span(data)
+        .with_label("`gl_FragData` here, `gl_FragColor` elsewhere"));
     }
     Ok(())
 }
@@ -232,12 +254,16 @@ struct Program {
 
 fn stage_err(a: &Analysis<'_>, tok: usize, message: impl Into<String>, label: &str) -> Diagnostic {
     let span = a.pre.tokens.get(tok).map_or(0..0, |t| t.span.clone());
-    Diagnostic::error(a.file, message).with_span(span).with_label(label)
+    Diagnostic::error(a.file, message)
+        .with_span(span)
+        .with_label(label)
 }
 
 impl Program {
     fn build(stages: &[&Analysis<'_>]) -> Result<Program, Diagnostics> {
-        let idents = stages.iter().flat_map(|a| a.pre.tokens.iter().filter_map(Tok::ident));
+        let idents = stages
+            .iter()
+            .flat_map(|a| a.pre.tokens.iter().filter_map(Tok::ident));
         let dialects: Vec<Dialect> = stages.iter().map(|a| a.pre.dialect).collect();
         let mut namer = Namer::new(idents, &dialects);
         let mut structs: BTreeMap<String, (StructDef, usize)> = BTreeMap::new();
@@ -245,7 +271,13 @@ impl Program {
             for (name, def) in &a.globals.structs {
                 match structs.get(name) {
                     Some((other, _)) if other.members != def.members => {
-                        return Err(stage_err(a, def.tokens.start, format!("struct `{name}` differs between the two stages"), "defined differently in the other stage").into())
+                        return Err(stage_err(
+                            a,
+                            def.tokens.start,
+                            format!("struct `{name}` differs between the two stages"),
+                            "defined differently in the other stage",
+                        )
+                        .into())
                     }
                     Some(_) => {}
                     None => {
@@ -254,21 +286,35 @@ impl Program {
                 }
             }
         }
-        let plain_structs: BTreeMap<String, StructDef> = structs.iter().map(|(k, (d, _))| (k.clone(), d.clone())).collect();
+        let plain_structs: BTreeMap<String, StructDef> = structs
+            .iter()
+            .map(|(k, (d, _))| (k.clone(), d.clone()))
+            .collect();
 
         let mut varyings: BTreeMap<String, (String, Option<u32>)> = BTreeMap::new();
         let mut entries: Vec<(BlockEntry, Option<Origin>)> = Vec::new();
         let mut sampler_order: Vec<(String, String)> = Vec::new();
         for (si, a) in stages.iter().enumerate() {
             for item in &a.globals.items {
-                let ItemKind::Interface(d) = &item.kind else { continue };
+                let ItemKind::Interface(d) = &item.kind else {
+                    continue;
+                };
                 check_decl(a, d)?;
                 for dec in &d.declarators {
                     match d.storage {
                         Storage::Attribute => {}
                         Storage::Varying => match varyings.get(&dec.name) {
                             Some((ty, array)) if *ty != d.ty || *array != dec.array => {
-                                return Err(stage_err(a, dec.name_tok, format!("varying `{}` has different types in the two stages", dec.name), "type differs from the other stage").into())
+                                return Err(stage_err(
+                                    a,
+                                    dec.name_tok,
+                                    format!(
+                                        "varying `{}` has different types in the two stages",
+                                        dec.name
+                                    ),
+                                    "type differs from the other stage",
+                                )
+                                .into())
                             }
                             Some(_) => {}
                             None => {
@@ -278,7 +324,16 @@ impl Program {
                         Storage::Uniform if layout::sampler(&d.ty).is_some() => {
                             match sampler_order.iter().find(|(n, _)| *n == dec.name) {
                                 Some((_, ty)) if *ty != d.ty => {
-                                    return Err(stage_err(a, dec.name_tok, format!("sampler `{}` has different types in the two stages", dec.name), "type differs").into())
+                                    return Err(stage_err(
+                                        a,
+                                        dec.name_tok,
+                                        format!(
+                                            "sampler `{}` has different types in the two stages",
+                                            dec.name
+                                        ),
+                                        "type differs",
+                                    )
+                                    .into())
                                 }
                                 Some(_) => {}
                                 None => sampler_order.push((dec.name.clone(), d.ty.clone())),
@@ -291,7 +346,16 @@ impl Program {
                             };
                             match entries.iter().find(|(e, _)| e.name == dec.name) {
                                 Some((e, _)) if e.ty != d.ty || e.array != dec.array => {
-                                    return Err(stage_err(a, dec.name_tok, format!("uniform `{}` has different types in the two stages", dec.name), "type differs from the other stage").into())
+                                    return Err(stage_err(
+                                        a,
+                                        dec.name_tok,
+                                        format!(
+                                            "uniform `{}` has different types in the two stages",
+                                            dec.name
+                                        ),
+                                        "type differs from the other stage",
+                                    )
+                                    .into())
                                 }
                                 Some(_) => {}
                                 None => entries.push((
@@ -311,7 +375,10 @@ impl Program {
                 }
             }
         }
-        if stages.iter().any(|a| a.stage == Stage::Fragment && a.frag_coord) {
+        if stages
+            .iter()
+            .any(|a| a.stage == Stage::Fragment && a.frag_coord)
+        {
             entries.push((
                 BlockEntry {
                     name: VIEWPORT_HEIGHT.to_owned(),
@@ -331,7 +398,14 @@ impl Program {
         for (name, (ty, array)) in varyings {
             let per = layout::locations(&ty).unwrap_or(1);
             let count = per * array.unwrap_or(1);
-            slots.insert(name, VaryingSlot { ty, array, location: next });
+            slots.insert(
+                name,
+                VaryingSlot {
+                    ty,
+                    array,
+                    location: next,
+                },
+            );
             next += count;
         }
 
@@ -339,15 +413,32 @@ impl Program {
         let mut wraps = BTreeMap::new();
         for (e, origin) in &entries {
             let wrap = match layout::builtin(&e.ty) {
-                Some(b) if b.kind == 'b' => Some(if b.rows == 1 { Wrap::Bool } else { Wrap::BVec(b.rows) }),
+                Some(b) if b.kind == 'b' => Some(if b.rows == 1 {
+                    Wrap::Bool
+                } else {
+                    Wrap::BVec(b.rows)
+                }),
                 Some(b) if b.columns > 1 && b.rows == 2 => Some(Wrap::Mat2Rows(b.columns)),
                 _ => None,
             };
+            // naga aligns a struct only to its largest member; as an array element it aligns
+            // it to 16, as std140 does.
+            let wrap = wrap
+                .or((plain_structs.contains_key(&e.ty) && e.array.is_none())
+                    .then_some(Wrap::Index0));
             if let Some(wrap) = wrap {
                 if e.array.is_some() && matches!(wrap, Wrap::Mat2Rows(_)) {
-                    let message = format!("arrays of `{}` uniforms are not supported by halfway's lowering", e.ty);
+                    let message = format!(
+                        "arrays of `{}` uniforms are not supported by halfway's lowering",
+                        e.ty
+                    );
                     return Err(match origin {
-                        Some((si, ty_tok, _)) => stage_err(stages[*si], *ty_tok, message, "naga lays out no two-row matrices in std140"),
+                        Some((si, ty_tok, _)) => stage_err(
+                            stages[*si],
+                            *ty_tok,
+                            message,
+                            "naga lays out no two-row matrices in std140",
+                        ),
                         None => Diagnostic::error(stages[0].file, message),
                     }
                     .into());
@@ -359,7 +450,9 @@ impl Program {
         for (e, origin) in &entries {
             if let Err(message) = check_block_type(&e.ty, &plain_structs, 0) {
                 return Err(match origin {
-                    Some((si, ty_tok, _)) => stage_err(stages[*si], *ty_tok, message, "not supported in a uniform"),
+                    Some((si, ty_tok, _)) => {
+                        stage_err(stages[*si], *ty_tok, message, "not supported in a uniform")
+                    }
                     None => Diagnostic::error(stages[0].file, message),
                 }
                 .into());
@@ -369,6 +462,9 @@ impl Program {
             Ok(ok) => ok,
             Err(message) => return Err(Diagnostic::error(stages[0].file, message).into()),
         };
+        if let Err(message) = layout::check_naga_layout(&block_entries, &plain_structs) {
+            return Err(Diagnostic::error(stages[0].file, message).into());
+        }
         let mut block_structs = Vec::new();
         for e in &block_entries {
             collect_structs(&e.ty, &structs, &mut block_structs, 0);
@@ -377,7 +473,9 @@ impl Program {
         let mut samplers = BTreeMap::new();
         let mut bindings = BTreeMap::new();
         for (i, (name, ty)) in sampler_order.iter().enumerate() {
-            let Some((texture_ty, dim)) = layout::sampler(ty) else { continue };
+            let Some((texture_ty, dim)) = layout::sampler(ty) else {
+                continue;
+            };
             let base = namer.get(name).to_owned();
             let texture = namer.claim(&format!("{base}_texture"));
             let sampler = namer.claim(&format!("{base}_sampler"));
@@ -395,7 +493,15 @@ impl Program {
                 },
             );
             let _ = texture_ty;
-            samplers.insert(name.clone(), SplitSampler { ty: ty.clone(), dim, texture, sampler });
+            samplers.insert(
+                name.clone(),
+                SplitSampler {
+                    ty: ty.clone(),
+                    dim,
+                    texture,
+                    sampler,
+                },
+            );
         }
         Ok(Program {
             namer,
@@ -414,7 +520,11 @@ impl Program {
 
 /// Struct members the block cannot hold as declared (its bool and mat2 rewrites work on
 /// whole uniforms only).
-fn check_block_type(ty: &str, structs: &BTreeMap<String, StructDef>, depth: u32) -> Result<(), String> {
+fn check_block_type(
+    ty: &str,
+    structs: &BTreeMap<String, StructDef>,
+    depth: u32,
+) -> Result<(), String> {
     if let Some(def) = structs.get(ty) {
         if depth > 16 {
             return Err(format!("struct `{ty}` nests too deeply"));
@@ -442,8 +552,15 @@ fn check_block_type(ty: &str, structs: &BTreeMap<String, StructDef>, depth: u32)
     }
 }
 
-fn collect_structs(ty: &str, structs: &BTreeMap<String, (StructDef, usize)>, out: &mut Vec<(String, usize)>, depth: u32) {
-    let Some((def, si)) = structs.get(ty) else { return };
+fn collect_structs(
+    ty: &str,
+    structs: &BTreeMap<String, (StructDef, usize)>,
+    out: &mut Vec<(String, usize)>,
+    depth: u32,
+) {
+    let Some((def, si)) = structs.get(ty) else {
+        return;
+    };
     if depth > 16 || out.iter().any(|(n, _)| n == ty) {
         return;
     }
@@ -458,24 +575,42 @@ fn check_decl(a: &Analysis<'_>, d: &InterfaceDecl) -> Result<(), Diagnostic> {
     let storage_word = &a.pre.tokens[d.storage_tok].text;
     match d.storage {
         Storage::Attribute if a.stage != Stage::Vertex => {
-            return Err(stage_err(a, d.storage_tok, "`attribute` is only allowed in the vertex stage", "not in a fragment shader"))
+            return Err(stage_err(
+                a,
+                d.storage_tok,
+                "`attribute` is only allowed in the vertex stage",
+                "not in a fragment shader",
+            ))
         }
         Storage::Attribute | Storage::Varying => {
             if layout::locations(&d.ty).is_none() {
                 return Err(stage_err(
                     a,
                     d.ty_tok,
-                    format!("{storage_word} type must be float, a vector or a matrix, not `{}`", d.ty),
+                    format!(
+                        "{storage_word} type must be float, a vector or a matrix, not `{}`",
+                        d.ty
+                    ),
                     "not allowed here",
                 ));
             }
             for dec in &d.declarators {
                 if let Some(init) = &dec.init {
                     let tok = init.start.saturating_sub(1);
-                    return Err(stage_err(a, tok, format!("{storage_word}s cannot have initializers"), "initializer"));
+                    return Err(stage_err(
+                        a,
+                        tok,
+                        format!("{storage_word}s cannot have initializers"),
+                        "initializer",
+                    ));
                 }
                 if d.storage == Storage::Attribute && dec.array.is_some() {
-                    return Err(stage_err(a, dec.name_tok, "attributes cannot be arrays", "array"));
+                    return Err(stage_err(
+                        a,
+                        dec.name_tok,
+                        "attributes cannot be arrays",
+                        "array",
+                    ));
                 }
             }
         }
@@ -483,33 +618,67 @@ fn check_decl(a: &Analysis<'_>, d: &InterfaceDecl) -> Result<(), Diagnostic> {
             if layout::sampler(&d.ty).is_some() {
                 for dec in &d.declarators {
                     if dec.array.is_some() {
-                        return Err(stage_err(a, dec.name_tok, "arrays of samplers are not supported by halfway's lowering", "sampler array"));
+                        return Err(stage_err(
+                            a,
+                            dec.name_tok,
+                            "arrays of samplers are not supported by halfway's lowering",
+                            "sampler array",
+                        ));
                     }
                     if dec.init.is_some() {
-                        return Err(stage_err(a, dec.name_tok, "samplers cannot have initializers", "initializer"));
+                        return Err(stage_err(
+                            a,
+                            dec.name_tok,
+                            "samplers cannot have initializers",
+                            "initializer",
+                        ));
                     }
                 }
             } else if SAMPLER_LIKE.contains(&d.ty.as_str()) {
-                return Err(stage_err(a, d.ty_tok, format!("`{}` uniforms are not supported by halfway's lowering", d.ty), "unsupported sampler type"));
+                return Err(stage_err(
+                    a,
+                    d.ty_tok,
+                    format!(
+                        "`{}` uniforms are not supported by halfway's lowering",
+                        d.ty
+                    ),
+                    "unsupported sampler type",
+                ));
             }
         }
     }
     Ok(())
 }
 
-const SAMPLER_LIKE: &[&str] = &["sampler1DShadow", "sampler2DShadow", "sampler2DRect", "sampler2DRectShadow", "samplerExternalOES"];
+const SAMPLER_LIKE: &[&str] = &[
+    "sampler1DShadow",
+    "sampler2DShadow",
+    "sampler2DRect",
+    "sampler2DRectShadow",
+    "samplerExternalOES",
+];
 
 /// The value of a GLSL 1.20 uniform initializer, if it is made of literals.
-fn uniform_default(a: &Analysis<'_>, d: &InterfaceDecl, init: Range<usize>) -> Result<Vec<f64>, Diagnostic> {
+fn uniform_default(
+    a: &Analysis<'_>,
+    d: &InterfaceDecl,
+    init: Range<usize>,
+) -> Result<Vec<f64>, Diagnostic> {
     let toks = &a.pre.tokens[init.clone()];
     let span = match (toks.first(), toks.last()) {
         (Some(f), Some(l)) => f.span.start..l.span.end.max(f.span.start),
-        _ => a.pre.tokens.get(init.start.saturating_sub(1)).map_or(0..0, |t| t.span.clone()),
+        _ => a
+            .pre
+            .tokens
+            .get(init.start.saturating_sub(1))
+            .map_or(0..0, |t| t.span.clone()),
     };
     if a.pre.dialect != Dialect::Desktop120 {
-        return Err(Diagnostic::error(a.file, "uniform initializers need GLSL 1.20")
-            .with_span(span)
-            .with_label("not allowed in GLSL ES 1.00 / GLSL 1.10"));
+        return Err(
+            Diagnostic::error(a.file, "uniform initializers need GLSL 1.20")
+                .with_span(span)
+                .with_label("not allowed in GLSL ES 1.00 / GLSL 1.10"),
+        );
     }
     let bad = || {
         Diagnostic::error(a.file, "halfway's lowering only reads uniform initializers made of literals")
@@ -526,7 +695,10 @@ fn uniform_default(a: &Analysis<'_>, d: &InterfaceDecl, init: Range<usize>) -> R
     }
     let mut values = Vec::new();
     let mut k = 0;
-    let inner = if toks.first().is_some_and(|t| t.text == d.ty) && toks.get(1).is_some_and(|t| t.is(Punct::LeftParen)) && toks.last().is_some_and(|t| t.is(Punct::RightParen)) {
+    let inner = if toks.first().is_some_and(|t| t.text == d.ty)
+        && toks.get(1).is_some_and(|t| t.is(Punct::LeftParen))
+        && toks.last().is_some_and(|t| t.is(Punct::RightParen))
+    {
         k = 2;
         &toks[..toks.len() - 1]
     } else {
@@ -540,7 +712,11 @@ fn uniform_default(a: &Analysis<'_>, d: &InterfaceDecl, init: Range<usize>) -> R
         }
         let t = inner.get(k).ok_or_else(bad)?;
         let v = match t.kind {
-            Kind::Int | Kind::Float => t.text.trim_end_matches(['u', 'U', 'f', 'F']).parse::<f64>().ok(),
+            Kind::Int | Kind::Float => t
+                .text
+                .trim_end_matches(['u', 'U', 'f', 'F'])
+                .parse::<f64>()
+                .ok(),
             Kind::Ident if t.text == "true" => Some(1.0),
             Kind::Ident if t.text == "false" => Some(0.0),
             _ => None,
@@ -558,7 +734,9 @@ fn uniform_default(a: &Analysis<'_>, d: &InterfaceDecl, init: Range<usize>) -> R
     if values.len() == 1 && components > 1 {
         let v = values[0];
         values = if b.columns > 1 {
-            (0..b.columns).flat_map(|c| (0..b.rows).map(move |r| if c == r { v } else { 0.0 })).collect()
+            (0..b.columns)
+                .flat_map(|c| (0..b.rows).map(move |r| if c == r { v } else { 0.0 }))
+                .collect()
         } else {
             vec![v; components as usize]
         };
@@ -597,11 +775,22 @@ fn emit_stage(a: &Analysis<'_>, si: usize, p: &Program) -> Result<Lowered, Diagn
     if a.stage == Stage::Fragment {
         if a.frag_color {
             out.gen("layout(location = 0) out vec4 halfway_FragColor;\n", None);
-            interface.outputs.push(FragmentOutput { name: "gl_FragColor".into(), location: 0, ty: "vec4".into() });
+            interface.outputs.push(FragmentOutput {
+                name: "gl_FragColor".into(),
+                location: 0,
+                ty: "vec4".into(),
+            });
         }
         for n in &a.frag_data {
-            out.gen(&format!("layout(location = {n}) out vec4 halfway_FragData{n};\n"), None);
-            interface.outputs.push(FragmentOutput { name: format!("gl_FragData[{n}]"), location: *n, ty: "vec4".into() });
+            out.gen(
+                &format!("layout(location = {n}) out vec4 halfway_FragData{n};\n"),
+                None,
+            );
+            interface.outputs.push(FragmentOutput {
+                name: format!("gl_FragData[{n}]"),
+                location: *n,
+                ty: "vec4".into(),
+            });
         }
     }
 
@@ -613,19 +802,37 @@ fn emit_stage(a: &Analysis<'_>, si: usize, p: &Program) -> Result<Lowered, Diagn
     });
     let mut struct_positions = Vec::new();
     for (name, _) in &p.block_structs {
-        if let Some(pos) = items.iter().position(|it| matches!(&it.kind, ItemKind::Other { defines_struct: Some(n) } if n == name)) {
+        if let Some(pos) = items.iter().position(
+            |it| matches!(&it.kind, ItemKind::Other { defines_struct: Some(n) } if n == name),
+        ) {
             struct_positions.push(pos);
         }
     }
-    let block_at = first_uniform.into_iter().chain(struct_positions.iter().copied()).max();
+    let block_at = first_uniform
+        .into_iter()
+        .chain(struct_positions.iter().copied())
+        .max();
     let has_block = !p.entries.is_empty();
     if has_block && block_at.is_none() {
         emit_block(a, si, p, &mut out);
     }
 
-    let mut rw = Rewriter::new(a.file, a.stage, a.pre.dialect, toks, &p.namer, &p.samplers, &p.wraps);
+    let mut rw = Rewriter::new(
+        a.file,
+        a.stage,
+        a.pre.dialect,
+        toks,
+        &p.namer,
+        &p.samplers,
+        &p.wraps,
+    );
     let split_io = items.iter().any(|it| match &it.kind {
-        ItemKind::Interface(d) => d.storage != Storage::Uniform && d.declarators.iter().any(|dec| parts(&d.ty, dec.array).is_some()),
+        ItemKind::Interface(d) => {
+            d.storage != Storage::Uniform
+                && d.declarators
+                    .iter()
+                    .any(|dec| parts(&d.ty, dec.array).is_some())
+        }
         _ => false,
     });
     rw.wrap_main = a.stage == Stage::Vertex || split_io;
@@ -644,7 +851,15 @@ fn emit_stage(a: &Analysis<'_>, si: usize, p: &Program) -> Result<Lowered, Diagn
                 }
             }
             ItemKind::Interface(d) => {
-                declare(a, p, d, &mut out, &mut interface, &mut attribute_location, &mut copies);
+                declare(
+                    a,
+                    p,
+                    d,
+                    &mut out,
+                    &mut interface,
+                    &mut attribute_location,
+                    &mut copies,
+                );
             }
             ItemKind::Other { .. } => rw.rewrite(item.tokens.clone(), &mut out)?,
         }
@@ -667,7 +882,9 @@ fn emit_stage(a: &Analysis<'_>, si: usize, p: &Program) -> Result<Lowered, Diagn
             body.push_str(&format!("    {line}\n"));
         }
         if a.stage == Stage::Vertex {
-            body.push_str("    // GL clip space has z in [-w, w]; Vulkan's (and naga's) has z in [0, w].\n");
+            body.push_str(
+                "    // GL clip space has z in [-w, w]; Vulkan's (and naga's) has z in [0, w].\n",
+            );
             body.push_str("    gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;\n");
         }
         body.push_str("}\n");
@@ -713,14 +930,21 @@ fn emit_block(a: &Analysis<'_>, si: usize, p: &Program, out: &mut emit::Out<'_>)
             let mut text = format!("struct {} {{", p.namer.get(name));
             for m in &def.members {
                 let array = m.array.map(|n| format!("[{n}]")).unwrap_or_default();
-                text.push_str(&format!(" {} {}{array};", p.namer.get(&m.ty), p.namer.get(&m.name)));
+                text.push_str(&format!(
+                    " {} {}{array};",
+                    p.namer.get(&m.ty),
+                    p.namer.get(&m.name)
+                ));
             }
             text.push_str(" };\n");
             out.gen(&text, None);
         }
     }
     let anchor = |tok: usize| Some(a.pre.tokens[tok].span.clone());
-    out.gen(&format!("layout(std140, set = 0, binding = 0) uniform {BLOCK_NAME} {{\n"), None);
+    out.gen(
+        &format!("layout(std140, set = 0, binding = 0) uniform {BLOCK_NAME} {{\n"),
+        None,
+    );
     for (e, origin) in &p.entries {
         let (ty_span, name_span) = match origin {
             Some((s, ty_tok, name_tok)) if *s == si => (anchor(*ty_tok), anchor(*name_tok)),
@@ -731,6 +955,7 @@ fn emit_block(a: &Analysis<'_>, si: usize, p: &Program, out: &mut emit::Out<'_>)
             Some(Wrap::Bool) => ("int".to_owned(), e.array),
             Some(Wrap::BVec(n)) => (format!("ivec{n}"), e.array),
             Some(Wrap::Mat2Rows(c)) => ("vec2".to_owned(), Some(*c)),
+            Some(Wrap::Index0) => (p.namer.get(&e.ty).to_owned(), Some(1)),
             None => (p.namer.get(&e.ty).to_owned(), e.array),
         };
         out.gen("    ", None);
@@ -762,7 +987,11 @@ fn parts(ty: &str, array: Option<u32>) -> Option<Vec<(String, String)>> {
     if b.columns == 1 && array.is_none() {
         return None;
     }
-    let part = if b.columns > 1 { format!("vec{}", b.rows) } else { ty.to_owned() };
+    let part = if b.columns > 1 {
+        format!("vec{}", b.rows)
+    } else {
+        ty.to_owned()
+    };
     let mut v = Vec::new();
     for e in 0..array.unwrap_or(1) {
         for c in 0..b.columns {
@@ -814,7 +1043,10 @@ fn declare(
                 let io = format!("halfway_{name}_{k}");
                 let direction = if input { "in" } else { "out" };
                 out.gen(
-                    &format!(" layout(location = {}) {direction} {part} {io};", location + k as u32),
+                    &format!(
+                        " layout(location = {}) {direction} {part} {io};",
+                        location + k as u32
+                    ),
                     Some(storage.span.clone()),
                 );
                 if input {
@@ -842,11 +1074,20 @@ fn declare(
                 });
             }
             Storage::Varying => {
-                let Some(slot) = p.varyings.get(&dec.name) else { continue };
+                let Some(slot) = p.varyings.get(&dec.name) else {
+                    continue;
+                };
                 if parts(&d.ty, dec.array).is_none() {
-                    let direction = if a.stage == Stage::Vertex { "out" } else { "in" };
+                    let direction = if a.stage == Stage::Vertex {
+                        "out"
+                    } else {
+                        "in"
+                    };
                     let centroid = if d.centroid { "centroid " } else { "" };
-                    out.token(storage, &format!("layout(location = {}) {centroid}{direction}", slot.location));
+                    out.token(
+                        storage,
+                        &format!("layout(location = {}) {centroid}{direction}", slot.location),
+                    );
                     out.token(ty_tok, &ty);
                     out.token(name_tok, &name);
                     out.token(&toks[dec.end_tok], ";");
@@ -860,14 +1101,24 @@ fn declare(
                 let _ = slot.array;
             }
             Storage::Uniform => {
-                let Some(b) = p.bindings.get(&dec.name) else { continue };
-                let Some((texture_ty, _)) = layout::sampler(&d.ty) else { continue };
-                out.token(storage, &format!("layout(set = 0, binding = {}) uniform", b.texture_binding));
+                let Some(b) = p.bindings.get(&dec.name) else {
+                    continue;
+                };
+                let Some((texture_ty, _)) = layout::sampler(&d.ty) else {
+                    continue;
+                };
+                out.token(
+                    storage,
+                    &format!("layout(set = 0, binding = {}) uniform", b.texture_binding),
+                );
                 out.token(ty_tok, texture_ty);
                 out.token(name_tok, &b.texture_name);
                 out.gen(";", Some(name_tok.span.clone()));
                 out.gen(
-                    &format!(" layout(set = 0, binding = {}) uniform sampler ", b.sampler_binding),
+                    &format!(
+                        " layout(set = 0, binding = {}) uniform sampler ",
+                        b.sampler_binding
+                    ),
                     Some(storage.span.clone()),
                 );
                 out.gen(&b.sampler_name, Some(name_tok.span.clone()));
@@ -875,9 +1126,4 @@ fn declare(
             }
         }
     }
-}
-
-/// Precision of a declaration, for callers that only have the word.
-pub fn precision_word(word: &str) -> Option<Precision> {
-    decl::precision_of(word)
 }

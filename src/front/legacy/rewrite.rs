@@ -24,6 +24,8 @@ pub enum Wrap {
     /// `matCx2` stored as `vec2 x[C]` (naga cannot lay out two-row matrices in std140): read
     /// as `matCx2(x[0], ..)`.
     Mat2Rows(u32),
+    /// A struct stored as a one-element array (for its std140 alignment): read as `x[0]`.
+    Index0,
 }
 
 /// What a combined sampler uniform became.
@@ -77,28 +79,87 @@ fn lookup(name: &str) -> Option<(&'static str, &'static str)> {
 }
 
 const SAMPLER_TYPES: &[&str] = &[
-    "sampler1D", "sampler2D", "sampler3D", "samplerCube", "sampler1DShadow", "sampler2DShadow",
-    "sampler2DRect", "sampler2DRectShadow", "samplerExternalOES",
+    "sampler1D",
+    "sampler2D",
+    "sampler3D",
+    "samplerCube",
+    "sampler1DShadow",
+    "sampler2DShadow",
+    "sampler2DRect",
+    "sampler2DRectShadow",
+    "samplerExternalOES",
 ];
 
 /// Built-ins of GLSL 1.10's compatibility profile that halfway does not map.
 const COMPATIBILITY: &[&str] = &[
-    "gl_Vertex", "gl_Normal", "gl_Color", "gl_SecondaryColor", "gl_FogCoord", "gl_MultiTexCoord0",
-    "gl_MultiTexCoord1", "gl_MultiTexCoord2", "gl_MultiTexCoord3", "gl_MultiTexCoord4",
-    "gl_MultiTexCoord5", "gl_MultiTexCoord6", "gl_MultiTexCoord7", "gl_ModelViewMatrix",
-    "gl_ProjectionMatrix", "gl_ModelViewProjectionMatrix", "gl_TextureMatrix", "gl_NormalMatrix",
-    "gl_ModelViewMatrixInverse", "gl_ProjectionMatrixInverse", "gl_ModelViewProjectionMatrixInverse",
-    "gl_ModelViewMatrixTranspose", "gl_NormalScale", "gl_DepthRange", "gl_ClipPlane", "gl_Point",
-    "gl_FrontMaterial", "gl_BackMaterial", "gl_LightSource", "gl_LightModel", "gl_FrontLightModelProduct",
-    "gl_BackLightModelProduct", "gl_FrontLightProduct", "gl_BackLightProduct", "gl_TextureEnvColor",
-    "gl_EyePlaneS", "gl_EyePlaneT", "gl_EyePlaneR", "gl_EyePlaneQ", "gl_ObjectPlaneS",
-    "gl_ObjectPlaneT", "gl_ObjectPlaneR", "gl_ObjectPlaneQ", "gl_Fog", "gl_FrontColor",
-    "gl_BackColor", "gl_FrontSecondaryColor", "gl_BackSecondaryColor", "gl_TexCoord", "gl_FogFragCoord",
-    "gl_ClipVertex", "gl_SecondaryColor", "gl_MaxLights", "gl_MaxClipPlanes", "gl_MaxTextureUnits",
-    "gl_MaxTextureCoords", "gl_MaxVertexAttribs", "gl_MaxVertexUniformComponents", "gl_MaxVaryingFloats",
-    "gl_MaxVertexTextureImageUnits", "gl_MaxCombinedTextureImageUnits", "gl_MaxTextureImageUnits",
-    "gl_MaxFragmentUniformComponents", "gl_MaxDrawBuffers", "gl_MaxVertexUniformVectors",
-    "gl_MaxVaryingVectors", "gl_MaxFragmentUniformVectors", "gl_DepthRangeParameters",
+    "gl_Vertex",
+    "gl_Normal",
+    "gl_Color",
+    "gl_SecondaryColor",
+    "gl_FogCoord",
+    "gl_MultiTexCoord0",
+    "gl_MultiTexCoord1",
+    "gl_MultiTexCoord2",
+    "gl_MultiTexCoord3",
+    "gl_MultiTexCoord4",
+    "gl_MultiTexCoord5",
+    "gl_MultiTexCoord6",
+    "gl_MultiTexCoord7",
+    "gl_ModelViewMatrix",
+    "gl_ProjectionMatrix",
+    "gl_ModelViewProjectionMatrix",
+    "gl_TextureMatrix",
+    "gl_NormalMatrix",
+    "gl_ModelViewMatrixInverse",
+    "gl_ProjectionMatrixInverse",
+    "gl_ModelViewProjectionMatrixInverse",
+    "gl_ModelViewMatrixTranspose",
+    "gl_NormalScale",
+    "gl_DepthRange",
+    "gl_ClipPlane",
+    "gl_Point",
+    "gl_FrontMaterial",
+    "gl_BackMaterial",
+    "gl_LightSource",
+    "gl_LightModel",
+    "gl_FrontLightModelProduct",
+    "gl_BackLightModelProduct",
+    "gl_FrontLightProduct",
+    "gl_BackLightProduct",
+    "gl_TextureEnvColor",
+    "gl_EyePlaneS",
+    "gl_EyePlaneT",
+    "gl_EyePlaneR",
+    "gl_EyePlaneQ",
+    "gl_ObjectPlaneS",
+    "gl_ObjectPlaneT",
+    "gl_ObjectPlaneR",
+    "gl_ObjectPlaneQ",
+    "gl_Fog",
+    "gl_FrontColor",
+    "gl_BackColor",
+    "gl_FrontSecondaryColor",
+    "gl_BackSecondaryColor",
+    "gl_TexCoord",
+    "gl_FogFragCoord",
+    "gl_ClipVertex",
+    "gl_SecondaryColor",
+    "gl_MaxLights",
+    "gl_MaxClipPlanes",
+    "gl_MaxTextureUnits",
+    "gl_MaxTextureCoords",
+    "gl_MaxVertexAttribs",
+    "gl_MaxVertexUniformComponents",
+    "gl_MaxVaryingFloats",
+    "gl_MaxVertexTextureImageUnits",
+    "gl_MaxCombinedTextureImageUnits",
+    "gl_MaxTextureImageUnits",
+    "gl_MaxFragmentUniformComponents",
+    "gl_MaxDrawBuffers",
+    "gl_MaxVertexUniformVectors",
+    "gl_MaxVaryingVectors",
+    "gl_MaxFragmentUniformVectors",
+    "gl_DepthRangeParameters",
 ];
 
 /// Words after which an identifier is being declared (so it may shadow a uniform).
@@ -116,7 +177,18 @@ impl<'a> Rewriter<'a> {
         samplers: &'a BTreeMap<String, SplitSampler>,
         wraps: &'a BTreeMap<String, Wrap>,
     ) -> Self {
-        Rewriter { file, stage, dialect, toks, namer, samplers, wraps, scopes: Vec::new(), params: BTreeSet::new(), wrap_main: stage == Stage::Vertex }
+        Rewriter {
+            file,
+            stage,
+            dialect,
+            toks,
+            namer,
+            samplers,
+            wraps,
+            scopes: Vec::new(),
+            params: BTreeSet::new(),
+            wrap_main: stage == Stage::Vertex,
+        }
     }
 
     fn shadowed(&self, name: &str) -> bool {
@@ -124,7 +196,9 @@ impl<'a> Rewriter<'a> {
     }
 
     fn err(&self, tok: &Tok, message: impl Into<String>, label: &str) -> Diagnostic {
-        Diagnostic::error(self.file, message).with_span(tok.span.clone()).with_label(label)
+        Diagnostic::error(self.file, message)
+            .with_span(tok.span.clone())
+            .with_label(label)
     }
 
     /// Writes one identifier as its new name (renames, the vertex stage's `main`).
@@ -175,15 +249,17 @@ impl<'a> Rewriter<'a> {
             return Ok(i + 1);
         }
         // Declarations shadow uniforms that get special treatment.
-        if i > 0 && toks[i - 1].ident().is_some_and(|w| is_type_word(w) || w == "struct")
-            || (i > 0 && toks[i - 1].kind == Kind::Ident && next(1).is_some_and(|t| t.is(Punct::Equal)))
-        {
-            if self.wraps.contains_key(word) || self.samplers.contains_key(word) {
-                if self.scopes.is_empty() {
-                    self.params.insert(word.to_owned());
-                } else if let Some(scope) = self.scopes.last_mut() {
-                    scope.insert(word.to_owned());
-                }
+        let declared = i > 0
+            && (toks[i - 1]
+                .ident()
+                .is_some_and(|w| is_type_word(w) || w == "struct")
+                || (toks[i - 1].kind == Kind::Ident
+                    && next(1).is_some_and(|t| t.is(Punct::Equal))));
+        if declared && (self.wraps.contains_key(word) || self.samplers.contains_key(word)) {
+            if self.scopes.is_empty() {
+                self.params.insert(word.to_owned());
+            } else if let Some(scope) = self.scopes.last_mut() {
+                scope.insert(word.to_owned());
             }
         }
         match word {
@@ -197,7 +273,11 @@ impl<'a> Rewriter<'a> {
                 return Ok((j + 1).min(end));
             }
             "attribute" | "varying" | "uniform" => {
-                return Err(self.err(tok, format!("`{word}` is only allowed on global declarations"), "not at global scope"))
+                return Err(self.err(
+                    tok,
+                    format!("`{word}` is only allowed on global declarations"),
+                    "not at global scope",
+                ))
             }
             _ => {}
         }
@@ -222,8 +302,23 @@ impl<'a> Rewriter<'a> {
                 return self.texture_call(i, end, new, dim, out);
             }
         }
-        if matches!(word, "shadow1D" | "shadow2D" | "shadow1DProj" | "shadow2DProj" | "shadow1DLod" | "shadow2DLod" | "shadow2DProjLod" | "shadow2DEXT" | "shadow2DProjEXT") {
-            return Err(self.err(tok, format!("`{word}` (shadow samplers) is not supported by halfway's lowering"), "not supported"));
+        if matches!(
+            word,
+            "shadow1D"
+                | "shadow2D"
+                | "shadow1DProj"
+                | "shadow2DProj"
+                | "shadow1DLod"
+                | "shadow2DLod"
+                | "shadow2DProjLod"
+                | "shadow2DEXT"
+                | "shadow2DProjEXT"
+        ) {
+            return Err(self.err(
+                tok,
+                format!("`{word}` (shadow samplers) is not supported by halfway's lowering"),
+                "not supported",
+            ));
         }
         if word.starts_with("gl_") {
             return self.builtin(i, end, out);
@@ -236,7 +331,14 @@ impl<'a> Rewriter<'a> {
     }
 
     /// `texture2D(s, ...)` → `texture(sampler2D(s_texture, s_sampler), ...)`.
-    fn texture_call(&mut self, i: usize, end: usize, new: &str, dim: &str, out: &mut Out<'_>) -> Result<usize, Diagnostic> {
+    fn texture_call(
+        &mut self,
+        i: usize,
+        end: usize,
+        new: &str,
+        dim: &str,
+        out: &mut Out<'_>,
+    ) -> Result<usize, Diagnostic> {
         let toks = self.toks;
         let tok = &toks[i];
         let arg = toks.get(i + 2).filter(|_| i + 2 < end);
@@ -254,18 +356,33 @@ impl<'a> Rewriter<'a> {
         };
         let arg = arg.unwrap_or(tok);
         if sampler.dim != dim {
-            return Err(self
-                .err(arg, format!("`{}` takes a sampler{dim}, but `{}` is a `{}`", tok.text, arg.text, sampler.ty), "wrong sampler type"));
+            return Err(self.err(
+                arg,
+                format!(
+                    "`{}` takes a sampler{dim}, but `{}` is a `{}`",
+                    tok.text, arg.text, sampler.ty
+                ),
+                "wrong sampler type",
+            ));
         }
         out.token(tok, new);
         out.token(&toks[i + 1], "(");
         out.place(arg, "sampler");
-        out.gen_after(arg, &format!("sampler{dim}({}, {})", sampler.texture, sampler.sampler));
+        out.gen_after(
+            arg,
+            &format!("sampler{dim}({}, {})", sampler.texture, sampler.sampler),
+        );
         Ok(i + 3)
     }
 
     /// Uniform stored under another type: wrap the read (with its index, if any).
-    fn wrapped(&mut self, i: usize, end: usize, wrap: Wrap, out: &mut Out<'_>) -> Result<usize, Diagnostic> {
+    fn wrapped(
+        &mut self,
+        i: usize,
+        end: usize,
+        wrap: Wrap,
+        out: &mut Out<'_>,
+    ) -> Result<usize, Diagnostic> {
         let toks = self.toks;
         let tok = &toks[i];
         let name = self.namer.get(&tok.text).to_owned();
@@ -273,9 +390,18 @@ impl<'a> Rewriter<'a> {
         match wrap {
             Wrap::Mat2Rows(columns) => {
                 out.place(tok, "mat");
-                let ty = if columns == 2 { "mat2".to_owned() } else { format!("mat{columns}x2") };
+                let ty = if columns == 2 {
+                    "mat2".to_owned()
+                } else {
+                    format!("mat{columns}x2")
+                };
                 let cols: Vec<String> = (0..columns).map(|c| format!("{name}[{c}]")).collect();
                 out.gen_after(tok, &format!("{ty}({})", cols.join(", ")));
+                Ok(i + 1)
+            }
+            Wrap::Index0 => {
+                out.place(tok, &name);
+                out.gen_after(tok, &format!("{name}[0]"));
                 Ok(i + 1)
             }
             Wrap::Bool | Wrap::BVec(_) => {
@@ -323,9 +449,12 @@ impl<'a> Rewriter<'a> {
         let fragment = self.stage == Stage::Fragment;
         let vertex = self.stage == Stage::Vertex;
         let wrong_stage = |what: &str| {
-            Diagnostic::error(self.file, format!("`{word}` is not available in the {what} stage"))
-                .with_span(tok.span.clone())
-                .with_label("wrong stage")
+            Diagnostic::error(
+                self.file,
+                format!("`{word}` is not available in the {what} stage"),
+            )
+            .with_span(tok.span.clone())
+            .with_label("wrong stage")
         };
         match word {
             "gl_Position" | "gl_PointSize" if vertex => out.token(tok, word),

@@ -93,12 +93,19 @@ impl Lines {
     }
 
     pub fn line_of(&self, offset: usize) -> usize {
-        self.starts.partition_point(|&s| s <= offset).saturating_sub(1)
+        self.starts
+            .partition_point(|&s| s <= offset)
+            .saturating_sub(1)
     }
 
     /// The leading spaces and tabs of `line`.
     pub fn indent<'t>(&self, text: &'t str, line: usize) -> &'t str {
-        let start = self.starts.get(line).copied().unwrap_or(text.len()).min(text.len());
+        let start = self
+            .starts
+            .get(line)
+            .copied()
+            .unwrap_or(text.len())
+            .min(text.len());
         let rest = &text[start..];
         let len = rest.len() - rest.trim_start_matches([' ', '\t']).len();
         &rest[..len]
@@ -114,7 +121,11 @@ pub struct Preprocessed {
 }
 
 /// Preprocesses `text`: dialect from `#version`, the dialect's predefined macros, `defines`.
-pub fn preprocess(file: &str, text: &str, defines: &[(String, String)]) -> Result<Preprocessed, Diagnostics> {
+pub fn preprocess(
+    file: &str,
+    text: &str,
+    defines: &[(String, String)],
+) -> Result<Preprocessed, Diagnostics> {
     for (name, value) in defines {
         check_define(file, name, value)?;
     }
@@ -148,28 +159,39 @@ pub fn preprocess(file: &str, text: &str, defines: &[(String, String)]) -> Resul
             TokenValue::Version(version) => {
                 if !version.is_first_directive {
                     let span = span_of(text, token.location);
-                    return Err(Diagnostic::error(file, "`#version` must come before anything else but comments")
-                        .with_span(span)
-                        .with_label("too late")
-                        .into());
+                    return Err(Diagnostic::error(
+                        file,
+                        "`#version` must come before anything else but comments",
+                    )
+                    .with_span(span)
+                    .with_label("too late")
+                    .into());
                 }
             }
             // Extensions only unlock what halfway's output has anyway (derivatives, LOD and
             // gradient lookups, several outputs); pragmas (optimize, debug, STDGL) change nothing.
             TokenValue::Extension(_) | TokenValue::Pragma(_) => {}
             TokenValue::Ident(name) => raw.push((Kind::Ident, name, token.location)),
-            TokenValue::Punct(p) => raw.push((Kind::Punct(p), punct_str(p).to_owned(), token.location)),
+            TokenValue::Punct(p) => {
+                raw.push((Kind::Punct(p), punct_str(p).to_owned(), token.location))
+            }
             TokenValue::Integer(i) => {
-                let text = if i.signed { i.value.to_string() } else { format!("{}u", i.value) };
+                let text = if i.signed {
+                    i.value.to_string()
+                } else {
+                    format!("{}u", i.value)
+                };
                 raw.push((Kind::Int, text, token.location));
             }
             TokenValue::Float(f) => {
                 if !f.value.is_finite() {
                     let span = span_of(text, token.location);
-                    return Err(Diagnostic::error(file, "floating-point literal out of range")
-                        .with_span(span)
-                        .with_label("not a finite 32-bit float")
-                        .into());
+                    return Err(
+                        Diagnostic::error(file, "floating-point literal out of range")
+                            .with_span(span)
+                            .with_label("not a finite 32-bit float")
+                            .into(),
+                    );
                 }
                 raw.push((Kind::Float, format!("{:?}", f.value), token.location));
             }
@@ -177,11 +199,20 @@ pub fn preprocess(file: &str, text: &str, defines: &[(String, String)]) -> Resul
     }
     let lines = Lines::new(text);
     let tokens = locate(text, &directives, &lines, raw);
-    Ok(Preprocessed { dialect, tokens, lines })
+    Ok(Preprocessed {
+        dialect,
+        tokens,
+        lines,
+    })
 }
 
 /// Tells direct tokens from expanded ones and gives every token its span (module docs).
-fn locate(text: &str, directives: &[Range<usize>], lines: &Lines, raw: Vec<(Kind, String, Location)>) -> Vec<Tok> {
+fn locate(
+    text: &str,
+    directives: &[Range<usize>],
+    lines: &Lines,
+    raw: Vec<(Kind, String, Location)>,
+) -> Vec<Tok> {
     let mut high_water = 0usize;
     let mut direct = Vec::with_capacity(raw.len());
     for (kind, word, location) in &raw {
@@ -193,7 +224,9 @@ fn locate(text: &str, directives: &[Range<usize>], lines: &Lines, raw: Vec<(Kind
             && text.is_char_boundary(end)
             && match kind {
                 Kind::Ident | Kind::Punct(_) => &text[start..end] == word,
-                Kind::Int | Kind::Float => text[start..end].starts_with(|c: char| c.is_ascii_digit() || c == '.'),
+                Kind::Int | Kind::Float => {
+                    text[start..end].starts_with(|c: char| c.is_ascii_digit() || c == '.')
+                }
             };
         let is_direct = matches && !in_directive;
         if is_direct {
@@ -217,7 +250,13 @@ fn locate(text: &str, directives: &[Range<usize>], lines: &Lines, raw: Vec<(Kind
         } else {
             word
         };
-        tokens.push(Tok { kind, text: word, line: lines.line_of(span.start), span, direct: direct[i] });
+        tokens.push(Tok {
+            kind,
+            text: word,
+            line: lines.line_of(span.start),
+            span,
+            direct: direct[i],
+        });
     }
     tokens
 }
@@ -240,7 +279,9 @@ fn invocation_span(text: &str, directives: &[Range<usize>], from: usize) -> Rang
                 }
             }
             b'/' if bytes.get(p + 1) == Some(&b'*') => {
-                p = text[p + 2..].find("*/").map_or(bytes.len(), |k| p + 2 + k + 2);
+                p = text[p + 2..]
+                    .find("*/")
+                    .map_or(bytes.len(), |k| p + 2 + k + 2);
             }
             b'\\' => p += 1,
             c if c.is_ascii_alphabetic() || c == b'_' => {
@@ -283,7 +324,9 @@ fn directive_ranges(text: &str) -> Vec<Range<usize>> {
                 }
             }
             b'/' if bytes.get(p + 1) == Some(&b'*') => {
-                p = text[p + 2..].find("*/").map_or(bytes.len(), |k| p + 2 + k + 2);
+                p = text[p + 2..]
+                    .find("*/")
+                    .map_or(bytes.len(), |k| p + 2 + k + 2);
             }
             b'#' if line_start => {
                 let start = p;
@@ -319,7 +362,9 @@ fn end_of_directive(text: &str, mut p: usize) -> usize {
                 }
             }
             b'/' if bytes.get(p + 1) == Some(&b'*') => {
-                p = text[p + 2..].find("*/").map_or(bytes.len(), |k| p + 2 + k + 2);
+                p = text[p + 2..]
+                    .find("*/")
+                    .map_or(bytes.len(), |k| p + 2 + k + 2);
             }
             _ => p += 1,
         }
@@ -347,9 +392,17 @@ fn sniff_dialect(file: &str, text: &str) -> (Dialect, Option<Diagnostic>) {
             other => format!("{other:?}"),
         })
         .collect();
-    let end = version.tokens.last().map_or(token.location.end, |t| t.location.end);
+    let end = version
+        .tokens
+        .last()
+        .map_or(token.location.end, |t| t.location.end);
     let span = byte_span(text, token.location.start, end);
-    let dialect = match words.iter().map(String::as_str).collect::<Vec<_>>().as_slice() {
+    let dialect = match words
+        .iter()
+        .map(String::as_str)
+        .collect::<Vec<_>>()
+        .as_slice()
+    {
         ["100"] | ["100", "es"] => Some(Dialect::Es100),
         ["110"] => Some(Dialect::Desktop110),
         ["120"] => Some(Dialect::Desktop120),
@@ -373,12 +426,18 @@ fn sniff_dialect(file: &str, text: &str) -> (Dialect, Option<Diagnostic>) {
 }
 
 fn check_define(file: &str, name: &str, value: &str) -> Result<(), Diagnostic> {
-    let name_ok = name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+    let name_ok = name
+        .chars()
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
         && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
     if !name_ok {
         return Err(Diagnostic::error(
             file,
-            format!("invalid -D name `{}`: expected an identifier", name.escape_debug()),
+            format!(
+                "invalid -D name `{}`: expected an identifier",
+                name.escape_debug()
+            ),
         ));
     }
     if name.starts_with("GL_") || name.contains("__") {
@@ -390,7 +449,10 @@ fn check_define(file: &str, name: &str, value: &str) -> Result<(), Diagnostic> {
     if value.chars().any(|c| c.is_control() && c != '\t') {
         return Err(Diagnostic::error(
             file,
-            format!("invalid -D value `{}` for `{name}`: control characters", value.escape_debug()),
+            format!(
+                "invalid -D value `{}` for `{name}`: control characters",
+                value.escape_debug()
+            ),
         ));
     }
     Ok(())

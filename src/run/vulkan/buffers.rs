@@ -44,50 +44,78 @@ impl<'g> Resources<'g> {
 
     fn memory_type(&self, bits: u32, wanted: vk::MemoryPropertyFlags) -> Option<u32> {
         let m = &self.gpu.memory;
-        (0..m.memory_type_count).find(|&i| bits & (1 << i) != 0 && m.memory_types[i as usize].property_flags.contains(wanted))
+        (0..m.memory_type_count).find(|&i| {
+            bits & (1 << i) != 0 && m.memory_types[i as usize].property_flags.contains(wanted)
+        })
     }
 
     /// A host-visible, host-coherent buffer: lavapipe's memory is all host memory, and on a
     /// discrete GPU these buffers are small (vertices, uniforms, readback) or read once.
     /// Coherent memory needs no flush or invalidate around the host's reads and writes.
-    pub fn buffer(&mut self, size: u64, usage: vk::BufferUsageFlags) -> Result<(vk::Buffer, vk::DeviceMemory), Error> {
+    pub fn buffer(
+        &mut self,
+        size: u64,
+        usage: vk::BufferUsageFlags,
+    ) -> Result<(vk::Buffer, vk::DeviceMemory), Error> {
         let device = &self.gpu.device;
-        let info = vk::BufferCreateInfo::default().size(size.max(4)).usage(usage).sharing_mode(vk::SharingMode::EXCLUSIVE);
+        let info = vk::BufferCreateInfo::default()
+            .size(size.max(4))
+            .usage(usage)
+            .sharing_mode(vk::SharingMode::EXCLUSIVE);
         // SAFETY: a valid create info on a live device; the buffer is tracked for destruction.
-        let buffer = vk_check("vkCreateBuffer", unsafe { device.create_buffer(&info, None) })?;
+        let buffer = vk_check("vkCreateBuffer", unsafe {
+            device.create_buffer(&info, None)
+        })?;
         // SAFETY: `buffer` was created from this device.
         let needs = unsafe { device.get_buffer_memory_requirements(buffer) };
-        let Some(kind) =
-            self.memory_type(needs.memory_type_bits, vk::MemoryPropertyFlags::HOST_VISIBLE | vk::MemoryPropertyFlags::HOST_COHERENT)
-        else {
+        let Some(kind) = self.memory_type(
+            needs.memory_type_bits,
+            vk::MemoryPropertyFlags::HOST_VISIBLE | vk::MemoryPropertyFlags::HOST_COHERENT,
+        ) else {
             // SAFETY: not bound or used yet.
             unsafe { device.destroy_buffer(buffer, None) };
-            return Err(Error::NoDevice("the device has no host-visible coherent memory".into()));
+            return Err(Error::NoDevice(
+                "the device has no host-visible coherent memory".into(),
+            ));
         };
-        let alloc = vk::MemoryAllocateInfo::default().allocation_size(needs.size).memory_type_index(kind);
+        let alloc = vk::MemoryAllocateInfo::default()
+            .allocation_size(needs.size)
+            .memory_type_index(kind);
         // SAFETY: size and type come from the buffer's requirements.
         let memory = match unsafe { device.allocate_memory(&alloc, None) } {
             Ok(m) => m,
             Err(result) => {
                 // SAFETY: not bound or used yet.
                 unsafe { device.destroy_buffer(buffer, None) };
-                return Err(Error::Vulkan { call: "vkAllocateMemory", result });
+                return Err(Error::Vulkan {
+                    call: "vkAllocateMemory",
+                    result,
+                });
             }
         };
         self.buffers.push((buffer, memory));
         // SAFETY: fresh memory of a compatible type and sufficient size, offset 0 (aligned).
-        vk_check("vkBindBufferMemory", unsafe { device.bind_buffer_memory(buffer, memory, 0) })?;
+        vk_check("vkBindBufferMemory", unsafe {
+            device.bind_buffer_memory(buffer, memory, 0)
+        })?;
         Ok((buffer, memory))
     }
 
     /// A buffer holding `bytes`.
-    pub fn buffer_with(&mut self, bytes: &[u8], usage: vk::BufferUsageFlags) -> Result<vk::Buffer, Error> {
+    pub fn buffer_with(
+        &mut self,
+        bytes: &[u8],
+        usage: vk::BufferUsageFlags,
+    ) -> Result<vk::Buffer, Error> {
         let (buffer, memory) = self.buffer(bytes.len() as u64, usage)?;
         let device = &self.gpu.device;
         // SAFETY: the memory is host-visible, bound, not in use by the device yet, and at
         // least `bytes.len()` long; coherent, so no flush is needed before the submit.
         unsafe {
-            let ptr = vk_check("vkMapMemory", device.map_memory(memory, 0, vk::WHOLE_SIZE, vk::MemoryMapFlags::empty()))?;
+            let ptr = vk_check(
+                "vkMapMemory",
+                device.map_memory(memory, 0, vk::WHOLE_SIZE, vk::MemoryMapFlags::empty()),
+            )?;
             std::ptr::copy_nonoverlapping(bytes.as_ptr(), ptr as *mut u8, bytes.len());
             device.unmap_memory(memory);
         }
@@ -101,7 +129,10 @@ impl<'g> Resources<'g> {
         // SAFETY: called after the fence of the submit that wrote the memory signalled, and
         // after a TRANSFER_WRITE → HOST_READ barrier; coherent memory needs no invalidate.
         unsafe {
-            let ptr = vk_check("vkMapMemory", device.map_memory(memory, 0, vk::WHOLE_SIZE, vk::MemoryMapFlags::empty()))?;
+            let ptr = vk_check(
+                "vkMapMemory",
+                device.map_memory(memory, 0, vk::WHOLE_SIZE, vk::MemoryMapFlags::empty()),
+            )?;
             std::ptr::copy_nonoverlapping(ptr as *const u8, out.as_mut_ptr(), len);
             device.unmap_memory(memory);
         }
@@ -119,19 +150,29 @@ impl<'g> Resources<'g> {
     ) -> Result<(vk::Image, vk::ImageView), Error> {
         let device = &self.gpu.device;
         // SAFETY: a query on a physical device of this instance.
-        let props = unsafe { self.gpu.instance.get_physical_device_format_properties(self.gpu.physical, format) };
+        let props = unsafe {
+            self.gpu
+                .instance
+                .get_physical_device_format_properties(self.gpu.physical, format)
+        };
         let needed = if aspect == vk::ImageAspectFlags::DEPTH {
             vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT
         } else {
             vk::FormatFeatureFlags::COLOR_ATTACHMENT
         };
         if !props.optimal_tiling_features.contains(needed) {
-            return Err(Error::NoDevice(format!("the device cannot render to {format:?}")));
+            return Err(Error::NoDevice(format!(
+                "the device cannot render to {format:?}"
+            )));
         }
         let info = vk::ImageCreateInfo::default()
             .image_type(vk::ImageType::TYPE_2D)
             .format(format)
-            .extent(vk::Extent3D { width, height, depth: 1 })
+            .extent(vk::Extent3D {
+                width,
+                height,
+                depth: 1,
+            })
             .mip_levels(1)
             .array_layers(1)
             .samples(vk::SampleCountFlags::TYPE_1)
@@ -144,16 +185,24 @@ impl<'g> Resources<'g> {
         // SAFETY: `image` belongs to this device.
         let needs = unsafe { device.get_image_memory_requirements(image) };
         let kind = self
-            .memory_type(needs.memory_type_bits, vk::MemoryPropertyFlags::DEVICE_LOCAL)
+            .memory_type(
+                needs.memory_type_bits,
+                vk::MemoryPropertyFlags::DEVICE_LOCAL,
+            )
             .or_else(|| self.memory_type(needs.memory_type_bits, vk::MemoryPropertyFlags::empty()));
-        let alloc = vk::MemoryAllocateInfo::default().allocation_size(needs.size).memory_type_index(kind.unwrap_or(0));
+        let alloc = vk::MemoryAllocateInfo::default()
+            .allocation_size(needs.size)
+            .memory_type_index(kind.unwrap_or(0));
         // SAFETY: size and type from the image's requirements.
         let memory = match unsafe { device.allocate_memory(&alloc, None) } {
             Ok(m) => m,
             Err(result) => {
                 // SAFETY: not bound or used yet.
                 unsafe { device.destroy_image(image, None) };
-                return Err(Error::Vulkan { call: "vkAllocateMemory", result });
+                return Err(Error::Vulkan {
+                    call: "vkAllocateMemory",
+                    result,
+                });
             }
         };
         // SAFETY: fresh, compatible memory at offset 0.
@@ -163,13 +212,21 @@ impl<'g> Resources<'g> {
                 device.destroy_image(image, None);
                 device.free_memory(memory, None);
             }
-            return Err(Error::Vulkan { call: "vkBindImageMemory", result });
+            return Err(Error::Vulkan {
+                call: "vkBindImageMemory",
+                result,
+            });
         }
         let view_info = vk::ImageViewCreateInfo::default()
             .image(image)
             .view_type(vk::ImageViewType::TYPE_2D)
             .format(format)
-            .subresource_range(vk::ImageSubresourceRange::default().aspect_mask(aspect).level_count(1).layer_count(1));
+            .subresource_range(
+                vk::ImageSubresourceRange::default()
+                    .aspect_mask(aspect)
+                    .level_count(1)
+                    .layer_count(1),
+            );
         // SAFETY: the view matches the image's format, type and single subresource.
         let view = match unsafe { device.create_image_view(&view_info, None) } {
             Ok(v) => v,
@@ -179,7 +236,10 @@ impl<'g> Resources<'g> {
                     device.destroy_image(image, None);
                     device.free_memory(memory, None);
                 }
-                return Err(Error::Vulkan { call: "vkCreateImageView", result });
+                return Err(Error::Vulkan {
+                    call: "vkCreateImageView",
+                    result,
+                });
             }
         };
         self.images.push((image, memory, view));
@@ -196,15 +256,33 @@ impl Drop for Resources<'_> {
         unsafe {
             let _ = d.device_wait_idle();
             self.fences.drain(..).for_each(|x| d.destroy_fence(x, None));
-            self.query_pools.drain(..).for_each(|x| d.destroy_query_pool(x, None));
-            self.command_pools.drain(..).for_each(|x| d.destroy_command_pool(x, None));
-            self.pipelines.drain(..).for_each(|x| d.destroy_pipeline(x, None));
-            self.framebuffers.drain(..).for_each(|x| d.destroy_framebuffer(x, None));
-            self.render_passes.drain(..).for_each(|x| d.destroy_render_pass(x, None));
-            self.layouts.drain(..).for_each(|x| d.destroy_pipeline_layout(x, None));
-            self.pools.drain(..).for_each(|x| d.destroy_descriptor_pool(x, None));
-            self.set_layouts.drain(..).for_each(|x| d.destroy_descriptor_set_layout(x, None));
-            self.modules.drain(..).for_each(|x| d.destroy_shader_module(x, None));
+            self.query_pools
+                .drain(..)
+                .for_each(|x| d.destroy_query_pool(x, None));
+            self.command_pools
+                .drain(..)
+                .for_each(|x| d.destroy_command_pool(x, None));
+            self.pipelines
+                .drain(..)
+                .for_each(|x| d.destroy_pipeline(x, None));
+            self.framebuffers
+                .drain(..)
+                .for_each(|x| d.destroy_framebuffer(x, None));
+            self.render_passes
+                .drain(..)
+                .for_each(|x| d.destroy_render_pass(x, None));
+            self.layouts
+                .drain(..)
+                .for_each(|x| d.destroy_pipeline_layout(x, None));
+            self.pools
+                .drain(..)
+                .for_each(|x| d.destroy_descriptor_pool(x, None));
+            self.set_layouts
+                .drain(..)
+                .for_each(|x| d.destroy_descriptor_set_layout(x, None));
+            self.modules
+                .drain(..)
+                .for_each(|x| d.destroy_shader_module(x, None));
             for (image, memory, view) in self.images.drain(..) {
                 d.destroy_image_view(view, None);
                 d.destroy_image(image, None);

@@ -87,7 +87,9 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
     for shader in [d.vertex, d.fragment] {
         let info = vk::ShaderModuleCreateInfo::default().code(shader.spirv);
         // SAFETY: the code is whole SPIR-V words from halfway's SPIR-V writer.
-        let module = vk_check("vkCreateShaderModule", unsafe { device.create_shader_module(&info, None) })?;
+        let module = vk_check("vkCreateShaderModule", unsafe {
+            device.create_shader_module(&info, None)
+        })?;
         r.modules.push(module);
     }
     let (vs, fs) = (r.modules[0], r.modules[1]);
@@ -111,12 +113,16 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
         let info = vk::DescriptorSetLayoutCreateInfo::default().bindings(&bindings);
         // SAFETY: binding numbers are unique per set (the interface map's blocks are keyed by
         // set and binding).
-        let layout = vk_check("vkCreateDescriptorSetLayout", unsafe { device.create_descriptor_set_layout(&info, None) })?;
+        let layout = vk_check("vkCreateDescriptorSetLayout", unsafe {
+            device.create_descriptor_set_layout(&info, None)
+        })?;
         r.set_layouts.push(layout);
     }
     let layout_info = vk::PipelineLayoutCreateInfo::default().set_layouts(&r.set_layouts);
     // SAFETY: the set layouts are live.
-    let pipeline_layout = vk_check("vkCreatePipelineLayout", unsafe { device.create_pipeline_layout(&layout_info, None) })?;
+    let pipeline_layout = vk_check("vkCreatePipelineLayout", unsafe {
+        device.create_pipeline_layout(&layout_info, None)
+    })?;
     r.layouts.push(pipeline_layout);
 
     let mut sets = Vec::new();
@@ -124,20 +130,36 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
         let sizes = [vk::DescriptorPoolSize::default()
             .ty(vk::DescriptorType::UNIFORM_BUFFER)
             .descriptor_count(d.uniforms.len().max(1) as u32)];
-        let info = vk::DescriptorPoolCreateInfo::default().max_sets(set_count).pool_sizes(&sizes);
+        let info = vk::DescriptorPoolCreateInfo::default()
+            .max_sets(set_count)
+            .pool_sizes(&sizes);
         // SAFETY: a valid pool description.
-        let pool = vk_check("vkCreateDescriptorPool", unsafe { device.create_descriptor_pool(&info, None) })?;
+        let pool = vk_check("vkCreateDescriptorPool", unsafe {
+            device.create_descriptor_pool(&info, None)
+        })?;
         r.pools.push(pool);
-        let alloc = vk::DescriptorSetAllocateInfo::default().descriptor_pool(pool).set_layouts(&r.set_layouts);
+        let alloc = vk::DescriptorSetAllocateInfo::default()
+            .descriptor_pool(pool)
+            .set_layouts(&r.set_layouts);
         // SAFETY: the pool holds exactly enough for these layouts.
-        sets = vk_check("vkAllocateDescriptorSets", unsafe { device.allocate_descriptor_sets(&alloc) })?;
+        sets = vk_check("vkAllocateDescriptorSets", unsafe {
+            device.allocate_descriptor_sets(&alloc)
+        })?;
         let mut buffers = Vec::new();
         for u in d.uniforms {
-            buffers.push((u, r.buffer_with(&u.bytes, vk::BufferUsageFlags::UNIFORM_BUFFER)?));
+            buffers.push((
+                u,
+                r.buffer_with(&u.bytes, vk::BufferUsageFlags::UNIFORM_BUFFER)?,
+            ));
         }
         let infos: Vec<[vk::DescriptorBufferInfo; 1]> = buffers
             .iter()
-            .map(|(_, b)| [vk::DescriptorBufferInfo::default().buffer(*b).offset(0).range(vk::WHOLE_SIZE)])
+            .map(|(_, b)| {
+                [vk::DescriptorBufferInfo::default()
+                    .buffer(*b)
+                    .offset(0)
+                    .range(vk::WHOLE_SIZE)]
+            })
             .collect();
         let writes: Vec<vk::WriteDescriptorSet> = buffers
             .iter()
@@ -159,7 +181,13 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
     let mut views = Vec::new();
     let mut images = Vec::new();
     for (format, _) in d.targets {
-        let (image, view) = r.image(format.vk(), d.width, d.height, color_usage, vk::ImageAspectFlags::COLOR)?;
+        let (image, view) = r.image(
+            format.vk(),
+            d.width,
+            d.height,
+            color_usage,
+            vk::ImageAspectFlags::COLOR,
+        )?;
         images.push(image);
         views.push(view);
     }
@@ -203,7 +231,11 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
         );
     }
     let color_refs: Vec<vk::AttachmentReference> = (0..d.targets.len() as u32)
-        .map(|i| vk::AttachmentReference::default().attachment(i).layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL))
+        .map(|i| {
+            vk::AttachmentReference::default()
+                .attachment(i)
+                .layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
+        })
         .collect();
     let depth_ref = vk::AttachmentReference::default()
         .attachment(d.targets.len() as u32)
@@ -229,7 +261,9 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
         .subpasses(&subpasses)
         .dependencies(&dependencies);
     // SAFETY: attachment references index `attachments`; layouts fit their usages.
-    let render_pass = vk_check("vkCreateRenderPass", unsafe { device.create_render_pass(&pass_info, None) })?;
+    let render_pass = vk_check("vkCreateRenderPass", unsafe {
+        device.create_render_pass(&pass_info, None)
+    })?;
     r.render_passes.push(render_pass);
     let fb_info = vk::FramebufferCreateInfo::default()
         .render_pass(render_pass)
@@ -238,17 +272,28 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
         .height(d.height)
         .layers(1);
     // SAFETY: the views match the render pass's attachments in number, format and size.
-    let framebuffer = vk_check("vkCreateFramebuffer", unsafe { device.create_framebuffer(&fb_info, None) })?;
+    let framebuffer = vk_check("vkCreateFramebuffer", unsafe {
+        device.create_framebuffer(&fb_info, None)
+    })?;
     r.framebuffers.push(framebuffer);
 
     // Pipeline.
     let entries: Vec<std::ffi::CString> = [d.vertex.entry, d.fragment.entry]
         .iter()
-        .map(|e| std::ffi::CString::new(*e).map_err(|_| Error::Interface(format!("entry point name `{e}` holds a NUL"))))
+        .map(|e| {
+            std::ffi::CString::new(*e)
+                .map_err(|_| Error::Interface(format!("entry point name `{e}` holds a NUL")))
+        })
         .collect::<Result<_, _>>()?;
     let stage_infos = [
-        vk::PipelineShaderStageCreateInfo::default().stage(vk::ShaderStageFlags::VERTEX).module(vs).name(&entries[0]),
-        vk::PipelineShaderStageCreateInfo::default().stage(vk::ShaderStageFlags::FRAGMENT).module(fs).name(&entries[1]),
+        vk::PipelineShaderStageCreateInfo::default()
+            .stage(vk::ShaderStageFlags::VERTEX)
+            .module(vs)
+            .name(&entries[0]),
+        vk::PipelineShaderStageCreateInfo::default()
+            .stage(vk::ShaderStageFlags::FRAGMENT)
+            .module(fs)
+            .name(&entries[1]),
     ];
     let bindings: Vec<vk::VertexInputBindingDescription> = (0..d.streams.len() as u32)
         .map(|i| {
@@ -269,7 +314,11 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
                 3 => vk::Format::R32G32B32_SFLOAT,
                 _ => vk::Format::R32G32B32A32_SFLOAT,
             };
-            vk::VertexInputAttributeDescription::default().location(s.location).binding(i as u32).format(format).offset(0)
+            vk::VertexInputAttributeDescription::default()
+                .location(s.location)
+                .binding(i as u32)
+                .format(format)
+                .offset(0)
         })
         .collect();
     let vertex_input = vk::PipelineVertexInputStateCreateInfo::default()
@@ -281,9 +330,24 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
     });
     // An ordinary positive-height viewport: the SPIR-V writer already flipped y, so row 0 of
     // the target is the top of GL's picture.
-    let viewports = [vk::Viewport { x: 0.0, y: 0.0, width: d.width as f32, height: d.height as f32, min_depth: 0.0, max_depth: 1.0 }];
-    let scissors = [vk::Rect2D { offset: vk::Offset2D { x: 0, y: 0 }, extent: vk::Extent2D { width: d.width, height: d.height } }];
-    let viewport = vk::PipelineViewportStateCreateInfo::default().viewports(&viewports).scissors(&scissors);
+    let viewports = [vk::Viewport {
+        x: 0.0,
+        y: 0.0,
+        width: d.width as f32,
+        height: d.height as f32,
+        min_depth: 0.0,
+        max_depth: 1.0,
+    }];
+    let scissors = [vk::Rect2D {
+        offset: vk::Offset2D { x: 0, y: 0 },
+        extent: vk::Extent2D {
+            width: d.width,
+            height: d.height,
+        },
+    }];
+    let viewport = vk::PipelineViewportStateCreateInfo::default()
+        .viewports(&viewports)
+        .scissors(&scissors);
     // GL draws both faces by default and calls counter-clockwise front; the scene's plane
     // and sphere are seen from one side only, so culling would change nothing but risk.
     let raster = vk::PipelineRasterizationStateCreateInfo::default()
@@ -291,7 +355,8 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
         .cull_mode(vk::CullModeFlags::NONE)
         .front_face(vk::FrontFace::COUNTER_CLOCKWISE)
         .line_width(1.0);
-    let multisample = vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(vk::SampleCountFlags::TYPE_1);
+    let multisample = vk::PipelineMultisampleStateCreateInfo::default()
+        .rasterization_samples(vk::SampleCountFlags::TYPE_1);
     let depth_state = vk::PipelineDepthStencilStateCreateInfo::default()
         .depth_test_enable(d.depth)
         .depth_write_enable(d.depth)
@@ -299,7 +364,10 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
     let blend_attachments: Vec<vk::PipelineColorBlendAttachmentState> = d
         .targets
         .iter()
-        .map(|_| vk::PipelineColorBlendAttachmentState::default().color_write_mask(vk::ColorComponentFlags::RGBA))
+        .map(|_| {
+            vk::PipelineColorBlendAttachmentState::default()
+                .color_write_mask(vk::ColorComponentFlags::RGBA)
+        })
         .collect();
     let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&blend_attachments);
     let mut pipeline_info = vk::GraphicsPipelineCreateInfo::default()
@@ -318,8 +386,13 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
     }
     // SAFETY: every state the pipeline needs is given and outlives the call; the render pass
     // and layout are live and compatible with the shaders' interfaces (the interface map).
-    let pipeline = unsafe { device.create_graphics_pipelines(vk::PipelineCache::null(), &[pipeline_info], None) }
-        .map_err(|(_, result)| Error::Vulkan { call: "vkCreateGraphicsPipelines", result })?[0];
+    let pipeline = unsafe {
+        device.create_graphics_pipelines(vk::PipelineCache::null(), &[pipeline_info], None)
+    }
+    .map_err(|(_, result)| Error::Vulkan {
+        call: "vkCreateGraphicsPipelines",
+        result,
+    })?[0];
     r.pipelines.push(pipeline);
 
     // Vertex, index and readback buffers.
@@ -338,7 +411,10 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
     let mut readback = Vec::new();
     for (format, _) in d.targets {
         let len = d.width as usize * d.height as usize * format.bytes_per_pixel();
-        readback.push((r.buffer(len as u64, vk::BufferUsageFlags::TRANSFER_DST)?, len));
+        readback.push((
+            r.buffer(len as u64, vk::BufferUsageFlags::TRANSFER_DST)?,
+            len,
+        ));
     }
 
     // Commands.
@@ -346,36 +422,58 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
         .flags(vk::CommandPoolCreateFlags::TRANSIENT)
         .queue_family_index(gpu.queue_family);
     // SAFETY: the family index is the queue's.
-    let command_pool = vk_check("vkCreateCommandPool", unsafe { device.create_command_pool(&pool_info, None) })?;
+    let command_pool = vk_check("vkCreateCommandPool", unsafe {
+        device.create_command_pool(&pool_info, None)
+    })?;
     r.command_pools.push(command_pool);
     let alloc = vk::CommandBufferAllocateInfo::default()
         .command_pool(command_pool)
         .level(vk::CommandBufferLevel::PRIMARY)
         .command_buffer_count(1);
     // SAFETY: the pool is live and used by this thread only.
-    let cmd = vk_check("vkAllocateCommandBuffers", unsafe { device.allocate_command_buffers(&alloc) })?[0];
+    let cmd = vk_check("vkAllocateCommandBuffers", unsafe {
+        device.allocate_command_buffers(&alloc)
+    })?[0];
     let queries = match gpu.timestamp_period_ns {
         Some(_) => {
-            let info = vk::QueryPoolCreateInfo::default().query_type(vk::QueryType::TIMESTAMP).query_count(2);
+            let info = vk::QueryPoolCreateInfo::default()
+                .query_type(vk::QueryType::TIMESTAMP)
+                .query_count(2);
             // SAFETY: timestamps are supported on this queue (checked when the Gpu opened).
-            let pool = vk_check("vkCreateQueryPool", unsafe { device.create_query_pool(&info, None) })?;
+            let pool = vk_check("vkCreateQueryPool", unsafe {
+                device.create_query_pool(&info, None)
+            })?;
             r.query_pools.push(pool);
             Some(pool)
         }
         None => None,
     };
-    let mut clears: Vec<vk::ClearValue> =
-        d.targets.iter().map(|(_, c)| vk::ClearValue { color: vk::ClearColorValue { float32: *c } }).collect();
+    let mut clears: Vec<vk::ClearValue> = d
+        .targets
+        .iter()
+        .map(|(_, c)| vk::ClearValue {
+            color: vk::ClearColorValue { float32: *c },
+        })
+        .collect();
     if d.depth {
-        clears.push(vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: 1.0, stencil: 0 } });
+        clears.push(vk::ClearValue {
+            depth_stencil: vk::ClearDepthStencilValue {
+                depth: 1.0,
+                stencil: 0,
+            },
+        });
     }
     // SAFETY: recording into a freshly allocated primary command buffer; every handle used
     // is live until the fence wait below; queries are reset before they are written; the
     // images are in TRANSFER_SRC_OPTIMAL (the render pass's final layout) when copied; the
     // host reads the readback buffers only after the HOST_READ barrier and the fence.
     unsafe {
-        let begin = vk::CommandBufferBeginInfo::default().flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT);
-        vk_check("vkBeginCommandBuffer", device.begin_command_buffer(cmd, &begin))?;
+        let begin = vk::CommandBufferBeginInfo::default()
+            .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT);
+        vk_check(
+            "vkBeginCommandBuffer",
+            device.begin_command_buffer(cmd, &begin),
+        )?;
         if let Some(q) = queries {
             device.cmd_reset_query_pool(cmd, q, 0, 2);
             device.cmd_write_timestamp(cmd, vk::PipelineStageFlags::TOP_OF_PIPE, q, 0);
@@ -388,7 +486,14 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
         device.cmd_begin_render_pass(cmd, &pass_begin, vk::SubpassContents::INLINE);
         device.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline);
         if !sets.is_empty() {
-            device.cmd_bind_descriptor_sets(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline_layout, 0, &sets, &[]);
+            device.cmd_bind_descriptor_sets(
+                cmd,
+                vk::PipelineBindPoint::GRAPHICS,
+                pipeline_layout,
+                0,
+                &sets,
+                &[],
+            );
         }
         if !vertex_buffers.is_empty() {
             let offsets = vec![0u64; vertex_buffers.len()];
@@ -407,9 +512,23 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
         }
         for (image, ((buffer, _), _)) in images.iter().zip(&readback) {
             let region = vk::BufferImageCopy::default()
-                .image_subresource(vk::ImageSubresourceLayers::default().aspect_mask(vk::ImageAspectFlags::COLOR).layer_count(1))
-                .image_extent(vk::Extent3D { width: d.width, height: d.height, depth: 1 });
-            device.cmd_copy_image_to_buffer(cmd, *image, vk::ImageLayout::TRANSFER_SRC_OPTIMAL, *buffer, &[region]);
+                .image_subresource(
+                    vk::ImageSubresourceLayers::default()
+                        .aspect_mask(vk::ImageAspectFlags::COLOR)
+                        .layer_count(1),
+                )
+                .image_extent(vk::Extent3D {
+                    width: d.width,
+                    height: d.height,
+                    depth: 1,
+                });
+            device.cmd_copy_image_to_buffer(
+                cmd,
+                *image,
+                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                *buffer,
+                &[region],
+            );
         }
         let to_host = [vk::MemoryBarrier::default()
             .src_access_mask(vk::AccessFlags::TRANSFER_WRITE)
@@ -426,7 +545,9 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
         vk_check("vkEndCommandBuffer", device.end_command_buffer(cmd))?;
     }
     // SAFETY: a fresh unsignalled fence.
-    let fence = vk_check("vkCreateFence", unsafe { device.create_fence(&vk::FenceCreateInfo::default(), None) })?;
+    let fence = vk_check("vkCreateFence", unsafe {
+        device.create_fence(&vk::FenceCreateInfo::default(), None)
+    })?;
     r.fences.push(fence);
     let cmds = [cmd];
     let submit = [vk::SubmitInfo::default().command_buffers(&cmds)];
@@ -434,8 +555,14 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
     // SAFETY: the queue is externally synchronized (`&mut Gpu`); the command buffer is
     // recorded and not pending; the fence is unsignalled.
     unsafe {
-        vk_check("vkQueueSubmit", device.queue_submit(gpu.queue, &submit, fence))?;
-        vk_check("vkWaitForFences", device.wait_for_fences(&[fence], true, u64::MAX))?;
+        vk_check(
+            "vkQueueSubmit",
+            device.queue_submit(gpu.queue, &submit, fence),
+        )?;
+        vk_check(
+            "vkWaitForFences",
+            device.wait_for_fences(&[fence], true, u64::MAX),
+        )?;
     }
     let submit_ms = started.elapsed().as_secs_f64() * 1e3;
     let gpu_ms = match (queries, gpu.timestamp_period_ns) {
@@ -443,12 +570,24 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
             let mut ticks = [0u64; 2];
             // SAFETY: both queries were written by the finished submit; 64-bit results.
             vk_check("vkGetQueryPoolResults", unsafe {
-                device.get_query_pool_results(q, 0, &mut ticks, vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT)
+                device.get_query_pool_results(
+                    q,
+                    0,
+                    &mut ticks,
+                    vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT,
+                )
             })?;
             Some(ticks[1].wrapping_sub(ticks[0]) as f64 * period / 1e6)
         }
         _ => None,
     };
-    let targets = readback.iter().map(|((_, memory), len)| r.read(*memory, *len)).collect::<Result<Vec<_>, _>>()?;
-    Ok(DrawOutput { targets, gpu_ms, submit_ms })
+    let targets = readback
+        .iter()
+        .map(|((_, memory), len)| r.read(*memory, *len))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(DrawOutput {
+        targets,
+        gpu_ms,
+        submit_ms,
+    })
 }

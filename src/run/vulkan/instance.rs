@@ -9,7 +9,8 @@ use ash::{ext::debug_utils, vk};
 use crate::run::{quiet_loader, vk_check, Error};
 
 const VALIDATION_LAYER: &CStr = c"VK_LAYER_KHRONOS_validation";
-const INSTALL_DRIVER: &str = "install mesa-vulkan-drivers and libvulkan1 (apt-get install mesa-vulkan-drivers libvulkan1)";
+const INSTALL_DRIVER: &str =
+    "install mesa-vulkan-drivers and libvulkan1 (apt-get install mesa-vulkan-drivers libvulkan1)";
 
 /// How to open the GPU.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -63,7 +64,10 @@ unsafe extern "system" fn collect(
     // (VUID of PFN_vkDebugUtilsMessengerCallbackEXT), and `user_data` is the boxed sink that
     // outlives the messenger (it is destroyed before the box is dropped).
     let (text, sink) = unsafe {
-        let text = (*data).message_as_c_str().map(|m| m.to_string_lossy().into_owned()).unwrap_or_default();
+        let text = (*data)
+            .message_as_c_str()
+            .map(|m| m.to_string_lossy().into_owned())
+            .unwrap_or_default();
         (text, &*(user_data as *const Mutex<Vec<String>>))
     };
     if let Ok(mut sink) = sink.lock() {
@@ -77,7 +81,10 @@ fn messenger_info(sink: &Mutex<Vec<String>>) -> vk::DebugUtilsMessengerCreateInf
     // themselves (which layers loaded, which ICD), not statements about halfway's use of
     // Vulkan.
     vk::DebugUtilsMessengerCreateInfoEXT::default()
-        .message_severity(vk::DebugUtilsMessageSeverityFlagsEXT::WARNING | vk::DebugUtilsMessageSeverityFlagsEXT::ERROR)
+        .message_severity(
+            vk::DebugUtilsMessageSeverityFlagsEXT::WARNING
+                | vk::DebugUtilsMessageSeverityFlagsEXT::ERROR,
+        )
         .message_type(
             vk::DebugUtilsMessageTypeFlagsEXT::GENERAL
                 | vk::DebugUtilsMessageTypeFlagsEXT::VALIDATION
@@ -94,15 +101,22 @@ impl Gpu {
         quiet_loader();
         // SAFETY: loading libvulkan runs its initialisers; the loader is a well-behaved
         // library, and the Entry keeps it loaded for the life of the Gpu.
-        let entry = unsafe { ash::Entry::load() }
-            .map_err(|e| Error::NoVulkan(format!("cannot load the Vulkan loader ({e}): {INSTALL_DRIVER}")))?;
+        let entry = unsafe { ash::Entry::load() }.map_err(|e| {
+            Error::NoVulkan(format!(
+                "cannot load the Vulkan loader ({e}): {INSTALL_DRIVER}"
+            ))
+        })?;
         let messages: Box<Mutex<Vec<String>>> = Box::default();
         let mut layers = Vec::new();
         let mut extensions = Vec::new();
         if options.validation {
             // SAFETY: plain enumeration, no handles involved.
-            let available = vk_check("vkEnumerateInstanceLayerProperties", unsafe { entry.enumerate_instance_layer_properties() })?;
-            let found = available.iter().any(|l| l.layer_name_as_c_str() == Ok(VALIDATION_LAYER));
+            let available = vk_check("vkEnumerateInstanceLayerProperties", unsafe {
+                entry.enumerate_instance_layer_properties()
+            })?;
+            let found = available
+                .iter()
+                .any(|l| l.layer_name_as_c_str() == Ok(VALIDATION_LAYER));
             if !found {
                 return Err(Error::NoValidationLayer);
             }
@@ -126,13 +140,17 @@ impl Gpu {
         }
         // SAFETY: every pointer in `info` (names, layers, chained messenger info) outlives the
         // call; the sink the messenger info points at is boxed and outlives the instance.
-        let instance = unsafe { entry.create_instance(&info, None) }.map_err(|result| match result {
-            vk::Result::ERROR_INCOMPATIBLE_DRIVER | vk::Result::ERROR_INITIALIZATION_FAILED => {
-                Error::NoVulkan(format!("no Vulkan driver ({result}): {INSTALL_DRIVER}"))
-            }
-            vk::Result::ERROR_LAYER_NOT_PRESENT => Error::NoValidationLayer,
-            result => Error::Vulkan { call: "vkCreateInstance", result },
-        })?;
+        let instance =
+            unsafe { entry.create_instance(&info, None) }.map_err(|result| match result {
+                vk::Result::ERROR_INCOMPATIBLE_DRIVER | vk::Result::ERROR_INITIALIZATION_FAILED => {
+                    Error::NoVulkan(format!("no Vulkan driver ({result}): {INSTALL_DRIVER}"))
+                }
+                vk::Result::ERROR_LAYER_NOT_PRESENT => Error::NoValidationLayer,
+                result => Error::Vulkan {
+                    call: "vkCreateInstance",
+                    result,
+                },
+            })?;
         Gpu::finish(entry, instance, messages, options)
     }
 
@@ -152,7 +170,10 @@ impl Gpu {
                 Err(result) => {
                     // SAFETY: nothing was created from the instance yet.
                     unsafe { instance.destroy_instance(None) };
-                    return Err(Error::Vulkan { call: "vkCreateDebugUtilsMessengerEXT", result });
+                    return Err(Error::Vulkan {
+                        call: "vkCreateDebugUtilsMessengerEXT",
+                        result,
+                    });
                 }
             }
         } else {
@@ -179,11 +200,16 @@ impl Gpu {
             Ok((device, queue, queue_family, primitive_id)) => {
                 // SAFETY: `picked` is a handle enumerated from this instance.
                 let (props, memory) = unsafe {
-                    (instance.get_physical_device_properties(picked), instance.get_physical_device_memory_properties(picked))
+                    (
+                        instance.get_physical_device_properties(picked),
+                        instance.get_physical_device_memory_properties(picked),
+                    )
                 };
                 // SAFETY: as above.
-                let families = unsafe { instance.get_physical_device_queue_family_properties(picked) };
-                let ticks = families[queue_family as usize].timestamp_valid_bits > 0 && props.limits.timestamp_compute_and_graphics != 0;
+                let families =
+                    unsafe { instance.get_physical_device_queue_family_properties(picked) };
+                let ticks = families[queue_family as usize].timestamp_valid_bits > 0
+                    && props.limits.timestamp_compute_and_graphics != 0;
                 Ok(Gpu {
                     _entry: entry,
                     instance,
@@ -196,7 +222,10 @@ impl Gpu {
                     memory,
                     timestamp_period_ns: ticks.then_some(props.limits.timestamp_period as f64),
                     primitive_id,
-                    name: props.device_name_as_c_str().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(),
+                    name: props
+                        .device_name_as_c_str()
+                        .map(|n| n.to_string_lossy().into_owned())
+                        .unwrap_or_default(),
                     validation: options.validation,
                 })
             }
@@ -209,7 +238,10 @@ impl Gpu {
 
     /// The validation messages since the last call (empty without validation).
     pub fn take_messages(&self) -> Vec<String> {
-        self.messages.lock().map(|mut m| std::mem::take(&mut *m)).unwrap_or_default()
+        self.messages
+            .lock()
+            .map(|mut m| std::mem::take(&mut *m))
+            .unwrap_or_default()
     }
 }
 
@@ -231,30 +263,49 @@ impl Drop for Gpu {
 /// Every physical device's name, in enumeration order (what `--device N` indexes).
 pub fn device_names(instance: &ash::Instance) -> Result<Vec<(vk::PhysicalDevice, String)>, Error> {
     // SAFETY: enumeration on a valid instance.
-    let devices = vk_check("vkEnumeratePhysicalDevices", unsafe { instance.enumerate_physical_devices() })?;
+    let devices = vk_check("vkEnumeratePhysicalDevices", unsafe {
+        instance.enumerate_physical_devices()
+    })?;
     Ok(devices
         .into_iter()
         .map(|d| {
             // SAFETY: `d` was just enumerated from this instance.
             let props = unsafe { instance.get_physical_device_properties(d) };
-            let name = props.device_name_as_c_str().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+            let name = props
+                .device_name_as_c_str()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default();
             (d, name)
         })
         .collect())
 }
 
 /// The device `wanted` names: an index, a name substring, or (None) lavapipe.
-fn select_device(instance: &ash::Instance, wanted: Option<&str>) -> Result<vk::PhysicalDevice, Error> {
+fn select_device(
+    instance: &ash::Instance,
+    wanted: Option<&str>,
+) -> Result<vk::PhysicalDevice, Error> {
     let devices = device_names(instance)?;
     if devices.is_empty() {
-        return Err(Error::NoVulkan(format!("no Vulkan device found: {INSTALL_DRIVER}")));
+        return Err(Error::NoVulkan(format!(
+            "no Vulkan device found: {INSTALL_DRIVER}"
+        )));
     }
-    let list = || devices.iter().enumerate().map(|(i, (_, n))| format!("{i}: {n}")).collect::<Vec<_>>().join(", ");
+    let list = || {
+        devices
+            .iter()
+            .enumerate()
+            .map(|(i, (_, n))| format!("{i}: {n}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
     let found = match wanted {
         None => devices.iter().find(|(_, n)| n.contains("llvmpipe")),
         Some(w) => match w.parse::<usize>() {
             Ok(i) => devices.get(i),
-            Err(_) => devices.iter().find(|(_, n)| n.to_lowercase().contains(&w.to_lowercase())),
+            Err(_) => devices
+                .iter()
+                .find(|(_, n)| n.to_lowercase().contains(&w.to_lowercase())),
         },
     };
     match (found, wanted) {
@@ -271,23 +322,33 @@ fn select_device(instance: &ash::Instance, wanted: Option<&str>) -> Result<vk::P
 }
 
 /// A logical device with one graphics queue; `geometryShader` on where the device has it.
-fn open_device(instance: &ash::Instance, physical: vk::PhysicalDevice) -> Result<(ash::Device, vk::Queue, u32, bool), Error> {
+fn open_device(
+    instance: &ash::Instance,
+    physical: vk::PhysicalDevice,
+) -> Result<(ash::Device, vk::Queue, u32, bool), Error> {
     // SAFETY: `physical` was enumerated from `instance`.
     let families = unsafe { instance.get_physical_device_queue_family_properties(physical) };
     let family = families
         .iter()
         .position(|f| f.queue_flags.contains(vk::QueueFlags::GRAPHICS))
-        .ok_or_else(|| Error::NoDevice("the device has no graphics queue".into()))? as u32;
+        .ok_or_else(|| Error::NoDevice("the device has no graphics queue".into()))?
+        as u32;
     // SAFETY: as above.
     let supported = unsafe { instance.get_physical_device_features(physical) };
     let primitive_id = supported.geometry_shader != 0;
     let features = vk::PhysicalDeviceFeatures::default().geometry_shader(primitive_id);
     let priorities = [1.0f32];
-    let queues = [vk::DeviceQueueCreateInfo::default().queue_family_index(family).queue_priorities(&priorities)];
-    let info = vk::DeviceCreateInfo::default().queue_create_infos(&queues).enabled_features(&features);
+    let queues = [vk::DeviceQueueCreateInfo::default()
+        .queue_family_index(family)
+        .queue_priorities(&priorities)];
+    let info = vk::DeviceCreateInfo::default()
+        .queue_create_infos(&queues)
+        .enabled_features(&features);
     // SAFETY: the family index exists, features are a subset of the supported ones, and the
     // infos outlive the call.
-    let device = vk_check("vkCreateDevice", unsafe { instance.create_device(physical, &info, None) })?;
+    let device = vk_check("vkCreateDevice", unsafe {
+        instance.create_device(physical, &info, None)
+    })?;
     // SAFETY: queue 0 of `family` was requested above.
     let queue = unsafe { device.get_device_queue(family, 0) };
     Ok((device, queue, family, primitive_id))

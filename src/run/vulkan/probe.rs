@@ -33,21 +33,38 @@ pub struct Probe {
 /// on these, so that the comparison measures the shader and not the upload.
 pub fn as_uploaded(record: &ShadingInputs) -> ShadingInputs {
     let r = |v: [f64; 3]| v.map(|x| x as f32 as f64);
-    ShadingInputs { normal_interp: r(record.normal_interp), vert_pos: r(record.vert_pos) }
+    ShadingInputs {
+        normal_interp: r(record.normal_interp),
+        vert_pos: r(record.vert_pos),
+    }
 }
 
 /// Runs `program`'s fragment shader once per record, with the scene's light and material.
-pub fn probe(gpu: &mut Gpu, program: &CompiledProgram, records: &[ShadingInputs], scene: &Scene) -> Result<Probe, Error> {
+pub fn probe(
+    gpu: &mut Gpu,
+    program: &CompiledProgram,
+    records: &[ShadingInputs],
+    scene: &Scene,
+) -> Result<Probe, Error> {
     let started = Instant::now();
     if records.is_empty() {
-        return Ok(Probe { colors: Vec::new(), stats: RenderStats::default(), messages: gpu.take_messages() });
+        return Ok(Probe {
+            colors: Vec::new(),
+            stats: RenderStats::default(),
+            messages: gpu.take_messages(),
+        });
     }
-    let n = u32::try_from(records.len()).map_err(|_| Error::Interface("too many probe records".into()))?;
+    let n = u32::try_from(records.len())
+        .map_err(|_| Error::Interface("too many probe records".into()))?;
     let width = n.min(MAX_WIDTH);
     let height = n.div_ceil(width);
     let varyings = &program.fragment.interface().varyings;
     let kinds = capture::varying_streams(varyings)?;
-    let vertex = capture::compile("halfway-probe.vert", &capture::probe_vertex_source(varyings, width, height)?, Stage::Vertex)?;
+    let vertex = capture::compile(
+        "halfway-probe.vert",
+        &capture::probe_vertex_source(varyings, width, height)?,
+        Stage::Vertex,
+    )?;
     let streams: Vec<VertexStream> = varyings
         .iter()
         .zip(&kinds)
@@ -69,9 +86,16 @@ pub fn probe(gpu: &mut Gpu, program: &CompiledProgram, records: &[ShadingInputs]
                 })
                 .collect();
             if v.ty != "vec3" && v.ty != "vec4" {
-                return Err(Error::Interface(format!("varying `{}` is {}; a probe record holds vec3s", v.name, v.ty)));
+                return Err(Error::Interface(format!(
+                    "varying `{}` is {}; a probe record holds vec3s",
+                    v.name, v.ty
+                )));
             }
-            Ok(VertexStream { location: i as u32, components, data })
+            Ok(VertexStream {
+                location: i as u32,
+                components,
+                data,
+            })
         })
         .collect::<Result<_, _>>()?;
     let blocks = uniforms::program_blocks(&[program.fragment.interface()])?;
@@ -80,8 +104,14 @@ pub fn probe(gpu: &mut Gpu, program: &CompiledProgram, records: &[ShadingInputs]
     let out = draw(
         gpu,
         &Draw {
-            vertex: Shader { spirv: &vertex.spirv, entry: &vertex.entry },
-            fragment: Shader { spirv: &program.fragment.spirv, entry: &program.fragment.entry },
+            vertex: Shader {
+                spirv: &vertex.spirv,
+                entry: &vertex.entry,
+            },
+            fragment: Shader {
+                spirv: &program.fragment.spirv,
+                entry: &program.fragment.entry,
+            },
             streams: &streams,
             vertex_count: n,
             indices: None,
@@ -96,7 +126,11 @@ pub fn probe(gpu: &mut Gpu, program: &CompiledProgram, records: &[ShadingInputs]
     let image = float_image(&out.targets[0], width, height);
     Ok(Probe {
         colors: image.pixels[..records.len()].to_vec(),
-        stats: RenderStats { gpu_ms: out.gpu_ms, submit_ms: out.submit_ms, wall_ms: started.elapsed().as_secs_f64() * 1e3 },
+        stats: RenderStats {
+            gpu_ms: out.gpu_ms,
+            submit_ms: out.submit_ms,
+            wall_ms: started.elapsed().as_secs_f64() * 1e3,
+        },
         messages: gpu.take_messages(),
     })
 }

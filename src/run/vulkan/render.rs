@@ -40,7 +40,9 @@ pub(crate) fn scene_inputs(
 ) -> Result<(Mesh, Vec<VertexStream>, Vec<UniformBuffer>), Error> {
     for map in interfaces {
         if !map.samplers.is_empty() {
-            return Err(Error::Interface("the runner binds no textures; the scene has none to give".into()));
+            return Err(Error::Interface(
+                "the runner binds no textures; the scene has none to give".into(),
+            ));
         }
     }
     let mesh = scene_mesh(scene);
@@ -60,10 +62,16 @@ fn clear(scene: &Scene) -> [f32; 4] {
 /// One draw per target format: the fragment shader has one output, and a pipeline writes an
 /// output to the attachment at the same location, so each format is its own draw of the same
 /// pipeline state. Rasterization is deterministic, so the draws cover the same pixels.
-pub fn render(gpu: &mut Gpu, program: &CompiledProgram, scene: &Scene, srgb: bool) -> Result<Frame, Error> {
+pub fn render(
+    gpu: &mut Gpu,
+    program: &CompiledProgram,
+    scene: &Scene,
+    srgb: bool,
+) -> Result<Frame, Error> {
     let started = Instant::now();
     scene.check("scene")?;
-    let (mesh, streams, buffers) = scene_inputs(&program.vertex, &program.interfaces(), scene, program.clip)?;
+    let (mesh, streams, buffers) =
+        scene_inputs(&program.vertex, &program.interfaces(), scene, program.clip)?;
     let mut formats = vec![Format::Rgba8Unorm, Format::Rgba32Float];
     if srgb {
         formats.push(Format::Rgba8Srgb);
@@ -75,8 +83,14 @@ pub fn render(gpu: &mut Gpu, program: &CompiledProgram, scene: &Scene, srgb: boo
         let out = draw(
             gpu,
             &Draw {
-                vertex: Shader { spirv: &program.vertex.spirv, entry: &program.vertex.entry },
-                fragment: Shader { spirv: &program.fragment.spirv, entry: &program.fragment.entry },
+                vertex: Shader {
+                    spirv: &program.vertex.spirv,
+                    entry: &program.vertex.entry,
+                },
+                fragment: Shader {
+                    spirv: &program.fragment.spirv,
+                    entry: &program.fragment.entry,
+                },
                 streams: &streams,
                 vertex_count: mesh.positions.len() as u32,
                 indices: Some(&mesh.indices),
@@ -122,7 +136,10 @@ pub struct Capture {
 impl Capture {
     /// The capture of the varying whose name means `stream`.
     pub fn stream(&self, stream: uniforms::Stream) -> Option<&Image<f32>> {
-        let i = self.varyings.iter().position(|v| uniforms::stream_of(&v.name) == Some(stream))?;
+        let i = self
+            .varyings
+            .iter()
+            .position(|v| uniforms::stream_of(&v.name) == Some(stream))?;
         self.values.get(i)
     }
 }
@@ -130,21 +147,43 @@ impl Capture {
 /// Draws `scene` with `vertex` and the capture fragment shader for `varyings` (the locations
 /// a fragment shader reads, from its interface map). Uniforms are laid out for `vertex`'s
 /// interface alone: the capture shader has none.
-pub fn capture(gpu: &mut Gpu, vertex: &CompiledStage, varyings: &[Varying], scene: &Scene, clip: ClipDepth) -> Result<Capture, Error> {
+pub fn capture(
+    gpu: &mut Gpu,
+    vertex: &CompiledStage,
+    varyings: &[Varying],
+    scene: &Scene,
+    clip: ClipDepth,
+) -> Result<Capture, Error> {
     let started = Instant::now();
     scene.check("scene")?;
     if !gpu.primitive_id {
-        return Err(Error::NoDevice("the capture pass needs gl_PrimitiveID, and the device has no geometryShader feature".into()));
+        return Err(Error::NoDevice(
+            "the capture pass needs gl_PrimitiveID, and the device has no geometryShader feature"
+                .into(),
+        ));
     }
-    let frag = capture::compile("halfway-capture.frag", &capture::capture_fragment_source(varyings)?, Stage::Fragment)?;
+    let frag = capture::compile(
+        "halfway-capture.frag",
+        &capture::capture_fragment_source(varyings)?,
+        Stage::Fragment,
+    )?;
     let (mesh, streams, buffers) = scene_inputs(vertex, &[vertex.interface()], scene, clip)?;
-    let mut targets: Vec<(Format, [f32; 4])> = varyings.iter().map(|_| (Format::Rgba32Float, [0.0; 4])).collect();
+    let mut targets: Vec<(Format, [f32; 4])> = varyings
+        .iter()
+        .map(|_| (Format::Rgba32Float, [0.0; 4]))
+        .collect();
     targets.push((Format::Rgba32Float, [-1.0, 0.0, 0.0, 0.0]));
     let out = draw(
         gpu,
         &Draw {
-            vertex: Shader { spirv: &vertex.spirv, entry: &vertex.entry },
-            fragment: Shader { spirv: &frag.spirv, entry: &frag.entry },
+            vertex: Shader {
+                spirv: &vertex.spirv,
+                entry: &vertex.entry,
+            },
+            fragment: Shader {
+                spirv: &frag.spirv,
+                entry: &frag.entry,
+            },
             streams: &streams,
             vertex_count: mesh.positions.len() as u32,
             indices: Some(&mesh.indices),
@@ -159,18 +198,33 @@ pub fn capture(gpu: &mut Gpu, vertex: &CompiledStage, varyings: &[Varying], scen
     let (w, h) = (scene.width, scene.height);
     let mut images: Vec<Image<f32>> = out.targets.iter().map(|b| float_image(b, w, h)).collect();
     let prim_image = images.pop().unwrap_or_else(|| Image::new(w, h));
-    let primitive = prim_image.pixels.iter().map(|p| (p[0] >= 0.0).then_some(p[0] as u32)).collect();
+    let primitive = prim_image
+        .pixels
+        .iter()
+        .map(|p| (p[0] >= 0.0).then_some(p[0] as u32))
+        .collect();
     Ok(Capture {
         varyings: varyings.to_vec(),
         values: images,
         primitive,
-        stats: RenderStats { gpu_ms: out.gpu_ms, submit_ms: out.submit_ms, wall_ms: started.elapsed().as_secs_f64() * 1e3 },
+        stats: RenderStats {
+            gpu_ms: out.gpu_ms,
+            submit_ms: out.submit_ms,
+            wall_ms: started.elapsed().as_secs_f64() * 1e3,
+        },
         messages: gpu.take_messages(),
     })
 }
 
 pub(crate) fn unorm_image(bytes: &[u8], width: u32, height: u32) -> Image<u8> {
-    Image { width, height, pixels: bytes.chunks_exact(4).map(|p| [p[0], p[1], p[2], p[3]]).collect() }
+    Image {
+        width,
+        height,
+        pixels: bytes
+            .chunks_exact(4)
+            .map(|p| [p[0], p[1], p[2], p[3]])
+            .collect(),
+    }
 }
 
 pub(crate) fn float_image(bytes: &[u8], width: u32, height: u32) -> Image<f32> {
@@ -178,6 +232,9 @@ pub(crate) fn float_image(bytes: &[u8], width: u32, height: u32) -> Image<f32> {
     Image {
         width,
         height,
-        pixels: bytes.chunks_exact(16).map(|p| [f(&p[0..4]), f(&p[4..8]), f(&p[8..12]), f(&p[12..16])]).collect(),
+        pixels: bytes
+            .chunks_exact(16)
+            .map(|p| [f(&p[0..4]), f(&p[4..8]), f(&p[8..12]), f(&p[12..16])])
+            .collect(),
     }
 }
