@@ -10,7 +10,11 @@ use halfway::{emit, shaders, FrontOptions, Target};
 
 fn canonical_to_three_targets(c: &mut Criterion) {
     let options = FrontOptions::default();
-    let targets = [Target::SpirV, Target::Wgsl, Target::Msl(MslVersion::DEFAULT)];
+    let targets = [
+        Target::SpirV,
+        Target::Wgsl,
+        Target::Msl(MslVersion::DEFAULT),
+    ];
     c.bench_function("all canonical shaders -> spv+wgsl+msl", |b| {
         b.iter(|| {
             let stages = emit::canonical_stages(&options).unwrap();
@@ -25,7 +29,11 @@ fn canonical_to_three_targets(c: &mut Criterion) {
         })
     });
     let stages = emit::canonical_stages(&options).unwrap();
-    let parsed = &stages.iter().find(|s| s.name == "blinn_phong.frag").unwrap().parsed;
+    let parsed = &stages
+        .iter()
+        .find(|s| s.name == "blinn_phong.frag")
+        .unwrap()
+        .parsed;
     c.bench_function("blinn_phong.frag -> msl (back end only)", |b| {
         b.iter(|| halfway::write(parsed, Target::Msl(MslVersion::DEFAULT)).unwrap())
     });

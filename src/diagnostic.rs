@@ -92,7 +92,9 @@ impl Diagnostic {
             Severity::Note => "note",
         };
         let mut out = match self.line_col(text) {
-            Some((line, col)) => format!("{}:{line}:{col}: {severity}: {}\n", self.file, self.message),
+            Some((line, col)) => {
+                format!("{}:{line}:{col}: {severity}: {}\n", self.file, self.message)
+            }
             None => format!("{}: {severity}: {}\n", self.file, self.message),
         };
         if let Some(span) = self.span.clone().filter(|_| !text.is_empty()) {
@@ -115,7 +117,9 @@ impl Diagnostic {
             Severity::Warning => codespan_reporting::diagnostic::Severity::Warning,
             Severity::Note => codespan_reporting::diagnostic::Severity::Note,
         })
-        .with_labels(vec![Label::primary((), start..end).with_message(&self.label)]);
+        .with_labels(vec![
+            Label::primary((), start..end).with_message(&self.label)
+        ]);
         let mut buffer = if color {
             termcolor::Buffer::ansi()
         } else {

@@ -21,18 +21,32 @@ pub struct CanonicalStage {
 
 /// Reads every canonical shader with `options` (its `via` and isolation; stage and entry are
 /// set per shader). HLSL is read only where halfway has glslang.
-pub fn canonical_stages(options: &FrontOptions) -> Result<Vec<CanonicalStage>, (String, Diagnostics)> {
+pub fn canonical_stages(
+    options: &FrontOptions,
+) -> Result<Vec<CanonicalStage>, (String, Diagnostics)> {
     let mut stages = Vec::new();
     for &(_, vert, frag) in shaders::PROGRAMS {
         let (v, f) = (source(vert), source(frag));
         let (pv, pf) = translate::parse_pair(&v, &f, options).map_err(|d| (v.name.clone(), d))?;
-        stages.push(CanonicalStage { name: vert.into(), source_name: source_name(vert), parsed: pv });
-        stages.push(CanonicalStage { name: frag.into(), source_name: source_name(frag), parsed: pf });
+        stages.push(CanonicalStage {
+            name: vert.into(),
+            source_name: source_name(vert),
+            parsed: pv,
+        });
+        stages.push(CanonicalStage {
+            name: frag.into(),
+            source_name: source_name(frag),
+            parsed: pf,
+        });
     }
     if cfg!(feature = "glslang") {
         let hlsl = source("blinn_phong.hlsl");
         for &(entry, stage) in shaders::HLSL_ENTRY_POINTS {
-            let opts = FrontOptions { stage: Some(stage), entry: Some(entry.into()), ..options.clone() };
+            let opts = FrontOptions {
+                stage: Some(stage),
+                entry: Some(entry.into()),
+                ..options.clone()
+            };
             let parsed = translate::parse(&hlsl, &opts).map_err(|d| (hlsl.name.clone(), d))?;
             stages.push(CanonicalStage {
                 name: format!("blinn_phong.{entry}"),
@@ -55,11 +69,15 @@ pub struct Emitted {
 }
 
 /// Writes each stage to each target; names are `<stage name>.<target extension>`.
-pub fn emit(stages: &[CanonicalStage], targets: &[Target]) -> Result<Vec<Emitted>, (String, Diagnostics)> {
+pub fn emit(
+    stages: &[CanonicalStage],
+    targets: &[Target],
+) -> Result<Vec<Emitted>, (String, Diagnostics)> {
     let mut files = Vec::new();
     for stage in stages {
         for &target in targets {
-            let output = translate::write(&stage.parsed, target).map_err(|d| (stage.parsed.file.clone(), d))?;
+            let output = translate::write(&stage.parsed, target)
+                .map_err(|d| (stage.parsed.file.clone(), d))?;
             files.push(Emitted {
                 file_name: format!("{}.{}", stage.name, target.extension()),
                 output,
@@ -84,9 +102,13 @@ pub fn interfaces(stages: &[CanonicalStage]) -> Vec<(String, &InterfaceMap)> {
 }
 
 fn source(name: &str) -> crate::Source {
-    shaders::find(name).expect("canonical shader list is static").source()
+    shaders::find(name)
+        .expect("canonical shader list is static")
+        .source()
 }
 
 fn source_name(name: &str) -> &'static str {
-    shaders::find(name).expect("canonical shader list is static").name
+    shaders::find(name)
+        .expect("canonical shader list is static")
+        .name
 }

@@ -24,7 +24,11 @@ const GUARD_THREAD: &str = "halfway-guard";
 
 /// Runs `f` (a call into naga on user input) on a guarded thread. A panic becomes an error
 /// about `file` that names `what` was running.
-pub fn isolate<T: Send>(file: &str, what: &str, f: impl FnOnce() -> T + Send) -> Result<T, Diagnostic> {
+pub fn isolate<T: Send>(
+    file: &str,
+    what: &str,
+    f: impl FnOnce() -> T + Send,
+) -> Result<T, Diagnostic> {
     quiet_guard_panics();
     let outcome = std::thread::scope(|scope| {
         std::thread::Builder::new()

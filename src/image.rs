@@ -35,7 +35,13 @@ impl Image<u8> {
     /// Writes a PNG (RGBA8).
     pub fn save_png(&self, path: &std::path::Path) -> Result<(), String> {
         let bytes: Vec<u8> = self.pixels.iter().flatten().copied().collect();
-        image::save_buffer(path, &bytes, self.width, self.height, image::ExtendedColorType::Rgba8)
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))
+        image::save_buffer(
+            path,
+            &bytes,
+            self.width,
+            self.height,
+            image::ExtendedColorType::Rgba8,
+        )
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
     }
 }

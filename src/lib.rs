@@ -13,6 +13,8 @@
 #![allow(clippy::result_large_err)]
 
 pub mod back;
+#[cfg(feature = "render")]
+pub mod compare;
 pub mod diagnostic;
 pub mod emit;
 pub mod front;
@@ -20,11 +22,9 @@ pub mod guard;
 #[cfg(feature = "render")]
 pub mod image;
 pub mod interface;
-pub mod reflect;
-#[cfg(feature = "render")]
-pub mod compare;
 #[cfg(feature = "render")]
 pub mod reference;
+pub mod reflect;
 #[cfg(feature = "render")]
 pub mod run;
 #[cfg(feature = "render")]

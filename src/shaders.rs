@@ -35,13 +35,19 @@ canonical!(
 );
 
 /// The canonical HLSL file's entry points and their stages.
-pub const HLSL_ENTRY_POINTS: &[(&str, crate::Stage)] =
-    &[("VSMain", crate::Stage::Vertex), ("PSMain", crate::Stage::Fragment)];
+pub const HLSL_ENTRY_POINTS: &[(&str, crate::Stage)] = &[
+    ("VSMain", crate::Stage::Vertex),
+    ("PSMain", crate::Stage::Fragment),
+];
 
 /// The vertex/fragment pairs that form the canonical programs: (program name, vertex, fragment).
 pub const PROGRAMS: &[(&str, &str, &str)] = &[
     ("blinn_phong", "blinn_phong.vert", "blinn_phong.frag"),
-    ("blinn_phong_gouraud", "blinn_phong_gouraud.vert", "blinn_phong_gouraud.frag"),
+    (
+        "blinn_phong_gouraud",
+        "blinn_phong_gouraud.vert",
+        "blinn_phong_gouraud.frag",
+    ),
 ];
 
 /// The canonical shader with this file name (or this name without its extension, where that

@@ -4,7 +4,9 @@
 use crate::diagnostic::Diagnostic;
 
 /// A pipeline stage. Maps one to one onto naga's `ShaderStage`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum Stage {
     Vertex,
@@ -82,8 +84,10 @@ impl Source {
     /// The file's text, or a located error at the first byte that is not UTF-8.
     pub fn text(&self) -> Result<&str, Diagnostic> {
         std::str::from_utf8(&self.bytes).map_err(|e| {
-            Diagnostic::error(&self.name, "the file is not valid UTF-8 text")
-                .with_note(format!("the first invalid byte is at offset {}", e.valid_up_to()))
+            Diagnostic::error(&self.name, "the file is not valid UTF-8 text").with_note(format!(
+                "the first invalid byte is at offset {}",
+                e.valid_up_to()
+            ))
         })
     }
 
@@ -133,7 +137,11 @@ impl Source {
             return Ok(hint);
         }
         Ok(match glsl_version(self.text()?) {
-            None | Some(GlslVersion { number: 100 | 110 | 120, .. }) => Language::LegacyGlsl,
+            None
+            | Some(GlslVersion {
+                number: 100 | 110 | 120,
+                ..
+            }) => Language::LegacyGlsl,
             Some(_) => Language::Glsl,
         })
     }
@@ -143,7 +151,11 @@ impl Source {
             return Language::SpirV;
         }
         let text = String::from_utf8_lossy(&self.bytes);
-        if text.contains("@vertex") || text.contains("@fragment") || text.contains("@compute") || text.contains("fn ") {
+        if text.contains("@vertex")
+            || text.contains("@fragment")
+            || text.contains("@compute")
+            || text.contains("fn ")
+        {
             Language::Wgsl
         } else {
             Language::Glsl
@@ -178,7 +190,10 @@ pub fn glsl_version(text: &str) -> Option<GlslVersion> {
             break;
         }
     }
-    let directive = rest.strip_prefix('#')?.trim_start().strip_prefix("version")?;
+    let directive = rest
+        .strip_prefix('#')?
+        .trim_start()
+        .strip_prefix("version")?;
     let line = directive.lines().next().unwrap_or("");
     let mut words = line.split_whitespace();
     let number: u16 = words.next()?.parse().ok()?;

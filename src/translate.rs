@@ -73,23 +73,66 @@ pub fn parse(source: &Source, options: &FrontOptions) -> Result<Parsed, Diagnost
             let stage = stage_of(source, options)?;
             reference_check(source, stage, options)?;
             let module = match options.via {
-                Via::Naga => front::glsl::parse(&source.name, text, stage, &options.defines, &front::same_span)?,
+                Via::Naga => front::glsl::parse(
+                    &source.name,
+                    text,
+                    stage,
+                    &options.defines,
+                    &front::same_span,
+                )?,
                 Via::Glslang => glslang_glsl(source, text, stage, options)?,
             };
-            finish(source, language, Some(stage), module, options, None, None, &front::same_span)
+            finish(
+                source,
+                language,
+                Some(stage),
+                module,
+                options,
+                None,
+                None,
+                &front::same_span,
+            )
         }
         Language::Hlsl => {
             let stage = stage_of(source, options)?;
             let module = hlsl(source, stage, options)?;
-            finish(source, language, Some(stage), module, options, None, None, &front::same_span)
+            finish(
+                source,
+                language,
+                Some(stage),
+                module,
+                options,
+                None,
+                None,
+                &front::same_span,
+            )
         }
         Language::Wgsl => {
             let module = front::wgsl::parse(&source.name, source.text()?)?;
-            finish(source, language, options.stage, module, options, None, None, &front::same_span)
+            finish(
+                source,
+                language,
+                options.stage,
+                module,
+                options,
+                None,
+                None,
+                &front::same_span,
+            )
         }
         Language::SpirV => {
-            let module = front::spirv::parse(&source.name, &source.bytes, front::spirv::ClipSpace::Vulkan)?;
-            finish(source, language, options.stage, module, options, None, None, &front::same_span)
+            let module =
+                front::spirv::parse(&source.name, &source.bytes, front::spirv::ClipSpace::Vulkan)?;
+            finish(
+                source,
+                language,
+                options.stage,
+                module,
+                options,
+                None,
+                None,
+                &front::same_span,
+            )
         }
     }
 }
@@ -97,23 +140,42 @@ pub fn parse(source: &Source, options: &FrontOptions) -> Result<Parsed, Diagnost
 /// Reads a legacy vertex/fragment pair together, so that they link: matching varying
 /// locations and one uniform block layout shared by both stages. Inputs in other languages
 /// are read one by one with [`parse`] (their bindings are already explicit).
-pub fn parse_pair(vert: &Source, frag: &Source, options: &FrontOptions) -> Result<(Parsed, Parsed), Diagnostics> {
-    let legacy_pair = vert.language()? == Language::LegacyGlsl && frag.language()? == Language::LegacyGlsl;
+pub fn parse_pair(
+    vert: &Source,
+    frag: &Source,
+    options: &FrontOptions,
+) -> Result<(Parsed, Parsed), Diagnostics> {
+    let legacy_pair =
+        vert.language()? == Language::LegacyGlsl && frag.language()? == Language::LegacyGlsl;
     if !legacy_pair {
-        let vert_options = FrontOptions { stage: Some(Stage::Vertex), ..options.clone() };
-        let frag_options = FrontOptions { stage: Some(Stage::Fragment), ..options.clone() };
+        let vert_options = FrontOptions {
+            stage: Some(Stage::Vertex),
+            ..options.clone()
+        };
+        let frag_options = FrontOptions {
+            stage: Some(Stage::Fragment),
+            ..options.clone()
+        };
         return Ok((parse(vert, &vert_options)?, parse(frag, &frag_options)?));
     }
     reference_check(vert, Stage::Vertex, options)?;
     reference_check(frag, Stage::Fragment, options)?;
-    let (lowered_vert, lowered_frag) =
-        legacy::lower_pair((&vert.name, vert.text()?), (&frag.name, frag.text()?), &options.defines)?;
-    Ok((from_lowered(vert, lowered_vert, options)?, from_lowered(frag, lowered_frag, options)?))
+    let (lowered_vert, lowered_frag) = legacy::lower_pair(
+        (&vert.name, vert.text()?),
+        (&frag.name, frag.text()?),
+        &options.defines,
+    )?;
+    Ok((
+        from_lowered(vert, lowered_vert, options)?,
+        from_lowered(frag, lowered_frag, options)?,
+    ))
 }
 
 /// Writes a parsed module to `target`.
 pub fn write(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {
-    let Parsed { file, module, info, .. } = parsed;
+    let Parsed {
+        file, module, info, ..
+    } = parsed;
     let single = || back::pick_entry_point(file, module, parsed.stage, parsed.entry.as_deref());
     // SPIR-V, MSL and HLSL hold several entry points in one file; write them all when the
     // input had several and none was chosen.
@@ -127,21 +189,37 @@ pub fn write(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {
     let output = match target {
         Target::SpirV => Output::SpirV(back::spv::write(file, module, info, chosen()?)?),
         Target::Wgsl => Output::Text(back::wgsl::write(file, module, info)?),
-        Target::Msl(version) => Output::Text(back::msl::write(file, module, info, version, chosen()?)?),
-        Target::Glsl(version) => Output::Text(back::glsl::write(file, module, info, version, single()?)?),
-        Target::Hlsl(model) => Output::Text(back::hlsl::write(file, module, info, model, chosen()?)?),
+        Target::Msl(version) => {
+            Output::Text(back::msl::write(file, module, info, version, chosen()?)?)
+        }
+        Target::Glsl(version) => {
+            Output::Text(back::glsl::write(file, module, info, version, single()?)?)
+        }
+        Target::Hlsl(model) => {
+            Output::Text(back::hlsl::write(file, module, info, model, chosen()?)?)
+        }
     };
     Ok(output)
 }
 
 fn stage_of(source: &Source, options: &FrontOptions) -> Result<Stage, Diagnostic> {
-    options.stage.or_else(|| source.stage_from_extension()).ok_or_else(|| {
-        Diagnostic::error(&source.name, "cannot tell the shader stage from the file name")
+    options
+        .stage
+        .or_else(|| source.stage_from_extension())
+        .ok_or_else(|| {
+            Diagnostic::error(
+                &source.name,
+                "cannot tell the shader stage from the file name",
+            )
             .with_note("name the file .vert, .frag or .comp, or pass --stage vert|frag|comp")
-    })
+        })
 }
 
-fn from_lowered(source: &Source, lowered: legacy::Lowered, options: &FrontOptions) -> Result<Parsed, Diagnostics> {
+fn from_lowered(
+    source: &Source,
+    lowered: legacy::Lowered,
+    options: &FrontOptions,
+) -> Result<Parsed, Diagnostics> {
     let map = |span: std::ops::Range<usize>| lowered.source_map.original_span(span);
     let module = match options.via {
         Via::Naga => front::glsl::parse(&source.name, &lowered.glsl, lowered.stage, &[], &map)?,
@@ -195,15 +273,29 @@ fn finish(
 }
 
 #[cfg(feature = "glslang")]
-fn reference_check(source: &Source, stage: Stage, options: &FrontOptions) -> Result<(), Diagnostics> {
+fn reference_check(
+    source: &Source,
+    stage: Stage,
+    options: &FrontOptions,
+) -> Result<(), Diagnostics> {
     if !options.reference_check {
         return Ok(());
     }
-    front::glslang::validate(&source.name, source.text()?, stage, &options.defines, &options.glslang_isolation)
+    front::glslang::validate(
+        &source.name,
+        source.text()?,
+        stage,
+        &options.defines,
+        &options.glslang_isolation,
+    )
 }
 
 #[cfg(not(feature = "glslang"))]
-fn reference_check(source: &Source, _stage: Stage, options: &FrontOptions) -> Result<(), Diagnostics> {
+fn reference_check(
+    source: &Source,
+    _stage: Stage,
+    options: &FrontOptions,
+) -> Result<(), Diagnostics> {
     if options.reference_check {
         return Err(no_glslang(source, "the reference check").into());
     }
@@ -211,7 +303,12 @@ fn reference_check(source: &Source, _stage: Stage, options: &FrontOptions) -> Re
 }
 
 #[cfg(feature = "glslang")]
-fn glslang_glsl(source: &Source, text: &str, stage: Stage, options: &FrontOptions) -> Result<naga::Module, Diagnostics> {
+fn glslang_glsl(
+    source: &Source,
+    text: &str,
+    stage: Stage,
+    options: &FrontOptions,
+) -> Result<naga::Module, Diagnostics> {
     let words = front::glslang::compile(
         &source.name,
         text,
@@ -221,16 +318,24 @@ fn glslang_glsl(source: &Source, text: &str, stage: Stage, options: &FrontOption
         &options.glslang_isolation,
     )?;
     // GLSL in halfway is read in naga's clip space by both paths, so that they agree.
-    let mut module =
-        front::spirv::parse(&source.name, &front::spirv::words_to_bytes(&words), front::spirv::ClipSpace::Naga)?;
+    let mut module = front::spirv::parse(
+        &source.name,
+        &front::spirv::words_to_bytes(&words),
+        front::spirv::ClipSpace::Naga,
+    )?;
     front::glslang::hlsl::unname_empty_globals(&mut module);
     Ok(module)
 }
 
 #[cfg(feature = "glslang")]
-fn hlsl(source: &Source, stage: Stage, options: &FrontOptions) -> Result<naga::Module, Diagnostics> {
+fn hlsl(
+    source: &Source,
+    stage: Stage,
+    options: &FrontOptions,
+) -> Result<naga::Module, Diagnostics> {
     let entry = options.entry.as_deref().ok_or_else(|| {
-        Diagnostic::error(&source.name, "HLSL needs an entry point").with_note("pass --entry NAME, e.g. --entry PSMain")
+        Diagnostic::error(&source.name, "HLSL needs an entry point")
+            .with_note("pass --entry NAME, e.g. --entry PSMain")
     })?;
     let words = front::glslang::compile(
         &source.name,
@@ -241,15 +346,23 @@ fn hlsl(source: &Source, stage: Stage, options: &FrontOptions) -> Result<naga::M
         &options.glslang_isolation,
     )?;
     // D3D's clip space is naga's (y up).
-    let mut module =
-        front::spirv::parse(&source.name, &front::spirv::words_to_bytes(&words), front::spirv::ClipSpace::Naga)?;
+    let mut module = front::spirv::parse(
+        &source.name,
+        &front::spirv::words_to_bytes(&words),
+        front::spirv::ClipSpace::Naga,
+    )?;
     // glslang names HLSL functions and entry-point IO after HLSL's overload mangling.
     front::glslang::hlsl::readable_names(&mut module);
     Ok(module)
 }
 
 #[cfg(not(feature = "glslang"))]
-fn glslang_glsl(source: &Source, _: &str, _: Stage, _: &FrontOptions) -> Result<naga::Module, Diagnostics> {
+fn glslang_glsl(
+    source: &Source,
+    _: &str,
+    _: Stage,
+    _: &FrontOptions,
+) -> Result<naga::Module, Diagnostics> {
     Err(no_glslang(source, "--via glslang").into())
 }
 
@@ -260,5 +373,8 @@ fn hlsl(source: &Source, _: Stage, _: &FrontOptions) -> Result<naga::Module, Dia
 
 #[cfg(not(feature = "glslang"))]
 fn no_glslang(source: &Source, what: &str) -> Diagnostic {
-    Diagnostic::error(&source.name, format!("{what} needs glslang, and halfway was built without the `glslang` feature"))
+    Diagnostic::error(
+        &source.name,
+        format!("{what} needs glslang, and halfway was built without the `glslang` feature"),
+    )
 }

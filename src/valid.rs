@@ -17,10 +17,16 @@ pub fn validate(
         Validator::new(ValidationFlags::all(), Capabilities::all()).validate(module)
     })?;
     result.map_err(|error| {
-        let mut diag = Diagnostic::error(file, format!("invalid shader: {}", full_message(error.as_inner())));
+        let mut diag = Diagnostic::error(
+            file,
+            format!("invalid shader: {}", full_message(error.as_inner())),
+        );
         // naga lists spans outermost first (the function, then the expression): point at the
         // innermost one that maps into the user's file.
-        let spans: Vec<_> = error.spans().filter_map(|(span, label)| Some((map_span(span.to_range()?)?, label))).collect();
+        let spans: Vec<_> = error
+            .spans()
+            .filter_map(|(span, label)| Some((map_span(span.to_range()?)?, label)))
+            .collect();
         if let Some((span, label)) = spans.last() {
             diag = diag.with_span(span.clone()).with_label(label.as_str());
         }

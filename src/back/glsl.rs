@@ -36,8 +36,15 @@ pub fn write(
         multiview: None,
     };
     let mut text = String::new();
-    glsl::Writer::new(&mut text, module, info, &options, &pipeline, naga::proc::BoundsCheckPolicies::default())
-        .and_then(|mut w| w.write())
-        .map_err(|e| Diagnostic::error(file, format!("GLSL back end: {}", full_message(&e))))?;
+    glsl::Writer::new(
+        &mut text,
+        module,
+        info,
+        &options,
+        &pipeline,
+        naga::proc::BoundsCheckPolicies::default(),
+    )
+    .and_then(|mut w| w.write())
+    .map_err(|e| Diagnostic::error(file, format!("GLSL back end: {}", full_message(&e))))?;
     Ok(text)
 }

@@ -110,7 +110,11 @@ impl ShaderModel {
 
     pub fn parse(text: &str) -> Option<Self> {
         use naga::back::hlsl::ShaderModel as Sm;
-        let model = match text.trim_start_matches("sm").replace(['.', '_'], "").as_str() {
+        let model = match text
+            .trim_start_matches("sm")
+            .replace(['.', '_'], "")
+            .as_str()
+        {
             "50" => Sm::V5_0,
             "51" => Sm::V5_1,
             "60" => Sm::V6_0,
@@ -183,14 +187,24 @@ pub fn pick_entry_point<'m>(
                     None => "the shader has no entry point for this stage".to_owned(),
                 },
             )
-            .with_note(format!("entry points: {}", if names.is_empty() { "none".to_owned() } else { names.join(", ") })))
+            .with_note(format!(
+                "entry points: {}",
+                if names.is_empty() {
+                    "none".to_owned()
+                } else {
+                    names.join(", ")
+                }
+            )))
         }
         many => Err(Diagnostic::error(
             file,
             format!(
                 "the module has {} entry points ({}); choose one with --entry",
                 many.len(),
-                many.iter().map(|ep| ep.name.as_str()).collect::<Vec<_>>().join(", ")
+                many.iter()
+                    .map(|ep| ep.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
             ),
         )),
     }

@@ -18,7 +18,9 @@ pub fn write(
 ) -> Result<Vec<u32>, Diagnostic> {
     let options = spv::Options {
         lang_version: (1, 0),
-        flags: WriterFlags::ADJUST_COORDINATE_SPACE | WriterFlags::LABEL_VARYINGS | WriterFlags::CLAMP_FRAG_DEPTH,
+        flags: WriterFlags::ADJUST_COORDINATE_SPACE
+            | WriterFlags::LABEL_VARYINGS
+            | WriterFlags::CLAMP_FRAG_DEPTH,
         ..spv::Options::default()
     };
     let pipeline = entry.map(|ep| spv::PipelineOptions {

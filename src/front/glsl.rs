@@ -54,7 +54,10 @@ pub fn check_define(file: &str, name: &str, value: &str) -> Result<(), Diagnosti
     if !name_ok {
         return Err(Diagnostic::error(
             file,
-            format!("invalid -D name `{}`: expected an identifier", name.escape_debug()),
+            format!(
+                "invalid -D name `{}`: expected an identifier",
+                name.escape_debug()
+            ),
         ));
     }
     let value_ok = value.chars().all(|c| {

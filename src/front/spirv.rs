@@ -33,11 +33,15 @@ pub fn parse(file: &str, bytes: &[u8], clip_space: ClipSpace) -> Result<naga::Mo
     let result = guard::isolate(file, "naga's SPIR-V front end", || {
         naga::front::spv::parse_u8_slice(bytes, &options)
     })?;
-    let module = result.map_err(|error| Diagnostic::error(file, format!("invalid SPIR-V: {}", full_message(&error))))?;
+    let module = result.map_err(|error| {
+        Diagnostic::error(file, format!("invalid SPIR-V: {}", full_message(&error)))
+    })?;
     // A shader module needs an OpEntryPoint (only Linkage modules may lack one); naga reads
     // a bare header as an empty module, which would translate to an empty file.
     if module.entry_points.is_empty() {
-        return Err(Diagnostic::error(file, "the SPIR-V module has no entry point (OpEntryPoint)").into());
+        return Err(
+            Diagnostic::error(file, "the SPIR-V module has no entry point (OpEntryPoint)").into(),
+        );
     }
     Ok(module)
 }

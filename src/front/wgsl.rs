@@ -5,10 +5,15 @@ use crate::guard;
 
 pub fn parse(file: &str, text: &str) -> Result<naga::Module, Diagnostics> {
     guard::check_nesting(file, text)?;
-    let result = guard::isolate(file, "naga's WGSL front end", || naga::front::wgsl::parse_str(text))?;
+    let result = guard::isolate(file, "naga's WGSL front end", || {
+        naga::front::wgsl::parse_str(text)
+    })?;
     result.map_err(|error| {
         let mut diag = Diagnostic::error(file, error.message().to_owned());
-        if let Some((span, label)) = error.labels().find_map(|(span, label)| Some((span.to_range()?, label))) {
+        if let Some((span, label)) = error
+            .labels()
+            .find_map(|(span, label)| Some((span.to_range()?, label)))
+        {
             diag = diag.with_span(span).with_label(label);
         }
         for note in error.notes() {

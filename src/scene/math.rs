@@ -5,7 +5,12 @@
 /// Column-major 4×4 matrix: `m[c][r]` is column c, row r.
 pub type Mat4 = [[f64; 4]; 4];
 
-pub const IDENTITY: Mat4 = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+pub const IDENTITY: Mat4 = [
+    [1.0, 0.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 0.0],
+    [0.0, 0.0, 0.0, 1.0],
+];
 
 pub fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
@@ -16,7 +21,11 @@ pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 }
 
 pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 pub fn normalize(a: [f64; 3]) -> [f64; 3] {
@@ -56,16 +65,14 @@ pub fn transpose(m: &Mat4) -> Mat4 {
 /// the scene's model-view matrices are. Exact for them, and simple.
 pub fn inverse_similarity(m: &Mat4) -> Mat4 {
     let s2 = m[0][0] * m[0][0] + m[0][1] * m[0][1] + m[0][2] * m[0][2];
-    let mut inv = IDENTITY;
-    for c in 0..3 {
-        for r in 0..3 {
-            inv[c][r] = m[r][c] / s2;
-        }
+    // The rotation part's inverse is its transpose over s²; the translation is undone by it.
+    let mut inv = transpose(m).map(|col| col.map(|v| v / s2));
+    for col in inv.iter_mut().take(3) {
+        col[3] = 0.0;
     }
     let t = [m[3][0], m[3][1], m[3][2]];
-    for r in 0..3 {
-        inv[3][r] = -(0..3).map(|k| inv[k][r] * t[k]).sum::<f64>();
-    }
+    let moved = transform(&inv, [-t[0], -t[1], -t[2], 0.0]);
+    inv[3] = [moved[0], moved[1], moved[2], 1.0];
     inv
 }
 

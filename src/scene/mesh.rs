@@ -29,7 +29,11 @@ pub fn uv_sphere(radius: f64, stacks: u32, slices: u32) -> Mesh {
         let theta = std::f64::consts::PI * i as f64 / stacks as f64; // from +Y down
         for j in 0..=slices {
             let phi = 2.0 * std::f64::consts::PI * j as f64 / slices as f64;
-            let n = [theta.sin() * phi.sin(), theta.cos(), theta.sin() * phi.cos()];
+            let n = [
+                theta.sin() * phi.sin(),
+                theta.cos(),
+                theta.sin() * phi.cos(),
+            ];
             mesh.normals.push(n.map(|x| x as f32));
             mesh.positions.push(n.map(|x| (x * radius) as f32));
         }
@@ -56,5 +60,6 @@ fn append_plane(mesh: &mut Mesh, y: f64, half: f64) {
         mesh.positions.push([x as f32, y as f32, z as f32]);
         mesh.normals.push([0.0, 1.0, 0.0]);
     }
-    mesh.indices.extend([base, base + 1, base + 2, base, base + 2, base + 3]);
+    mesh.indices
+        .extend([base, base + 1, base + 2, base, base + 2, base + 3]);
 }

@@ -190,9 +190,16 @@ impl Scene {
     pub fn check(&self, file: &str) -> Result<(), crate::Diagnostic> {
         let err = |m: String| Err(crate::Diagnostic::error(file, m));
         if !(1..=8192).contains(&self.width) || !(1..=8192).contains(&self.height) {
-            return err(format!("image size {}x{} is outside 1..=8192", self.width, self.height));
+            return err(format!(
+                "image size {}x{} is outside 1..=8192",
+                self.width, self.height
+            ));
         }
-        if self.geometry.sphere_stacks < 2 || self.geometry.sphere_slices < 3 || self.geometry.sphere_stacks > 4096 || self.geometry.sphere_slices > 4096 {
+        if self.geometry.sphere_stacks < 2
+            || self.geometry.sphere_slices < 3
+            || self.geometry.sphere_stacks > 4096
+            || self.geometry.sphere_slices > 4096
+        {
             return err("sphere_stacks must be in 2..=4096 and sphere_slices in 3..=4096".into());
         }
         let c = &self.camera;
@@ -211,6 +218,11 @@ impl Scene {
     /// shaders expect it; the lowering remaps z for Vulkan.
     pub fn projection(&self) -> math::Mat4 {
         let aspect = self.width as f64 / self.height as f64;
-        math::perspective_gl(self.camera.fov_y_degrees.to_radians(), aspect, self.camera.near, self.camera.far)
+        math::perspective_gl(
+            self.camera.fov_y_degrees.to_radians(),
+            aspect,
+            self.camera.near,
+            self.camera.far,
+        )
     }
 }

@@ -6,7 +6,8 @@ use predicates::prelude::*;
 
 fn halfway() -> Command {
     let mut cmd = Command::cargo_bin("halfway").unwrap();
-    cmd.env("NO_COLOR", "1").timeout(std::time::Duration::from_secs(60));
+    cmd.env("NO_COLOR", "1")
+        .timeout(std::time::Duration::from_secs(60));
     cmd
 }
 
@@ -24,9 +25,20 @@ fn assert_rejected(name: &str, bytes: &[u8], extra: &[&str]) -> String {
         .output()
         .unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert_eq!(out.status.code(), Some(1), "{name}: expected exit 1, got {:?}\n{stderr}", out.status);
-    assert!(stderr.contains("error"), "{name}: no error message:\n{stderr}");
-    assert!(!stderr.contains("panicked"), "{name}: a panic reached the user:\n{stderr}");
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "{name}: expected exit 1, got {:?}\n{stderr}",
+        out.status
+    );
+    assert!(
+        stderr.contains("error"),
+        "{name}: no error message:\n{stderr}"
+    );
+    assert!(
+        !stderr.contains("panicked"),
+        "{name}: a panic reached the user:\n{stderr}"
+    );
     stderr
 }
 
@@ -34,14 +46,31 @@ fn assert_rejected(name: &str, bytes: &[u8], extra: &[&str]) -> String {
 fn translates_a_canonical_shader_to_every_target_by_extension() {
     let dir = tempfile::tempdir().unwrap();
     let input = dir.path().join("blinn_phong.frag");
-    std::fs::write(&input, halfway::shaders::find("blinn_phong.frag").unwrap().text).unwrap();
+    std::fs::write(
+        &input,
+        halfway::shaders::find("blinn_phong.frag").unwrap().text,
+    )
+    .unwrap();
     for ext in ["spv", "wgsl", "metal", "msl", "glsl", "hlsl"] {
         let output = dir.path().join(format!("out.{ext}"));
-        halfway().arg("translate").arg(&input).arg("-o").arg(&output).assert().success();
-        assert!(std::fs::metadata(&output).unwrap().len() > 100, "{ext} output is empty");
+        halfway()
+            .arg("translate")
+            .arg(&input)
+            .arg("-o")
+            .arg(&output)
+            .assert()
+            .success();
+        assert!(
+            std::fs::metadata(&output).unwrap().len() > 100,
+            "{ext} output is empty"
+        );
     }
     let spv = std::fs::read(dir.path().join("out.spv")).unwrap();
-    assert_eq!(&spv[..4], &[0x03, 0x02, 0x23, 0x07], "SPIR-V magic number, little-endian");
+    assert_eq!(
+        &spv[..4],
+        &[0x03, 0x02, 0x23, 0x07],
+        "SPIR-V magic number, little-endian"
+    );
 }
 
 #[test]
@@ -59,15 +88,32 @@ fn reads_stdin_and_writes_stdout() {
 fn reflect_prints_the_interface_map_as_json() {
     let dir = tempfile::tempdir().unwrap();
     let input = dir.path().join("blinn_phong.vert");
-    std::fs::write(&input, halfway::shaders::find("blinn_phong.vert").unwrap().text).unwrap();
-    let out = halfway().arg("translate").arg(&input).arg("--reflect").output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    std::fs::write(
+        &input,
+        halfway::shaders::find("blinn_phong.vert").unwrap().text,
+    )
+    .unwrap();
+    let out = halfway()
+        .arg("translate")
+        .arg(&input)
+        .arg("--reflect")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let attributes = json["attributes"].as_array().unwrap();
     assert_eq!(attributes[0]["name"], "inputPosition");
     assert_eq!(attributes[0]["location"], 0);
     assert_eq!(attributes[1]["name"], "inputNormal");
-    assert!(json["uniform_blocks"][0]["members"].as_array().unwrap().iter().any(|m| m["name"] == "normalMat"));
+    assert!(json["uniform_blocks"][0]["members"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|m| m["name"] == "normalMat"));
 }
 
 #[test]
@@ -77,15 +123,31 @@ fn shaders_lists_and_prints_the_canonical_shaders() {
     for shader in halfway::shaders::ALL {
         assert!(listing.contains(shader.name), "{listing}");
     }
-    halfway().args(["shaders", "blinn_phong.frag"]).assert().success().stdout(predicate::str::contains("gl_FragColor"));
+    halfway()
+        .args(["shaders", "blinn_phong.frag"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("gl_FragColor"));
     halfway().args(["shaders", "nope.frag"]).assert().code(1);
 }
 
 #[test]
 fn emit_writes_every_canonical_shader_in_every_target() {
     let dir = tempfile::tempdir().unwrap();
-    halfway().arg("emit").arg("-o").arg(dir.path()).assert().success();
-    let stages = ["blinn_phong.vert", "blinn_phong.frag", "blinn_phong_gouraud.vert", "blinn_phong_gouraud.frag", "blinn_phong.VSMain", "blinn_phong.PSMain"];
+    halfway()
+        .arg("emit")
+        .arg("-o")
+        .arg(dir.path())
+        .assert()
+        .success();
+    let stages = [
+        "blinn_phong.vert",
+        "blinn_phong.frag",
+        "blinn_phong_gouraud.vert",
+        "blinn_phong_gouraud.frag",
+        "blinn_phong.VSMain",
+        "blinn_phong.PSMain",
+    ];
     for stage in stages {
         for ext in ["spv", "wgsl", "metal", "glsl", "hlsl"] {
             let path = dir.path().join(format!("{stage}.{ext}"));
@@ -99,59 +161,144 @@ fn emit_writes_every_canonical_shader_in_every_target() {
 fn validate_exits_zero_on_valid_and_one_on_invalid_input() {
     let dir = tempfile::tempdir().unwrap();
     let good = dir.path().join("good.frag");
-    std::fs::write(&good, halfway::shaders::find("blinn_phong.frag").unwrap().text).unwrap();
+    std::fs::write(
+        &good,
+        halfway::shaders::find("blinn_phong.frag").unwrap().text,
+    )
+    .unwrap();
     let bad = dir.path().join("bad.frag");
-    std::fs::write(&bad, "void main() {\n  gl_FragColor = vec4(undefinedThing);\n}\n").unwrap();
+    std::fs::write(
+        &bad,
+        "void main() {\n  gl_FragColor = vec4(undefinedThing);\n}\n",
+    )
+    .unwrap();
     halfway().arg("validate").arg(&good).assert().success();
-    halfway().arg("validate").arg("--fast").arg(&good).assert().success();
-    let out = halfway().arg("validate").arg(&good).arg(&bad).output().unwrap();
+    halfway()
+        .arg("validate")
+        .arg("--fast")
+        .arg(&good)
+        .assert()
+        .success();
+    let out = halfway()
+        .arg("validate")
+        .arg(&good)
+        .arg(&bad)
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(stderr.contains("bad.frag:2:"), "diagnostic without a location:\n{stderr}");
+    assert!(
+        stderr.contains("bad.frag:2:"),
+        "diagnostic without a location:\n{stderr}"
+    );
 }
 
 #[test]
 fn errors_carry_file_line_column_and_an_excerpt() {
-    let stderr = assert_rejected("broken.frag", b"precision mediump float;\nvoid main() {\n    gl_FragColor = vec4(1.0) +;\n}\n", &[]);
+    let stderr = assert_rejected(
+        "broken.frag",
+        b"precision mediump float;\nvoid main() {\n    gl_FragColor = vec4(1.0) +;\n}\n",
+        &[],
+    );
     let first = stderr.lines().next().unwrap();
-    assert!(first.contains("broken.frag:3:"), "first line should be path:line:col: {first}");
+    assert!(
+        first.contains("broken.frag:3:"),
+        "first line should be path:line:col: {first}"
+    );
     assert!(first.contains(": error: "), "{first}");
-    assert!(stderr.contains("gl_FragColor = vec4(1.0) +;"), "no source excerpt:\n{stderr}");
+    assert!(
+        stderr.contains("gl_FragColor = vec4(1.0) +;"),
+        "no source excerpt:\n{stderr}"
+    );
 }
 
 #[test]
 fn usage_errors_exit_two() {
     halfway().assert().code(2);
     halfway().args(["translate"]).assert().code(2);
-    halfway().args(["translate", "x.frag", "--to", "pdf"]).assert().code(2);
-    halfway().args(["translate", "x.frag", "-o", "out.pdf"]).assert().code(2);
-    halfway().args(["translate", "x.frag", "--msl-version", "banana", "--to", "msl"]).assert().code(2);
-    halfway().args(["translate", "x.frag", "-D", "=1", "--to", "wgsl"]).assert().code(2);
+    halfway()
+        .args(["translate", "x.frag", "--to", "pdf"])
+        .assert()
+        .code(2);
+    halfway()
+        .args(["translate", "x.frag", "-o", "out.pdf"])
+        .assert()
+        .code(2);
+    halfway()
+        .args([
+            "translate",
+            "x.frag",
+            "--msl-version",
+            "banana",
+            "--to",
+            "msl",
+        ])
+        .assert()
+        .code(2);
+    halfway()
+        .args(["translate", "x.frag", "-D", "=1", "--to", "wgsl"])
+        .assert()
+        .code(2);
 }
 
 #[test]
 fn missing_files_and_folders_are_errors_not_crashes() {
-    halfway().args(["translate", "/nonexistent/x.frag", "--to", "wgsl"]).assert().code(1).stderr(predicate::str::contains("cannot read"));
+    halfway()
+        .args(["translate", "/nonexistent/x.frag", "--to", "wgsl"])
+        .assert()
+        .code(1)
+        .stderr(predicate::str::contains("cannot read"));
     let dir = tempfile::tempdir().unwrap();
     let folder = dir.path().join("folder.frag");
     std::fs::create_dir(&folder).unwrap();
-    halfway().arg("translate").arg(&folder).args(["--to", "wgsl"]).assert().code(1);
+    halfway()
+        .arg("translate")
+        .arg(&folder)
+        .args(["--to", "wgsl"])
+        .assert()
+        .code(1);
 }
 
 /// Hostile and broken inputs: each must end as a clean error. (Twenty and more, as the
 /// translator issue asks; the names say what each probes.)
 #[test]
 fn hostile_inputs_are_rejected_cleanly() {
-    let deep_parens = format!("void main() {{ float x = {}1.0{}; gl_FragColor = vec4(x); }}", "(".repeat(100_000), ")".repeat(100_000));
+    let deep_parens = format!(
+        "void main() {{ float x = {}1.0{}; gl_FragColor = vec4(x); }}",
+        "(".repeat(100_000),
+        ")".repeat(100_000)
+    );
     let deep_blocks = format!("void main() {{ {} }}", "{".repeat(50_000));
-    let wgsl_deep = format!("@fragment fn main() -> @location(0) vec4<f32> {{ return vec4<f32>({}1.0{}); }}", "(".repeat(100_000), ")".repeat(100_000));
-    let long_ident = format!("void main() {{ float {} = 1.0; gl_FragColor = vec4(undefined); }}", "a".repeat(1 << 20));
+    let wgsl_deep = format!(
+        "@fragment fn main() -> @location(0) vec4<f32> {{ return vec4<f32>({}1.0{}); }}",
+        "(".repeat(100_000),
+        ")".repeat(100_000)
+    );
+    let long_ident = format!(
+        "void main() {{ float {} = 1.0; gl_FragColor = vec4(undefined); }}",
+        "a".repeat(1 << 20)
+    );
     let many_lines = "\n".repeat(2_000_000) + "void main() { gl_FragColor = vec4(nope); }";
-    let big_garbage: Vec<u8> = (0..4_000_000u32).map(|i| (i.wrapping_mul(2_654_435_761) >> 13) as u8).collect();
-    let spirv_header_only: Vec<u8> = [0x0723_0203u32, 0x0001_0000, 0, 1, 0].iter().flat_map(|w| w.to_le_bytes()).collect();
-    let spirv_bad_magic: Vec<u8> = [0xdead_beefu32, 0x0001_0000, 0, 1, 0, 0].iter().flat_map(|w| w.to_le_bytes()).collect();
-    let spirv_lying_word_count: Vec<u8> = [0x0723_0203u32, 0x0001_0000, 0, 8, 0, 0xffff_0011, 1].iter().flat_map(|w| w.to_le_bytes()).collect();
-    let spirv_random: Vec<u8> = std::iter::once(0x0723_0203u32).chain([0x0001_0000, 0, 64, 0]).chain((0..256u32).map(|i| i.wrapping_mul(2_654_435_761))).flat_map(|w| w.to_le_bytes()).collect();
+    let big_garbage: Vec<u8> = (0..4_000_000u32)
+        .map(|i| (i.wrapping_mul(2_654_435_761) >> 13) as u8)
+        .collect();
+    let spirv_header_only: Vec<u8> = [0x0723_0203u32, 0x0001_0000, 0, 1, 0]
+        .iter()
+        .flat_map(|w| w.to_le_bytes())
+        .collect();
+    let spirv_bad_magic: Vec<u8> = [0xdead_beefu32, 0x0001_0000, 0, 1, 0, 0]
+        .iter()
+        .flat_map(|w| w.to_le_bytes())
+        .collect();
+    let spirv_lying_word_count: Vec<u8> = [0x0723_0203u32, 0x0001_0000, 0, 8, 0, 0xffff_0011, 1]
+        .iter()
+        .flat_map(|w| w.to_le_bytes())
+        .collect();
+    let spirv_random: Vec<u8> = std::iter::once(0x0723_0203u32)
+        .chain([0x0001_0000, 0, 64, 0])
+        .chain((0..256u32).map(|i| i.wrapping_mul(2_654_435_761)))
+        .flat_map(|w| w.to_le_bytes())
+        .collect();
     let macro_bomb = "#define A0 x\n#define A1 A0 A0\n#define A2 A1 A1\n#define A3 A2 A2\n#define A4 A3 A3\n#define A5 A4 A4\n#define A6 A5 A5\n#define A7 A6 A6\n#define A8 A7 A7\n#define A9 A8 A8\n#define B0 A9 A9 A9 A9\n#define B1 B0 B0 B0 B0\n#define B2 B1 B1 B1 B1\n#define B3 B2 B2 B2 B2\nvoid main() { B3 }\n";
 
     let cases: Vec<(&str, Vec<u8>, Vec<&str>)> = vec![

@@ -693,7 +693,7 @@ prop_compose! {
 
 proptest! {
     // A fixed seed: the suite must give the same verdict on every run.
-    #![proptest_config(ProptestConfig { rng_seed: RngSeed::Fixed(0x4a1f_3a7), failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { rng_seed: RngSeed::Fixed(0x04a1_f3a7), failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
     fn shading_is_never_nan((inputs, material) in case()) {

@@ -19,7 +19,11 @@ fn run_tool(program: &str, package: &str, args: &[&str], stdin: Option<&[u8]>) -
         child.stdin.take().unwrap().write_all(bytes).unwrap();
     }
     let out = child.wait_with_output().unwrap();
-    let text = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
     (out.status.success(), text)
 }
 
@@ -29,14 +33,24 @@ pub fn spirv_val(words: &[u32]) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("module.spv");
     std::fs::write(&path, bytes).unwrap();
-    let (ok, report) = run_tool("spirv-val", "spirv-tools", &["--target-env", "vulkan1.0", path.to_str().unwrap()], None);
+    let (ok, report) = run_tool(
+        "spirv-val",
+        "spirv-tools",
+        &["--target-env", "vulkan1.0", path.to_str().unwrap()],
+        None,
+    );
     assert!(ok, "spirv-val rejected the module:\n{report}");
 }
 
 /// Disassembles SPIR-V with `spirv-dis`, for snapshots a reviewer can read.
 pub fn spirv_dis(words: &[u32]) -> String {
     let bytes = halfway::front::spirv::words_to_bytes(words);
-    let (ok, text) = run_tool("spirv-dis", "spirv-tools", &["--no-color", "-"], Some(&bytes));
+    let (ok, text) = run_tool(
+        "spirv-dis",
+        "spirv-tools",
+        &["--no-color", "-"],
+        Some(&bytes),
+    );
     assert!(ok, "spirv-dis failed:\n{text}");
     text
 }
@@ -46,14 +60,30 @@ pub fn glslang_validator(text: &str, stage: Stage) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join(format!("shader.{}", stage.extension()));
     std::fs::write(&path, text).unwrap();
-    let (ok, report) = run_tool("glslangValidator", "glslang-tools", &[path.to_str().unwrap()], None);
-    assert!(ok, "glslangValidator rejected:\n{report}\n--- source ---\n{text}");
+    let (ok, report) = run_tool(
+        "glslangValidator",
+        "glslang-tools",
+        &[path.to_str().unwrap()],
+        None,
+    );
+    assert!(
+        ok,
+        "glslangValidator rejected:\n{report}\n--- source ---\n{text}"
+    );
 }
 
 /// Parses and validates WGSL with naga again: a WGSL output must be valid WGSL input.
 pub fn wgsl_roundtrip(text: &str) {
-    let module = naga::front::wgsl::parse_str(text).unwrap_or_else(|e| panic!("WGSL does not parse again: {}\n{text}", e.emit_to_string(text)));
-    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
-        .validate(&module)
-        .unwrap_or_else(|e| panic!("WGSL does not validate again: {e:?}\n{text}"));
+    let module = naga::front::wgsl::parse_str(text).unwrap_or_else(|e| {
+        panic!(
+            "WGSL does not parse again: {}\n{text}",
+            e.emit_to_string(text)
+        )
+    });
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::all(),
+    )
+    .validate(&module)
+    .unwrap_or_else(|e| panic!("WGSL does not validate again: {e:?}\n{text}"));
 }

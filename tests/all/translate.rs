@@ -8,7 +8,8 @@ use halfway::{FrontOptions, Output, Target};
 use crate::tools;
 
 fn stages() -> Vec<CanonicalStage> {
-    emit::canonical_stages(&FrontOptions::default()).unwrap_or_else(|(file, d)| panic!("{file}: {d}"))
+    emit::canonical_stages(&FrontOptions::default())
+        .unwrap_or_else(|(file, d)| panic!("{file}: {d}"))
 }
 
 #[test]
@@ -30,7 +31,9 @@ fn every_canonical_shader_in_every_target_matches_its_snapshot() {
 fn every_spirv_output_passes_spirv_val() {
     let stages = stages();
     for file in emit::emit(&stages, &[Target::SpirV]).unwrap_or_else(|(f, d)| panic!("{f}: {d}")) {
-        let Output::SpirV(words) = &file.output else { unreachable!() };
+        let Output::SpirV(words) = &file.output else {
+            unreachable!()
+        };
         tools::spirv_val(words);
     }
 }
@@ -38,9 +41,16 @@ fn every_spirv_output_passes_spirv_val() {
 #[test]
 fn every_glsl_output_passes_glslang_validator() {
     let stages = stages();
-    let versions = [GlslVersion::Es300, GlslVersion::Es310, GlslVersion::Desktop330, GlslVersion::Desktop450];
+    let versions = [
+        GlslVersion::Es300,
+        GlslVersion::Es310,
+        GlslVersion::Desktop330,
+        GlslVersion::Desktop450,
+    ];
     for version in versions {
-        for file in emit::emit(&stages, &[Target::Glsl(version)]).unwrap_or_else(|(f, d)| panic!("{f}: {d}")) {
+        for file in emit::emit(&stages, &[Target::Glsl(version)])
+            .unwrap_or_else(|(f, d)| panic!("{f}: {d}"))
+        {
             let stage = file.stage.expect("canonical shaders have one stage each");
             tools::glslang_validator(file.output.as_text().unwrap(), stage);
         }
@@ -58,11 +68,22 @@ fn every_wgsl_output_parses_and_validates_again() {
 #[test]
 fn msl_and_hlsl_versions_are_honoured() {
     let stages = stages();
-    let frag = stages.iter().find(|s| s.name == "blinn_phong.frag").unwrap();
+    let frag = stages
+        .iter()
+        .find(|s| s.name == "blinn_phong.frag")
+        .unwrap();
     let msl = halfway::write(&frag.parsed, Target::Msl(MslVersion(2, 3))).unwrap();
     assert!(msl.as_text().unwrap().contains("metal_stdlib"));
-    let hlsl = halfway::write(&frag.parsed, Target::Hlsl(ShaderModel::parse("6.0").unwrap())).unwrap();
-    assert!(hlsl.as_text().unwrap().contains("SV_Target"), "{}", hlsl.as_text().unwrap());
+    let hlsl = halfway::write(
+        &frag.parsed,
+        Target::Hlsl(ShaderModel::parse("6.0").unwrap()),
+    )
+    .unwrap();
+    assert!(
+        hlsl.as_text().unwrap().contains("SV_Target"),
+        "{}",
+        hlsl.as_text().unwrap()
+    );
     // A lower MSL version than a feature needs is an error, not a panic.
     let old = halfway::write(&frag.parsed, Target::Msl(MslVersion(1, 0)));
     assert!(old.is_ok() || !old.unwrap_err().0.is_empty());
@@ -72,12 +93,16 @@ fn msl_and_hlsl_versions_are_honoured() {
 fn wgsl_and_spirv_outputs_translate_again() {
     // Round trips: the WGSL and the SPIR-V halfway writes are inputs it reads.
     let stages = stages();
-    for stage in stages.iter().filter(|s| s.source_name.ends_with(".frag") || s.source_name.ends_with(".vert")) {
+    for stage in stages
+        .iter()
+        .filter(|s| s.source_name.ends_with(".frag") || s.source_name.ends_with(".vert"))
+    {
         for target in [Target::Wgsl, Target::SpirV] {
             let output = halfway::write(&stage.parsed, target).unwrap();
             let name = format!("{}.{}", stage.name, target.extension());
             let source = halfway::Source::new(name, output.to_bytes());
-            let again = halfway::parse(&source, &FrontOptions::default()).unwrap_or_else(|d| panic!("{d}"));
+            let again =
+                halfway::parse(&source, &FrontOptions::default()).unwrap_or_else(|d| panic!("{d}"));
             halfway::write(&again, Target::Msl(MslVersion::DEFAULT)).unwrap();
         }
     }

@@ -28,7 +28,12 @@ pub fn run(args: Args) -> i32 {
     } else {
         args.to.iter().map(|t| t.target()).collect()
     };
-    let front = input::FrontArgs { stage: None, entry: None, define: Vec::new(), via: args.via };
+    let front = input::FrontArgs {
+        stage: None,
+        entry: None,
+        define: Vec::new(),
+        via: args.via,
+    };
     let stages = match emit::canonical_stages(&front.options(false)) {
         Ok(stages) => stages,
         Err((file, diagnostics)) => return report(&file, &diagnostics),
@@ -45,7 +50,9 @@ pub fn run(args: Args) -> i32 {
     }
     for (name, interface) in emit::interfaces(&stages) {
         let json = serde_json::to_string_pretty(interface).unwrap_or_default();
-        if let Err(code) = input::write_output(&args.output.join(name).to_string_lossy(), json.as_bytes()) {
+        if let Err(code) =
+            input::write_output(&args.output.join(name).to_string_lossy(), json.as_bytes())
+        {
             return code;
         }
     }
@@ -63,7 +70,9 @@ pub fn run(args: Args) -> i32 {
 }
 
 fn report(file: &str, diagnostics: &halfway::Diagnostics) -> i32 {
-    let source = halfway::shaders::find(file).map(|c| c.source()).unwrap_or_else(|| halfway::Source::new(file, ""));
+    let source = halfway::shaders::find(file)
+        .map(|c| c.source())
+        .unwrap_or_else(|| halfway::Source::new(file, ""));
     input::report(&source, diagnostics);
     1
 }

@@ -104,7 +104,10 @@ pub fn write_output(path: &str, bytes: &[u8]) -> Result<(), i32> {
         let mut stdout = std::io::stdout().lock();
         stdout.write_all(bytes).and_then(|_| stdout.flush())
     } else {
-        if let Some(parent) = Path::new(path).parent().filter(|p| !p.as_os_str().is_empty()) {
+        if let Some(parent) = Path::new(path)
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+        {
             if let Err(e) = std::fs::create_dir_all(parent) {
                 eprintln!("{path}: error: cannot create the folder: {e}");
                 return Err(1);

@@ -15,7 +15,11 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
-#[command(name = "halfway", version, about = "Blinn–Phong shaders and a shader translator: legacy GLSL, GLSL, HLSL, WGSL and SPIR-V in; SPIR-V, WGSL, MSL, GLSL and HLSL out, validated")]
+#[command(
+    name = "halfway",
+    version,
+    about = "Blinn–Phong shaders and a shader translator: legacy GLSL, GLSL, HLSL, WGSL and SPIR-V in; SPIR-V, WGSL, MSL, GLSL and HLSL out, validated"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

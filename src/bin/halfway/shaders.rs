@@ -12,7 +12,13 @@ pub fn run(args: Args) -> i32 {
     match args.name {
         None => {
             for shader in shaders::ALL {
-                let what = shader.text.lines().nth(2).unwrap_or("").trim_start_matches("//").trim();
+                let what = shader
+                    .text
+                    .lines()
+                    .nth(2)
+                    .unwrap_or("")
+                    .trim_start_matches("//")
+                    .trim();
                 println!("{:<28} {what}", shader.name);
             }
             0
@@ -23,7 +29,9 @@ pub fn run(args: Args) -> i32 {
                 0
             }
             None => {
-                eprintln!("error: no canonical shader named `{name}`; `halfway shaders` lists them");
+                eprintln!(
+                    "error: no canonical shader named `{name}`; `halfway shaders` lists them"
+                );
                 1
             }
         },

@@ -64,10 +64,15 @@ impl Args {
             None => Ok(None),
             Some("-") => Err("writing to stdout needs --to".into()),
             Some(path) => {
-                let ext = Path::new(path).extension().and_then(|e| e.to_str()).unwrap_or("");
+                let ext = Path::new(path)
+                    .extension()
+                    .and_then(|e| e.to_str())
+                    .unwrap_or("");
                 match Target::from_extension(ext) {
                     Some(t) => Ok(Some(with_versions(t))),
-                    None => Err(format!("cannot tell the target language from `{path}`: use --to")),
+                    None => Err(format!(
+                        "cannot tell the target language from `{path}`: use --to"
+                    )),
                 }
             }
         }
@@ -127,7 +132,14 @@ pub fn run(args: Args) -> i32 {
         match &parsed.lowered {
             Some(glsl) => print!("{glsl}"),
             None => {
-                input::report(&source, &Diagnostic::error(&source.name, "--lowered: only legacy GLSL is lowered; this input is read as it is").into());
+                input::report(
+                    &source,
+                    &Diagnostic::error(
+                        &source.name,
+                        "--lowered: only legacy GLSL is lowered; this input is read as it is",
+                    )
+                    .into(),
+                );
                 return 1;
             }
         }
@@ -136,7 +148,14 @@ pub fn run(args: Args) -> i32 {
         match serde_json::to_string_pretty(&parsed.interface) {
             Ok(json) => println!("{json}"),
             Err(e) => {
-                input::report(&source, &Diagnostic::error(&source.name, format!("cannot write the interface map: {e}")).into());
+                input::report(
+                    &source,
+                    &Diagnostic::error(
+                        &source.name,
+                        format!("cannot write the interface map: {e}"),
+                    )
+                    .into(),
+                );
                 return 1;
             }
         }
@@ -149,9 +168,15 @@ fn parse_glsl_version(text: &str) -> Result<GlslVersion, String> {
 }
 
 fn parse_msl_version(text: &str) -> Result<MslVersion, String> {
-    let (major, minor) = text.split_once('.').ok_or("expected MAJOR.MINOR, e.g. 2.1")?;
-    let major: u8 = major.parse().map_err(|_| "expected MAJOR.MINOR, e.g. 2.1")?;
-    let minor: u8 = minor.parse().map_err(|_| "expected MAJOR.MINOR, e.g. 2.1")?;
+    let (major, minor) = text
+        .split_once('.')
+        .ok_or("expected MAJOR.MINOR, e.g. 2.1")?;
+    let major: u8 = major
+        .parse()
+        .map_err(|_| "expected MAJOR.MINOR, e.g. 2.1")?;
+    let minor: u8 = minor
+        .parse()
+        .map_err(|_| "expected MAJOR.MINOR, e.g. 2.1")?;
     if !(1..=3).contains(&major) || minor > 9 {
         return Err("MSL versions run from 1.0 to 3.x".into());
     }
@@ -159,5 +184,6 @@ fn parse_msl_version(text: &str) -> Result<MslVersion, String> {
 }
 
 fn parse_shader_model(text: &str) -> Result<ShaderModel, String> {
-    ShaderModel::parse(text).ok_or_else(|| "expected a shader model from 5.0 to 6.9, e.g. 5.1".into())
+    ShaderModel::parse(text)
+        .ok_or_else(|| "expected a shader model from 5.0 to 6.9, e.g. 5.1".into())
 }
