@@ -36,6 +36,8 @@ fn glslang() {
         .include(&include)
         .file("src/front/glslang/shim.cpp")
         .warnings(true)
+        // libstdc++ is linked by the override in .cargo/config.toml (statically, see there).
+        .cpp_link_stdlib(None)
         .compile("halfway_glslang_shim");
     println!("cargo:rustc-cfg=halfway_glslang_shim");
     println!("cargo:rustc-env=HALFWAY_GLSLANG_FLAVOR={flavor}");

@@ -28,6 +28,16 @@ fn canonical_to_three_targets(c: &mut Criterion) {
             halfway::write(&parsed, Target::Msl(MslVersion::DEFAULT)).unwrap()
         })
     });
+    // The same work minus halfway's lowering: naga alone on the GLSL 450 the lowering wrote,
+    // as naga's CLI would run it. The difference is what the lowering costs.
+    let lowered = halfway::parse(&frag, &options).unwrap().lowered.unwrap();
+    let lowered = halfway::Source::new("lowered.frag", lowered);
+    c.bench_function("lowered GLSL 450 -> msl (naga alone)", |b| {
+        b.iter(|| {
+            let parsed = halfway::parse(&lowered, &options).unwrap();
+            halfway::write(&parsed, Target::Msl(MslVersion::DEFAULT)).unwrap()
+        })
+    });
     let stages = emit::canonical_stages(&options).unwrap();
     let parsed = &stages
         .iter()

@@ -24,19 +24,26 @@ const GUARD_THREAD: &str = "halfway-guard";
 
 /// Runs `f` (a call into naga on user input) on a guarded thread. A panic becomes an error
 /// about `file` that names `what` was running.
+///
+/// On a guarded thread already (the pipeline guards a whole `parse` or `write` at once), `f`
+/// runs in place under `catch_unwind`: one thread per pipeline step, not one per naga call.
 pub fn isolate<T: Send>(
     file: &str,
     what: &str,
     f: impl FnOnce() -> T + Send,
 ) -> Result<T, Diagnostic> {
     quiet_guard_panics();
-    let outcome = std::thread::scope(|scope| {
-        std::thread::Builder::new()
-            .name(GUARD_THREAD.into())
-            .stack_size(STACK_BYTES)
-            .spawn_scoped(scope, f)
-            .map(|handle| handle.join())
-    });
+    let outcome = if std::thread::current().name() == Some(GUARD_THREAD) {
+        Ok(std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)))
+    } else {
+        std::thread::scope(|scope| {
+            std::thread::Builder::new()
+                .name(GUARD_THREAD.into())
+                .stack_size(STACK_BYTES)
+                .spawn_scoped(scope, f)
+                .map(|handle| handle.join())
+        })
+    };
     match outcome {
         Ok(Ok(value)) => Ok(value),
         Ok(Err(payload)) => Err(Diagnostic::error(

@@ -6,7 +6,7 @@ use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::front::{self, legacy, SpanMap};
 use crate::interface::InterfaceMap;
 use crate::source::{Language, Source, Stage};
-use crate::{back, reflect, valid};
+use crate::{back, guard, reflect, valid};
 
 pub use crate::back::{Output, Target};
 
@@ -59,6 +59,35 @@ pub struct Parsed {
 
 /// Reads one source to a validated naga module.
 pub fn parse(source: &Source, options: &FrontOptions) -> Result<Parsed, Diagnostics> {
+    guarded(&source.name, || parse_unguarded(source, options))
+}
+
+/// Reads a legacy vertex/fragment pair together, so that they link: matching varying
+/// locations and one uniform block layout shared by both stages. Inputs in other languages
+/// are read one by one with [`parse`] (their bindings are already explicit).
+pub fn parse_pair(
+    vert: &Source,
+    frag: &Source,
+    options: &FrontOptions,
+) -> Result<(Parsed, Parsed), Diagnostics> {
+    guarded(&vert.name, || parse_pair_unguarded(vert, frag, options))
+}
+
+/// Writes a parsed module to `target`.
+pub fn write(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {
+    guarded(&parsed.file, || write_unguarded(parsed, target))
+}
+
+/// Runs one pipeline step on a guarded thread ([`guard::isolate`]): the naga calls inside it
+/// then share that thread instead of starting one each.
+fn guarded<T: Send>(
+    file: &str,
+    step: impl FnOnce() -> Result<T, Diagnostics> + Send,
+) -> Result<T, Diagnostics> {
+    guard::isolate(file, "the translator", step)?
+}
+
+fn parse_unguarded(source: &Source, options: &FrontOptions) -> Result<Parsed, Diagnostics> {
     let language = source.language()?;
     match language {
         Language::LegacyGlsl => {
@@ -137,10 +166,7 @@ pub fn parse(source: &Source, options: &FrontOptions) -> Result<Parsed, Diagnost
     }
 }
 
-/// Reads a legacy vertex/fragment pair together, so that they link: matching varying
-/// locations and one uniform block layout shared by both stages. Inputs in other languages
-/// are read one by one with [`parse`] (their bindings are already explicit).
-pub fn parse_pair(
+fn parse_pair_unguarded(
     vert: &Source,
     frag: &Source,
     options: &FrontOptions,
@@ -171,8 +197,7 @@ pub fn parse_pair(
     ))
 }
 
-/// Writes a parsed module to `target`.
-pub fn write(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {
+fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {
     let Parsed {
         file, module, info, ..
     } = parsed;

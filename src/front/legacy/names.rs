@@ -297,7 +297,15 @@ pub fn needs_rename(word: &str, dialect: Dialect) -> bool {
     if dialect != Dialect::Desktop120 && ONLY_IN_120.contains(&word) {
         return true;
     }
-    RESERVED_450.contains(&word)
+    is_reserved_450(word)
+}
+
+/// Every identifier of a shader is checked against the list: a set, not a scan of its
+/// ~270 words each time.
+fn is_reserved_450(word: &str) -> bool {
+    static SET: std::sync::LazyLock<std::collections::HashSet<&'static str>> =
+        std::sync::LazyLock::new(|| RESERVED_450.iter().copied().collect());
+    SET.contains(word)
 }
 
 /// Picks renames for every identifier that needs one, avoiding all names in `used`, and
@@ -347,5 +355,5 @@ impl Namer {
 }
 
 fn needs_rename_any(word: &str) -> bool {
-    RESERVED_450.contains(&word)
+    is_reserved_450(word)
 }
