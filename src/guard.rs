@@ -1,58 +1,64 @@
 //! Isolation for the third-party code that reads user input.
 //!
 //! naga is "not a validator" for SPIR-V and has known panics on odd input (NOTES.md); its
-//! parsers recurse, so deep nesting can overflow a thread's stack, which Rust cannot catch.
-//! Every call into naga on user input therefore goes through [`isolate`]: it runs on its own
-//! thread with a large stack, turns a panic into a [`Diagnostic`], and keeps the panic message
-//! off stderr. [`check_nesting`] refuses nesting deep enough to threaten even that stack
-//! before any parser sees it. glslang is C++ and can abort the process; it has its own
-//! isolation in `front::glslang`.
+//! parsers recurse, so deep nesting can overflow a stack, which Rust cannot catch. Every call
+//! into naga on user input therefore goes through [`isolate`]: it turns a panic into a
+//! [`Diagnostic`], keeps the panic message off stderr, and makes sure a large stack is under
+//! the call. [`check_nesting`] refuses nesting deep enough to threaten even that stack before
+//! any parser sees it. glslang is C++ and can abort the process; it has its own isolation in
+//! `front::glslang`.
+//!
+//! The large stack comes from `stacker` on the calling thread, not from a new thread: a new
+//! thread gets a fresh glibc malloc arena, grown one `mprotect` at a time, which cost more
+//! system time than naga's whole translation of a shader.
 
 use std::any::Any;
+use std::cell::Cell;
 use std::sync::Once;
 
 use crate::diagnostic::Diagnostic;
 
 /// Deepest bracket nesting accepted. Real shaders stay far below; naga's recursive parsers
-/// use a few KiB of stack a level.
+/// use a few KiB of stack a level (tens of KiB in debug builds).
 pub const MAX_NESTING: usize = 256;
 
-/// Stack for the isolated thread; reserved address space, not memory, until used.
+/// Stack that guarded code may use: with less than this left, `stacker` switches to a fresh
+/// segment of [`STACK_BYTES`]. Measured: an optimized build needs under 1 MiB to read and
+/// write a shader nested [`MAX_NESTING`] deep, so 4 MiB lets the CLI's main thread (8 MiB)
+/// run in place; debug builds use many times more stack a frame, so they always switch.
+const STACK_NEEDED: usize = if cfg!(debug_assertions) {
+    64 << 20
+} else {
+    4 << 20
+};
+
+/// A fresh segment's size; reserved address space, not memory, until used.
 const STACK_BYTES: usize = 256 << 20;
 
-const GUARD_THREAD: &str = "halfway-guard";
+thread_local! {
+    /// How many [`isolate`] calls this thread is inside: their panics are reported, not printed.
+    static GUARD_DEPTH: Cell<u32> = const { Cell::new(0) };
+}
 
-/// Runs `f` (a call into naga on user input) on a guarded thread. A panic becomes an error
-/// about `file` that names `what` was running.
+/// Runs `f` (a call into naga on user input) with a large stack under it. A panic becomes an
+/// error about `file` that names `what` was running.
 ///
-/// On a guarded thread already (the pipeline guards a whole `parse` or `write` at once), `f`
-/// runs in place under `catch_unwind`: one thread per pipeline step, not one per naga call.
-pub fn isolate<T: Send>(
-    file: &str,
-    what: &str,
-    f: impl FnOnce() -> T + Send,
-) -> Result<T, Diagnostic> {
+/// Nested calls (the pipeline guards a whole `parse` or `write`, and the naga calls inside it
+/// again) find the stack already large and run in place.
+pub fn isolate<T>(file: &str, what: &str, f: impl FnOnce() -> T) -> Result<T, Diagnostic> {
     quiet_guard_panics();
-    let outcome = if std::thread::current().name() == Some(GUARD_THREAD) {
-        Ok(std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)))
-    } else {
-        std::thread::scope(|scope| {
-            std::thread::Builder::new()
-                .name(GUARD_THREAD.into())
-                .stack_size(STACK_BYTES)
-                .spawn_scoped(scope, f)
-                .map(|handle| handle.join())
-        })
-    };
-    match outcome {
-        Ok(Ok(value)) => Ok(value),
-        Ok(Err(payload)) => Err(Diagnostic::error(
+    GUARD_DEPTH.with(|d| d.set(d.get() + 1));
+    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        stacker::maybe_grow(STACK_NEEDED, STACK_BYTES, f)
+    }));
+    GUARD_DEPTH.with(|d| d.set(d.get() - 1));
+    outcome.map_err(|payload| {
+        Diagnostic::error(
             file,
             format!("{what} failed on this input (internal error: {})", panic_message(&payload)),
         )
-        .with_note("this is a bug in the shader compiler, not in your shader's syntax; the input was rejected instead of crashing")),
-        Err(spawn) => Err(Diagnostic::error(file, format!("could not start {what}: {spawn}"))),
-    }
+        .with_note("this is a bug in the shader compiler, not in your shader's syntax; the input was rejected instead of crashing")
+    })
 }
 
 fn panic_message(payload: &Box<dyn Any + Send>) -> String {
@@ -65,14 +71,14 @@ fn panic_message(payload: &Box<dyn Any + Send>) -> String {
     }
 }
 
-/// Panics on guarded threads are reported as diagnostics; printing them too would look like a
-/// crash. Other threads keep the previous hook.
+/// Panics inside [`isolate`] are reported as diagnostics; printing them too would look like a
+/// crash. Panics elsewhere keep the previous hook.
 fn quiet_guard_panics() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
-            if std::thread::current().name() != Some(GUARD_THREAD) {
+            if GUARD_DEPTH.with(Cell::get) == 0 {
                 previous(info);
             }
         }));

@@ -334,20 +334,7 @@ fn glslang_glsl(
     stage: Stage,
     options: &FrontOptions,
 ) -> Result<naga::Module, Diagnostics> {
-    let words = front::glslang::compile(
-        &source.name,
-        text,
-        stage,
-        front::glslang::Input::Glsl,
-        &options.defines,
-        &options.glslang_isolation,
-    )?;
-    // GLSL in halfway is read in naga's clip space by both paths, so that they agree.
-    let mut module = front::spirv::parse(
-        &source.name,
-        &front::spirv::words_to_bytes(&words),
-        front::spirv::ClipSpace::Naga,
-    )?;
+    let mut module = glslang_module(source, text, stage, front::glslang::Input::Glsl, options)?;
     front::glslang::hlsl::unname_empty_globals(&mut module);
     Ok(module)
 }
@@ -362,23 +349,36 @@ fn hlsl(
         Diagnostic::error(&source.name, "HLSL needs an entry point")
             .with_note("pass --entry NAME, e.g. --entry PSMain")
     })?;
-    let words = front::glslang::compile(
-        &source.name,
-        source.text()?,
-        stage,
-        front::glslang::Input::Hlsl { entry },
-        &options.defines,
-        &options.glslang_isolation,
-    )?;
-    // D3D's clip space is naga's (y up).
-    let mut module = front::spirv::parse(
-        &source.name,
-        &front::spirv::words_to_bytes(&words),
-        front::spirv::ClipSpace::Naga,
-    )?;
+    let input = front::glslang::Input::Hlsl { entry };
+    let mut module = glslang_module(source, source.text()?, stage, input, options)?;
     // glslang names HLSL functions and entry-point IO after HLSL's overload mangling.
     front::glslang::hlsl::readable_names(&mut module);
     Ok(module)
+}
+
+/// glslang → SPIR-V → naga. The SPIR-V is read in naga's clip space (no y flip): halfway's
+/// GLSL already is in it (both GLSL paths must agree), and so is D3D's, for HLSL.
+#[cfg(feature = "glslang")]
+fn glslang_module(
+    source: &Source,
+    text: &str,
+    stage: Stage,
+    input: front::glslang::Input<'_>,
+    options: &FrontOptions,
+) -> Result<naga::Module, Diagnostics> {
+    let words = front::glslang::compile(
+        &source.name,
+        text,
+        stage,
+        input,
+        &options.defines,
+        &options.glslang_isolation,
+    )?;
+    front::spirv::parse(
+        &source.name,
+        &front::spirv::words_to_bytes(&words),
+        front::spirv::ClipSpace::Naga,
+    )
 }
 
 #[cfg(not(feature = "glslang"))]

@@ -3,7 +3,7 @@
 use naga::FastHashMap;
 
 use crate::diagnostic::{Diagnostic, Diagnostics};
-use crate::front::SpanMap;
+use crate::front::{check_define, SpanMap};
 use crate::guard;
 use crate::source::Stage;
 
@@ -41,36 +41,4 @@ pub fn parse(
                 .collect(),
         )
     })
-}
-
-/// naga's GLSL lexer panics on some define values (upstream issue 5445): accept only what a
-/// `#define NAME VALUE` line could hold.
-pub fn check_define(file: &str, name: &str, value: &str) -> Result<(), Diagnostic> {
-    let name_ok = name
-        .chars()
-        .next()
-        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
-    if !name_ok {
-        return Err(Diagnostic::error(
-            file,
-            format!(
-                "invalid -D name `{}`: expected an identifier",
-                name.escape_debug()
-            ),
-        ));
-    }
-    let value_ok = value.chars().all(|c| {
-        c.is_ascii_alphanumeric() || c == '_' || c == ' ' || "+-*/%().,<>=!&|^~?:[]".contains(c)
-    });
-    if !value_ok {
-        return Err(Diagnostic::error(
-            file,
-            format!(
-                "invalid -D value `{}` for `{name}`: only identifiers, numbers and operators are allowed",
-                value.escape_debug()
-            ),
-        ));
-    }
-    Ok(())
 }

@@ -17,10 +17,56 @@ pub mod wgsl;
 
 use std::ops::Range;
 
+use crate::diagnostic::Diagnostic;
+
 /// Maps a span in the text a parser saw to a span in the user's file.
 pub type SpanMap<'a> = &'a (dyn Fn(Range<usize>) -> Option<Range<usize>> + Sync);
 
 /// The identity [`SpanMap`], for parsers that read the user's file as written.
 pub fn same_span(span: Range<usize>) -> Option<Range<usize>> {
     Some(span)
+}
+
+/// Checks a `-D NAME=VALUE` definition before any preprocessor sees it: naga's GLSL lexer
+/// panics on some values (upstream issue 5445), and glslang and pp-rs take the text as a
+/// `#define` line. Accepted: an identifier not reserved to GL (`GL_`, `__`), and a value made
+/// of identifiers, numbers, operators and spaces, what a `#define` line could hold.
+pub fn check_define(file: &str, name: &str, value: &str) -> Result<(), Diagnostic> {
+    let name_ok = name
+        .chars()
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if !name_ok {
+        return Err(Diagnostic::error(
+            file,
+            format!(
+                "invalid -D name `{}`: expected an identifier",
+                name.escape_debug()
+            ),
+        ));
+    }
+    if name.starts_with("GL_") || name.contains("__") {
+        return Err(Diagnostic::error(
+            file,
+            format!("invalid -D name `{name}`: names starting with `GL_` or containing `__` are reserved"),
+        ));
+    }
+    let value_ok = value.chars().all(|c| {
+        c.is_ascii_alphanumeric()
+            || c == '_'
+            || c == ' '
+            || c == '\t'
+            || "+-*/%().,<>=!&|^~?:[]".contains(c)
+    });
+    if !value_ok {
+        return Err(Diagnostic::error(
+            file,
+            format!(
+                "invalid -D value `{}` for `{name}`: only identifiers, numbers, operators and spaces are allowed",
+                value.escape_debug()
+            ),
+        ));
+    }
+    Ok(())
 }

@@ -340,3 +340,29 @@ fn hostile_inputs_are_rejected_cleanly() {
         assert_rejected(name, &bytes, &extra);
     }
 }
+
+/// Nesting just under the limit the guard enforces must translate, not overflow a stack: the
+/// stack the guard provides has to carry naga's recursion at its deepest.
+#[test]
+fn nesting_at_the_limit_translates() {
+    let depth = halfway::guard::MAX_NESTING - 4;
+    let parens = format!(
+        "precision mediump float;\nvoid main() {{ float x = {}1.0{}; gl_FragColor = vec4(x); }}\n",
+        "(".repeat(depth),
+        ")".repeat(depth)
+    );
+    let blocks = format!("precision mediump float;\nuniform float u;\nvoid main() {{ {} gl_FragColor = vec4(1.0); {} }}\n", "if (u > 0.0) {".repeat(depth), "}".repeat(depth));
+    let dir = tempfile::tempdir().unwrap();
+    for (name, text) in [("parens.frag", parens), ("blocks.frag", blocks)] {
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        for target in ["spv", "wgsl", "msl", "glsl", "hlsl"] {
+            halfway()
+                .arg("translate")
+                .arg(&path)
+                .args(["--to", target, "-o", "-"])
+                .assert()
+                .success();
+        }
+    }
+}

@@ -47,7 +47,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     // Last line of defence: the library turns every known failure into a diagnostic, but a
     // bug must still end as an error message and status 1, not a panic trace.
-    let outcome = std::panic::catch_unwind(|| match cli.command {
+    let outcome = halfway::guard::isolate("halfway", "halfway", || match cli.command {
         Command::Translate(args) => translate::run(args),
         Command::Validate(args) => validate::run(args),
         Command::Shaders(args) => shaders::run(args),
@@ -56,8 +56,8 @@ fn main() -> ExitCode {
     });
     match outcome {
         Ok(code) => ExitCode::from(code as u8),
-        Err(_) => {
-            eprintln!("halfway: internal error (this is a bug in halfway; please report it with the input)");
+        Err(diagnostic) => {
+            eprintln!("halfway: internal error: {} (this is a bug in halfway; please report it with the input)", diagnostic.message);
             ExitCode::from(1)
         }
     }

@@ -25,7 +25,7 @@ pub mod job;
 pub mod worker;
 
 use crate::diagnostic::{Diagnostic, Diagnostics};
-use crate::front::glsl::check_define;
+use crate::front::check_define;
 use crate::guard;
 use crate::source::{glsl_version, Stage};
 

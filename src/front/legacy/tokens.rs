@@ -14,6 +14,7 @@ use pp_rs::pp::Preprocessor;
 use pp_rs::token::{Location, PreprocessorError, Punct, TokenValue};
 
 use crate::diagnostic::{floor_char_boundary, Diagnostic, Diagnostics};
+use crate::front::check_define;
 
 /// The legacy dialect a file is written in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -423,39 +424,6 @@ fn sniff_dialect(file: &str, text: &str) -> (Dialect, Option<Diagnostic>) {
             ),
         ),
     }
-}
-
-fn check_define(file: &str, name: &str, value: &str) -> Result<(), Diagnostic> {
-    let name_ok = name
-        .chars()
-        .next()
-        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
-    if !name_ok {
-        return Err(Diagnostic::error(
-            file,
-            format!(
-                "invalid -D name `{}`: expected an identifier",
-                name.escape_debug()
-            ),
-        ));
-    }
-    if name.starts_with("GL_") || name.contains("__") {
-        return Err(Diagnostic::error(
-            file,
-            format!("invalid -D name `{name}`: names starting with `GL_` or containing `__` are reserved"),
-        ));
-    }
-    if value.chars().any(|c| c.is_control() && c != '\t') {
-        return Err(Diagnostic::error(
-            file,
-            format!(
-                "invalid -D value `{}` for `{name}`: control characters",
-                value.escape_debug()
-            ),
-        ));
-    }
-    Ok(())
 }
 
 fn span_of(text: &str, location: Location) -> Range<usize> {
