@@ -8,6 +8,8 @@ use halfway::run::report::{self, Backend, Request};
 use halfway::scene::Scene;
 use halfway::Via;
 
+use crate::input::ViaArg;
+
 #[derive(clap::Args)]
 pub struct Args {
     /// Scene file (TOML); absent fields keep the canonical defaults.
@@ -54,12 +56,6 @@ enum BackendArg {
     Cpu,
 }
 
-#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-enum ViaArg {
-    Naga,
-    Glslang,
-}
-
 fn parse_size(text: &str) -> Result<(u32, u32), String> {
     let (w, h) = text
         .split_once(['x', 'X'])
@@ -76,15 +72,18 @@ fn request(args: &Args) -> Result<Request, String> {
     let mut scene = match &args.scene {
         Some(path) => {
             let text = std::fs::read_to_string(path)
-                .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+                .map_err(|e| format!("{}: error: cannot read the scene: {e}", path.display()))?;
             let name = path.display().to_string();
+            // Rendered diagnostics say `path:line:col: error:` themselves.
             Scene::from_toml(&name, &text).map_err(|d| d.render(&text, false))?
         }
         None => Scene::default(),
     };
     if let Some(name) = &args.shader {
         scene.program = program_by_name(name).ok_or_else(|| {
-            format!("unknown shader `{name}`: expected blinn_phong, blinn_phong_gouraud or hlsl")
+            format!(
+                "error: unknown shader `{name}`: expected blinn_phong, blinn_phong_gouraud or hlsl"
+            )
         })?;
     }
     if let Some((w, h)) = args.size {
@@ -94,7 +93,7 @@ fn request(args: &Args) -> Result<Request, String> {
     scene.check("--size").map_err(|d| d.render("", false))?;
     let compare = args.compare || args.heatmap.is_some();
     if args.output.is_none() && !compare && !args.json {
-        return Err("nothing to do: pass -o FILE.png, --compare or --json".into());
+        return Err("error: nothing to do: pass -o FILE.png, --compare or --json".into());
     }
     Ok(Request {
         scene,
@@ -117,7 +116,7 @@ pub fn run(args: Args) -> i32 {
     let request = match request(&args) {
         Ok(r) => r,
         Err(message) => {
-            eprintln!("error: {}", message.trim_end());
+            eprintln!("{}", message.trim_end());
             return 1;
         }
     };
