@@ -3,7 +3,7 @@
 //! runners, the tests and the benchmarks all translate through these three functions.
 
 use crate::diagnostic::{Diagnostic, Diagnostics};
-use crate::front::{self, legacy, SpanMap};
+use crate::front::{self, legacy};
 use crate::interface::InterfaceMap;
 use crate::source::{Language, Source, Stage};
 use crate::{back, guard, reflect, valid};
@@ -111,57 +111,21 @@ fn parse_unguarded(source: &Source, options: &FrontOptions) -> Result<Parsed, Di
                 )?,
                 Via::Glslang => glslang_glsl(source, text, stage, options)?,
             };
-            finish(
-                source,
-                language,
-                Some(stage),
-                module,
-                options,
-                None,
-                None,
-                &front::same_span,
-            )
+            finish(source, language, Some(stage), module, options, None)
         }
         Language::Hlsl => {
             let stage = stage_of(source, options)?;
             let module = hlsl(source, stage, options)?;
-            finish(
-                source,
-                language,
-                Some(stage),
-                module,
-                options,
-                None,
-                None,
-                &front::same_span,
-            )
+            finish(source, language, Some(stage), module, options, None)
         }
         Language::Wgsl => {
             let module = front::wgsl::parse(&source.name, source.text()?)?;
-            finish(
-                source,
-                language,
-                options.stage,
-                module,
-                options,
-                None,
-                None,
-                &front::same_span,
-            )
+            finish(source, language, options.stage, module, options, None)
         }
         Language::SpirV => {
             let module =
                 front::spirv::parse(&source.name, &source.bytes, front::spirv::ClipSpace::Vulkan)?;
-            finish(
-                source,
-                language,
-                options.stage,
-                module,
-                options,
-                None,
-                None,
-                &front::same_span,
-            )
+            finish(source, language, options.stage, module, options, None)
         }
     }
 }
@@ -250,31 +214,37 @@ fn from_lowered(
         Via::Naga => front::glsl::parse(&source.name, &lowered.glsl, lowered.stage, &[], &map)?,
         Via::Glslang => glslang_glsl(source, &lowered.glsl, lowered.stage, options)?,
     };
+    let stage = lowered.stage;
     finish(
         source,
         Language::LegacyGlsl,
-        Some(lowered.stage),
+        Some(stage),
         module,
         options,
-        Some(lowered.interface.clone()),
-        Some(lowered.glsl.clone()),
-        &map,
+        Some(lowered),
     )
 }
 
-#[allow(clippy::too_many_arguments)]
+/// Validates `module` and gathers what the host needs. For legacy GLSL, `lowered` maps the
+/// validator's spans back to the user's file and brings the lowering's interface map.
 fn finish(
     source: &Source,
     language: Language,
     stage: Option<Stage>,
     module: naga::Module,
     options: &FrontOptions,
-    interface: Option<InterfaceMap>,
-    lowered: Option<String>,
-    map_span: SpanMap<'_>,
+    lowered: Option<legacy::Lowered>,
 ) -> Result<Parsed, Diagnostics> {
-    let info = valid::validate(&source.name, &module, map_span)?;
-    let interface = interface.unwrap_or_else(|| reflect::interface(&module));
+    let info = match &lowered {
+        Some(l) => valid::validate(&source.name, &module, &|span| {
+            l.source_map.original_span(span)
+        })?,
+        None => valid::validate(&source.name, &module, &front::same_span)?,
+    };
+    let (interface, lowered) = match lowered {
+        Some(l) => (l.interface, Some(l.glsl)),
+        None => (reflect::interface(&module), None),
+    };
     let entry = match &options.entry {
         Some(entry) => Some(entry.clone()),
         None => module

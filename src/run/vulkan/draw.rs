@@ -44,6 +44,15 @@ pub struct Shader<'a> {
     pub entry: &'a str,
 }
 
+impl<'a> From<&'a crate::run::program::CompiledStage> for Shader<'a> {
+    fn from(stage: &'a crate::run::program::CompiledStage) -> Self {
+        Shader {
+            spirv: &stage.spirv,
+            entry: &stage.entry,
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Topology {
     Triangles,

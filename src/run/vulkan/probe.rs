@@ -104,14 +104,8 @@ pub fn probe(
     let out = draw(
         gpu,
         &Draw {
-            vertex: Shader {
-                spirv: &vertex.spirv,
-                entry: &vertex.entry,
-            },
-            fragment: Shader {
-                spirv: &program.fragment.spirv,
-                entry: &program.fragment.entry,
-            },
+            vertex: Shader::from(&vertex),
+            fragment: Shader::from(&program.fragment),
             streams: &streams,
             vertex_count: n,
             indices: None,

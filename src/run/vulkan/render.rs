@@ -83,14 +83,8 @@ pub fn render(
         let out = draw(
             gpu,
             &Draw {
-                vertex: Shader {
-                    spirv: &program.vertex.spirv,
-                    entry: &program.vertex.entry,
-                },
-                fragment: Shader {
-                    spirv: &program.fragment.spirv,
-                    entry: &program.fragment.entry,
-                },
+                vertex: Shader::from(&program.vertex),
+                fragment: Shader::from(&program.fragment),
                 streams: &streams,
                 vertex_count: mesh.positions.len() as u32,
                 indices: Some(&mesh.indices),
@@ -176,14 +170,8 @@ pub fn capture(
     let out = draw(
         gpu,
         &Draw {
-            vertex: Shader {
-                spirv: &vertex.spirv,
-                entry: &vertex.entry,
-            },
-            fragment: Shader {
-                spirv: &frag.spirv,
-                entry: &frag.entry,
-            },
+            vertex: Shader::from(vertex),
+            fragment: Shader::from(&frag),
             streams: &streams,
             vertex_count: mesh.positions.len() as u32,
             indices: Some(&mesh.indices),
