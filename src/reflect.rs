@@ -58,7 +58,7 @@ pub fn interface(module: &Module) -> InterfaceMap {
                 }
                 for (name, location, ty) in outputs {
                     push_unique(&mut map.varyings, location, || Varying {
-                        name,
+                        name: or_location(name, location),
                         location,
                         ty,
                         precision: None,
@@ -77,13 +77,8 @@ pub fn interface(module: &Module) -> InterfaceMap {
                     }
                 }
                 for (name, location, ty) in outputs {
-                    let name = if name.is_empty() {
-                        format!("out{location}")
-                    } else {
-                        name
-                    };
                     push_unique(&mut map.outputs, location, || FragmentOutput {
-                        name,
+                        name: or_location(name, location),
                         location,
                         ty,
                     });
@@ -235,6 +230,16 @@ fn flatten(
 
 /// The GLSL spelling of a naga type (`vec3`, `mat4`, `ivec2`), which is what
 /// [`InterfaceMap`] uses for every input language.
+/// naga's SPIR-V reader keeps no names for entry-point results (glslang's HLSL and GLSL
+/// outputs come out unnamed): such an output is called after its location, `out0`, `out1`.
+fn or_location(name: String, location: u32) -> String {
+    if name.is_empty() {
+        format!("out{location}")
+    } else {
+        name
+    }
+}
+
 fn type_name(module: &Module, ty: Handle<naga::Type>) -> String {
     let prefix = |kind: ScalarKind| match kind {
         ScalarKind::Sint => "i",

@@ -59,14 +59,14 @@ pub fn run(args: Args) -> i32 {
     if !cfg!(feature = "glslang") {
         eprintln!("note: built without glslang: blinn_phong.hlsl was not emitted");
     }
-    println!(
-        "wrote {} shaders ({} stages x {} targets), validated by naga, to {}",
+    let summary = format!(
+        "wrote {} shaders ({} stages x {} targets), validated by naga, to {}\n",
         files.len(),
         stages.len(),
         targets.len(),
         args.output.display()
     );
-    0
+    input::print(&summary).err().unwrap_or(0)
 }
 
 fn report(file: &str, diagnostics: &halfway::Diagnostics) -> i32 {

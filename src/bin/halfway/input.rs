@@ -115,8 +115,18 @@ pub fn write_output(path: &str, bytes: &[u8]) -> Result<(), i32> {
         }
         std::fs::write(path, bytes)
     };
-    result.map_err(|e| {
-        eprintln!("{path}: error: cannot write: {e}");
-        1
-    })
+    match result {
+        Ok(()) => Ok(()),
+        // The reader went away (`halfway shaders | head`): nothing is lost that anyone wanted.
+        Err(e) if path == "-" && e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => {
+            eprintln!("{path}: error: cannot write: {e}");
+            Err(1)
+        }
+    }
+}
+
+/// Prints `text` on stdout; see [`write_output`].
+pub fn print(text: &str) -> Result<(), i32> {
+    write_output("-", text.as_bytes())
 }

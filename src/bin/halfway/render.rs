@@ -8,7 +8,7 @@ use halfway::run::report::{self, Backend, Request};
 use halfway::scene::Scene;
 use halfway::Via;
 
-use crate::input::ViaArg;
+use crate::input::{self, ViaArg};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -139,16 +139,18 @@ pub fn run(args: Args) -> i32 {
             return 1;
         }
     }
-    if args.json {
+    let text = if args.json {
         match serde_json::to_string_pretty(&report) {
-            Ok(text) => println!("{text}"),
+            Ok(text) => text + "\n",
             Err(e) => {
                 eprintln!("error: cannot write JSON: {e}");
                 return 1;
             }
         }
     } else if request.compare {
-        print!("{}", report.summary());
-    }
-    0
+        report.summary()
+    } else {
+        return 0;
+    };
+    input::print(&text).err().unwrap_or(0)
 }

@@ -2,6 +2,8 @@
 
 use halfway::shaders;
 
+use crate::input;
+
 #[derive(clap::Args)]
 pub struct Args {
     /// A shader's file name (e.g. blinn_phong.frag); without it, list them all.
@@ -9,31 +11,28 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> i32 {
-    match args.name {
-        None => {
-            for shader in shaders::ALL {
-                let what = shader
-                    .text
-                    .lines()
-                    .nth(2)
-                    .unwrap_or("")
-                    .trim_start_matches("//")
-                    .trim();
-                println!("{:<28} {what}", shader.name);
-            }
-            0
-        }
+    let text = match args.name {
+        None => shaders::ALL
+            .iter()
+            .map(|shader| {
+                // The third header line of each file says what it is.
+                let what = shader.text.lines().nth(2).unwrap_or("");
+                format!(
+                    "{:<28} {}\n",
+                    shader.name,
+                    what.trim_start_matches("//").trim()
+                )
+            })
+            .collect(),
         Some(name) => match shaders::find(&name) {
-            Some(shader) => {
-                print!("{}", shader.text);
-                0
-            }
+            Some(shader) => shader.text.to_owned(),
             None => {
                 eprintln!(
                     "error: no canonical shader named `{name}`; `halfway shaders` lists them"
                 );
-                1
+                return 1;
             }
         },
-    }
+    };
+    input::print(&text).err().unwrap_or(0)
 }

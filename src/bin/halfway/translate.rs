@@ -130,7 +130,11 @@ pub fn run(args: Args) -> i32 {
     }
     if args.lowered {
         match &parsed.lowered {
-            Some(glsl) => print!("{glsl}"),
+            Some(glsl) => {
+                if let Err(code) = input::print(glsl) {
+                    return code;
+                }
+            }
             None => {
                 input::report(
                     &source,
@@ -146,7 +150,11 @@ pub fn run(args: Args) -> i32 {
     }
     if args.reflect {
         match serde_json::to_string_pretty(&parsed.interface) {
-            Ok(json) => println!("{json}"),
+            Ok(json) => {
+                if let Err(code) = input::print(&format!("{json}\n")) {
+                    return code;
+                }
+            }
             Err(e) => {
                 input::report(
                     &source,
