@@ -108,7 +108,8 @@ fn parse_unguarded(source: &Source, options: &FrontOptions) -> Result<Parsed, Di
                     stage,
                     &options.defines,
                     &front::same_span,
-                )?,
+                )
+                .map_err(|d| with_version_hint(d, text))?,
                 Via::Glslang => glslang_glsl(source, text, stage, options)?,
             };
             finish(source, language, Some(stage), module, options, None)
@@ -189,6 +190,25 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
         }
     };
     Ok(output)
+}
+
+/// naga reads GLSL 440–460 only; a user with another `#version` should hear what does read it.
+fn with_version_hint(mut diagnostics: Diagnostics, text: &str) -> Diagnostics {
+    let Some(version) = crate::source::glsl_version(text) else {
+        return diagnostics;
+    };
+    if matches!(version.number, 440 | 450 | 460) {
+        return diagnostics;
+    }
+    let hint = if version.es && version.number < 310 {
+        "naga reads GLSL 440-460 and halfway lowers GLSL ES 1.00 and GLSL 1.10/1.20; GLSL ES 3.00 (WebGL2) is read by neither yet"
+    } else {
+        "naga reads GLSL 440-460 and halfway lowers GLSL ES 1.00 and GLSL 1.10/1.20; --via glslang reads GLSL 140 and later and GLSL ES 3.10 and later (with explicit locations)"
+    };
+    if let Some(first) = diagnostics.0.first_mut() {
+        first.notes.push(hint.to_owned());
+    }
+    diagnostics
 }
 
 fn stage_of(source: &Source, options: &FrontOptions) -> Result<Stage, Diagnostic> {

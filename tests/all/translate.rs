@@ -107,3 +107,18 @@ fn wgsl_and_spirv_outputs_translate_again() {
         }
     }
 }
+
+#[test]
+fn glsl_versions_naga_cannot_read_say_what_can() {
+    let cases = [
+        ("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n", "--via glslang"),
+        ("#version 300 es\nprecision mediump float;\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n", "WebGL2"),
+    ];
+    for (text, hint) in cases {
+        let source = halfway::Source::new("modern.frag", text);
+        let error = halfway::parse(&source, &FrontOptions::default()).unwrap_err();
+        let first = &error.0[0];
+        assert_eq!(first.line_col(text), Some((1, 10)), "{first:?}");
+        assert!(first.notes.iter().any(|n| n.contains(hint)), "{first:?}");
+    }
+}
