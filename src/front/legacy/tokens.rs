@@ -319,16 +319,7 @@ fn directive_ranges(text: &str) -> Vec<Range<usize>> {
             }
             b' ' | b'\t' | b'\x0b' | b'\x0c' => p += 1,
             b'\\' if matches!(bytes.get(p + 1), Some(b'\n' | b'\r')) => p += 2,
-            b'/' if bytes.get(p + 1) == Some(&b'/') => {
-                while p < bytes.len() && bytes[p] != b'\n' && bytes[p] != b'\r' {
-                    p += 1;
-                }
-            }
-            b'/' if bytes.get(p + 1) == Some(&b'*') => {
-                p = text[p + 2..]
-                    .find("*/")
-                    .map_or(bytes.len(), |k| p + 2 + k + 2);
-            }
+            b'/' if matches!(bytes.get(p + 1), Some(b'/' | b'*')) => p = after_comment(text, p),
             b'#' if line_start => {
                 let start = p;
                 p = end_of_directive(text, p);
@@ -344,6 +335,22 @@ fn directive_ranges(text: &str) -> Vec<Range<usize>> {
     ranges
 }
 
+/// The end of the comment that starts at `p` (`//` runs to the line's end, an unterminated
+/// `/*` to the text's end).
+fn after_comment(text: &str, p: usize) -> usize {
+    let bytes = text.as_bytes();
+    if bytes.get(p + 1) == Some(&b'/') {
+        bytes[p..]
+            .iter()
+            .position(|&b| b == b'\n' || b == b'\r')
+            .map_or(bytes.len(), |k| p + k)
+    } else {
+        text[p + 2..]
+            .find("*/")
+            .map_or(bytes.len(), |k| p + 2 + k + 2)
+    }
+}
+
 /// The end of the logical line that starts at `p` (backslash continuations and block comments
 /// extend it).
 fn end_of_directive(text: &str, mut p: usize) -> usize {
@@ -357,16 +364,7 @@ fn end_of_directive(text: &str, mut p: usize) -> usize {
                     p += 1;
                 }
             }
-            b'/' if bytes.get(p + 1) == Some(&b'/') => {
-                while p < bytes.len() && bytes[p] != b'\n' && bytes[p] != b'\r' {
-                    p += 1;
-                }
-            }
-            b'/' if bytes.get(p + 1) == Some(&b'*') => {
-                p = text[p + 2..]
-                    .find("*/")
-                    .map_or(bytes.len(), |k| p + 2 + k + 2);
-            }
+            b'/' if matches!(bytes.get(p + 1), Some(b'/' | b'*')) => p = after_comment(text, p),
             _ => p += 1,
         }
     }
