@@ -16,6 +16,10 @@ packages=(
   spirv-tools            # libSPIRV-Tools*.a for glslang, and spirv-val for the tests
   spirv-cross            # the speed comparison's baseline (glslang + spirv-cross)
   g++                    # the small C++ shim for glslang 12's missing entry-point setter
+  libegl1                # EGL (glvnd): the GL runner loads libEGL.so.1 at run time
+  libegl-mesa0           # Mesa's EGL: the surfaceless platform, no-config contexts
+  libgles2               # OpenGL ES (glvnd's libGLESv2)
+  libgl1-mesa-dri        # Mesa's DRI drivers: llvmpipe for GL
 )
 
 missing=()

@@ -32,6 +32,20 @@ impl<T: Copy + Default> Image<T> {
 }
 
 impl Image<u8> {
+    /// The codes as values in [0, 1] (code / 255): an 8-bit image as the reference side of a
+    /// comparison, where the correctly rounded code of each value is the code itself.
+    pub fn to_unit(&self) -> Image<f64> {
+        Image {
+            width: self.width,
+            height: self.height,
+            pixels: self
+                .pixels
+                .iter()
+                .map(|p| p.map(|c| c as f64 / 255.0))
+                .collect(),
+        }
+    }
+
     /// Writes a PNG (RGBA8).
     pub fn save_png(&self, path: &std::path::Path) -> Result<(), String> {
         let bytes: Vec<u8> = self.pixels.iter().flatten().copied().collect();

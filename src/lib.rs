@@ -15,6 +15,8 @@
 pub mod back;
 #[cfg(feature = "render")]
 pub mod compare;
+#[cfg(feature = "render")]
+pub mod crosscheck;
 pub mod diagnostic;
 pub mod emit;
 pub mod front;

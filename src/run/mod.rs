@@ -8,11 +8,15 @@
 //!   written from the interface map and compiled by halfway's own translator.
 //! - [`vulkan`]: the ash runner: render, capture of the varyings, probe mode.
 //! - [`wgpu`]: the wgpu runner for the translator's WGSL.
+//! - [`gl`]: the GL runner (Mesa's GL ES through EGL, headless) for shaders as source text.
+//! - [`feed`]: what attribute and uniform names mean, for runners fed by name.
 //! - [`accuracy`]: GPU output against the f64 reference, on identical inputs.
 //! - [`report`]: one render as `halfway render` asks for it.
 
 pub mod accuracy;
 pub mod capture;
+pub mod feed;
+pub mod gl;
 pub mod program;
 pub mod report;
 pub mod uniforms;
@@ -51,6 +55,12 @@ pub enum Error {
         call: &'static str,
         result: ash::vk::Result,
     },
+    /// No EGL / GL ES library or no surfaceless platform: the message names the packages.
+    #[error("{0}")]
+    NoGl(String),
+    /// A GL or EGL call failed.
+    #[error("GL: {0}")]
+    Gl(String),
     /// wgpu failed.
     #[error("wgpu: {0}")]
     Wgpu(String),

@@ -4,6 +4,7 @@
 use serde::Serialize;
 
 use super::accuracy::{self, Accuracy};
+use super::gl::canonical::{self as gl_canonical, GlReport};
 use super::program::{program_name, CompiledProgram};
 use super::vulkan::{self, Gpu, GpuOptions};
 use super::wgpu::{self as wgpu_runner, WgpuGpu};
@@ -24,6 +25,9 @@ pub enum Backend {
     Wgpu,
     /// The reference's analytic render (f64 ray cast), quantized to 8 bits.
     Cpu,
+    /// Mesa's GL (ES) through EGL: the original legacy source and every GLSL output as GL
+    /// compiles them, next to lavapipe's render of the SPIR-V.
+    Gl,
 }
 
 /// What to render and what to measure.
@@ -58,6 +62,9 @@ pub struct Report {
     pub stats: Option<RenderStats>,
     #[serde(skip)]
     pub heatmap: Option<Image<u8>>,
+    /// GL: each GL draw against the reference and against lavapipe.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gl: Option<GlReport>,
 }
 
 /// The analytic render as an 8-bit image, rounded as a UNORM store rounds.
@@ -93,6 +100,7 @@ pub fn render(request: &Request) -> Result<Report, Error> {
         analytic: None,
         stats: None,
         heatmap: None,
+        gl: None,
     };
     match request.backend {
         Backend::Cpu => {
@@ -131,6 +139,34 @@ pub fn render(request: &Request) -> Result<Report, Error> {
                 report.stats = Some(frame.stats);
                 Ok(report)
             }
+        }
+        Backend::Gl => {
+            // GL's draws are compared with lavapipe's render and its identical-inputs
+            // reference, so both are always made; the image is GL's first draw.
+            let mut gpu = Gpu::new(&GpuOptions {
+                device: request.device.clone(),
+                validation: request.validation,
+            })?;
+            let program = CompiledProgram::canonical(scene.program, request.via)?;
+            let measured =
+                accuracy::measure(&mut gpu, &program, scene.program, request.via, scene)?;
+            let gl = gl_canonical::measure(&program, scene.program, &measured, scene)?;
+            let first = gl
+                .rows
+                .first()
+                .ok_or_else(|| Error::Interface("GL drew nothing".into()))?;
+            let heatmap = compare::heatmap(
+                Stored::Unorm8(&first.image),
+                &measured.frame.unorm.to_unit(),
+                None,
+                4,
+            );
+            let mut report = base(gl.renderer.clone(), first.image.clone());
+            report.stats = Some(first.stats);
+            report.accuracy = request.compare.then_some(measured.accuracy);
+            report.heatmap = Some(heatmap);
+            report.gl = Some(gl);
+            Ok(report)
         }
         Backend::Wgpu => {
             let gpu = WgpuGpu::new(request.device.as_deref())?;
@@ -200,31 +236,48 @@ impl Report {
         if let Some(m) = &self.analytic {
             s += &metrics_line("analytic (whole pipeline), UNORM8 vs f64", m);
         }
+        if let Some(gl) = &self.gl {
+            s += &format!("GL: {} ({})\n", gl.renderer, gl.version);
+            for row in &gl.rows {
+                s += &metrics_line(
+                    &format!("GL {} vs f64 (identical inputs)", row.source),
+                    &row.vs_reference,
+                );
+                s += &metrics_line(&format!("GL {} vs lavapipe", row.source), &row.vs_lavapipe);
+                s += &format!("GL {} draw: {}\n", row.source, timing(&row.stats));
+            }
+            if let Some(a) = &self.accuracy {
+                s += &format!("lavapipe draw: {}\n", timing(&a.render));
+            }
+        }
         if self.backend == Backend::Cpu {
             s += "the cpu backend is the reference itself: nothing to compare\n";
         }
         if let Some(st) = &self.stats {
-            match st.gpu_ms {
-                Some(g) => {
-                    s += &format!(
-                        "GPU {g:.3} ms (timestamps), submit-to-fence {:.3} ms, wall {:.3} ms\n",
-                        st.submit_ms, st.wall_ms
-                    )
-                }
-                None => {
-                    s += &format!(
-                        "submit-to-idle {:.3} ms, wall {:.3} ms\n",
-                        st.submit_ms, st.wall_ms
-                    )
-                }
-            }
+            s += &timing(st);
+            s += "\n";
         }
         s
     }
 }
 
+/// A render's timings on one line.
+fn timing(st: &RenderStats) -> String {
+    match st.gpu_ms {
+        Some(g) => format!(
+            "GPU {g:.3} ms (timestamps), submit-to-fence {:.3} ms, wall {:.3} ms",
+            st.submit_ms, st.wall_ms
+        ),
+        None => format!(
+            "submit-to-idle {:.3} ms, wall {:.3} ms",
+            st.submit_ms, st.wall_ms
+        ),
+    }
+}
+
 fn backend_name(b: Backend) -> &'static str {
     match b {
+        Backend::Gl => "gl",
         Backend::Vulkan => "vulkan",
         Backend::Wgpu => "wgpu",
         Backend::Cpu => "cpu",

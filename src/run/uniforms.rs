@@ -139,12 +139,21 @@ pub fn uniform_buffers(
     blocks: &[UniformBlock],
     clip: ClipDepth,
 ) -> Result<Vec<UniformBuffer>, Error> {
+    uniform_buffers_with(blocks, &|name| value(scene, name, clip))
+}
+
+/// Lays out every block's members with the values `lookup` gives by source name (a GLSL 1.20
+/// initializer where it gives none); a member with neither is an error.
+pub fn uniform_buffers_with(
+    blocks: &[UniformBlock],
+    lookup: &dyn Fn(&str) -> Option<Value>,
+) -> Result<Vec<UniformBuffer>, Error> {
     blocks
         .iter()
         .map(|block| {
             let mut bytes = vec![0u8; block.size as usize];
             for member in &block.members {
-                let value = match (value(scene, &member.name, clip), initializer(member)) {
+                let value = match (lookup(&member.name), initializer(member)) {
                     (Some(v), _) => v,
                     (None, Some(default)) => Value::Floats(default),
                     (None, None) => {
@@ -180,53 +189,128 @@ fn initializer(member: &UniformMember) -> Option<Vec<f64>> {
     Some(out)
 }
 
-/// Writes one member at its offset, in the form its type names.
+/// Writes one member at its offset, in the form its type names. An array takes its
+/// elements' numbers one after another (`Value::Floats` of length × components), each
+/// element at the map's array stride.
 fn write_member(bytes: &mut [u8], member: &UniformMember, value: &Value) -> Result<(), Error> {
     let bad =
         |why: &str| Error::Interface(format!("uniform `{}` ({}): {why}", member.name, member.ty));
-    if member.array_len.is_some() {
-        return Err(bad("arrays have no scene value"));
-    }
     let base = member.offset as usize;
     if base + member.size as usize > bytes.len() {
         return Err(bad("the member lies outside its block"));
     }
-    let mut put = |at: usize, word: [u8; 4]| bytes[base + at..base + at + 4].copy_from_slice(&word);
+    let Some(len) = member.array_len else {
+        return write_element(&mut bytes[base..], member, member.size, value);
+    };
+    let (Value::Floats(all), Some(stride)) = (value, member.array_stride) else {
+        return Err(bad("an array takes a list of numbers"));
+    };
+    if len == 0 || all.len() % len as usize != 0 {
+        return Err(bad(&format!(
+            "{} numbers do not split into {len} elements",
+            all.len()
+        )));
+    }
+    let per = all.len() / len as usize;
+    for (i, element) in all.chunks(per).enumerate() {
+        let at = base + i * stride as usize;
+        let element = if member.ty.starts_with("mat") {
+            let (cols, rows) =
+                matrix_shape(&member.ty).ok_or_else(|| bad("unknown matrix type"))?;
+            if element.len() != (cols * rows) as usize {
+                return Err(bad("a matrix element takes columns × rows numbers"));
+            }
+            let mut m = [[0.0; 4]; 4];
+            for (c, column) in element.chunks(rows as usize).enumerate() {
+                m[c][..column.len()].copy_from_slice(column);
+            }
+            Value::Matrix(m)
+        } else {
+            Value::Floats(element.to_vec())
+        };
+        write_element(&mut bytes[at..], member, stride, &element)?;
+    }
+    Ok(())
+}
+
+/// Writes one value of `member`'s element type at the start of `bytes`; `size` is the
+/// element's size in the block (a matrix's column stride is size / columns).
+fn write_element(
+    bytes: &mut [u8],
+    member: &UniformMember,
+    size: u32,
+    value: &Value,
+) -> Result<(), Error> {
+    let bad =
+        |why: &str| Error::Interface(format!("uniform `{}` ({}): {why}", member.name, member.ty));
+    let mut put = |at: usize, word: [u8; 4]| match bytes.get_mut(at..at + 4) {
+        Some(slot) => {
+            slot.copy_from_slice(&word);
+            Ok(())
+        }
+        None => Err(bad("the member lies outside its block")),
+    };
     let ty = member.ty.as_str();
-    match (ty, value) {
-        ("int" | "uint" | "bool", Value::Int(i)) => put(0, i.to_le_bytes()),
-        ("int" | "bool", Value::Floats(f)) if f.len() == 1 => put(0, (f[0] as i32).to_le_bytes()),
-        ("uint", Value::Floats(f)) if f.len() == 1 => put(0, (f[0] as u32).to_le_bytes()),
-        ("float" | "vec2" | "vec3" | "vec4", Value::Floats(f)) => {
-            let n = if ty == "float" {
-                1
-            } else {
-                ty[3..].parse::<usize>().unwrap_or(0)
-            };
+    match (vector_shape(ty), value) {
+        (Some((kind, 1)), Value::Int(i)) if kind != 'f' => put(0, i.to_le_bytes())?,
+        (Some((kind, n)), Value::Floats(f)) => {
             if f.len() != n {
                 return Err(bad(&format!("the scene gives {} components", f.len())));
             }
             for (i, x) in f.iter().enumerate() {
-                put(4 * i, (*x as f32).to_le_bytes());
+                let word = match kind {
+                    'f' => (*x as f32).to_le_bytes(),
+                    'u' => (*x as u32).to_le_bytes(),
+                    // int, and bool as std140 stores it: a 32-bit 0 or 1.
+                    _ => (*x as i32).to_le_bytes(),
+                };
+                put(4 * i, word)?;
             }
+        }
+        (_, Value::Floats(f)) if ty.starts_with("mat") => {
+            let (cols, rows) = matrix_shape(ty).ok_or_else(|| bad("unknown matrix type"))?;
+            if f.len() != (cols * rows) as usize {
+                return Err(bad(&format!("the scene gives {} numbers", f.len())));
+            }
+            let mut m = [[0.0; 4]; 4];
+            for (c, column) in f.chunks(rows as usize).enumerate() {
+                m[c][..column.len()].copy_from_slice(column);
+            }
+            return write_element(bytes, member, size, &Value::Matrix(m));
         }
         (_, Value::Matrix(m)) if ty.starts_with("mat") => {
             let (cols, rows) = matrix_shape(ty).ok_or_else(|| bad("unknown matrix type"))?;
             // Column stride from the map itself: std140 pads every column to 16 bytes, WGSL
             // packs mat2x2 columns at 8; size / columns is right for both.
-            let stride = (member.size / cols) as usize;
+            let stride = (size / cols) as usize;
             if cols > 4 || rows > 4 {
                 return Err(bad("matrices have at most 4 columns and rows"));
             }
             for (c, column) in m.iter().take(cols as usize).enumerate() {
                 for (r, x) in column.iter().take(rows as usize).enumerate() {
-                    put(c * stride + 4 * r, (*x as f32).to_le_bytes());
+                    put(c * stride + 4 * r, (*x as f32).to_le_bytes())?;
                 }
             }
         }
         _ => return Err(bad("the scene's value does not fit this type")),
     }
     Ok(())
+}
+
+/// `float` → ('f', 1), `ivec3` → ('i', 3), `bvec2` → ('b', 2), `uint` → ('u', 1); `None`
+/// for anything else.
+fn vector_shape(ty: &str) -> Option<(char, usize)> {
+    let (kind, rest) = match ty {
+        "float" => return Some(('f', 1)),
+        "int" => return Some(('i', 1)),
+        "uint" => return Some(('u', 1)),
+        "bool" => return Some(('b', 1)),
+        _ if ty.starts_with("vec") => ('f', &ty[3..]),
+        _ if ty.len() > 4 && ty[1..].starts_with("vec") => (ty.as_bytes()[0] as char, &ty[4..]),
+        _ => return None,
+    };
+    let n = rest.parse::<usize>().ok()?;
+    (matches!(kind, 'f' | 'i' | 'u' | 'b') && (2..=4).contains(&n)).then_some((kind, n))
 }
 
 /// `mat4` → (4, 4), `mat3x4` → (3, 4).

@@ -3,6 +3,7 @@
 //!
 //! Exit status: 0 success, 1 invalid input (diagnostics on stderr), 2 usage error.
 
+mod crosscheck;
 mod emit;
 mod input;
 mod render;
@@ -37,6 +38,9 @@ enum Command {
     Emit(emit::Args),
     /// Render the canonical scene on Vulkan (lavapipe), wgpu or the CPU reference.
     Render(render::Args),
+    /// Draw a legacy shader pair in GL from its source and on lavapipe from halfway's
+    /// translation; exit 1 when the images differ past the tolerance.
+    Crosscheck(crosscheck::Args),
 }
 
 fn main() -> ExitCode {
@@ -53,6 +57,7 @@ fn main() -> ExitCode {
         Command::Shaders(args) => shaders::run(args),
         Command::Emit(args) => emit::run(args),
         Command::Render(args) => render::run(args),
+        Command::Crosscheck(args) => crosscheck::run(args),
     });
     match outcome {
         Ok(code) => ExitCode::from(code as u8),

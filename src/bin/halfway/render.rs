@@ -16,7 +16,8 @@ pub struct Args {
     #[arg(long)]
     scene: Option<PathBuf>,
     /// Where to draw: vulkan (ash, the translator's SPIR-V), wgpu (its WGSL), cpu (the f64
-    /// reference's analytic render).
+    /// reference's analytic render), gl (Mesa's GL: the original source and every GLSL
+    /// output, against lavapipe and the reference).
     #[arg(long, value_enum, default_value_t = BackendArg::Vulkan)]
     backend: BackendArg,
     /// Which front end reads the GLSL shaders (HLSL always goes through glslang).
@@ -54,6 +55,7 @@ enum BackendArg {
     Vulkan,
     Wgpu,
     Cpu,
+    Gl,
 }
 
 fn parse_size(text: &str) -> Result<(u32, u32), String> {
@@ -101,6 +103,7 @@ fn request(args: &Args) -> Result<Request, String> {
             BackendArg::Vulkan => Backend::Vulkan,
             BackendArg::Wgpu => Backend::Wgpu,
             BackendArg::Cpu => Backend::Cpu,
+            BackendArg::Gl => Backend::Gl,
         },
         via: match args.via {
             ViaArg::Naga => Via::Naga,
@@ -147,7 +150,7 @@ pub fn run(args: Args) -> i32 {
                 return 1;
             }
         }
-    } else if request.compare {
+    } else if request.compare || request.backend == Backend::Gl {
         report.summary()
     } else {
         return 0;

@@ -1,0 +1,275 @@
+//! `halfway crosscheck`: any legacy shader pair (or a lone fragment shader on a full-screen
+//! quad) drawn twice — by Mesa's GL from its *original source* (GL's compiler, GL's own
+//! interface feeding it) and by lavapipe from halfway's translation (through each front end)
+//! — and the two images compared with the metrics of `render --compare`. Both drivers share
+//! llvmpipe's rasteriser and LLVM code generator, so the difference is what the translation
+//! changed. This is the test of the lowering for shaders the f64 reference has no model of.
+//!
+//! - [`values`]: the `--uniforms` file.
+//! - [`quad`]: the vertex shader a lone fragment shader is drawn with.
+
+pub mod quad;
+pub mod values;
+
+use serde::Serialize;
+
+use crate::compare::{self, Metrics, Stored};
+use crate::image::Image;
+use crate::run::feed::{Geometry, SceneFeed};
+use crate::run::gl::{self, Api, GlShader};
+use crate::run::program::CompiledProgram;
+use crate::run::uniforms::{self, ClipDepth};
+use crate::run::vulkan::draw::{self as vk_draw, Draw, Format, Shader, Topology};
+use crate::run::vulkan::render::unorm_image;
+use crate::run::vulkan::{Gpu, GpuOptions};
+use crate::run::{Error, RenderStats};
+use crate::scene::mesh::scene_mesh;
+use crate::scene::Scene;
+use crate::source::{Source, Stage};
+use crate::translate::{self, FrontOptions, Via};
+
+pub use values::Values;
+
+/// What to cross-check.
+#[derive(Clone, Debug)]
+pub struct Request {
+    /// The vertex shader; `None` draws `fragment` on the full-screen quad.
+    pub vertex: Option<Source>,
+    pub fragment: Source,
+    /// Image size, background, and for a vertex shader the mesh, camera, light and material
+    /// behind the canonical uniform names.
+    pub scene: Scene,
+    /// Uniform values by name (the `--uniforms` file); they win over the scene's.
+    pub values: Values,
+    /// The largest difference in 8-bit codes that still passes.
+    pub tolerance_lsb: u32,
+    /// The Vulkan device (default: lavapipe).
+    pub device: Option<String>,
+    pub validation: bool,
+}
+
+/// One front end's translation drawn on lavapipe against GL's drawing of the original.
+#[derive(Clone, Debug, Serialize)]
+pub struct PathReport {
+    /// `naga` or `glslang`.
+    pub via: &'static str,
+    /// The lavapipe image against GL's, every pixel (RGB).
+    pub metrics: Metrics,
+    pub stats: RenderStats,
+    /// Validation-layer messages of the Vulkan draw.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub messages: Vec<String>,
+    #[serde(skip)]
+    pub image: Image<u8>,
+}
+
+/// The outcome.
+#[derive(Clone, Debug, Serialize)]
+pub struct Report {
+    pub vertex: String,
+    pub fragment: String,
+    pub gl_renderer: String,
+    pub gl_version: String,
+    pub gl_api: Api,
+    pub gl_stats: RenderStats,
+    pub vulkan_device: String,
+    pub width: u32,
+    pub height: u32,
+    pub tolerance_lsb: u32,
+    pub paths: Vec<PathReport>,
+    /// Every path within the tolerance, no NaN or Inf, no validation message.
+    pub passed: bool,
+    /// GL's image of the original.
+    #[serde(skip)]
+    pub gl_image: Image<u8>,
+    /// The worst path's difference from GL's image (4 LSB full scale).
+    #[serde(skip)]
+    pub heatmap: Image<u8>,
+}
+
+/// The front ends this build has: naga's GLSL reader always, glslang with its feature.
+pub fn front_ends() -> Vec<Via> {
+    let mut v = vec![Via::Naga];
+    if cfg!(feature = "glslang") {
+        v.push(Via::Glslang);
+    }
+    v
+}
+
+fn via_name(via: Via) -> &'static str {
+    match via {
+        Via::Naga => "naga",
+        Via::Glslang => "glslang",
+    }
+}
+
+/// Draws the pair in GL and on lavapipe (once per front end) and compares.
+pub fn crosscheck(request: &Request) -> Result<Report, Error> {
+    let mut gpu = Gpu::new(&GpuOptions {
+        device: request.device.clone(),
+        validation: request.validation,
+    })?;
+    crosscheck_on(&mut gpu, request)
+}
+
+/// [`crosscheck`] on an open Vulkan device (`request.device` and `validation` are the
+/// caller's business then): for callers that check many shaders.
+pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> {
+    let scene = &request.scene;
+    scene.check("scene")?;
+    let fragment = &request.fragment;
+    let fragment_text = fragment.text()?;
+    let (vertex, geometry) = match &request.vertex {
+        Some(v) => (v.clone(), Geometry::new(scene_mesh(scene))),
+        None => {
+            let parsed = translate::parse(
+                fragment,
+                &FrontOptions {
+                    stage: Some(Stage::Fragment),
+                    ..FrontOptions::default()
+                },
+            )?;
+            let text =
+                quad::vertex_source(&fragment.name, fragment_text, &parsed.interface.varyings)?;
+            (Source::new(quad::NAME, text), Geometry::full_screen_quad())
+        }
+    };
+    let vertex_text = vertex.text()?;
+    let feed = SceneFeed {
+        scene,
+        geometry: &geometry,
+        clip: ClipDepth::MinusOneToOne,
+        values: &request.values,
+        aliases: Default::default(),
+    };
+    let frame = gl::render(
+        GlShader {
+            file: &vertex.name,
+            text: vertex_text,
+        },
+        GlShader {
+            file: &fragment.name,
+            text: fragment_text,
+        },
+        &feed,
+        false,
+        &geometry,
+        scene,
+    )?;
+    let truth = frame.unorm.to_unit();
+
+    let clear = scene.background.map(|c| c as f32);
+    let mut paths = Vec::new();
+    for via in front_ends() {
+        let options = FrontOptions {
+            via,
+            ..FrontOptions::default()
+        };
+        let (v, f) = translate::parse_pair(&vertex, fragment, &options)?;
+        let program = CompiledProgram::new(&fragment.name, v, f, ClipDepth::MinusOneToOne)?;
+        for map in program.interfaces() {
+            if let Some(s) = map.samplers.first() {
+                return Err(Error::Interface(format!(
+                    "sampler `{}`: the cross-check binds no textures yet",
+                    s.name
+                )));
+            }
+        }
+        let streams = feed.vertex_streams(&program.vertex.interface().attributes)?;
+        let blocks = uniforms::program_blocks(&program.interfaces())?;
+        let buffers = uniforms::uniform_buffers_with(&blocks, &|name| feed.value(name))?;
+        let out = vk_draw::draw(
+            gpu,
+            &Draw {
+                vertex: Shader::from(&program.vertex),
+                fragment: Shader::from(&program.fragment),
+                streams: &streams,
+                vertex_count: geometry.vertex_count(),
+                indices: Some(&geometry.mesh.indices),
+                topology: Topology::Triangles,
+                uniforms: &buffers,
+                width: scene.width,
+                height: scene.height,
+                targets: &[(Format::Rgba8Unorm, clear)],
+                depth: true,
+            },
+        )?;
+        let image = unorm_image(&out.targets[0], scene.width, scene.height);
+        paths.push(PathReport {
+            via: via_name(via),
+            metrics: compare::compare_unorm8(&image, &truth, None),
+            stats: RenderStats {
+                gpu_ms: out.gpu_ms,
+                submit_ms: out.submit_ms,
+                wall_ms: 0.0,
+            },
+            messages: gpu.take_messages(),
+            image,
+        });
+    }
+    let worst = paths
+        .iter()
+        .max_by_key(|p| p.metrics.max_lsb)
+        .ok_or_else(|| Error::Interface("no front end drew anything".into()))?;
+    let heatmap = compare::heatmap(Stored::Unorm8(&worst.image), &truth, None, 4);
+    let passed = paths.iter().all(|p| {
+        p.metrics.max_lsb <= request.tolerance_lsb
+            && p.metrics.nan_count == 0
+            && p.metrics.inf_count == 0
+            && p.messages.is_empty()
+    });
+    Ok(Report {
+        vertex: vertex.name.clone(),
+        fragment: fragment.name.clone(),
+        gl_renderer: frame.renderer.clone(),
+        gl_version: frame.version.clone(),
+        gl_api: frame.api,
+        gl_stats: frame.stats,
+        vulkan_device: gpu.name.clone(),
+        width: scene.width,
+        height: scene.height,
+        tolerance_lsb: request.tolerance_lsb,
+        paths,
+        passed,
+        gl_image: frame.unorm,
+        heatmap,
+    })
+}
+
+impl Report {
+    /// The lines `halfway crosscheck` prints.
+    pub fn summary(&self) -> String {
+        let mut s = format!(
+            "{} + {}, {}x{}: GL {} ({}, {}) vs {}\n",
+            self.vertex,
+            self.fragment,
+            self.width,
+            self.height,
+            self.gl_api.name(),
+            self.gl_renderer,
+            self.gl_version,
+            self.vulkan_device
+        );
+        for p in &self.paths {
+            let m = &p.metrics;
+            s += &format!(
+                "via {}: {} pixels, {:.4}% within 1 LSB, {:.4}% exact, max {} LSB, PSNR {:.1} dB, NaN {}, Inf {}{}\n",
+                p.via,
+                m.pixels_compared,
+                100.0 * m.share_within_1_lsb,
+                100.0 * m.share_exact,
+                m.max_lsb,
+                m.psnr_db,
+                m.nan_count,
+                m.inf_count,
+                if p.messages.is_empty() { String::new() } else { format!(", {} validation messages", p.messages.len()) }
+            );
+        }
+        s += &format!(
+            "{} (tolerance {} LSB)\n",
+            if self.passed { "match" } else { "MISMATCH" },
+            self.tolerance_lsb
+        );
+        s
+    }
+}

@@ -1,0 +1,81 @@
+//! A scene drawn in GL with a vertex/fragment pair of source texts, into the same RGBA8 and
+//! RGBA32F targets as the Vulkan runner's scene render.
+
+use std::time::Instant;
+
+use super::context::{Api, GlContext};
+use super::draw::{draw, Feed, GlDraw, GlShader};
+use crate::image::Image;
+use crate::run::feed::Geometry;
+use crate::run::vulkan::draw::{Format, Topology};
+use crate::run::vulkan::render::{float_image, unorm_image};
+use crate::run::{Error, RenderStats};
+use crate::scene::Scene;
+
+/// One GL render.
+#[derive(Clone, Debug)]
+pub struct GlFrame {
+    pub unorm: Image<u8>,
+    pub float: Image<f32>,
+    /// `gpu_ms` from GL timer queries where the context has them, `submit_ms` the wall time
+    /// of the UNORM draw through `glFinish`, `wall_ms` the whole call (context included).
+    pub stats: RenderStats,
+    pub api: Api,
+    pub renderer: String,
+    pub version: String,
+}
+
+/// The context both sources need: the newer of the two dialects.
+pub fn api_for(vertex: &str, fragment: &str) -> Api {
+    match (Api::for_source(vertex), Api::for_source(fragment)) {
+        (Api::Gl, _) | (_, Api::Gl) => Api::Gl,
+        (Api::Gles3, _) | (_, Api::Gles3) => Api::Gles3,
+        _ => Api::Gles2,
+    }
+}
+
+/// Draws `geometry` (indexed triangles, depth-tested) with the pair in a fresh context of
+/// the dialect the sources need, cleared to the scene's background.
+pub fn render(
+    vertex: GlShader<'_>,
+    fragment: GlShader<'_>,
+    feed: &dyn Feed,
+    strip_block_instance: bool,
+    geometry: &Geometry,
+    scene: &Scene,
+) -> Result<GlFrame, Error> {
+    let started = Instant::now();
+    scene.check("scene")?;
+    let ctx = GlContext::new(api_for(vertex.text, fragment.text))?;
+    let clear = scene.background.map(|c| c as f32);
+    let targets = [(Format::Rgba8Unorm, clear), (Format::Rgba32Float, clear)];
+    let out = draw(
+        &ctx,
+        &GlDraw {
+            vertex,
+            fragment,
+            feed,
+            strip_block_instance,
+            vertex_count: geometry.vertex_count(),
+            indices: Some(&geometry.mesh.indices),
+            topology: Topology::Triangles,
+            width: scene.width,
+            height: scene.height,
+            targets: &targets,
+            depth: true,
+        },
+    )?;
+    let (w, h) = (scene.width, scene.height);
+    Ok(GlFrame {
+        unorm: unorm_image(&out.targets[0], w, h),
+        float: float_image(&out.targets[1], w, h),
+        stats: RenderStats {
+            gpu_ms: out.gpu_ms,
+            submit_ms: out.finish_ms,
+            wall_ms: started.elapsed().as_secs_f64() * 1e3,
+        },
+        api: ctx.api,
+        renderer: ctx.renderer.clone(),
+        version: ctx.version.clone(),
+    })
+}
