@@ -3,6 +3,8 @@
 
 #[cfg(feature = "cli")]
 mod cli;
+#[cfg(feature = "render")]
+mod gl;
 #[cfg(feature = "glslang")]
 mod glslang;
 mod legacy;

@@ -1,0 +1,399 @@
+//! The GL oracle: Mesa's GL ES (through EGL's surfaceless platform) draws the original legacy
+//! source, lavapipe draws halfway's translation of it, and the images must agree — for the
+//! canonical programs, for every GLSL output halfway writes, and for each construct the
+//! lowering rewrites. A missing EGL/GLES library fails these tests with the packages to
+//! install; nothing here skips.
+#![cfg(feature = "render")]
+
+use std::sync::{Mutex, MutexGuard, OnceLock};
+
+use halfway::crosscheck::{self, values, Report, Request};
+use halfway::run::accuracy;
+use halfway::run::gl::{canonical, Api, GlContext};
+use halfway::run::vulkan::{Gpu, GpuOptions};
+use halfway::run::CompiledProgram;
+use halfway::scene::{Program, Scene};
+use halfway::{Source, Via};
+
+fn gpu() -> MutexGuard<'static, Gpu> {
+    static GPU: OnceLock<Mutex<Gpu>> = OnceLock::new();
+    GPU.get_or_init(|| {
+        let options = GpuOptions {
+            device: None,
+            validation: true,
+        };
+        Mutex::new(
+            Gpu::new(&options).unwrap_or_else(|e| panic!("cannot open the Vulkan device: {e}")),
+        )
+    })
+    .lock()
+    .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+fn small_scene(width: u32, height: u32) -> Scene {
+    Scene {
+        width,
+        height,
+        ..Scene::default()
+    }
+}
+
+/// Cross-checks `frag` (on the full-screen quad, or with `vert`) with `uniforms` (TOML).
+fn check(vert: Option<&str>, frag: &str, uniforms: &str, scene: Scene) -> Report {
+    let values = values::from_toml("uniforms.toml", uniforms).unwrap();
+    let request = Request {
+        vertex: vert.map(|v| Source::new("test.vert", v)),
+        fragment: Source::new("test.frag", frag),
+        scene,
+        values,
+        tolerance_lsb: 1,
+        device: None,
+        validation: true,
+    };
+    crosscheck::crosscheck_on(&mut gpu(), &request).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The report must pass, and GL's image must show more than one colour (a blank image on
+/// both sides would match vacuously).
+fn assert_match(report: &Report) {
+    let mut colours: Vec<[u8; 4]> = report.gl_image.pixels.clone();
+    colours.sort_unstable();
+    colours.dedup();
+    assert!(
+        colours.len() > 1,
+        "GL drew a single colour {:?}: nothing was compared",
+        colours[0]
+    );
+    assert!(report.passed, "{}", report.summary());
+    assert_eq!(report.paths.len(), crosscheck::front_ends().len());
+}
+
+#[test]
+fn gl_contexts_of_each_dialect_run_on_llvmpipe() {
+    for api in [Api::Gles2, Api::Gles3, Api::Gl] {
+        let ctx = GlContext::new(api).unwrap_or_else(|e| panic!("{api:?}: {e}"));
+        assert!(ctx.renderer.contains("llvmpipe"), "{}", ctx.renderer);
+        let es = ctx.version.starts_with("OpenGL ES");
+        assert_eq!(es, api != Api::Gl, "{api:?}: {}", ctx.version);
+    }
+}
+
+#[test]
+fn dialect_decides_the_context() {
+    assert_eq!(Api::for_source("void main() {}"), Api::Gles2);
+    assert_eq!(Api::for_source("#version 100\nvoid main() {}"), Api::Gles2);
+    assert_eq!(
+        Api::for_source("#version 300 es\nvoid main() {}"),
+        Api::Gles3
+    );
+    assert_eq!(
+        Api::for_source("// c\n#version 120\nvoid main() {}"),
+        Api::Gl
+    );
+}
+
+/// `render --backend gl` for each canonical program: the original source in GL and every
+/// GLSL output in GL, against lavapipe's render and the f64 reference. The README's table
+/// "The GL oracle" holds these figures.
+fn gl_rows(program: Program) -> canonical::GlReport {
+    let scene = Scene {
+        program,
+        ..small_scene(128, 128)
+    };
+    let compiled = CompiledProgram::canonical(program, Via::Naga).unwrap();
+    let measured = accuracy::measure(&mut gpu(), &compiled, program, Via::Naga, &scene)
+        .unwrap_or_else(|e| panic!("{e}"));
+    canonical::measure(&compiled, program, &measured, &scene).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn every_glsl_output_drawn_by_gl_matches_lavapipe_and_the_reference() {
+    for program in [
+        Program::BlinnPhong,
+        Program::BlinnPhongGouraud,
+        Program::Hlsl,
+    ] {
+        let report = gl_rows(program);
+        let outputs: Vec<_> = report
+            .rows
+            .iter()
+            .filter(|r| r.source != "original")
+            .collect();
+        assert_eq!(outputs.len(), canonical::OUTPUTS.len());
+        for row in outputs {
+            for (what, m) in [
+                ("lavapipe", &row.vs_lavapipe),
+                ("reference", &row.vs_reference),
+            ] {
+                assert!(
+                    m.max_lsb <= 1 && m.share_within_1_lsb == 1.0,
+                    "{program:?} {} vs {what}: {m}",
+                    row.source
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn gouraud_original_in_gl_matches_lavapipe_within_1_lsb() {
+    let report = gl_rows(Program::BlinnPhongGouraud);
+    let row = &report.rows[0];
+    assert_eq!(row.source, "original");
+    assert_eq!(row.api, Api::Gles2);
+    for m in [&row.vs_lavapipe, &row.vs_reference] {
+        assert!(m.max_lsb <= 1 && m.share_within_1_lsb == 1.0, "{m}");
+    }
+}
+
+/// `blinn_phong.frag` says `precision mediump float`: Mesa's GL ES honours it on llvmpipe
+/// (its error against f64 is the size of the reference's f16 emulation), while halfway's
+/// translation computes in f32. With `highp` written instead, GL and lavapipe agree within
+/// 1 LSB; as written, they differ by at most 4 LSB (the README's figure).
+#[test]
+fn per_fragment_original_differs_only_by_mediump() {
+    let report = gl_rows(Program::BlinnPhong);
+    let row = &report.rows[0];
+    assert_eq!(row.source, "original");
+    assert!(
+        row.vs_lavapipe.max_lsb > 1,
+        "mediump made no difference: {}",
+        row.vs_lavapipe
+    );
+    assert!(row.vs_lavapipe.max_lsb <= 4, "{}", row.vs_lavapipe);
+    let vert = halfway::shaders::find("blinn_phong.vert").unwrap().source();
+    let frag = halfway::shaders::find("blinn_phong.frag").unwrap().source();
+    let highp = frag
+        .text()
+        .unwrap()
+        .replace("precision mediump float;", "precision highp float;");
+    let report = check(
+        Some(vert.text().unwrap()),
+        &highp,
+        "",
+        small_scene(128, 128),
+    );
+    assert_match(&report);
+}
+
+#[test]
+fn gl_frag_data_0() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nvoid main() { gl_FragData[0] = vec4(uv, 0.25, 1.0); }\n";
+    assert_match(&check(None, frag, "", small_scene(64, 64)));
+}
+
+/// A non-square image: a wrong `gl_FragCoord` flip or viewport height shows.
+#[test]
+fn gl_frag_coord() {
+    let frag = "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(gl_FragCoord.x / 96.0, gl_FragCoord.y / 48.0, gl_FragCoord.z, 1.0);\n}\n";
+    assert_match(&check(None, frag, "", small_scene(96, 48)));
+}
+
+/// The vertex shader mirrors the upper half of the sphere, so its triangles turn their
+/// backs: both sides must agree which fragments face front.
+#[test]
+fn gl_front_facing() {
+    let vert = "attribute vec3 inputPosition;\nuniform mat4 projection, modelview;\nvoid main() {\n  gl_Position = projection * modelview * vec4(inputPosition, 1.0);\n  if (inputPosition.y > 0.0) gl_Position.x = -gl_Position.x;\n}\n";
+    let frag = "precision highp float;\nvoid main() {\n  gl_FragColor = gl_FrontFacing ? vec4(1.0, 0.5, 0.0, 1.0) : vec4(0.0, 0.25, 1.0, 1.0);\n}\n";
+    let report = check(Some(vert), frag, "", small_scene(64, 64));
+    assert_match(&report);
+    let has = |c: [u8; 4]| report.gl_image.pixels.contains(&c);
+    assert!(
+        has([255, 128, 0, 255]) && has([0, 64, 255, 255]),
+        "both faces drawn"
+    );
+}
+
+#[test]
+fn discard() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nvoid main() {\n  if (uv.x + uv.y > 1.0) discard;\n  gl_FragColor = vec4(uv, 1.0, 1.0);\n}\n";
+    assert_match(&check(None, frag, "", small_scene(64, 64)));
+}
+
+/// Precision qualifiers on declarations, parameters and a default statement; the values
+/// are exact in f16, so GL's mediump arithmetic and halfway's f32 must agree.
+#[test]
+fn precision_qualifiers() {
+    let frag = "precision mediump float;\nprecision lowp int;\nvarying highp vec2 uv;\nuniform mediump float half_;\nlowp vec4 shade(in mediump vec2 p, highp float k) { return vec4(p * k, k, 1.0); }\nvoid main() {\n  mediump int i = 2;\n  gl_FragColor = shade(uv, half_ * float(i) * 0.5);\n}\n";
+    assert_match(&check(None, frag, "half_ = 0.5", small_scene(64, 64)));
+}
+
+#[test]
+fn define_heavy_shader() {
+    let frag = r#"precision highp float;
+#define SCALE 0.5
+#define MIX(a, b, t) ((a) + ((b) - (a)) * (t))
+#define CHANNELS 3
+#if CHANNELS == 3 && defined(SCALE)
+#  define COLOR(v) vec4(v, 1.0)
+#else
+#  define COLOR(v) vec4(1.0)
+#endif
+#ifndef UNDEFINED_THING
+#  define OFFSET vec3(0.125)
+#endif
+varying vec2 uv;
+void main() {
+    vec3 c = MIX(vec3(uv, 0.0), vec3(1.0, 0.0, uv.x), SCALE) + OFFSET;
+    gl_FragColor = COLOR(c);
+}
+"#;
+    assert_match(&check(None, frag, "", small_scene(64, 64)));
+}
+
+/// Loose uniforms of the scalar, vector and square-matrix types.
+#[test]
+fn loose_uniforms_scalars_vectors_matrices() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nuniform float f;\nuniform vec2 v2;\nuniform vec3 v3;\nuniform vec4 v4;\nuniform int i;\nuniform ivec2 i2;\nuniform bool b;\nuniform bvec2 b2;\nuniform mat2 m2;\nuniform mat3 m3;\nuniform mat4 m4;\nvoid main() {\n  vec2 p = m2 * uv;\n  vec3 q = m3 * vec3(uv, 1.0);\n  vec4 r = m4 * vec4(uv, 0.0, 1.0);\n  float s = b ? f : 0.0;\n  if (b2.y) s += 0.125 * float(i + i2.x - i2.y);\n  gl_FragColor = vec4(p.x * v2.x + q.y * v3.z, r.y * v4.w + s, q.z * v3.x + p.y * v2.y, 1.0) * 0.5;\n}\n";
+    let uniforms = "f = 0.25\nv2 = [0.5, 0.75]\nv3 = [0.25, 0.5, 0.75]\nv4 = [0.1, 0.2, 0.3, 0.9]\ni = 3\ni2 = [2, 1]\nb = true\nb2 = [false, true]\nm2 = [[0.0, 1.0], [1.0, 0.0]]\nm3 = [[1.0, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 0.25]]\nm4 = [[0.5, 0.0, 0.0, 0.0], [0.0, 0.5, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.25, 0.25, 0.0, 1.0]]\n";
+    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+}
+
+#[test]
+fn loose_uniform_struct() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nstruct Lamp { vec3 color; float power; };\nuniform Lamp lamp;\nvoid main() {\n  gl_FragColor = vec4(lamp.color * uv.x * lamp.power, 1.0);\n}\n";
+    let uniforms = "[lamp]\ncolor = [1.0, 0.5, 0.25]\npower = 0.75\n";
+    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+}
+
+#[test]
+#[ignore = "the lowering refuses a bool member in a uniform struct (issue 11: bool/struct uniforms)"]
+fn loose_uniform_bool_in_struct() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nstruct Lamp { vec3 color; bool on; };\nuniform Lamp lamp;\nvoid main() {\n  gl_FragColor = lamp.on ? vec4(lamp.color * uv.x, 1.0) : vec4(1.0);\n}\n";
+    let uniforms = "[lamp]\ncolor = [1.0, 0.5, 0.25]\non = true\n";
+    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+}
+
+#[test]
+fn loose_uniform_vec4_array() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nuniform vec4 colors[3];\nvoid main() {\n  int k = int(uv.x * 2.99);\n  vec4 c = colors[0];\n  if (k == 1) c = colors[1];\n  if (k == 2) c = colors[2];\n  gl_FragColor = c * uv.y;\n}\n";
+    let uniforms = "colors = [[1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0], [0.0, 0.0, 1.0, 1.0]]\n";
+    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+}
+
+#[test]
+fn loose_uniform_float_and_vec2_arrays() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nuniform float w[3];\nuniform vec2 o[2];\nvoid main() {\n  gl_FragColor = vec4(uv.x * w[0] + o[0].x, uv.y * w[1] + o[1].y, w[2], 1.0);\n}\n";
+    let uniforms = "w = [0.5, 0.75, 0.25]\no = [[0.125, 0.0], [0.0, 0.25]]\n";
+    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+}
+
+#[test]
+#[ignore = "the lowering refuses a mat2 member in a uniform struct (issue 11: std140 matCx2 padding)"]
+fn loose_uniform_mat2_in_struct() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nstruct Xf { mat2 m; vec2 t; };\nuniform Xf xf;\nvoid main() {\n  gl_FragColor = vec4(xf.m * uv + xf.t, 0.5, 1.0);\n}\n";
+    let uniforms = "[xf]\nm = [[0.0, 1.0], [1.0, 0.0]]\nt = [0.125, 0.25]\n";
+    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+}
+
+/// The built-in constants must have GL's values on both sides (ESSL 1.00 §7.4 gives the
+/// minimums; the implementation's own values are what GL compiles in, e.g. Mesa's
+/// `gl_MaxDrawBuffers` is 8 where ESSL 1.00's minimum is 1).
+#[test]
+#[ignore = "the lowering does not define the built-in constants yet (issue 11)"]
+fn built_in_constants() {
+    let frag = "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(float(gl_MaxDrawBuffers) / 16.0, float(gl_MaxTextureImageUnits) / 64.0, float(gl_MaxVertexAttribs) / 64.0, float(gl_MaxFragmentUniformVectors) / 4096.0);\n}\n";
+    let report = check(None, frag, "", small_scene(8, 8));
+    assert!(report.passed, "{}", report.summary());
+}
+
+#[test]
+fn attribute_that_means_no_stream_is_a_located_error() {
+    let vert = "attribute vec3 inputPosition;\nattribute float weirdness;\nvarying float w;\nvoid main() { w = weirdness; gl_Position = vec4(inputPosition, 1.0); }\n";
+    let frag =
+        "precision highp float;\nvarying float w;\nvoid main() { gl_FragColor = vec4(w); }\n";
+    let request = Request {
+        vertex: Some(Source::new("test.vert", vert)),
+        fragment: Source::new("test.frag", frag),
+        scene: small_scene(16, 16),
+        values: Default::default(),
+        tolerance_lsb: 1,
+        device: None,
+        validation: true,
+    };
+    match crosscheck::crosscheck_on(&mut gpu(), &request) {
+        Err(halfway::run::Error::Shader(d)) => {
+            let d = &d.0[0];
+            assert_eq!(d.file, "test.vert");
+            assert_eq!(d.line_col(vert), Some((2, 17)), "{}", d.message);
+            assert!(d.message.contains("weirdness"), "{}", d.message);
+        }
+        other => panic!("expected a located error, got {other:?}"),
+    }
+}
+
+#[test]
+fn gl_compile_errors_are_located_in_the_source() {
+    let frag =
+        "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(undefined_thing);\n}\n";
+    let request = Request {
+        vertex: None,
+        fragment: Source::new("bad.frag", frag),
+        scene: small_scene(16, 16),
+        values: Default::default(),
+        tolerance_lsb: 1,
+        device: None,
+        validation: true,
+    };
+    // halfway's own front end rejects it first (when the quad's vertex shader is made),
+    // located in the same file; either way the error points into bad.frag.
+    match crosscheck::crosscheck_on(&mut gpu(), &request) {
+        Err(halfway::run::Error::Shader(d)) => {
+            assert_eq!(d.0[0].file, "bad.frag");
+            assert_eq!(d.0[0].line_col(frag).map(|(l, _)| l), Some(3));
+        }
+        other => panic!("expected a located error, got {other:?}"),
+    }
+}
+
+/// A shader halfway never sees: GL's own compile log, located in the file GL compiled.
+#[test]
+fn gl_compile_log_is_located() {
+    use halfway::run::feed::{Geometry, SceneFeed};
+    use halfway::run::gl::{self, GlShader};
+    let vert = "attribute vec2 quad_position;\nvoid main() { gl_Position = vec4(quad_position, 0.0, 1.0); }\n";
+    let frag =
+        "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(undefined_thing);\n}\n";
+    let scene = small_scene(8, 8);
+    let geometry = Geometry::full_screen_quad();
+    let values = Default::default();
+    let feed = SceneFeed {
+        scene: &scene,
+        geometry: &geometry,
+        clip: halfway::run::ClipDepth::MinusOneToOne,
+        values: &values,
+        aliases: Default::default(),
+    };
+    let result = gl::render(
+        GlShader {
+            file: "q.vert",
+            text: vert,
+        },
+        GlShader {
+            file: "bad.frag",
+            text: frag,
+        },
+        &feed,
+        false,
+        &geometry,
+        &scene,
+    );
+    match result {
+        Err(halfway::run::Error::Shader(d)) => {
+            assert_eq!(d.0[0].file, "bad.frag");
+            assert_eq!(
+                d.0[0].line_col(frag).map(|(l, _)| l),
+                Some(3),
+                "{}",
+                d.0[0].message
+            );
+            assert!(
+                d.0[0].message.contains("undefined_thing"),
+                "{}",
+                d.0[0].message
+            );
+        }
+        Err(e) => panic!("expected GL's located error, got {e}"),
+        Ok(_) => panic!("GL compiled an undefined name"),
+    }
+}
