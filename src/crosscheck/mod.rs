@@ -19,7 +19,7 @@ use crate::run::feed::{Geometry, SceneFeed};
 use crate::run::gl::{self, Api, GlShader};
 use crate::run::program::CompiledProgram;
 use crate::run::uniforms::{self, ClipDepth};
-use crate::run::vulkan::draw::{self as vk_draw, Draw, Format, Shader, Topology};
+use crate::run::vulkan::draw::{self as vk_draw, Draw, Format, Shader};
 use crate::run::vulkan::render::unorm_image;
 use crate::run::vulkan::{Gpu, GpuOptions};
 use crate::run::{Error, RenderStats};
@@ -41,6 +41,9 @@ pub struct Request {
     pub scene: Scene,
     /// Uniform values by name (the `--uniforms` file); they win over the scene's.
     pub values: Values,
+    /// Draw points (a 4 × 4 grid in clip space, `gl_PointSize` from the vertex shader; the
+    /// full-screen quad's shader writes 16) instead of triangles.
+    pub points: bool,
     /// The largest difference in 8-bit codes that still passes.
     pub tolerance_lsb: u32,
     /// The Vulkan device (default: lavapipe).
@@ -120,6 +123,7 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> 
     let fragment = &request.fragment;
     let fragment_text = fragment.text()?;
     let (vertex, geometry) = match &request.vertex {
+        Some(v) if request.points => (v.clone(), Geometry::point_grid(4)),
         Some(v) => (v.clone(), Geometry::new(scene_mesh(scene))),
         None => {
             let parsed = translate::parse(
@@ -129,9 +133,18 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> 
                     ..FrontOptions::default()
                 },
             )?;
-            let text =
-                quad::vertex_source(&fragment.name, fragment_text, &parsed.interface.varyings)?;
-            (Source::new(quad::NAME, text), Geometry::full_screen_quad())
+            let text = quad::vertex_source(
+                &fragment.name,
+                fragment_text,
+                &parsed.interface.varyings,
+                request.points,
+            )?;
+            let geometry = if request.points {
+                Geometry::point_grid(4)
+            } else {
+                Geometry::full_screen_quad()
+            };
+            (Source::new(quad::NAME, text), geometry)
         }
     };
     let vertex_text = vertex.text()?;
@@ -185,8 +198,8 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> 
                 fragment: Shader::from(&program.fragment),
                 streams: &streams,
                 vertex_count: geometry.vertex_count(),
-                indices: Some(&geometry.mesh.indices),
-                topology: Topology::Triangles,
+                indices: (!geometry.mesh.indices.is_empty()).then_some(&geometry.mesh.indices[..]),
+                topology: gl::render::topology(&geometry),
                 uniforms: &buffers,
                 width: scene.width,
                 height: scene.height,

@@ -1,7 +1,7 @@
 //! The vertex shader for `halfway crosscheck FRAG`: a full-screen quad whose varyings are the
 //! fragment shader's own, each fed the quad's texture coordinate (0..1 across the image,
 //! y up as in GL): `vec2` gets it whole, `float` its x, `vec3`/`vec4` it padded with 0 (and
-//! w = 1). It is ESSL 1.00 source, so GL compiles it as written and halfway lowers it like
+//! w = 1). For points it also writes `gl_PointSize` = 16. It is ESSL 1.00 source, so GL compiles it as written and halfway lowers it like
 //! any other legacy vertex shader.
 
 use crate::diagnostic::Diagnostic;
@@ -16,6 +16,7 @@ pub fn vertex_source(
     fragment_file: &str,
     fragment_text: &str,
     varyings: &[Varying],
+    points: bool,
 ) -> Result<String, Diagnostic> {
     let version = crate::source::glsl_version(fragment_text);
     let (header, precision) = match version {
@@ -44,8 +45,13 @@ pub fn vertex_source(
         decls += &format!("varying {precision}{} {};\n", v.ty, v.name);
         body += &format!("    {} = {value};\n", v.name);
     }
+    let size = if points {
+        "    gl_PointSize = 16.0;\n"
+    } else {
+        ""
+    };
     Ok(format!(
         "{header}// halfway crosscheck: full-screen quad\nattribute vec2 quad_position;\n{decls}\
-         void main() {{\n    vec2 quad_uv = quad_position * 0.5 + 0.5;\n{body}    gl_Position = vec4(quad_position, 0.0, 1.0);\n}}\n"
+         void main() {{\n    vec2 quad_uv = quad_position * 0.5 + 0.5;\n{body}    gl_Position = vec4(quad_position, 0.0, 1.0);\n{size}}}\n"
     ))
 }

@@ -51,6 +51,20 @@ impl Geometry {
         })
     }
 
+    /// A `side` × `side` grid of points in clip space (x, y in [−0.75, 0.75], z = 0), for
+    /// point sprites; drawn without indices.
+    pub fn point_grid(side: u32) -> Geometry {
+        let step = |i: u32| -0.75 + 1.5 * i as f32 / (side.max(2) - 1) as f32;
+        let positions = (0..side * side)
+            .map(|k| [step(k % side), step(k / side), 0.0])
+            .collect::<Vec<_>>();
+        Geometry::new(Mesh {
+            normals: vec![[0.0, 0.0, 1.0]; positions.len()],
+            positions,
+            indices: Vec::new(),
+        })
+    }
+
     pub fn vertex_count(&self) -> u32 {
         self.mesh.positions.len() as u32
     }

@@ -40,12 +40,23 @@ fn small_scene(width: u32, height: u32) -> Scene {
 
 /// Cross-checks `frag` (on the full-screen quad, or with `vert`) with `uniforms` (TOML).
 fn check(vert: Option<&str>, frag: &str, uniforms: &str, scene: Scene) -> Report {
+    check_drawn(vert, frag, uniforms, scene, false)
+}
+
+fn check_drawn(
+    vert: Option<&str>,
+    frag: &str,
+    uniforms: &str,
+    scene: Scene,
+    points: bool,
+) -> Report {
     let values = values::from_toml("uniforms.toml", uniforms).unwrap();
     let request = Request {
         vertex: vert.map(|v| Source::new("test.vert", v)),
         fragment: Source::new("test.frag", frag),
         scene,
         values,
+        points,
         tolerance_lsb: 1,
         device: None,
         validation: true,
@@ -204,6 +215,21 @@ fn gl_front_facing() {
     );
 }
 
+/// Point sprites: a 4×4 grid of 16-pixel points, each shaded by its `gl_PointCoord`
+/// (origin top-left in both GL ES and Vulkan).
+#[test]
+fn gl_point_coord_with_points() {
+    let frag =
+        "precision highp float;\nvoid main() { gl_FragColor = vec4(gl_PointCoord, 0.5, 1.0); }\n";
+    let report = check_drawn(None, frag, "", small_scene(64, 64), true);
+    assert_match(&report);
+    // Sixteen 16×16 sprites, each with its own ramp: far more than two colours.
+    let mut colours = report.gl_image.pixels.clone();
+    colours.sort_unstable();
+    colours.dedup();
+    assert!(colours.len() > 16, "{} colours", colours.len());
+}
+
 #[test]
 fn discard() {
     let frag = "precision highp float;\nvarying vec2 uv;\nvoid main() {\n  if (uv.x + uv.y > 1.0) discard;\n  gl_FragColor = vec4(uv, 1.0, 1.0);\n}\n";
@@ -307,6 +333,7 @@ fn attribute_that_means_no_stream_is_a_located_error() {
         fragment: Source::new("test.frag", frag),
         scene: small_scene(16, 16),
         values: Default::default(),
+        points: false,
         tolerance_lsb: 1,
         device: None,
         validation: true,
@@ -331,6 +358,7 @@ fn gl_compile_errors_are_located_in_the_source() {
         fragment: Source::new("bad.frag", frag),
         scene: small_scene(16, 16),
         values: Default::default(),
+        points: false,
         tolerance_lsb: 1,
         device: None,
         validation: true,

@@ -29,6 +29,10 @@ pub struct Args {
     /// Write GL's image of the original.
     #[arg(short, long)]
     output: Option<PathBuf>,
+    /// Draw a 4×4 grid of points instead of triangles (the vertex shader writes
+    /// gl_PointSize; the full-screen quad's writes 16).
+    #[arg(long)]
+    points: bool,
     /// The largest difference in 8-bit codes that passes.
     #[arg(long, default_value_t = 1)]
     tolerance: u32,
@@ -115,6 +119,7 @@ pub fn run(args: Args) -> i32 {
         fragment,
         scene,
         values,
+        points: args.points,
         tolerance_lsb: args.tolerance,
         device: args.device.clone(),
         validation: args.validation,

@@ -25,6 +25,15 @@ pub struct GlFrame {
     pub version: String,
 }
 
+/// Indexed triangles, or points for a geometry without indices.
+pub fn topology(geometry: &Geometry) -> Topology {
+    if geometry.mesh.indices.is_empty() {
+        Topology::Points
+    } else {
+        Topology::Triangles
+    }
+}
+
 /// The context both sources need: the newer of the two dialects.
 pub fn api_for(vertex: &str, fragment: &str) -> Api {
     match (Api::for_source(vertex), Api::for_source(fragment)) {
@@ -34,8 +43,9 @@ pub fn api_for(vertex: &str, fragment: &str) -> Api {
     }
 }
 
-/// Draws `geometry` (indexed triangles, depth-tested) with the pair in a fresh context of
-/// the dialect the sources need, cleared to the scene's background.
+/// Draws `geometry` (indexed triangles, or points where it has no indices; depth-tested)
+/// with the pair in a fresh context of the dialect the sources need, cleared to the scene's
+/// background.
 pub fn render(
     vertex: GlShader<'_>,
     fragment: GlShader<'_>,
@@ -57,8 +67,8 @@ pub fn render(
             feed,
             strip_block_instance,
             vertex_count: geometry.vertex_count(),
-            indices: Some(&geometry.mesh.indices),
-            topology: Topology::Triangles,
+            indices: (!geometry.mesh.indices.is_empty()).then_some(&geometry.mesh.indices[..]),
+            topology: topology(geometry),
             width: scene.width,
             height: scene.height,
             targets: &targets,
