@@ -244,7 +244,14 @@ impl Report {
                     &row.vs_reference,
                 );
                 s += &metrics_line(&format!("GL {} vs lavapipe", row.source), &row.vs_lavapipe);
-                s += &format!("GL {} draw: {}\n", row.source, timing(&row.stats));
+                s += &format!(
+                    "GL {} draw: first {:.3} ms, again {:.3} ms (wall through glFinish), timer query {}, wall {:.3} ms\n",
+                    row.source,
+                    row.stats.submit_ms,
+                    row.again_ms,
+                    row.stats.gpu_ms.map_or("none".into(), |g| format!("{g:.3} ms")),
+                    row.stats.wall_ms
+                );
             }
             if let Some(a) = &self.accuracy {
                 s += &format!("lavapipe draw: {}\n", timing(&a.render));

@@ -366,3 +366,123 @@ fn nesting_at_the_limit_translates() {
         }
     }
 }
+
+/// `halfway crosscheck`: exit 0 when GL's drawing of the original and lavapipe's drawing of
+/// the translation agree, 1 past the tolerance, 1 with a located error for an attribute the
+/// mesh cannot feed; images written only on success or mismatch, never on bad input.
+#[cfg(feature = "render")]
+mod crosscheck {
+    use super::halfway;
+    use predicates::prelude::*;
+
+    const GRADIENT: &str = "precision highp float;\nvarying vec2 uv;\nuniform vec3 tint;\nvoid main() { gl_FragColor = vec4(uv * tint.rg, tint.b, 1.0); }\n";
+
+    #[test]
+    fn lone_fragment_shader_matches_and_writes_its_images() {
+        let dir = tempfile::tempdir().unwrap();
+        let frag = dir.path().join("g.frag");
+        let uniforms = dir.path().join("u.toml");
+        std::fs::write(&frag, GRADIENT).unwrap();
+        std::fs::write(&uniforms, "tint = [1.0, 0.5, 0.25]\n").unwrap();
+        let (png, heat) = (dir.path().join("gl.png"), dir.path().join("h.png"));
+        halfway()
+            .arg("crosscheck")
+            .arg(&frag)
+            .arg("--uniforms")
+            .arg(&uniforms)
+            .arg("-o")
+            .arg(&png)
+            .arg("--heatmap")
+            .arg(&heat)
+            .assert()
+            .code(0)
+            .stdout(predicate::str::contains("via naga").and(predicate::str::contains("match")));
+        assert!(png.exists() && heat.exists());
+    }
+
+    #[test]
+    fn mediump_canonical_pair_fails_a_zero_tolerance() {
+        let dir = tempfile::tempdir().unwrap();
+        let (vert, frag) = (dir.path().join("b.vert"), dir.path().join("b.frag"));
+        for (path, name) in [(&vert, "blinn_phong.vert"), (&frag, "blinn_phong.frag")] {
+            let text = halfway::shaders::find(name).unwrap().source();
+            std::fs::write(path, &text.bytes).unwrap();
+        }
+        halfway()
+            .arg("crosscheck")
+            .arg(&vert)
+            .arg(&frag)
+            .args(["--tolerance", "0", "--json"])
+            .assert()
+            .code(1)
+            .stdout(predicate::str::contains("\"passed\": false"));
+    }
+
+    #[test]
+    fn unfed_uniform_is_a_located_error_and_nothing_is_written() {
+        let dir = tempfile::tempdir().unwrap();
+        let frag = dir.path().join("g.frag");
+        std::fs::write(&frag, GRADIENT).unwrap();
+        let png = dir.path().join("gl.png");
+        halfway()
+            .arg("crosscheck")
+            .arg(&frag)
+            .arg("-o")
+            .arg(&png)
+            .assert()
+            .code(1)
+            .stderr(predicate::str::contains(
+                "g.frag:3:14: error: uniform `tint` has no value",
+            ));
+        assert!(!png.exists());
+    }
+
+    #[test]
+    fn unfed_attribute_is_a_located_error() {
+        let dir = tempfile::tempdir().unwrap();
+        let (vert, frag) = (dir.path().join("a.vert"), dir.path().join("a.frag"));
+        std::fs::write(&vert, "attribute vec3 position;\nattribute vec2 wobble;\nvarying vec2 w;\nvoid main() { w = wobble; gl_Position = vec4(position, 1.0); }\n").unwrap();
+        std::fs::write(&frag, "precision highp float;\nvarying vec2 w;\nvoid main() { gl_FragColor = vec4(w, 0.0, 1.0); }\n").unwrap();
+        halfway()
+            .arg("crosscheck")
+            .arg(&vert)
+            .arg(&frag)
+            .assert()
+            .code(1)
+            .stderr(predicate::str::contains(
+                "a.vert:2:16: error: cannot feed attribute `wobble`",
+            ));
+    }
+}
+
+/// `halfway render --backend gl`: the original and every GLSL output drawn by GL, each
+/// compared with lavapipe's render and the reference.
+#[cfg(feature = "render")]
+#[test]
+fn render_backend_gl_prints_every_gl_row() {
+    let out = halfway()
+        .args([
+            "render",
+            "--backend",
+            "gl",
+            "--size",
+            "64x64",
+            "--shader",
+            "blinn_phong_gouraud",
+        ])
+        .assert()
+        .code(0);
+    let stdout = String::from_utf8_lossy(&out.get_output().stdout).into_owned();
+    for row in [
+        "original",
+        "glsl es 3.00 output",
+        "glsl es 3.10 output",
+        "glsl 3.30 output",
+        "glsl 4.50 output",
+    ] {
+        assert!(
+            stdout.contains(&format!("GL {row} vs lavapipe")),
+            "{row}: {stdout}"
+        );
+    }
+}

@@ -67,6 +67,8 @@ fn check_drawn(
 /// The report must pass, and GL's image must show more than one colour (a blank image on
 /// both sides would match vacuously).
 fn assert_match(report: &Report) {
+    // `cargo test --test all gl:: -- --nocapture` prints the README's construct table rows.
+    eprintln!("{}", report.summary());
     let mut colours: Vec<[u8; 4]> = report.gl_image.pixels.clone();
     colours.sort_unstable();
     colours.dedup();

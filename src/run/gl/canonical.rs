@@ -35,6 +35,8 @@ pub struct GlRow {
     /// Against lavapipe's render of halfway's SPIR-V, every pixel.
     pub vs_lavapipe: Metrics,
     pub stats: RenderStats,
+    /// The draw repeated (no first-draw compile), wall time through `glFinish`.
+    pub again_ms: f64,
     #[serde(skip)]
     pub image: Image<u8>,
 }
@@ -91,6 +93,7 @@ pub fn measure(
         ),
         vs_lavapipe: compare::compare_unorm8(&frame.unorm, &lavapipe, None),
         stats: frame.stats,
+        again_ms: frame.again_ms,
         image: frame.unorm,
     };
     let mut rows = Vec::new();

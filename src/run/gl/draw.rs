@@ -63,9 +63,12 @@ pub struct GlOutput {
     /// GPU time of the first target's draw from `GL_TIME_ELAPSED` queries
     /// (EXT_disjoint_timer_query / ARB_timer_query), where the context has them.
     pub gpu_ms: Option<f64>,
-    /// Host wall time of the first target's draw through `glFinish` (after one untimed
-    /// draw that lets Mesa compile the shaders' machine code).
-    pub finish_ms: f64,
+    /// Host wall time of the first target's first draw through `glFinish`: what one draw of
+    /// a fresh program costs, Mesa's just-in-time compile of its machine code included (the
+    /// Vulkan runner's single draw is the same measure).
+    pub first_ms: f64,
+    /// The same draw again, through `glFinish`: the draw alone.
+    pub again_ms: f64,
 }
 
 /// A GL type as `glGetActive*` reports it.
@@ -312,7 +315,8 @@ pub fn draw(ctx: &GlContext, d: &GlDraw<'_>) -> Result<GlOutput, Error> {
         let mut out = GlOutput {
             targets: Vec::new(),
             gpu_ms: None,
-            finish_ms: 0.0,
+            first_ms: 0.0,
+            again_ms: 0.0,
         };
         for (i, (format, clear)) in d.targets.iter().enumerate() {
             let (internal, ty, bpp) = match format {
@@ -375,10 +379,11 @@ pub fn draw(ctx: &GlContext, d: &GlDraw<'_>) -> Result<GlOutput, Error> {
             };
             if i == 0 {
                 // Mesa compiles the shaders' machine code at the first draw, not at link
-                // time (Vulkan does it at pipeline creation, before its timed submit): one
-                // draw first, so that the timed draw below is the draw alone, as on Vulkan.
+                // time: time it, then draw again, so that both costs are known.
+                let first = Instant::now();
                 draw_call();
                 gl.finish();
+                out.first_ms = first.elapsed().as_secs_f64() * 1e3;
                 gl.clear(glow::COLOR_BUFFER_BIT | glow::DEPTH_BUFFER_BIT);
             }
             let query = if timer && i == 0 {
@@ -396,7 +401,7 @@ pub fn draw(ctx: &GlContext, d: &GlDraw<'_>) -> Result<GlOutput, Error> {
             }
             gl.finish();
             if i == 0 {
-                out.finish_ms = started.elapsed().as_secs_f64() * 1e3;
+                out.again_ms = started.elapsed().as_secs_f64() * 1e3;
                 if let Some(q) = query {
                     let ns = gl.get_query_parameter_u64(q, glow::QUERY_RESULT);
                     out.gpu_ms = Some(ns as f64 * 1e-6);

@@ -17,9 +17,13 @@ use crate::scene::Scene;
 pub struct GlFrame {
     pub unorm: Image<u8>,
     pub float: Image<f32>,
-    /// `gpu_ms` from GL timer queries where the context has them, `submit_ms` the wall time
-    /// of the UNORM draw through `glFinish`, `wall_ms` the whole call (context included).
+    /// `gpu_ms` from GL timer queries around the repeated draw where the context has them
+    /// (llvmpipe's do not cover its rasterizer threads: see the README), `submit_ms` the wall
+    /// time of the first UNORM draw through `glFinish` (as the Vulkan runner's single draw),
+    /// `wall_ms` the whole call (context included).
     pub stats: RenderStats,
+    /// The same draw repeated, through `glFinish`: the draw without Mesa's first-draw compile.
+    pub again_ms: f64,
     pub api: Api,
     pub renderer: String,
     pub version: String,
@@ -81,9 +85,10 @@ pub fn render(
         float: float_image(&out.targets[1], w, h),
         stats: RenderStats {
             gpu_ms: out.gpu_ms,
-            submit_ms: out.finish_ms,
+            submit_ms: out.first_ms,
             wall_ms: started.elapsed().as_secs_f64() * 1e3,
         },
+        again_ms: out.again_ms,
         api: ctx.api,
         renderer: ctx.renderer.clone(),
         version: ctx.version.clone(),
