@@ -93,7 +93,8 @@ fn request(args: &Args) -> Result<Request, String> {
         scene.height = h;
     }
     scene.check("--size").map_err(|d| d.render("", false))?;
-    let compare = args.compare || args.heatmap.is_some();
+    // The GL backend is a comparison by nature: it always measures.
+    let compare = args.compare || args.heatmap.is_some() || args.backend == BackendArg::Gl;
     if args.output.is_none() && !compare && !args.json {
         return Err("error: nothing to do: pass -o FILE.png, --compare or --json".into());
     }
@@ -150,7 +151,7 @@ pub fn run(args: Args) -> i32 {
                 return 1;
             }
         }
-    } else if request.compare || request.backend == Backend::Gl {
+    } else if request.compare {
         report.summary()
     } else {
         return 0;
