@@ -427,3 +427,14 @@ fn gl_compile_log_is_located() {
         Ok(_) => panic!("GL compiled an undefined name"),
     }
 }
+
+/// Desktop GLSL 1.20 (`#version 120`, a `const` initialised by a built-in call) needs a
+/// desktop compatibility context; the scene's mesh feeds `position`/`normal`.
+#[test]
+fn desktop_glsl_120_pair_in_a_compatibility_context() {
+    let vert = "#version 120\nattribute vec3 position;\nattribute vec3 normal;\nuniform mat4 projection, modelview;\nvarying vec3 n;\nvoid main() { n = normal; gl_Position = projection * modelview * vec4(position, 1.0); }\n";
+    let frag = "#version 120\nvarying vec3 n;\nconst vec3 L = normalize(vec3(1.0, 1.0, 1.0));\nvoid main() { gl_FragColor = vec4(vec3(max(dot(normalize(n), L), 0.0)), 1.0); }\n";
+    let report = check(Some(vert), frag, "", small_scene(64, 64));
+    assert_eq!(report.gl_api, Api::Gl);
+    assert_match(&report);
+}
