@@ -58,6 +58,7 @@ pub struct PathReport {
     pub via: &'static str,
     /// The lavapipe image against GL's, every pixel (RGB).
     pub metrics: Metrics,
+    /// The Vulkan draw's timings; `wall_ms` covers the translation too.
     pub stats: RenderStats,
     /// Validation-layer messages of the Vulkan draw.
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -174,6 +175,7 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> 
     let clear = scene.background.map(|c| c as f32);
     let mut paths = Vec::new();
     for via in front_ends() {
+        let started = std::time::Instant::now();
         let options = FrontOptions {
             via,
             ..FrontOptions::default()
@@ -214,7 +216,7 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> 
             stats: RenderStats {
                 gpu_ms: out.gpu_ms,
                 submit_ms: out.submit_ms,
-                wall_ms: 0.0,
+                wall_ms: started.elapsed().as_secs_f64() * 1e3,
             },
             messages: gpu.take_messages(),
             image,
