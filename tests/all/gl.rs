@@ -438,3 +438,48 @@ fn desktop_glsl_120_pair_in_a_compatibility_context() {
     assert_eq!(report.gl_api, Api::Gl);
     assert_match(&report);
 }
+
+/// A sampler uniform is refused with the reason (no runner binds textures yet), located at
+/// its declaration: never a silent black texture.
+#[test]
+fn sampler_uniform_is_a_located_refusal() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nuniform sampler2D tex;\nvoid main() { gl_FragColor = texture2D(tex, uv); }\n";
+    let request = Request {
+        vertex: None,
+        fragment: Source::new("tex.frag", frag),
+        scene: small_scene(16, 16),
+        values: Default::default(),
+        points: false,
+        tolerance_lsb: 1,
+        device: None,
+        validation: true,
+    };
+    match crosscheck::crosscheck_on(&mut gpu(), &request) {
+        Err(halfway::run::Error::Shader(d)) => {
+            assert_eq!(d.0[0].line_col(frag), Some((3, 19)), "{}", d.0[0].message);
+            assert!(
+                d.0[0].message.contains("binds no textures"),
+                "{}",
+                d.0[0].message
+            );
+        }
+        other => panic!("expected a located refusal, got {other:?}"),
+    }
+}
+
+/// The uniforms file: structs flatten to `s.member`, arrays of tables to `a[i].member`,
+/// nested lists flatten in order, and a value that is no number is located.
+#[test]
+fn uniforms_file_names_and_errors() {
+    use halfway::run::uniforms::Value;
+    let text = "m = [[1, 2], [3, 4]]\nb = true\n[light]\ncolor = [0.5, 0.25, 1.0]\n[[lamps]]\npower = 2.0\n[[lamps]]\npower = 3.0\n";
+    let v = values::from_toml("u.toml", text).unwrap();
+    assert_eq!(v["m"], Value::Floats(vec![1.0, 2.0, 3.0, 4.0]));
+    assert_eq!(v["b"], Value::Floats(vec![1.0]));
+    assert_eq!(v["light.color"], Value::Floats(vec![0.5, 0.25, 1.0]));
+    assert_eq!(v["lamps[1].power"], Value::Floats(vec![3.0]));
+    let bad = "tint = [1.0, 0.5]\nname = \"red\"\n";
+    let d = values::from_toml("u.toml", bad).unwrap_err();
+    assert_eq!(d.line_col(bad), Some((2, 1)), "{}", d.message);
+    assert!(d.message.contains("`name`"), "{}", d.message);
+}
