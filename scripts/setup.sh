@@ -16,6 +16,7 @@ packages=(
   spirv-tools            # libSPIRV-Tools*.a for glslang, and spirv-val for the tests
   spirv-cross            # the speed comparison's baseline (glslang + spirv-cross)
   g++                    # the small C++ shim for glslang 12's missing entry-point setter
+  fonts-dejavu-core      # DejaVu Sans, the font of `halfway bench`'s plot
 )
 
 missing=()

@@ -18,6 +18,18 @@
 // classic values, which halfway's scenes use unless told otherwise):
 //   lightPos (1, 1, 1), lightColor (1, 1, 1), lightPower 40, ambientColor (0.1, 0, 0),
 //   diffuseColor (0.5, 0, 0), specColor (1, 1, 1), shininess 16, screenGamma 2.2, mode 0.
+//
+// Variants (`halfway variants`): the `HALFWAY_*` macros below choose other forms of the same
+// model; none is defined in the canonical shader. halfway's variant mechanism
+// (src/variant/) sets them, and its f64 reference follows each form's arithmetic:
+//   HALFWAY_SPEC_EXP2          specular power as exp2(s * log2(x))
+//   HALFWAY_SPEC_SCHLICK       Schlick's rational approximation x / (s - s*x + x)
+//   HALFWAY_SPEC_SQUARINGS=k   x squared k times, x^(2^k); only where s = 2^k
+//   HALFWAY_NORM_RSQRT         v * inversesqrt(dot(v, v)) in place of normalize(v)
+//   HALFWAY_NO_RENORM          the interpolated normal used as it arrives
+//   HALFWAY_GAMMA_SQRT         gamma 2.0 as sqrt(c)
+//   HALFWAY_GAMMA_LINEAR       no gamma in the shader: an sRGB attachment encodes
+//   HALFWAY_FLAT               a constant colour: the benchmark's floor
 
 #ifdef GL_ES
 precision mediump float;
@@ -36,31 +48,70 @@ uniform vec3 specColor;
 uniform float shininess;
 uniform float screenGamma;
 
+// The specular power x^s, x in [0, 1].
+float specularPower(float x, float s) {
+#if defined(HALFWAY_SPEC_EXP2)
+    return exp2(s * log2(x));
+#elif defined(HALFWAY_SPEC_SCHLICK)
+    return x / (s - s * x + x);
+#elif defined(HALFWAY_SPEC_SQUARINGS)
+    float p = x;
+    for (int i = 0; i < HALFWAY_SPEC_SQUARINGS; i++) {
+        p = p * p;
+    }
+    return p;
+#else
+    return pow(x, s);
+#endif
+}
+
+vec3 unit(vec3 v) {
+#ifdef HALFWAY_NORM_RSQRT
+    return v * inversesqrt(dot(v, v));
+#else
+    return normalize(v);
+#endif
+}
+
 void main() {
-    vec3 normal = normalize(normalInterp);
+#ifdef HALFWAY_FLAT
+    gl_FragColor = vec4(0.5, 0.25, 0.125, 1.0);
+#else
+#ifdef HALFWAY_NO_RENORM
+    vec3 normal = normalInterp;
+#else
+    vec3 normal = unit(normalInterp);
+#endif
     vec3 lightDir = lightPos - vertPos;
     float distance = dot(lightDir, lightDir);
-    lightDir = normalize(lightDir);
+    lightDir = unit(lightDir);
 
     float lambertian = max(dot(lightDir, normal), 0.0);
     float specular = 0.0;
 
     if (lambertian > 0.0) {
-        vec3 viewDir = normalize(-vertPos);
+        vec3 viewDir = unit(-vertPos);
         if (mode == 1) {
             vec3 reflectDir = reflect(-lightDir, normal);
             float specAngle = max(dot(reflectDir, viewDir), 0.0);
-            specular = pow(specAngle, shininess / 4.0);
+            specular = specularPower(specAngle, shininess / 4.0);
         } else {
-            vec3 halfDir = normalize(lightDir + viewDir);
+            vec3 halfDir = unit(lightDir + viewDir);
             float specAngle = max(dot(halfDir, normal), 0.0);
-            specular = pow(specAngle, shininess);
+            specular = specularPower(specAngle, shininess);
         }
     }
 
     vec3 colorLinear = ambientColor
         + diffuseColor * lambertian * lightColor * lightPower / distance
         + specColor * specular * lightColor * lightPower / distance;
+#if defined(HALFWAY_GAMMA_SQRT)
+    vec3 colorGammaCorrected = sqrt(colorLinear);
+#elif defined(HALFWAY_GAMMA_LINEAR)
+    vec3 colorGammaCorrected = colorLinear;
+#else
     vec3 colorGammaCorrected = pow(colorLinear, vec3(1.0 / screenGamma));
+#endif
     gl_FragColor = vec4(colorGammaCorrected, 1.0);
+#endif
 }

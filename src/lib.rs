@@ -14,6 +14,8 @@
 
 pub mod back;
 #[cfg(feature = "render")]
+pub mod bench;
+#[cfg(feature = "render")]
 pub mod compare;
 pub mod diagnostic;
 pub mod emit;
@@ -33,6 +35,7 @@ pub mod shaders;
 pub mod source;
 pub mod translate;
 pub mod valid;
+pub mod variant;
 
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use interface::InterfaceMap;

@@ -17,6 +17,7 @@ use super::real::Real;
 use super::vec3::{self, V3};
 use crate::scene::math::Mat4;
 use crate::scene::{Light, Material, Specular};
+use crate::variant::{Forms, Gamma, Normalize, SpecularPower};
 use serde::{Deserialize, Serialize};
 
 /// The fragment shader's varyings, in view space (the eye at the origin, looking down −Z):
@@ -80,25 +81,27 @@ impl<R: Real> Uniforms<R> {
 
 /// The body shared by `blinn_phong.frag` (from `vec3 lightDir = ...` on) and
 /// `blinn_phong_gouraud.vert` (from its `vec3 lightDir = ...` on): the two shaders carry the
-/// same lines, so one transcription serves both. `normal` is already normalized.
-fn glsl_lighting<R: Real>(normal: V3<R>, vert_pos: V3<R>, u: &Uniforms<R>) -> Shade {
+/// same lines, so one transcription serves both. `normal` is already normalized. `forms` are
+/// the variant's choices among the shaders' `HALFWAY_*` forms (`Forms::default()` is the
+/// canonical code).
+fn glsl_lighting<R: Real>(normal: V3<R>, vert_pos: V3<R>, u: &Uniforms<R>, forms: &Forms) -> Shade {
     let light_dir = vec3::sub(u.light_pos, vert_pos);
     let distance = vec3::dot(light_dir, light_dir);
-    let light_dir = vec3::normalize(light_dir);
+    let light_dir = unit(light_dir, forms);
 
     let lambertian = vec3::dot(light_dir, normal).max(R::zero());
     let mut specular = R::zero();
 
     if lambertian > R::zero() {
-        let view_dir = vec3::normalize(vec3::neg(vert_pos));
+        let view_dir = unit(vec3::neg(vert_pos), forms);
         if u.phong {
             let reflect_dir = vec3::reflect(vec3::neg(light_dir), normal);
             let spec_angle = vec3::dot(reflect_dir, view_dir).max(R::zero());
-            specular = spec_angle.pow(u.shininess / R::from_f64(4.0));
+            specular = specular_power(spec_angle, u.shininess / R::from_f64(4.0), forms);
         } else {
-            let half_dir = vec3::normalize(vec3::add(light_dir, view_dir));
+            let half_dir = unit(vec3::add(light_dir, view_dir), forms);
             let spec_angle = vec3::dot(half_dir, normal).max(R::zero());
-            specular = spec_angle.pow(u.shininess);
+            specular = specular_power(spec_angle, u.shininess, forms);
         }
     }
 
@@ -112,12 +115,43 @@ fn glsl_lighting<R: Real>(normal: V3<R>, vert_pos: V3<R>, u: &Uniforms<R>) -> Sh
         vec3::add(u.ambient, term(u.diffuse, lambertian)),
         term(u.specular, specular),
     );
-    let color = vec3::pow(linear, R::one() / u.screen_gamma);
+    let color = match forms.gamma {
+        Gamma::Pow => vec3::pow(linear, R::one() / u.screen_gamma),
+        Gamma::Sqrt => linear.map(R::sqrt),
+        // HALFWAY_GAMMA_LINEAR: the shader writes the linear colour; the sRGB attachment
+        // encodes it (the comparison applies the encoding to this reference).
+        Gamma::Srgb => linear,
+    };
     Shade {
         lambertian: lambertian.to_f64(),
         specular: specular.to_f64(),
         linear: vec3::lower(linear),
         color: vec3::lower(color),
+    }
+}
+
+/// The shaders' `unit(v)`: `normalize(v)`, or `v * inversesqrt(dot(v, v))` with
+/// `HALFWAY_NORM_RSQRT`. (The two agree here: [`vec3::normalize`] already follows the
+/// inverse-square-root form that Mesa lowers `normalize` to.)
+fn unit<R: Real>(v: V3<R>, forms: &Forms) -> V3<R> {
+    match forms.normalize {
+        Normalize::InverseSqrt => vec3::scale(v, vec3::dot(v, v).inverse_sqrt()),
+        Normalize::Normalize | Normalize::NoRenormalize => vec3::normalize(v),
+    }
+}
+
+/// The shaders' `specularPower(x, s)` in the variant's form.
+fn specular_power<R: Real>(x: R, s: R, forms: &Forms) -> R {
+    match forms.specular_power {
+        SpecularPower::Pow => x.pow(s),
+        SpecularPower::Exp2 => (s * x.log2()).exp2(),
+        SpecularPower::Schlick => x / (s - s * x + x),
+        SpecularPower::Squaring => {
+            // The host defines HALFWAY_SPEC_SQUARINGS = log2(s) only where s is 2^k
+            // (`crate::variant::squarings`); the same k here.
+            let k = s.to_f64().log2().round().max(0.0) as u32;
+            (0..k).fold(x, |p, _| p * p)
+        }
     }
 }
 
@@ -127,9 +161,23 @@ pub fn shade_fragment_detail<R: Real>(
     light: &Light,
     material: &Material,
 ) -> Shade {
+    shade_fragment_with::<R>(inputs, light, material, &Forms::default())
+}
+
+/// `blinn_phong.frag`'s `main` as a variant's `HALFWAY_*` defines make it, in `R`.
+pub fn shade_fragment_with<R: Real>(
+    inputs: &ShadingInputs,
+    light: &Light,
+    material: &Material,
+    forms: &Forms,
+) -> Shade {
     let u = Uniforms::<R>::new(light, material);
-    let normal = vec3::normalize(vec3::lift::<R>(inputs.normal_interp));
-    glsl_lighting(normal, vec3::lift(inputs.vert_pos), &u)
+    let normal_interp = vec3::lift::<R>(inputs.normal_interp);
+    let normal = match forms.normalize {
+        Normalize::NoRenormalize => normal_interp,
+        _ => unit(normal_interp, forms),
+    };
+    glsl_lighting(normal, vec3::lift(inputs.vert_pos), &u, forms)
 }
 
 /// The gamma-corrected RGB `blinn_phong.frag` writes to `gl_FragColor` for these varyings,
@@ -196,10 +244,31 @@ pub fn shade_vertex_gouraud<R: Real>(
     light: &Light,
     material: &Material,
 ) -> [f64; 3] {
+    shade_vertex_gouraud_with::<R>(
+        position_object,
+        normal_object,
+        modelview,
+        normal_mat,
+        light,
+        material,
+        &Forms::default(),
+    )
+}
+
+/// [`shade_vertex_gouraud`] as a variant's `HALFWAY_*` defines make the vertex shader.
+pub fn shade_vertex_gouraud_with<R: Real>(
+    position_object: [f64; 3],
+    normal_object: [f64; 3],
+    modelview: &Mat4,
+    normal_mat: &Mat4,
+    light: &Light,
+    material: &Material,
+    forms: &Forms,
+) -> [f64; 3] {
     let u = Uniforms::<R>::new(light, material);
     let (vert_pos, normal) =
         transform_vertex::<R>(position_object, normal_object, modelview, normal_mat);
-    glsl_lighting(vec3::normalize(normal), vert_pos, &u).color
+    glsl_lighting(unit(normal, forms), vert_pos, &u, forms).color
 }
 
 /// `blinn_phong.hlsl`'s `PSMain` (with `GetPointLight` inlined), evaluated in `R`, with its

@@ -55,6 +55,16 @@ pub trait Real:
         Self::from_f64(self.to_f64().powf(y.to_f64()))
     }
 
+    /// GLSL's `exp2(x)`, computed in `f64` and rounded once.
+    fn exp2(self) -> Self {
+        Self::from_f64(self.to_f64().exp2())
+    }
+
+    /// GLSL's `log2(x)`, computed in `f64` and rounded once (−∞ at 0).
+    fn log2(self) -> Self {
+        Self::from_f64(self.to_f64().log2())
+    }
+
     /// GLSL's `max(x, y)`, defined by the spec as `x < y ? y : x`. Written that way on
     /// purpose: a NaN in `x` comes out (Rust's `f32::max` would hide it), so tests see NaNs.
     fn max(self, y: Self) -> Self {

@@ -24,6 +24,7 @@ use crate::scene::math;
 use crate::scene::mesh::{scene_mesh, Mesh};
 use crate::scene::{Program, Scene};
 use crate::translate::Via;
+use crate::variant::{Forms, Gamma};
 
 /// The result of [`measure`].
 #[derive(Clone, Debug, Serialize)]
@@ -71,48 +72,34 @@ pub fn measure(
     via: Via,
     scene: &Scene,
 ) -> Result<Measured, Error> {
+    measure_with(gpu, program, model, &Forms::default(), via, scene)
+}
+
+/// [`measure`] for a program built with the arithmetic `forms` of a variant
+/// (`crate::variant`): the reference follows the same forms, and an sRGB-gamma program is
+/// compared through the sRGB attachment it is meant for.
+pub fn measure_with(
+    gpu: &mut Gpu,
+    program: &CompiledProgram,
+    model: Program,
+    forms: &Forms,
+    via: Via,
+    scene: &Scene,
+) -> Result<Measured, Error> {
     let scene = Scene {
         program: model,
         ..scene.clone()
     };
-    let frame = vulkan::render(gpu, program, &scene, false)?;
+    let srgb = forms.gamma == Gamma::Srgb;
+    let frame = vulkan::render(gpu, program, &scene, srgb)?;
     let mut messages = frame.messages.clone();
-    let varyings = &program.fragment.interface().varyings;
-    let (reference, covered, capture_stats, coverage_mismatch) = match model {
-        Program::BlinnPhong | Program::Hlsl => {
-            let cap = vulkan::capture(gpu, &program.vertex, varyings, &scene, program.clip)?;
-            messages.extend(cap.messages.iter().cloned());
-            let (reference, covered) = shade_capture(&cap, &scene, model)?;
-            (reference, covered, cap.stats, 0)
-        }
-        Program::BlinnPhongGouraud => {
-            let stand_in = CompiledProgram::canonical(Program::BlinnPhong, via)?;
-            let own = vulkan::capture(gpu, &program.vertex, varyings, &scene, program.clip)?;
-            let cap = vulkan::capture(
-                gpu,
-                &stand_in.vertex,
-                &stand_in.fragment.interface().varyings,
-                &scene,
-                stand_in.clip,
-            )?;
-            messages.extend(own.messages.iter().chain(&cap.messages).cloned());
-            let mismatch = own
-                .primitive
-                .iter()
-                .zip(&cap.primitive)
-                .filter(|(a, b)| a != b)
-                .count() as u64;
-            let (reference, mut covered) = gouraud_reference(&cap, &scene)?;
-            for (c, (a, b)) in covered
-                .iter_mut()
-                .zip(own.primitive.iter().zip(&cap.primitive))
-            {
-                *c &= a == b;
-            }
-            (reference, covered, cap.stats, mismatch)
-        }
+    let inputs = identical_inputs_reference(gpu, program, model, forms, via, &scene)?;
+    messages.extend(inputs.messages);
+    let (reference, covered) = (inputs.reference, inputs.covered);
+    let identical = match &frame.srgb {
+        Some(stored) => compare::compare_srgb8(stored, &reference, Some(&covered)),
+        None => compare::compare_unorm8(&frame.unorm, &reference, Some(&covered)),
     };
-    let identical = compare::compare_unorm8(&frame.unorm, &reference, Some(&covered));
     let identical_f32 = compare::compare_f32(&frame.float, &reference, Some(&covered));
     let analytic = reference::render_analytic(&scene);
     let interior = AnalyticRender::and(&analytic.covered, &analytic.interior_mask(1));
@@ -124,9 +111,9 @@ pub fn measure(
         identical_f32,
         analytic: analytic_metrics,
         covered_pixels: covered.iter().filter(|c| **c).count() as u64,
-        coverage_mismatch,
+        coverage_mismatch: inputs.coverage_mismatch,
         render: frame.stats,
-        capture: capture_stats,
+        capture: inputs.capture,
         messages,
     };
     Ok(Measured {
@@ -138,12 +125,95 @@ pub fn measure(
     })
 }
 
+/// The f64 reference of a program on the inputs its fragment stage receives.
+#[derive(Clone, Debug)]
+pub struct IdenticalInputs {
+    /// The reference image (background outside `covered`); for an sRGB-gamma program the
+    /// linear colour, which the sRGB comparison encodes.
+    pub reference: Image<f64>,
+    pub covered: Vec<bool>,
+    /// Gouraud only: pixels left out because two rasterizations disagree (see [`Accuracy`]).
+    pub coverage_mismatch: u64,
+    pub capture: RenderStats,
+    pub messages: Vec<String>,
+}
+
+/// Captures what `program`'s fragment stage receives on `scene` and shades it in f64 with
+/// `model` and `forms`. `via` is the compile path, which a Gouraud capture needs for its
+/// stand-in vertex shader.
+pub fn identical_inputs_reference(
+    gpu: &mut Gpu,
+    program: &CompiledProgram,
+    model: Program,
+    forms: &Forms,
+    via: Via,
+    scene: &Scene,
+) -> Result<IdenticalInputs, Error> {
+    let varyings = &program.fragment.interface().varyings;
+    match model {
+        Program::BlinnPhong | Program::Hlsl => {
+            let cap = vulkan::capture(gpu, &program.vertex, varyings, scene, program.clip)?;
+            let (reference, covered) = shade_capture_with(&cap, scene, model, forms)?;
+            Ok(IdenticalInputs {
+                reference,
+                covered,
+                coverage_mismatch: 0,
+                capture: cap.stats,
+                messages: cap.messages,
+            })
+        }
+        Program::BlinnPhongGouraud => {
+            let stand_in = CompiledProgram::canonical(Program::BlinnPhong, via)?;
+            let own = vulkan::capture(gpu, &program.vertex, varyings, scene, program.clip)?;
+            let cap = vulkan::capture(
+                gpu,
+                &stand_in.vertex,
+                &stand_in.fragment.interface().varyings,
+                scene,
+                stand_in.clip,
+            )?;
+            let messages = own.messages.iter().chain(&cap.messages).cloned().collect();
+            let mismatch = own
+                .primitive
+                .iter()
+                .zip(&cap.primitive)
+                .filter(|(a, b)| a != b)
+                .count() as u64;
+            let (reference, mut covered) = gouraud_reference_with(&cap, scene, forms)?;
+            for (c, (a, b)) in covered
+                .iter_mut()
+                .zip(own.primitive.iter().zip(&cap.primitive))
+            {
+                *c &= a == b;
+            }
+            Ok(IdenticalInputs {
+                reference,
+                covered,
+                coverage_mismatch: mismatch,
+                capture: cap.stats,
+                messages,
+            })
+        }
+    }
+}
+
 /// The reference for a per-fragment program, shaded at each covered pixel's captured
 /// varyings.
 pub fn shade_capture(
     cap: &Capture,
     scene: &Scene,
     model: Program,
+) -> Result<(Image<f64>, Vec<bool>), Error> {
+    shade_capture_with(cap, scene, model, &Forms::default())
+}
+
+/// [`shade_capture`] with a variant's arithmetic forms (GLSL programs only: the HLSL
+/// program has no variants).
+pub fn shade_capture_with(
+    cap: &Capture,
+    scene: &Scene,
+    model: Program,
+    forms: &Forms,
 ) -> Result<(Image<f64>, Vec<bool>), Error> {
     let normals = cap
         .stream(Stream::Normal)
@@ -163,7 +233,10 @@ pub fn shade_capture(
         };
         let rgb = match model {
             Program::Hlsl => reference::shade_hlsl::<f64>(&inputs, &scene.light, &scene.material),
-            _ => reference::shade_fragment::<f64>(&inputs, &scene.light, &scene.material),
+            _ => {
+                reference::shade_fragment_with::<f64>(&inputs, &scene.light, &scene.material, forms)
+                    .color
+            }
         };
         *px = [rgb[0], rgb[1], rgb[2], 1.0];
     }
@@ -173,6 +246,15 @@ pub fn shade_capture(
 /// The Gouraud reference: per covered pixel, the triangle's three vertex colours in f64,
 /// interpolated with the barycentric weights that reproduce the captured view position.
 pub fn gouraud_reference(cap: &Capture, scene: &Scene) -> Result<(Image<f64>, Vec<bool>), Error> {
+    gouraud_reference_with(cap, scene, &Forms::default())
+}
+
+/// [`gouraud_reference`] with a variant's arithmetic forms.
+pub fn gouraud_reference_with(
+    cap: &Capture,
+    scene: &Scene,
+    forms: &Forms,
+) -> Result<(Image<f64>, Vec<bool>), Error> {
     let positions = cap
         .stream(Stream::Position)
         .ok_or_else(|| Error::Interface("the capture holds no position".into()))?;
@@ -185,13 +267,14 @@ pub fn gouraud_reference(cap: &Capture, scene: &Scene) -> Result<(Image<f64>, Ve
             mesh.normals[i as usize].map(f64::from),
         );
         let at = reference::vertex_stage::<f64>(p, n, &view, &normal_mat).vert_pos;
-        let color = reference::shade_vertex_gouraud::<f64>(
+        let color = reference::shade_vertex_gouraud_with::<f64>(
             p,
             n,
             &view,
             &normal_mat,
             &scene.light,
             &scene.material,
+            forms,
         );
         (at, color)
     };

@@ -93,8 +93,19 @@ impl CompiledProgram {
     /// A canonical program through `via`. HLSL always goes through glslang (naga reads no
     /// HLSL), so `via` does not apply to it.
     pub fn canonical(program: Program, via: Via) -> Result<CompiledProgram, Error> {
+        CompiledProgram::canonical_with(program, via, &[])
+    }
+
+    /// A canonical program with preprocessor `defines`: how a variant (`crate::variant`)
+    /// selects its forms in the canonical shaders.
+    pub fn canonical_with(
+        program: Program,
+        via: Via,
+        defines: &[(String, String)],
+    ) -> Result<CompiledProgram, Error> {
         let options = FrontOptions {
             via,
+            defines: defines.to_vec(),
             ..FrontOptions::default()
         };
         match program {
@@ -117,6 +128,7 @@ impl CompiledProgram {
                             stage: Some(stage),
                             entry: Some(entry.into()),
                             via: Via::Glslang,
+                            defines: defines.to_vec(),
                             ..FrontOptions::default()
                         },
                     )

@@ -13,6 +13,7 @@ use crate::image::Image;
 use crate::reference::{self, AnalyticRender};
 use crate::scene::Scene;
 use crate::translate::Via;
+use crate::variant::{Gamma, Variant};
 
 /// Where the picture is drawn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -36,6 +37,8 @@ pub struct Request {
     /// Measure the error against the reference.
     pub compare: bool,
     pub validation: bool,
+    /// The variant of the scene's program (`crate::variant`).
+    pub variant: Variant,
 }
 
 /// What came out.
@@ -79,9 +82,31 @@ fn analytic_mask(truth: &AnalyticRender) -> Vec<bool> {
 
 /// Renders as asked.
 pub fn render(request: &Request) -> Result<Report, Error> {
-    let scene = &request.scene;
+    let variant = &request.variant;
+    let scene = &variant
+        .apply(&request.scene)
+        .map_err(|e| Error::Interface(e.0))?;
     scene.check("scene")?;
-    let name = program_name(scene.program).to_owned();
+    let defines = variant
+        .defines_for(scene)
+        .map_err(|e| Error::Interface(e.0))?;
+    let srgb = variant.forms.gamma == Gamma::Srgb;
+    let canonical = *variant == Variant::canonical();
+    if !canonical && request.backend == Backend::Cpu {
+        return Err(Error::Interface(format!(
+            "the cpu backend renders the canonical model only; variant `{variant}` needs --backend vulkan"
+        )));
+    }
+    if srgb && request.backend == Backend::Wgpu {
+        return Err(Error::Interface(
+            "the wgpu runner draws into UNORM only; `srgb` needs --backend vulkan".into(),
+        ));
+    }
+    let name = if canonical {
+        program_name(scene.program).to_owned()
+    } else {
+        format!("{} ({variant})", program_name(scene.program))
+    };
     let base = |device: String, image: Image<u8>| Report {
         program: name.clone(),
         backend: request.backend,
@@ -104,37 +129,47 @@ pub fn render(request: &Request) -> Result<Report, Error> {
                 device: request.device.clone(),
                 validation: request.validation,
             })?;
-            let program = CompiledProgram::canonical(scene.program, request.via)?;
+            let program = CompiledProgram::canonical_with(scene.program, request.via, &defines)?;
             if request.compare {
-                let measured =
-                    accuracy::measure(&mut gpu, &program, scene.program, request.via, scene)?;
+                let measured = accuracy::measure_with(
+                    &mut gpu,
+                    &program,
+                    scene.program,
+                    &variant.forms,
+                    request.via,
+                    scene,
+                )?;
+                let stored = measured.frame.srgb.clone();
                 let heatmap = compare::heatmap(
-                    Stored::Unorm8(&measured.frame.unorm),
+                    match &stored {
+                        Some(image) => Stored::Srgb8(image),
+                        None => Stored::Unorm8(&measured.frame.unorm),
+                    },
                     &measured.reference,
                     Some(&measured.covered),
                     4,
                 );
-                let mut report = base(gpu.name.clone(), measured.frame.unorm);
+                let mut report = base(gpu.name.clone(), stored.unwrap_or(measured.frame.unorm));
                 report.stats = Some(measured.accuracy.render);
                 report.accuracy = Some(measured.accuracy);
                 report.heatmap = Some(heatmap);
                 Ok(report)
             } else {
-                let frame = vulkan::render(&mut gpu, &program, scene, false)?;
+                let frame = vulkan::render(&mut gpu, &program, scene, srgb)?;
                 if !frame.messages.is_empty() {
                     return Err(Error::Interface(format!(
                         "validation: {}",
                         frame.messages.join("\n")
                     )));
                 }
-                let mut report = base(gpu.name.clone(), frame.unorm);
+                let mut report = base(gpu.name.clone(), frame.srgb.unwrap_or(frame.unorm));
                 report.stats = Some(frame.stats);
                 Ok(report)
             }
         }
         Backend::Wgpu => {
             let gpu = WgpuGpu::new(request.device.as_deref())?;
-            let program = CompiledProgram::canonical(scene.program, request.via)?;
+            let program = CompiledProgram::canonical_with(scene.program, request.via, &defines)?;
             let (image, stats) = wgpu_runner::render(&gpu, &program, scene)?;
             let mut report = base(gpu.name.clone(), image);
             report.stats = Some(stats);

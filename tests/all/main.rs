@@ -1,6 +1,8 @@
 //! One integration-test binary for the whole suite: one link, shared build artefacts.
 //! Each module tests one room of the crate; rooms behind a feature are tested with it.
 
+#[cfg(feature = "render")]
+mod bench;
 #[cfg(feature = "cli")]
 mod cli;
 #[cfg(feature = "glslang")]

@@ -20,6 +20,9 @@ pub struct Args {
     /// Which front end reads the GLSL shaders.
     #[arg(long, value_enum, default_value_t = ViaArg::Naga)]
     via: ViaArg,
+    /// A variant of the canonical shaders (`halfway variants` lists them).
+    #[arg(long)]
+    variant: Option<String>,
 }
 
 pub fn run(args: Args) -> i32 {
@@ -28,10 +31,15 @@ pub fn run(args: Args) -> i32 {
     } else {
         args.to.iter().map(|t| t.target()).collect()
     };
+    let define = match args.variant.as_deref().map(input::variant_defines) {
+        None => Vec::new(),
+        Some(Ok(defines)) => defines,
+        Some(Err(code)) => return code,
+    };
     let front = input::FrontArgs {
         stage: None,
         entry: None,
-        define: Vec::new(),
+        define,
         via: args.via,
     };
     let stages = match emit::canonical_stages(&front.options(false)) {

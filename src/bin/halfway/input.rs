@@ -130,3 +130,18 @@ pub fn write_output(path: &str, bytes: &[u8]) -> Result<(), i32> {
 pub fn print(text: &str) -> Result<(), i32> {
     write_output("-", text.as_bytes())
 }
+
+/// The defines of `--variant NAME` for a single shader (`translate`, `emit`): the variant's
+/// forms in the canonical shaders, for the canonical scene's shininess. The choices that live
+/// in the host (`phong`'s `mode` uniform, `gouraud`'s program, the tessellation, `srgb`'s
+/// attachment) change no shader text but the forms they imply. An unknown name is reported
+/// and gives exit 1.
+pub fn variant_defines(name: &str) -> Result<Vec<(String, String)>, i32> {
+    let shininess = halfway::scene::Material::default().shininess;
+    halfway::variant::Variant::parse(name)
+        .and_then(|v| v.defines(v.exponent(shininess)))
+        .map_err(|e| {
+            eprintln!("error: {e}");
+            1
+        })
+}

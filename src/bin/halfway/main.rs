@@ -3,12 +3,14 @@
 //!
 //! Exit status: 0 success, 1 invalid input (diagnostics on stderr), 2 usage error.
 
+mod bench;
 mod emit;
 mod input;
 mod render;
 mod shaders;
 mod translate;
 mod validate;
+mod variants;
 
 use std::process::ExitCode;
 
@@ -37,6 +39,10 @@ enum Command {
     Emit(emit::Args),
     /// Render the canonical scene on Vulkan (lavapipe), wgpu or the CPU reference.
     Render(render::Args),
+    /// List the variants (`--variant NAME` in render, bench, translate, emit).
+    Variants(variants::Args),
+    /// Run time against error for every variant, with the flat-colour floor.
+    Bench(bench::Args),
 }
 
 fn main() -> ExitCode {
@@ -53,6 +59,8 @@ fn main() -> ExitCode {
         Command::Shaders(args) => shaders::run(args),
         Command::Emit(args) => emit::run(args),
         Command::Render(args) => render::run(args),
+        Command::Variants(args) => variants::run(args),
+        Command::Bench(args) => bench::run(args),
     });
     match outcome {
         Ok(code) => ExitCode::from(code as u8),

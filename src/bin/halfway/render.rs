@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use halfway::run::program::program_by_name;
 use halfway::run::report::{self, Backend, Request};
 use halfway::scene::Scene;
+use halfway::variant::Variant;
 use halfway::Via;
 
 use crate::input::{self, ViaArg};
@@ -47,6 +48,9 @@ pub struct Args {
     /// Turn on the Vulkan validation layer (needs vulkan-validationlayers).
     #[arg(long)]
     validation: bool,
+    /// A variant of the program (`halfway variants` lists them), e.g. `schlick+gamma_sqrt`.
+    #[arg(long, default_value = "canonical")]
+    variant: String,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -109,6 +113,7 @@ fn request(args: &Args) -> Result<Request, String> {
         device: args.device.clone(),
         compare,
         validation: args.validation,
+        variant: Variant::parse(&args.variant).map_err(|e| format!("error: {e}"))?,
     })
 }
 

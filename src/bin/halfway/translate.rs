@@ -38,6 +38,10 @@ pub struct Args {
     /// Print the Vulkan GLSL 450 that halfway lowered a legacy shader to, on stdout.
     #[arg(long)]
     lowered: bool,
+    /// A variant of the canonical shaders (`halfway variants` lists them): its `HALFWAY_*`
+    /// defines are added to -D.
+    #[arg(long)]
+    variant: Option<String>,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -91,7 +95,13 @@ impl TargetArg {
     }
 }
 
-pub fn run(args: Args) -> i32 {
+pub fn run(mut args: Args) -> i32 {
+    if let Some(name) = &args.variant {
+        match input::variant_defines(name) {
+            Ok(defines) => args.front.define.extend(defines),
+            Err(code) => return code,
+        }
+    }
     let target = match args.target() {
         Ok(Some(target)) => Some(target),
         Ok(None) if args.reflect || args.lowered => None,

@@ -88,7 +88,82 @@ pub struct DrawOutput {
 
 /// Records, submits and reads back one draw; waits for it to finish.
 pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
-    let gpu: &Gpu = gpu;
+    let mut batch = prepare(gpu, std::slice::from_ref(d))?;
+    let timing = batch.submit(0)?;
+    Ok(DrawOutput {
+        targets: batch.targets(0)?,
+        gpu_ms: timing.gpu_ms,
+        submit_ms: timing.submit_ms,
+    })
+}
+
+/// What one submit of a prepared draw cost.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Timing {
+    /// Timestamps around the render pass; `None` where the queue has none.
+    pub gpu_ms: Option<f64>,
+    /// Host wall time from submit to fence.
+    pub submit_ms: f64,
+}
+
+/// Draws recorded once and submitted as often as asked, in any order: what a benchmark
+/// needs to interleave the frames of several programs. It holds the [`Gpu`] exclusively
+/// (the queue needs external synchronization) until dropped.
+pub struct Batch<'g> {
+    draws: Vec<Prepared<'g>>,
+}
+
+struct Prepared<'g> {
+    r: Resources<'g>,
+    cmd: vk::CommandBuffer,
+    fence: vk::Fence,
+    queries: Option<vk::QueryPool>,
+    readback: Vec<((vk::Buffer, vk::DeviceMemory), usize)>,
+    submitted: bool,
+    pipeline_ms: f64,
+}
+
+/// Creates every resource and pipeline of `draws` and records their command buffers.
+pub fn prepare<'g>(gpu: &'g mut Gpu, draws: &[Draw<'_>]) -> Result<Batch<'g>, Error> {
+    let gpu: &'g Gpu = gpu;
+    let draws = draws
+        .iter()
+        .map(|d| prepare_one(gpu, d))
+        .collect::<Result<_, _>>()?;
+    Ok(Batch { draws })
+}
+
+impl Batch<'_> {
+    pub fn len(&self) -> usize {
+        self.draws.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.draws.is_empty()
+    }
+
+    /// Host wall time of draw `i`'s `vkCreateGraphicsPipelines` (where lavapipe compiles
+    /// the shaders).
+    pub fn pipeline_ms(&self, i: usize) -> f64 {
+        self.draws[i].pipeline_ms
+    }
+
+    /// Submits draw `i` and waits for it.
+    pub fn submit(&mut self, i: usize) -> Result<Timing, Error> {
+        self.draws[i].submit()
+    }
+
+    /// Draw `i`'s targets as its last submit left them.
+    pub fn targets(&self, i: usize) -> Result<Vec<Vec<u8>>, Error> {
+        let p = &self.draws[i];
+        p.readback
+            .iter()
+            .map(|((_, memory), len)| p.r.read(*memory, *len))
+            .collect()
+    }
+}
+
+fn prepare_one<'g>(gpu: &'g Gpu, d: &Draw<'_>) -> Result<Prepared<'g>, Error> {
     let mut r = Resources::new(gpu);
     let device = &gpu.device;
 
@@ -393,6 +468,7 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
     if d.depth {
         pipeline_info = pipeline_info.depth_stencil_state(&depth_state);
     }
+    let pipeline_started = Instant::now();
     // SAFETY: every state the pipeline needs is given and outlives the call; the render pass
     // and layout are live and compatible with the shaders' interfaces (the interface map).
     let pipeline = unsafe {
@@ -402,6 +478,7 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
         call: "vkCreateGraphicsPipelines",
         result,
     })?[0];
+    let pipeline_ms = pipeline_started.elapsed().as_secs_f64() * 1e3;
     r.pipelines.push(pipeline);
 
     // Vertex, index and readback buffers.
@@ -473,12 +550,13 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
         });
     }
     // SAFETY: recording into a freshly allocated primary command buffer; every handle used
-    // is live until the fence wait below; queries are reset before they are written; the
+    // lives as long as the command buffer (both belong to `r`); queries are reset before they
+    // are written; the
     // images are in TRANSFER_SRC_OPTIMAL (the render pass's final layout) when copied; the
     // host reads the readback buffers only after the HOST_READ barrier and the fence.
     unsafe {
-        let begin = vk::CommandBufferBeginInfo::default()
-            .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT);
+        // Not one-time: a batch submits it again; each submit resets the queries it writes.
+        let begin = vk::CommandBufferBeginInfo::default();
         vk_check(
             "vkBeginCommandBuffer",
             device.begin_command_buffer(cmd, &begin),
@@ -558,45 +636,62 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
         device.create_fence(&vk::FenceCreateInfo::default(), None)
     })?;
     r.fences.push(fence);
-    let cmds = [cmd];
-    let submit = [vk::SubmitInfo::default().command_buffers(&cmds)];
-    let started = Instant::now();
-    // SAFETY: the queue is externally synchronized (`&mut Gpu`); the command buffer is
-    // recorded and not pending; the fence is unsignalled.
-    unsafe {
-        vk_check(
-            "vkQueueSubmit",
-            device.queue_submit(gpu.queue, &submit, fence),
-        )?;
-        vk_check(
-            "vkWaitForFences",
-            device.wait_for_fences(&[fence], true, u64::MAX),
-        )?;
-    }
-    let submit_ms = started.elapsed().as_secs_f64() * 1e3;
-    let gpu_ms = match (queries, gpu.timestamp_period_ns) {
-        (Some(q), Some(period)) => {
-            let mut ticks = [0u64; 2];
-            // SAFETY: both queries were written by the finished submit; 64-bit results.
-            vk_check("vkGetQueryPoolResults", unsafe {
-                device.get_query_pool_results(
-                    q,
-                    0,
-                    &mut ticks,
-                    vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT,
-                )
-            })?;
-            Some(ticks[1].wrapping_sub(ticks[0]) as f64 * period / 1e6)
-        }
-        _ => None,
-    };
-    let targets = readback
-        .iter()
-        .map(|((_, memory), len)| r.read(*memory, *len))
-        .collect::<Result<Vec<_>, _>>()?;
-    Ok(DrawOutput {
-        targets,
-        gpu_ms,
-        submit_ms,
+    Ok(Prepared {
+        r,
+        cmd,
+        fence,
+        queries,
+        readback,
+        submitted: false,
+        pipeline_ms,
     })
+}
+
+impl Prepared<'_> {
+    fn submit(&mut self) -> Result<Timing, Error> {
+        let gpu = self.r.gpu;
+        let device = &gpu.device;
+        if self.submitted {
+            // SAFETY: the fence was signalled by the previous submit's wait; nothing waits
+            // on it now.
+            vk_check("vkResetFences", unsafe {
+                device.reset_fences(&[self.fence])
+            })?;
+        }
+        let cmds = [self.cmd];
+        let submit = [vk::SubmitInfo::default().command_buffers(&cmds)];
+        let started = Instant::now();
+        // SAFETY: the queue is externally synchronized (the batch holds the `Gpu`
+        // exclusively); the command buffer is recorded and not pending (the previous submit
+        // was waited for); the fence is unsignalled.
+        unsafe {
+            vk_check(
+                "vkQueueSubmit",
+                device.queue_submit(gpu.queue, &submit, self.fence),
+            )?;
+            vk_check(
+                "vkWaitForFences",
+                device.wait_for_fences(&[self.fence], true, u64::MAX),
+            )?;
+        }
+        self.submitted = true;
+        let submit_ms = started.elapsed().as_secs_f64() * 1e3;
+        let gpu_ms = match (self.queries, gpu.timestamp_period_ns) {
+            (Some(q), Some(period)) => {
+                let mut ticks = [0u64; 2];
+                // SAFETY: both queries were written by the finished submit; 64-bit results.
+                vk_check("vkGetQueryPoolResults", unsafe {
+                    device.get_query_pool_results(
+                        q,
+                        0,
+                        &mut ticks,
+                        vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT,
+                    )
+                })?;
+                Some(ticks[1].wrapping_sub(ticks[0]) as f64 * period / 1e6)
+            }
+            _ => None,
+        };
+        Ok(Timing { gpu_ms, submit_ms })
+    }
 }

@@ -43,6 +43,9 @@ pub struct Gpu {
     pub(crate) timestamp_period_ns: Option<f64>,
     /// Whether `geometryShader` is on, which the capture pass's `gl_PrimitiveID` needs.
     pub(crate) primitive_id: bool,
+    /// The largest square colour target the device draws: the least of
+    /// `maxFramebufferWidth`, `maxFramebufferHeight` and `maxImageDimension2D`.
+    pub max_framebuffer: u32,
     /// The device's name, as the driver reports it.
     pub name: String,
     pub validation: bool,
@@ -222,6 +225,11 @@ impl Gpu {
                     memory,
                     timestamp_period_ns: ticks.then_some(props.limits.timestamp_period as f64),
                     primitive_id,
+                    max_framebuffer: props
+                        .limits
+                        .max_framebuffer_width
+                        .min(props.limits.max_framebuffer_height)
+                        .min(props.limits.max_image_dimension2_d),
                     name: props
                         .device_name_as_c_str()
                         .map(|n| n.to_string_lossy().into_owned())

@@ -1,0 +1,58 @@
+//! The decisions a benchmark supports, on plain numbers so that tests can construct them:
+//! which variants no other beats on both time and error (the Pareto front), and which is the
+//! fastest within an error budget.
+
+/// One candidate: its time (any unit, smaller is better) and its error (smaller is better).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Point {
+    pub time: f64,
+    pub error: f64,
+}
+
+/// Whether `a` dominates `b`: no slower, no less accurate, and strictly better in one.
+pub fn dominates(a: Point, b: Point) -> bool {
+    a.time <= b.time && a.error <= b.error && (a.time < b.time || a.error < b.error)
+}
+
+/// For every point, whether it is on the Pareto front: no other point dominates it. Equal
+/// points are all on the front (neither dominates the other). A point with a NaN time or
+/// error is never on the front.
+pub fn front(points: &[Point]) -> Vec<bool> {
+    points
+        .iter()
+        .map(|p| {
+            !p.time.is_nan()
+                && !p.error.is_nan()
+                && !points.iter().any(|q| !q.time.is_nan() && dominates(*q, *p))
+        })
+        .collect()
+}
+
+/// The index of the fastest point whose error is at most `budget` (the first of equals),
+/// `None` when none fits.
+pub fn fastest_within(points: &[Point], budget: f64) -> Option<usize> {
+    points
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| p.error <= budget && !p.time.is_nan())
+        .min_by(|(_, a), (_, b)| a.time.total_cmp(&b.time))
+        .map(|(i, _)| i)
+}
+
+/// The median of `values` (the mean of the middle two for an even count); `None` if empty.
+pub fn median(values: &[f64]) -> Option<f64> {
+    quantile(values, 0.5)
+}
+
+/// The `q`-quantile of `values` by linear interpolation between order statistics (the
+/// "type 7" definition of R and NumPy's default); `None` if empty.
+pub fn quantile(values: &[f64], q: f64) -> Option<f64> {
+    if values.is_empty() {
+        return None;
+    }
+    let mut sorted = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let at = q.clamp(0.0, 1.0) * (sorted.len() - 1) as f64;
+    let (lo, hi) = (at.floor() as usize, at.ceil() as usize);
+    Some(sorted[lo] + (sorted[hi] - sorted[lo]) * (at - lo as f64))
+}
