@@ -48,30 +48,30 @@ uniform vec3 specColor;
 uniform float shininess;
 uniform float screenGamma;
 
-// The specular power x^s, x in [0, 1].
-float specularPower(float x, float s) {
+// The variant forms, as macros so that the canonical code reads as it always has.
+// SPECULAR_POWER(x, s) is x^s for x in [0, 1]; UNIT(v) brings v to unit length.
 #if defined(HALFWAY_SPEC_EXP2)
-    return exp2(s * log2(x));
+#define SPECULAR_POWER(x, s) exp2((s) * log2(x))
 #elif defined(HALFWAY_SPEC_SCHLICK)
-    return x / (s - s * x + x);
+#define SPECULAR_POWER(x, s) ((x) / ((s) - (s) * (x) + (x)))
 #elif defined(HALFWAY_SPEC_SQUARINGS)
+float squarings(float x) {
     float p = x;
     for (int i = 0; i < HALFWAY_SPEC_SQUARINGS; i++) {
         p = p * p;
     }
     return p;
-#else
-    return pow(x, s);
-#endif
 }
+#define SPECULAR_POWER(x, s) squarings(x)
+#else
+#define SPECULAR_POWER(x, s) pow(x, s)
+#endif
 
-vec3 unit(vec3 v) {
 #ifdef HALFWAY_NORM_RSQRT
-    return v * inversesqrt(dot(v, v));
+#define UNIT(v) ((v) * inversesqrt(dot(v, v)))
 #else
-    return normalize(v);
+#define UNIT(v) normalize(v)
 #endif
-}
 
 void main() {
 #ifdef HALFWAY_FLAT
@@ -80,25 +80,25 @@ void main() {
 #ifdef HALFWAY_NO_RENORM
     vec3 normal = normalInterp;
 #else
-    vec3 normal = unit(normalInterp);
+    vec3 normal = UNIT(normalInterp);
 #endif
     vec3 lightDir = lightPos - vertPos;
     float distance = dot(lightDir, lightDir);
-    lightDir = unit(lightDir);
+    lightDir = UNIT(lightDir);
 
     float lambertian = max(dot(lightDir, normal), 0.0);
     float specular = 0.0;
 
     if (lambertian > 0.0) {
-        vec3 viewDir = unit(-vertPos);
+        vec3 viewDir = UNIT(-vertPos);
         if (mode == 1) {
             vec3 reflectDir = reflect(-lightDir, normal);
             float specAngle = max(dot(reflectDir, viewDir), 0.0);
-            specular = specularPower(specAngle, shininess / 4.0);
+            specular = SPECULAR_POWER(specAngle, shininess / 4.0);
         } else {
-            vec3 halfDir = unit(lightDir + viewDir);
+            vec3 halfDir = UNIT(lightDir + viewDir);
             float specAngle = max(dot(halfDir, normal), 0.0);
-            specular = specularPower(specAngle, shininess);
+            specular = SPECULAR_POWER(specAngle, shininess);
         }
     }
 

@@ -30,54 +30,54 @@ uniform float screenGamma;
 
 varying vec3 color;
 
-// The specular power x^s, x in [0, 1].
-float specularPower(float x, float s) {
+// The variant forms, as macros so that the canonical code reads as it always has.
+// SPECULAR_POWER(x, s) is x^s for x in [0, 1]; UNIT(v) brings v to unit length.
 #if defined(HALFWAY_SPEC_EXP2)
-    return exp2(s * log2(x));
+#define SPECULAR_POWER(x, s) exp2((s) * log2(x))
 #elif defined(HALFWAY_SPEC_SCHLICK)
-    return x / (s - s * x + x);
+#define SPECULAR_POWER(x, s) ((x) / ((s) - (s) * (x) + (x)))
 #elif defined(HALFWAY_SPEC_SQUARINGS)
+float squarings(float x) {
     float p = x;
     for (int i = 0; i < HALFWAY_SPEC_SQUARINGS; i++) {
         p = p * p;
     }
     return p;
-#else
-    return pow(x, s);
-#endif
 }
+#define SPECULAR_POWER(x, s) squarings(x)
+#else
+#define SPECULAR_POWER(x, s) pow(x, s)
+#endif
 
-vec3 unit(vec3 v) {
 #ifdef HALFWAY_NORM_RSQRT
-    return v * inversesqrt(dot(v, v));
+#define UNIT(v) ((v) * inversesqrt(dot(v, v)))
 #else
-    return normalize(v);
+#define UNIT(v) normalize(v)
 #endif
-}
 
 void main() {
     vec4 vertPos4 = modelview * vec4(inputPosition, 1.0);
     vec3 vertPos = vec3(vertPos4) / vertPos4.w;
-    vec3 normal = unit(vec3(normalMat * vec4(inputNormal, 0.0)));
+    vec3 normal = UNIT(vec3(normalMat * vec4(inputNormal, 0.0)));
     gl_Position = projection * vertPos4;
 
     vec3 lightDir = lightPos - vertPos;
     float distance = dot(lightDir, lightDir);
-    lightDir = unit(lightDir);
+    lightDir = UNIT(lightDir);
 
     float lambertian = max(dot(lightDir, normal), 0.0);
     float specular = 0.0;
 
     if (lambertian > 0.0) {
-        vec3 viewDir = unit(-vertPos);
+        vec3 viewDir = UNIT(-vertPos);
         if (mode == 1) {
             vec3 reflectDir = reflect(-lightDir, normal);
             float specAngle = max(dot(reflectDir, viewDir), 0.0);
-            specular = specularPower(specAngle, shininess / 4.0);
+            specular = SPECULAR_POWER(specAngle, shininess / 4.0);
         } else {
-            vec3 halfDir = unit(lightDir + viewDir);
+            vec3 halfDir = UNIT(lightDir + viewDir);
             float specAngle = max(dot(halfDir, normal), 0.0);
-            specular = specularPower(specAngle, shininess);
+            specular = SPECULAR_POWER(specAngle, shininess);
         }
     }
 

@@ -102,16 +102,15 @@ pub fn png(report: &Report) -> Result<Vec<u8>, String> {
         for row in &rows {
             let at = (row.canonical.max_lsb as f64, row.timing.ratio);
             let colour = if row.pareto { RED } else { BLUE };
-            chart
-                .draw_series(std::iter::once(Circle::new(at, 5, colour.filled())))
-                .map_err(e)?;
-            chart
-                .draw_series(std::iter::once(Text::new(
+            // The label sits beside its point, not on it.
+            let point = EmptyElement::at(at)
+                + Circle::new((0, 0), 5, colour.filled())
+                + Text::new(
                     row.variant.clone(),
-                    at,
+                    (8, -16),
                     (FONT, 14).into_font().color(&BLACK),
-                )))
-                .map_err(e)?;
+                );
+            chart.draw_series(std::iter::once(point)).map_err(e)?;
         }
         chart
             .configure_series_labels()
