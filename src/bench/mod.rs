@@ -167,6 +167,12 @@ pub fn check(options: &Options, max_size: u32) -> Result<(), Error> {
                 "size {size} is outside what the device draws: 1..={max_size} pixels per side"
             ));
         }
+        Scene {
+            width: size,
+            height: size,
+            ..options.scene.clone()
+        }
+        .check("--sizes")?;
     }
     if options.frames == 0 {
         return bad("--frames must be at least 1".into());
