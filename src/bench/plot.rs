@@ -41,6 +41,11 @@ fn register_font() -> Result<(), String> {
         .clone()
 }
 
+/// A row's x: 1 + its max LSB from the canonical image, so that 0 has a place on a log axis.
+fn x(row: &super::Row) -> f64 {
+    1.0 + row.canonical.max_lsb as f64
+}
+
 const WIDTH: u32 = 1000;
 const HEIGHT: u32 = 700;
 
@@ -71,11 +76,14 @@ pub fn png(report: &Report) -> Result<Vec<u8>, String> {
             .margin(20)
             .x_label_area_size(50)
             .y_label_area_size(70)
-            .build_cartesian_2d(-0.5..max_err * 1.15 + 0.5, 0.9..max_ratio * 1.1)
+            .build_cartesian_2d(
+                (0.8..(max_err + 1.0) * 1.6).log_scale(),
+                0.9..max_ratio * 1.1,
+            )
             .map_err(e)?;
         chart
             .configure_mesh()
-            .x_desc("max error against the canonical f64 image (LSB of 8 bits)")
+            .x_desc("1 + max error against the canonical f64 image (LSB of 8 bits), log scale")
             .y_desc("GPU time / flat-colour floor")
             .label_style((FONT, 16))
             .draw()
@@ -83,7 +91,7 @@ pub fn png(report: &Report) -> Result<Vec<u8>, String> {
         let mut front: Vec<(f64, f64)> = rows
             .iter()
             .filter(|r| r.pareto)
-            .map(|r| (r.canonical.max_lsb as f64, r.timing.ratio))
+            .map(|r| (x(r), r.timing.ratio))
             .collect();
         front.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.1.total_cmp(&a.1)));
         chart
@@ -93,14 +101,14 @@ pub fn png(report: &Report) -> Result<Vec<u8>, String> {
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED.stroke_width(2)));
         chart
             .draw_series(LineSeries::new(
-                vec![(-0.5, 1.0), (max_err * 1.15 + 0.5, 1.0)],
+                vec![(0.8, 1.0), ((max_err + 1.0) * 1.6, 1.0)],
                 BLACK.mix(0.4),
             ))
             .map_err(e)?
             .label("floor (constant colour)")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.mix(0.4)));
         for row in &rows {
-            let at = (row.canonical.max_lsb as f64, row.timing.ratio);
+            let at = (x(row), row.timing.ratio);
             let colour = if row.pareto { RED } else { BLUE };
             // The label sits beside its point, not on it.
             let point = EmptyElement::at(at)
@@ -114,6 +122,7 @@ pub fn png(report: &Report) -> Result<Vec<u8>, String> {
         }
         chart
             .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
             .label_font((FONT, 16))
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
