@@ -174,6 +174,9 @@ pub fn check(options: &Options, max_size: u32) -> Result<(), Error> {
         }
         .check("--sizes")?;
     }
+    if options.scene.program == Program::Hlsl {
+        return bad("the benchmark measures the GLSL programs (blinn_phong, blinn_phong_gouraud), whose floor shares their vertex shader; the scene asks for hlsl".into());
+    }
     if options.frames == 0 {
         return bad("--frames must be at least 1".into());
     }

@@ -1,12 +1,12 @@
 //! What a variant changes in the scene the host feeds the shaders, and the defines it
 //! needs for that scene.
 
-use super::{Error, Model, Rate, Variant};
+use super::{Error, Model, Normalize, Rate, Variant};
 use crate::scene::{Program, Scene, Specular};
 
 impl Variant {
-    /// `scene` as this variant draws it: the program (per fragment or Gouraud), the `mode`
-    /// uniform, the tessellation. The HLSL program has no variants but the canonical one.
+    /// `scene` as this variant draws it: the program (`gouraud` picks the per-vertex one;
+    /// otherwise the scene's stays), the `mode` uniform, the tessellation. The HLSL program has no variants but the canonical one.
     pub fn apply(&self, scene: &Scene) -> Result<Scene, Error> {
         if scene.program == Program::Hlsl && *self != Variant::canonical() {
             return Err(Error(format!(
@@ -14,11 +14,16 @@ impl Variant {
             )));
         }
         let mut scene = scene.clone();
-        if scene.program != Program::Hlsl {
-            scene.program = match self.rate {
-                Rate::PerFragment => Program::BlinnPhong,
-                Rate::Gouraud => Program::BlinnPhongGouraud,
-            };
+        // `gouraud` picks the per-vertex program; otherwise the scene's program stays.
+        if self.rate == Rate::Gouraud {
+            scene.program = Program::BlinnPhongGouraud;
+        }
+        if scene.program == Program::BlinnPhongGouraud
+            && self.forms.normalize == Normalize::NoRenormalize
+        {
+            return Err(Error(
+                "`no_renorm` concerns the per-fragment program; this scene's program is blinn_phong_gouraud, which normalises per vertex".into(),
+            ));
         }
         if self.model == Model::Phong {
             scene.material.specular_model = Specular::Phong;

@@ -105,6 +105,17 @@ fn variants_change_the_scene_only_where_they_say() {
         ..Scene::default()
     };
     assert!(Variant::parse("schlick").unwrap().apply(&hlsl).is_err());
+    // A variant without `gouraud` keeps the scene's program.
+    let gouraud = Scene {
+        program: halfway::scene::Program::BlinnPhongGouraud,
+        ..Scene::default()
+    };
+    let kept = Variant::parse("schlick").unwrap().apply(&gouraud).unwrap();
+    assert_eq!(kept.program, halfway::scene::Program::BlinnPhongGouraud);
+    assert!(Variant::parse("no_renorm")
+        .unwrap()
+        .apply(&gouraud)
+        .is_err());
 }
 
 /// Every variant's defines give a program naga validates (and that the SPIR-V writer takes).
