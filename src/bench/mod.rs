@@ -117,6 +117,13 @@ pub struct Row {
     pub pareto: bool,
 }
 
+/// The flat-colour floor at one size.
+#[derive(Clone, Debug, Serialize)]
+pub struct Floor {
+    pub size: u32,
+    pub timing: Timing,
+}
+
 /// The fastest variant within one error budget at one size.
 #[derive(Clone, Debug, Serialize)]
 pub struct Recommendation {
@@ -135,7 +142,7 @@ pub struct Report {
     pub warmup: u32,
     pub sizes: Vec<u32>,
     /// The floor at each size (ratio 1 by definition).
-    pub floor: Vec<(u32, Timing)>,
+    pub floor: Vec<Floor>,
     pub rows: Vec<Row>,
     pub recommendations: Vec<Recommendation>,
     /// Validation messages (with `validation`), which make the run suspect.
@@ -148,7 +155,7 @@ pub struct Report {
 pub struct Step {
     pub done: u64,
     pub total: u64,
-    /// What runs now: `512 px, schlick`.
+    /// The step just done: `512 px, schlick reference`, `512 px, frame 3`.
     pub label: String,
 }
 
@@ -378,7 +385,10 @@ pub fn run(options: &Options, progress: &mut dyn FnMut(Step)) -> Result<Report, 
             }
         };
         let floor_median = pareto::median(&times[n - 1]).unwrap_or(f64::NAN);
-        report.floor.push((size, stats(n - 1, floor_median)));
+        report.floor.push(Floor {
+            size,
+            timing: stats(n - 1, floor_median),
+        });
         let first = report.rows.len();
         for (i, (c, own)) in candidates.iter().zip(&references).enumerate() {
             let image = &images[i];

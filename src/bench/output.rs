@@ -23,16 +23,15 @@ pub fn markdown(report: &Report) -> String {
         let _ = writeln!(s, "### {size}×{size}\n");
         s += "| variant | pipeline ms | GPU median ms | spread | × floor | own max LSB | own exact | vs canonical: max LSB | within 1 LSB | RMSE | PSNR dB | NaN/Inf | front |\n";
         s += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-        for (at, floor) in &report.floor {
-            if *at == size {
-                let _ = writeln!(
-                    s,
-                    "| floor (constant colour) | {:.1} | {:.3} | {} | 1.00 | – | – | – | – | – | – | – | |",
-                    floor.pipeline_ms,
-                    floor.median_ms,
-                    pct(floor.spread())
-                );
-            }
+        for floor in report.floor.iter().filter(|f| f.size == size) {
+            let t = &floor.timing;
+            let _ = writeln!(
+                s,
+                "| floor (constant colour) | {:.1} | {:.3} | {} | 1.00 | – | – | – | – | – | – | – | |",
+                t.pipeline_ms,
+                t.median_ms,
+                pct(t.spread())
+            );
         }
         for row in report.rows.iter().filter(|r| r.size == size) {
             let _ = writeln!(
@@ -112,8 +111,13 @@ fn row_line(row: &Row) -> String {
 pub fn csv(report: &Report) -> String {
     let mut s = String::from(CSV_HEADER);
     s += "\n";
-    for (size, floor) in &report.floor {
-        let _ = writeln!(s, "floor,{size},{},,,,,,,,,,,,,false", timing_cells(floor));
+    for floor in &report.floor {
+        let _ = writeln!(
+            s,
+            "floor,{},{},,,,,,,,,,,,,false",
+            floor.size,
+            timing_cells(&floor.timing)
+        );
     }
     for row in &report.rows {
         s += &row_line(row);
