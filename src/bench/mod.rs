@@ -161,7 +161,7 @@ pub struct Step {
 
 /// Rejects what no run can measure, before anything runs; `max_size` is the device's limit.
 pub fn check(options: &Options, max_size: u32) -> Result<(), Error> {
-    let bad = |m: String| Err(Error::Interface(m));
+    let bad = |m: String| Err(Error::Request(m));
     if options.variants.is_empty() {
         return bad("no variants to measure: pass --variants all or a list".into());
     }
@@ -188,8 +188,8 @@ pub fn check(options: &Options, max_size: u32) -> Result<(), Error> {
         return bad("--frames must be at least 1".into());
     }
     for v in &options.variants {
-        let scene = v.apply(&options.scene).map_err(|e| Error::Interface(e.0))?;
-        v.defines_for(&scene).map_err(|e| Error::Interface(e.0))?;
+        let scene = v.apply(&options.scene)?;
+        v.defines_for(&scene)?;
     }
     Ok(())
 }
@@ -203,12 +203,8 @@ struct Candidate {
 }
 
 fn compile(variant: &Variant, options: &Options) -> Result<Candidate, Error> {
-    let scene = variant
-        .apply(&options.scene)
-        .map_err(|e| Error::Interface(e.0))?;
-    let defines = variant
-        .defines_for(&scene)
-        .map_err(|e| Error::Interface(e.0))?;
+    let scene = variant.apply(&options.scene)?;
+    let defines = variant.defines_for(&scene)?;
     Ok(Candidate {
         name: variant.name(),
         variant: Some(*variant),

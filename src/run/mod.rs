@@ -60,6 +60,16 @@ pub enum Error {
     /// The interface map and the scene do not fit together.
     #[error("interface: {0}")]
     Interface(String),
+    /// The request cannot be run as asked (a variant, a size, a backend that does not fit);
+    /// the message says what is allowed.
+    #[error("{0}")]
+    Request(String),
+}
+
+impl From<crate::variant::Error> for Error {
+    fn from(e: crate::variant::Error) -> Self {
+        Error::Request(e.0)
+    }
 }
 
 impl From<crate::Diagnostic> for Error {

@@ -83,22 +83,18 @@ fn analytic_mask(truth: &AnalyticRender) -> Vec<bool> {
 /// Renders as asked.
 pub fn render(request: &Request) -> Result<Report, Error> {
     let variant = &request.variant;
-    let scene = &variant
-        .apply(&request.scene)
-        .map_err(|e| Error::Interface(e.0))?;
+    let scene = &variant.apply(&request.scene)?;
     scene.check("scene")?;
-    let defines = variant
-        .defines_for(scene)
-        .map_err(|e| Error::Interface(e.0))?;
+    let defines = variant.defines_for(scene)?;
     let srgb = variant.forms.gamma == Gamma::Srgb;
     let canonical = *variant == Variant::canonical();
     if !canonical && request.backend == Backend::Cpu {
-        return Err(Error::Interface(format!(
+        return Err(Error::Request(format!(
             "the cpu backend renders the canonical model only; variant `{variant}` needs --backend vulkan"
         )));
     }
     if srgb && request.backend == Backend::Wgpu {
-        return Err(Error::Interface(
+        return Err(Error::Request(
             "the wgpu runner draws into UNORM only; `srgb` needs --backend vulkan".into(),
         ));
     }
