@@ -20,6 +20,7 @@ packages=(
   libegl-mesa0           # Mesa's EGL: the surfaceless platform, no-config contexts
   libgles2               # OpenGL ES (glvnd's libGLESv2)
   libgl1-mesa-dri        # Mesa's DRI drivers: llvmpipe for GL
+  fonts-dejavu-core      # DejaVu Sans, the font of `halfway bench`'s plot
 )
 
 missing=()

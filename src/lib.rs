@@ -14,6 +14,8 @@
 
 pub mod back;
 #[cfg(feature = "render")]
+pub mod bench;
+#[cfg(feature = "render")]
 pub mod compare;
 #[cfg(feature = "render")]
 pub mod crosscheck;
@@ -35,6 +37,7 @@ pub mod shaders;
 pub mod source;
 pub mod translate;
 pub mod valid;
+pub mod variant;
 
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use interface::InterfaceMap;

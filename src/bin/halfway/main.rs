@@ -4,12 +4,14 @@
 //! Exit status: 0 success, 1 invalid input (diagnostics on stderr), 2 usage error.
 
 mod crosscheck;
+mod bench;
 mod emit;
 mod input;
 mod render;
 mod shaders;
 mod translate;
 mod validate;
+mod variants;
 
 use std::process::ExitCode;
 
@@ -41,6 +43,10 @@ enum Command {
     /// Draw a legacy shader pair in GL from its source and on lavapipe from halfway's
     /// translation; exit 1 when the images differ past the tolerance.
     Crosscheck(crosscheck::Args),
+    /// List the variants (`--variant NAME` in render, bench, translate, emit).
+    Variants(variants::Args),
+    /// Run time against error for every variant, with the flat-colour floor.
+    Bench(bench::Args),
 }
 
 fn main() -> ExitCode {
@@ -58,6 +64,8 @@ fn main() -> ExitCode {
         Command::Emit(args) => emit::run(args),
         Command::Render(args) => render::run(args),
         Command::Crosscheck(args) => crosscheck::run(args),
+        Command::Variants(args) => variants::run(args),
+        Command::Bench(args) => bench::run(args),
     });
     match outcome {
         Ok(code) => ExitCode::from(code as u8),

@@ -1,0 +1,47 @@
+//! What a variant changes in the scene the host feeds the shaders, and the defines it
+//! needs for that scene.
+
+use super::{Error, Model, Normalize, Rate, Variant};
+use crate::scene::{Program, Scene, Specular};
+
+impl Variant {
+    /// `scene` as this variant draws it: the program (`gouraud` picks the per-vertex one;
+    /// otherwise the scene's stays), the `mode` uniform, the tessellation. The HLSL program has no variants but the canonical one.
+    pub fn apply(&self, scene: &Scene) -> Result<Scene, Error> {
+        if scene.program == Program::Hlsl && *self != Variant::canonical() {
+            return Err(Error(format!(
+                "variant `{self}` applies to the GLSL programs (blinn_phong, blinn_phong_gouraud); the HLSL program has only `canonical`"
+            )));
+        }
+        let mut scene = scene.clone();
+        // `gouraud` picks the per-vertex program; otherwise the scene's program stays.
+        if self.rate == Rate::Gouraud {
+            scene.program = Program::BlinnPhongGouraud;
+        }
+        if scene.program == Program::BlinnPhongGouraud
+            && self.forms.normalize == Normalize::NoRenormalize
+        {
+            return Err(Error(
+                "`no_renorm` concerns the per-fragment program; this scene's program is blinn_phong_gouraud, which normalises per vertex".into(),
+            ));
+        }
+        if self.model == Model::Phong {
+            scene.material.specular_model = Specular::Phong;
+        }
+        if let Some((stacks, slices)) = self.tessellation.grid() {
+            scene.geometry.sphere_stacks = stacks;
+            scene.geometry.sphere_slices = slices;
+        }
+        Ok(scene)
+    }
+
+    /// The defines for a scene this variant was applied to (its exponent decides the
+    /// number of squarings).
+    pub fn defines_for(&self, scene: &Scene) -> Result<Vec<(String, String)>, Error> {
+        let exponent = match scene.material.specular_model {
+            Specular::BlinnPhong => scene.material.shininess,
+            Specular::Phong => scene.material.shininess / 4.0,
+        };
+        self.defines(exponent)
+    }
+}
