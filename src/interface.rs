@@ -122,6 +122,51 @@ pub struct InterfaceMap {
     /// The default float precision a `precision` statement set, per stage, if any.
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub default_float_precision: Option<Precision>,
+    /// Metal's argument slots for the resources above (see [`crate::back::msl::slots`]).
+    #[serde(skip_serializing_if = "MslSlots::is_empty", default)]
+    pub msl: MslSlots,
+}
+
+/// Which of Metal's three argument tables a resource takes a slot in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MslTable {
+    /// `[[buffer(n)]]`: uniform and storage buffers.
+    Buffer,
+    /// `[[texture(n)]]`: sampled, depth and storage textures.
+    Texture,
+    /// `[[sampler(n)]]`.
+    Sampler,
+}
+
+/// One resource's Metal slot: Metal has no descriptor sets, so every `(set, binding)` pair
+/// becomes an index in one of three tables.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct MslSlot {
+    /// The resource's name in the module (`halfway_Uniforms`, `halfway_tex_texture`, ...).
+    pub name: String,
+    pub set: u32,
+    pub binding: u32,
+    pub table: MslTable,
+    pub slot: u32,
+}
+
+/// Metal's slots for a module's resources, the same for each of its entry points.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct MslSlots {
+    pub resources: Vec<MslSlot>,
+    /// The buffer slot of the array of buffer sizes naga's MSL reads for runtime-sized arrays.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub sizes_buffer: Option<u32>,
+    /// The buffer slot of the immediate data (push constants).
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub immediates_buffer: Option<u32>,
+}
+
+impl MslSlots {
+    pub fn is_empty(&self) -> bool {
+        self.resources.is_empty() && self.sizes_buffer.is_none() && self.immediates_buffer.is_none()
+    }
 }
 
 impl InterfaceMap {

@@ -36,5 +36,5 @@ pub mod valid;
 
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use interface::InterfaceMap;
-pub use source::{Language, Source, Stage};
+pub use source::{InputLanguage, Language, Source, Stage};
 pub use translate::{parse, parse_pair, write, FrontOptions, Output, Parsed, Target, Via};

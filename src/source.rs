@@ -65,6 +65,39 @@ pub enum Language {
     SpirV,
 }
 
+/// An input language as the user names it (`--lang`), where the file name does not tell it:
+/// glslang's tests and many engines keep HLSL in `.frag`/`.vert` files, and stdin has no name.
+/// GLSL's dialect (legacy or modern) still comes from `#version`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum InputLanguage {
+    Glsl,
+    Hlsl,
+    Wgsl,
+    SpirV,
+}
+
+impl InputLanguage {
+    /// The language `--lang` names: `glsl`, `hlsl`, `wgsl` or `spv`.
+    pub fn parse(name: &str) -> Option<Self> {
+        Some(match name {
+            "glsl" => InputLanguage::Glsl,
+            "hlsl" => InputLanguage::Hlsl,
+            "wgsl" => InputLanguage::Wgsl,
+            "spv" | "spirv" => InputLanguage::SpirV,
+            _ => return None,
+        })
+    }
+
+    fn hint(self) -> Language {
+        match self {
+            InputLanguage::Glsl => Language::Glsl,
+            InputLanguage::Hlsl => Language::Hlsl,
+            InputLanguage::Wgsl => Language::Wgsl,
+            InputLanguage::SpirV => Language::SpirV,
+        }
+    }
+}
+
 /// One input file.
 #[derive(Clone, Debug)]
 pub struct Source {
@@ -119,7 +152,13 @@ impl Source {
     /// A nameless input (stdin) is sniffed: SPIR-V by its magic number, WGSL by `@`/`fn`,
     /// else GLSL.
     pub fn language(&self) -> Result<Language, Diagnostic> {
-        let hint = match self.language_hint() {
+        self.language_as(None)
+    }
+
+    /// The input language, `named` by the user (`--lang`) or else as [`Source::language`]
+    /// tells it.
+    pub fn language_as(&self, named: Option<InputLanguage>) -> Result<Language, Diagnostic> {
+        let hint = match named.map(InputLanguage::hint).or_else(|| self.language_hint()) {
             Some(hint) => hint,
             None if self.extension().is_some() => {
                 return Err(Diagnostic::error(

@@ -5,7 +5,7 @@
 use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::front::{self, legacy};
 use crate::interface::InterfaceMap;
-use crate::source::{Language, Source, Stage};
+use crate::source::{InputLanguage, Language, Source, Stage};
 use crate::{back, guard, reflect, valid};
 
 pub use crate::back::{Output, Target};
@@ -33,6 +33,9 @@ pub struct FrontOptions {
     /// Also check GLSL sources with glslang, the reference front end, in their own dialect
     /// (feature `glslang`). Off by default: glslang costs tens of milliseconds a process.
     pub reference_check: bool,
+    /// The input language, where the file name does not tell it (`--lang`); `None`: from the
+    /// extension (and for GLSL from `#version`), or sniffed for a nameless input.
+    pub language: Option<InputLanguage>,
     /// Where glslang runs (feature `glslang`).
     #[cfg(feature = "glslang")]
     pub glslang_isolation: front::glslang::Isolation,
@@ -88,7 +91,7 @@ fn guarded<T: Send>(
 }
 
 fn parse_unguarded(source: &Source, options: &FrontOptions) -> Result<Parsed, Diagnostics> {
-    let language = source.language()?;
+    let language = source.language_as(options.language)?;
     match language {
         Language::LegacyGlsl => {
             let text = source.text()?;
@@ -136,8 +139,8 @@ fn parse_pair_unguarded(
     frag: &Source,
     options: &FrontOptions,
 ) -> Result<(Parsed, Parsed), Diagnostics> {
-    let legacy_pair =
-        vert.language()? == Language::LegacyGlsl && frag.language()? == Language::LegacyGlsl;
+    let legacy_pair = vert.language_as(options.language)? == Language::LegacyGlsl
+        && frag.language_as(options.language)? == Language::LegacyGlsl;
     if !legacy_pair {
         let vert_options = FrontOptions {
             stage: Some(Stage::Vertex),
@@ -180,7 +183,15 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
         Target::SpirV => Output::SpirV(back::spv::write(file, module, info, chosen()?)?),
         Target::Wgsl => Output::Text(back::wgsl::write(file, module, info)?),
         Target::Msl(version) => {
-            Output::Text(back::msl::write(file, module, info, version, chosen()?)?)
+            let slots = &parsed.interface.msl;
+            Output::Text(back::msl::write(
+                file,
+                module,
+                info,
+                version,
+                chosen()?,
+                slots,
+            )?)
         }
         Target::Glsl(version) => {
             Output::Text(back::glsl::write(file, module, info, version, single()?)?)
@@ -261,10 +272,11 @@ fn finish(
         })?,
         None => valid::validate(&source.name, &module, &front::same_span)?,
     };
-    let (interface, lowered) = match lowered {
+    let (mut interface, lowered) = match lowered {
         Some(l) => (l.interface, Some(l.glsl)),
         None => (reflect::interface(&module), None),
     };
+    interface.msl = back::msl::slots::slots(&module);
     let entry = match &options.entry {
         Some(entry) => Some(entry.clone()),
         None => module

@@ -5,6 +5,12 @@
 //! is the right way up in plain GL; depth stays in naga's [0, 1] range, which GL draws
 //! correctly (it only leaves GL's [-1, 0) depth range unused; `glClipControl` with
 //! `GL_ZERO_TO_ONE` recovers it where available).
+//!
+//! naga names each uniform and storage block after its type, a counter and the stage
+//! (`halfway_Uniforms_block_0Vertex`), so the two stages of one program declare two different
+//! blocks, and GL links them as two. halfway renames each block after its set and binding
+//! (`halfway_Uniforms_block_0_0`): the stages of a pair that share a buffer declare the same
+//! block, as the interface map says, and a GL host binds it once by name.
 
 use naga::back::glsl;
 
@@ -36,7 +42,7 @@ pub fn write(
         multiview: None,
     };
     let mut text = String::new();
-    glsl::Writer::new(
+    let reflection = glsl::Writer::new(
         &mut text,
         module,
         info,
@@ -46,5 +52,21 @@ pub fn write(
     )
     .and_then(|mut w| w.write())
     .map_err(|e| Diagnostic::error(file, format!("GLSL back end: {}", full_message(&e))))?;
+    for (&handle, name) in &reflection.uniforms {
+        let var = &module.global_variables[handle];
+        if !matches!(
+            var.space,
+            naga::AddressSpace::Uniform | naga::AddressSpace::Storage { .. }
+        ) {
+            continue;
+        }
+        let (Some(binding), Some((prefix, _))) = (var.binding.as_ref(), name.rsplit_once("_block_"))
+        else {
+            continue;
+        };
+        // The declaration `uniform NAME { ...` is the block name's only use.
+        let shared = format!("{prefix}_block_{}_{} ", binding.group, binding.binding);
+        text = text.replacen(&format!("{name} "), &shared, 1);
+    }
     Ok(text)
 }

@@ -6,6 +6,7 @@ pub mod hlsl;
 pub mod msl;
 pub mod spv;
 pub mod wgsl;
+pub mod wgsl_gaps;
 
 use crate::diagnostic::Diagnostic;
 use crate::source::Stage;

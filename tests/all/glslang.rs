@@ -144,7 +144,7 @@ fn canonical_hlsl_translates_to_every_target_for_both_entry_points() {
 }
 
 #[test]
-fn canonical_hlsl_keeps_its_cbuffer_and_function_names() {
+fn canonical_hlsl_keeps_its_cbuffer_struct_and_input_names() {
     let bytes = std::fs::read("shaders/blinn_phong.hlsl").unwrap();
     let parsed = halfway::parse(
         &Source::new("b.hlsl", bytes),
@@ -154,9 +154,8 @@ fn canonical_hlsl_keeps_its_cbuffer_and_function_names() {
     let wgsl = text(halfway::write(&parsed, Target::Wgsl).unwrap());
     for name in [
         "var<uniform> material: Material",
-        "fn GetPointLight(",
-        "fn PSMain_body(",
         "struct PointLight",
+        "fn PSMain(@location(0) input_viewPos: vec3<f32>",
     ] {
         assert!(wgsl.contains(name), "`{name}` missing:\n{wgsl}");
     }
@@ -236,7 +235,9 @@ fn hlsl_register_classes_get_their_own_binding_ranges() {
 }
 
 #[test]
-fn hlsl_overloads_get_distinct_readable_names() {
+fn hlsl_is_legalised_every_function_inlined_and_no_name_mangled() {
+    // glslang's legalisation (as `glslangValidator -D` runs it) inlines every call, overloads
+    // and `out`/`inout` parameters included; what stays keeps readable names.
     let bytes = std::fs::read("tests/hlsl/functions_ps.hlsl").unwrap();
     let parsed = halfway::parse(
         &Source::new("f.hlsl", bytes),
@@ -244,11 +245,11 @@ fn hlsl_overloads_get_distinct_readable_names() {
     )
     .unwrap();
     let wgsl = text(halfway::write(&parsed, Target::Wgsl).unwrap());
-    assert!(
-        wgsl.contains("fn shade(") && wgsl.contains("fn shade_1("),
-        "{wgsl}"
-    );
-    assert!(wgsl.contains("fn split("), "{wgsl}");
+    for gone in ["fn shade", "fn split", "u0040", "u0028"] {
+        assert!(!wgsl.contains(gone), "`{gone}` in:\n{wgsl}");
+    }
+    assert!(wgsl.contains("fn PSMain_io("), "{wgsl}");
+    assert!(wgsl.contains("fn PSMain(@location(0) color: vec4<f32>)"), "{wgsl}");
 }
 
 #[test]

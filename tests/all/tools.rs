@@ -87,3 +87,12 @@ pub fn wgsl_roundtrip(text: &str) {
     .validate(&module)
     .unwrap_or_else(|e| panic!("WGSL does not validate again: {e:?}\n{text}"));
 }
+
+/// Fails when `text` holds a placeholder binding: naga's `[[user(fakeN)]]` (MSL with
+/// `fake_missing_bindings`), or any attribute naming `fake`.
+pub fn assert_no_placeholder_bindings(name: &str, text: &str) {
+    assert!(
+        !text.contains("fake"),
+        "{name} has a placeholder binding:\n{text}"
+    );
+}

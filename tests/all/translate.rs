@@ -72,21 +72,83 @@ fn msl_and_hlsl_versions_are_honoured() {
         .iter()
         .find(|s| s.name == "blinn_phong.frag")
         .unwrap();
-    let msl = halfway::write(&frag.parsed, Target::Msl(MslVersion(2, 3))).unwrap();
-    assert!(msl.as_text().unwrap().contains("metal_stdlib"));
-    let hlsl = halfway::write(
-        &frag.parsed,
-        Target::Hlsl(ShaderModel::parse("6.0").unwrap()),
+    for (version, header) in [
+        (MslVersion(1, 2), "// language: metal1.2"),
+        (MslVersion(2, 3), "// language: metal2.3"),
+    ] {
+        let msl = text(halfway::write(&frag.parsed, Target::Msl(version)).unwrap());
+        assert!(msl.contains(header), "no `{header}`:\n{msl}");
+    }
+    // A packed 8-bit dot product: SM 6.4 has an intrinsic for it, earlier models get
+    // arithmetic; MSL 2.1 packs with `packed_char4`, earlier versions with shifts.
+    let wgsl = "@fragment fn main(@location(0) @interpolate(flat) a: vec4<i32>) -> @location(0) vec4<f32> {\n\
+                let p = pack4xI8(a);\n\
+                return vec4<f32>(f32(dot4I8Packed(p, p)));\n}\n";
+    let parsed = halfway::parse(
+        &halfway::Source::new("packed.wgsl", wgsl),
+        &FrontOptions::default(),
     )
     .unwrap();
-    assert!(
-        hlsl.as_text().unwrap().contains("SV_Target"),
-        "{}",
-        hlsl.as_text().unwrap()
-    );
-    // A lower MSL version than a feature needs is an error, not a panic.
-    let old = halfway::write(&frag.parsed, Target::Msl(MslVersion(1, 0)));
-    assert!(old.is_ok() || !old.unwrap_err().0.is_empty());
+    let hlsl = |model: &str| {
+        text(halfway::write(&parsed, Target::Hlsl(ShaderModel::parse(model).unwrap())).unwrap())
+    };
+    assert!(hlsl("6.4").contains("dot4add_i8packed("), "{}", hlsl("6.4"));
+    assert!(!hlsl("5.1").contains("dot4add_i8packed("), "{}", hlsl("5.1"));
+    let msl = |version| text(halfway::write(&parsed, Target::Msl(version)).unwrap());
+    assert!(msl(MslVersion(2, 1)).contains("packed_char4"));
+    assert!(!msl(MslVersion(2, 0)).contains("packed_char4"));
+}
+
+fn text(output: Output) -> String {
+    output.as_text().expect("a text target").to_owned()
+}
+
+#[test]
+fn no_output_has_a_placeholder_binding() {
+    // naga writes `[[user(fakeN)]]` (not MSL) for a resource without a slot unless told not
+    // to; every canonical shader in every target, at each MSL version halfway offers.
+    let stages = stages();
+    let mut targets = Target::ALL.to_vec();
+    targets.extend([MslVersion(1, 2), MslVersion(2, 3)].map(Target::Msl));
+    for file in emit::emit(&stages, &targets).unwrap_or_else(|(f, d)| panic!("{f}: {d}")) {
+        if let Output::Text(text) = &file.output {
+            tools::assert_no_placeholder_bindings(&file.file_name, text);
+        }
+    }
+}
+
+#[test]
+fn msl_slots_follow_the_documented_rule_and_are_listed() {
+    // Buffers, textures and samplers in (set, binding) order, each numbered from 0.
+    let frag = "precision mediump float;\nuniform sampler2D a;\nuniform samplerCube b;\nuniform vec4 tint;\nvarying vec2 uv;\nvoid main() { gl_FragColor = tint * texture2D(a, uv) * textureCube(b, vec3(uv, 1.0)); }\n";
+    let parsed = halfway::parse(
+        &halfway::Source::new("slots.frag", frag),
+        &FrontOptions::default(),
+    )
+    .unwrap();
+    let slots: Vec<(u32, String, u32)> = parsed
+        .interface
+        .msl
+        .resources
+        .iter()
+        .map(|s| (s.binding, format!("{:?}", s.table), s.slot))
+        .collect();
+    let expected = [
+        (0, "Buffer", 0),
+        (1, "Texture", 0),
+        (2, "Sampler", 0),
+        (3, "Texture", 1),
+        (4, "Sampler", 1),
+    ]
+    .map(|(b, t, s)| (b, t.to_owned(), s));
+    assert_eq!(slots, expected);
+    let msl = text(halfway::write(&parsed, Target::Msl(MslVersion::DEFAULT)).unwrap());
+    for attribute in ["[[buffer(0)]]", "[[texture(0)]]", "[[sampler(0)]]", "[[texture(1)]]", "[[sampler(1)]]"] {
+        assert!(msl.contains(attribute), "no {attribute}:\n{msl}");
+    }
+    let json = serde_json::to_value(&parsed.interface).unwrap();
+    assert_eq!(json["msl"]["resources"][3]["table"], "texture");
+    assert_eq!(json["msl"]["resources"][3]["slot"], 1);
 }
 
 #[test]

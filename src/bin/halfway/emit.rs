@@ -33,6 +33,7 @@ pub fn run(args: Args) -> i32 {
         entry: None,
         define: Vec::new(),
         via: args.via,
+        lang: None,
     };
     let stages = match emit::canonical_stages(&front.options(false)) {
         Ok(stages) => stages,

@@ -4,7 +4,7 @@
 use std::io::{IsTerminal, Read, Write};
 use std::path::Path;
 
-use halfway::{Diagnostics, FrontOptions, Source, Stage, Via};
+use halfway::{Diagnostics, FrontOptions, InputLanguage, Source, Stage, Via};
 
 /// Front-end options common to `translate`, `validate` and `emit`.
 #[derive(clap::Args, Clone, Debug)]
@@ -21,6 +21,10 @@ pub struct FrontArgs {
     /// Which front end reads GLSL: naga (fast, default) or glslang (glslang → SPIR-V → naga).
     #[arg(long, value_enum, default_value_t = ViaArg::Naga)]
     pub via: ViaArg,
+    /// Input language, where the extension does not tell it (HLSL in a `.frag` file, stdin):
+    /// glsl (dialect from #version), hlsl, wgsl or spv.
+    #[arg(long, value_parser = parse_language)]
+    pub lang: Option<InputLanguage>,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -40,6 +44,7 @@ impl FrontArgs {
                 ViaArg::Glslang => Via::Glslang,
             },
             reference_check,
+            language: self.lang,
             #[cfg(feature = "glslang")]
             glslang_isolation: glslang_worker(),
         }
@@ -63,6 +68,10 @@ fn parse_stage(text: &str) -> Result<Stage, String> {
         "comp" | "compute" => Ok(Stage::Compute),
         _ => Err("expected vert, frag or comp".into()),
     }
+}
+
+fn parse_language(text: &str) -> Result<InputLanguage, String> {
+    InputLanguage::parse(text).ok_or_else(|| "expected glsl, hlsl, wgsl or spv".into())
 }
 
 fn parse_define(text: &str) -> Result<(String, String), String> {

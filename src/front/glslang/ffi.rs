@@ -6,7 +6,9 @@
 //! - `glslang_input_t`: 16.x appends `callbacks` and `callbacks_ctx`; 12.0.0 reads the
 //!   common prefix only, so passing the longer struct is safe.
 //! - `glslang_spv_options_t` differs in the middle, so `..._SPIRV_generate_with_options` is
-//!   never called; `glslang_program_SPIRV_generate` takes no struct.
+//!   never called against 12.0.0: the shim's `halfway_glslang_program_spirv` calls
+//!   `GlslangToSpv` with the optimiser on instead (`glslang_program_SPIRV_generate` turns it
+//!   off, which skips HLSL's legalisation).
 //! - `glslang_resource_t` is the same in both headers (compared field by field).
 //! - 12.0.0 has no entry-point setter: with `cfg(halfway_glslang_shim)` (set by build.rs for
 //!   Debian's library) the C++ shim in `shim.cpp` provides them; otherwise glslang-sys's own
@@ -49,6 +51,21 @@ extern "C" {
         shader: *mut sys::glslang_shader_t,
         name: *const c_char,
     );
+    /// `shim.cpp`: `GlslangToSpv` with the optimiser on; null, or a result to read with the
+    /// three accessors below and free with `halfway_glslang_spirv_delete`.
+    #[cfg(halfway_glslang_shim)]
+    fn halfway_glslang_program_spirv(
+        program: *mut sys::glslang_program_t,
+        stage: c_int,
+    ) -> *mut std::ffi::c_void;
+    #[cfg(halfway_glslang_shim)]
+    fn halfway_glslang_spirv_size(spirv: *const std::ffi::c_void) -> usize;
+    #[cfg(halfway_glslang_shim)]
+    fn halfway_glslang_spirv_words(spirv: *const std::ffi::c_void) -> *const u32;
+    #[cfg(halfway_glslang_shim)]
+    fn halfway_glslang_spirv_messages(spirv: *const std::ffi::c_void) -> *const c_char;
+    #[cfg(halfway_glslang_shim)]
+    fn halfway_glslang_spirv_delete(spirv: *mut std::ffi::c_void);
 }
 
 /// `glslang_resource_t` as data: 101 `int` limits, the `int` union
@@ -334,14 +351,59 @@ impl<'s> Program<'s> {
         ok
     }
 
-    /// SPIR-V for `stage`; call only after a successful link (the stage's intermediate exists).
+    /// SPIR-V for `stage`, with the optimiser on as in `glslangValidator` (for HLSL that is
+    /// the legalisation naga needs: without it naga refuses much of glslang's HLSL output with
+    /// "Expression already in scope" or "Bindings for [N] conflict"); call only after a
+    /// successful link (the stage's intermediate exists).
+    #[cfg(halfway_glslang_shim)]
+    fn spirv(&self, stage: sys::glslang_stage_t, log: &mut String) -> Vec<u32> {
+        // SAFETY: a live, linked program; the stage is the one its shader was made for (its
+        // value is the `EShLanguage` the shim takes).
+        let result = unsafe { halfway_glslang_program_spirv(self.raw.as_ptr(), stage as c_int) };
+        if result.is_null() {
+            log.push_str("ERROR: glslang could not generate SPIR-V\n");
+            return Vec::new();
+        }
+        // SAFETY: a live result: `size` words at `words`, a NUL-terminated message string;
+        // both are copied before the result is freed, once.
+        unsafe {
+            let size = halfway_glslang_spirv_size(result);
+            let words = halfway_glslang_spirv_words(result);
+            let copied = if size == 0 {
+                Vec::new()
+            } else {
+                std::slice::from_raw_parts(words, size).to_vec()
+            };
+            log.push_str(&copy_log(halfway_glslang_spirv_messages(result)));
+            halfway_glslang_spirv_delete(result);
+            copied
+        }
+    }
+
+    /// SPIR-V for `stage` with glslang-sys's own (16.x) build, whose `_with_options` takes the
+    /// struct glslang-sys declares; the optimiser on, as in `glslangValidator`.
+    #[cfg(not(halfway_glslang_shim))]
     fn spirv(&self, stage: sys::glslang_stage_t, log: &mut String) -> Vec<u32> {
         let raw = self.raw.as_ptr();
-        // SAFETY: a live, linked program; the stage is the one its shader was made for.
-        // `SPIRV_generate` (not `_with_options`: its struct differs between 12.0.0 and
-        // 16.x) runs the HLSL legalisation passes and spirv-val in-process, their messages
-        // kept in the program.
-        unsafe { sys::glslang_program_SPIRV_generate(raw, stage) };
+        let mut options = sys::glslang_spv_options_t {
+            generate_debug_info: false,
+            strip_debug_info: false,
+            disable_optimizer: false,
+            optimize_size: false,
+            optimize_performance: false,
+            disassemble: false,
+            validate: true,
+            emit_nonsemantic_shader_debug_info: false,
+            emit_nonsemantic_shader_debug_source: false,
+            compile_only: false,
+            optimize_allow_expanded_id_bound: false,
+            compiler_signature: std::ptr::null(),
+            command_line_arguments: std::ptr::null(),
+            current_working_directory: std::ptr::null(),
+        };
+        // SAFETY: a live, linked program; the stage is the one its shader was made for; the
+        // options struct is the layout this (16.x) library reads.
+        unsafe { sys::glslang_program_SPIRV_generate_with_options(raw, stage, &mut options) };
         // SAFETY: a live program; the size is in words.
         let size = unsafe { sys::glslang_program_SPIRV_get_size(raw) };
         let mut words = vec![0u32; size];
