@@ -158,7 +158,10 @@ impl Source {
     /// The input language, `named` by the user (`--lang`) or else as [`Source::language`]
     /// tells it.
     pub fn language_as(&self, named: Option<InputLanguage>) -> Result<Language, Diagnostic> {
-        let hint = match named.map(InputLanguage::hint).or_else(|| self.language_hint()) {
+        let hint = match named
+            .map(InputLanguage::hint)
+            .or_else(|| self.language_hint())
+        {
             Some(hint) => hint,
             None if self.extension().is_some() => {
                 return Err(Diagnostic::error(

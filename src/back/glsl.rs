@@ -11,6 +11,12 @@
 //! blocks, and GL links them as two. halfway renames each block after its set and binding
 //! (`halfway_Uniforms_block_0_0`): the stages of a pair that share a buffer declare the same
 //! block, as the interface map says, and a GL host binds it once by name.
+//!
+//! Where the dialect has `layout(binding = N)` (GLSL 4.20+, ES 3.10), each resource of set 0
+//! gets its interface-map binding as its GL binding (uniform-buffer binding point, texture
+//! unit): the two stages of a program then agree, as a linked GL program needs, and GL keeps
+//! buffer binding points and texture units apart, so Vulkan's one number space maps onto both.
+//! Other sets have no GL equivalent and stay unbound, to be bound by name.
 
 use naga::back::glsl;
 
@@ -31,9 +37,12 @@ pub fn write(
         GlslVersion::Desktop330 => glsl::Version::Desktop(330),
         GlslVersion::Desktop450 => glsl::Version::Desktop(450),
     };
+    refuse_sampler_arrays(file, module)?;
+    let binding_map = gl_bindings(module);
     let options = glsl::Options {
         version,
         writer_flags: glsl::WriterFlags::empty(),
+        binding_map,
         ..glsl::Options::default()
     };
     let pipeline = glsl::PipelineOptions {
@@ -60,7 +69,8 @@ pub fn write(
         ) {
             continue;
         }
-        let (Some(binding), Some((prefix, _))) = (var.binding.as_ref(), name.rsplit_once("_block_"))
+        let (Some(binding), Some((prefix, _))) =
+            (var.binding.as_ref(), name.rsplit_once("_block_"))
         else {
             continue;
         };
@@ -69,4 +79,33 @@ pub fn write(
         text = text.replacen(&format!("{name} "), &shared, 1);
     }
     Ok(text)
+}
+
+/// GL binding numbers by the rule in the module docs.
+fn gl_bindings(module: &naga::Module) -> glsl::BindingMap {
+    module
+        .global_variables
+        .iter()
+        .filter_map(|(_, var)| {
+            let binding = var.binding?;
+            let unit = u8::try_from(binding.binding).ok()?;
+            (binding.group == 0).then_some((binding, unit))
+        })
+        .collect()
+}
+
+/// naga's GLSL writer panics on an array of textures or samplers (GLSL combines them into one
+/// `sampler2D` per pair, which an array of each does not give); refused by name instead.
+fn refuse_sampler_arrays(file: &str, module: &naga::Module) -> Result<(), Diagnostic> {
+    for (_, var) in module.global_variables.iter() {
+        if let naga::TypeInner::BindingArray { .. } = module.types[var.ty].inner {
+            let name = var.name.as_deref().unwrap_or("(unnamed)");
+            return Err(Diagnostic::error(
+                file,
+                format!("GLSL back end: the array of resources `{name}` cannot be written as GLSL"),
+            )
+            .with_note("naga's GLSL writer does not combine arrays of textures and samplers"));
+        }
+    }
+    Ok(())
 }

@@ -1,4 +1,11 @@
 //! HLSL out.
+//!
+//! Registers follow a documented rule instead of naga's placeholders (`fake_missing_bindings`
+//! is off): a resource at `(set, binding)` takes register `binding` of its class (`b`, `t`,
+//! `s`, `u`) in `space{set}`. naga's HLSL reaches samplers through a sampler heap
+//! (`s0, space0`; comparison samplers `s0, space1`) indexed by one `StructuredBuffer<uint>` per
+//! set, which takes the `t` register after the set's highest binding, in the set's space
+//! (naga's own placeholder is `space255`, which no D3D root signature or glslang maps).
 
 use naga::back::hlsl;
 
@@ -16,6 +23,9 @@ pub fn write(
 ) -> Result<String, Diagnostic> {
     let options = hlsl::Options {
         shader_model: model.0,
+        binding_map: binding_map(module),
+        sampler_buffer_binding_map: sampler_index_buffers(module),
+        fake_missing_bindings: false,
         ..hlsl::Options::default()
     };
     let pipeline = hlsl::PipelineOptions {
@@ -26,4 +36,54 @@ pub fn write(
         .write(module, info, None)
         .map_err(|e| Diagnostic::error(file, format!("HLSL back end: {}", full_message(&e))))?;
     Ok(text)
+}
+
+fn target(space: u32, register: u32) -> hlsl::BindTarget {
+    hlsl::BindTarget {
+        // D3D spaces are u32, naga's u8: a set beyond 255 keeps naga's default (an error).
+        space: u8::try_from(space).unwrap_or(u8::MAX),
+        register,
+        binding_array_size: None,
+        dynamic_storage_buffer_offsets_index: None,
+        restrict_indexing: false,
+    }
+}
+
+/// Register `binding` in `space{set}`, for every resource.
+fn binding_map(module: &naga::Module) -> hlsl::BindingMap {
+    module
+        .global_variables
+        .iter()
+        .filter_map(|(_, var)| {
+            let binding = var.binding?;
+            let mut bind = target(binding.group, binding.binding);
+            if let naga::TypeInner::BindingArray { size, .. } = module.types[var.ty].inner {
+                bind.binding_array_size = match size {
+                    naga::ArraySize::Constant(n) => Some(n.get()),
+                    _ => None,
+                };
+            }
+            Some((binding, bind))
+        })
+        .collect()
+}
+
+/// Each set's sampler index buffer: the `t` register after the set's highest binding.
+fn sampler_index_buffers(module: &naga::Module) -> hlsl::SamplerIndexBufferBindingMap {
+    let mut highest = std::collections::BTreeMap::<u32, u32>::new();
+    for (_, var) in module.global_variables.iter() {
+        if let Some(binding) = var.binding {
+            let entry = highest.entry(binding.group).or_insert(binding.binding);
+            *entry = (*entry).max(binding.binding);
+        }
+    }
+    highest
+        .into_iter()
+        .map(|(group, top)| {
+            (
+                hlsl::SamplerIndexBufferKey { group },
+                target(group, top + 1),
+            )
+        })
+        .collect()
 }

@@ -11,9 +11,8 @@ pub fn write(
     info: &naga::valid::ModuleInfo,
 ) -> Result<String, Diagnostic> {
     wgsl_gaps::check_module(file, module)?;
-    let text =
-        naga::back::wgsl::write_string(module, info, naga::back::wgsl::WriterFlags::empty())
-            .map_err(|e| Diagnostic::error(file, format!("WGSL back end: {}", full_message(&e))))?;
+    let text = naga::back::wgsl::write_string(module, info, naga::back::wgsl::WriterFlags::empty())
+        .map_err(|e| Diagnostic::error(file, format!("WGSL back end: {}", full_message(&e))))?;
     wgsl_gaps::check_text(file, &text)?;
     Ok(text)
 }

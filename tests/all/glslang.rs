@@ -249,7 +249,10 @@ fn hlsl_is_legalised_every_function_inlined_and_no_name_mangled() {
         assert!(!wgsl.contains(gone), "`{gone}` in:\n{wgsl}");
     }
     assert!(wgsl.contains("fn PSMain_io("), "{wgsl}");
-    assert!(wgsl.contains("fn PSMain(@location(0) color: vec4<f32>)"), "{wgsl}");
+    assert!(
+        wgsl.contains("fn PSMain(@location(0) color: vec4<f32>)"),
+        "{wgsl}"
+    );
 }
 
 #[test]

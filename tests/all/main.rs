@@ -5,6 +5,8 @@
 mod cli;
 #[cfg(feature = "glslang")]
 mod glslang;
+#[cfg(feature = "glslang")]
+mod hlsl_corpus;
 mod legacy;
 #[cfg(feature = "render")]
 mod reference;

@@ -64,9 +64,10 @@ fn measure(program: Program, via: Via, size: u32) -> Measured {
         .unwrap_or_else(|e| panic!("{program:?} via {via:?}: {e}"))
 }
 
-/// The requirement on identical inputs: no validation message, nothing non-finite, at least
-/// 99.9% of covered pixels within 1 LSB of the f64 reference. Measured on lavapipe: 100%
-/// exact (max 0 LSB) for every program and path at 64×64 and 128×128.
+/// The requirement on identical inputs, the README's accuracy table: no validation message,
+/// nothing non-finite, every covered pixel (100%) within 1 LSB of the f64 reference.
+/// Measured on lavapipe: 100% exact (max 0 LSB) for every program and path at 64×64 and
+/// 128×128.
 fn assert_identical_inputs(m: &Measured) {
     let a = &m.accuracy;
     let what = format!(
@@ -92,7 +93,7 @@ fn assert_identical_inputs(m: &Measured) {
             "{what}"
         );
         assert_eq!(metrics.pixels_compared, a.covered_pixels, "{what}");
-        assert!(metrics.share_within_1_lsb >= 0.999, "{what}");
+        assert_eq!(metrics.share_within_1_lsb, 1.0, "{what}");
     }
     assert!(
         m.frame.float.pixels.iter().flatten().all(|v| v.is_finite()),
@@ -146,6 +147,12 @@ fn render_gouraud_naga_identical_inputs() {
 fn render_gouraud_glslang_identical_inputs() {
     let m = measure(Program::BlinnPhongGouraud, Via::Glslang, 64);
     assert_identical_inputs(&m);
+    // As on the naga path: far from the per-fragment truth in the highlight, the same picture.
+    assert!(
+        m.accuracy.analytic.psnr_db > 25.0,
+        "{:?}",
+        m.accuracy.analytic
+    );
 }
 
 #[test]
@@ -493,4 +500,85 @@ fn render_cli_rejects_bad_arguments() {
         .args(["render", "--size", "0x10", "-o", "/tmp/never.png"])
         .assert()
         .code(1);
+}
+
+/// Every HLSL and GLSL output of every canonical program proven the way the SPIR-V is: read
+/// back by glslang (its HLSL front end; GLSL 4.50 and GLSL ES 3.10), drawn on lavapipe with
+/// the host's bindings from the original interface map, and compared with the f64 reference.
+/// Both GLSL stages are read as one pair would be linked: same varyings, same block.
+#[test]
+#[cfg(feature = "glslang")]
+fn render_hlsl_and_glsl_outputs_read_back_by_glslang() {
+    use halfway::back::{GlslVersion, ShaderModel};
+    use halfway::run::CompiledStage;
+    use halfway::{FrontOptions, Source, Stage, Target};
+    let targets = [
+        Target::Hlsl(ShaderModel::DEFAULT),
+        Target::Glsl(GlslVersion::Desktop450),
+        Target::Glsl(GlslVersion::Es310),
+    ];
+    for program in [
+        Program::BlinnPhong,
+        Program::BlinnPhongGouraud,
+        Program::Hlsl,
+    ] {
+        let original = compile(program, Via::Naga);
+        for target in targets {
+            let again = |compiled: &CompiledStage, stage: Stage| {
+                let output = halfway::write(&compiled.parsed, target)
+                    .unwrap_or_else(|d| panic!("{program:?} {target:?}: {d}"));
+                let name = match target {
+                    Target::Hlsl(_) => format!("{}.hlsl", compiled.entry),
+                    _ => format!("out.{}", stage.extension()),
+                };
+                let options = FrontOptions {
+                    stage: Some(stage),
+                    entry: matches!(target, Target::Hlsl(_)).then(|| compiled.entry.clone()),
+                    via: Via::Glslang,
+                    ..FrontOptions::default()
+                };
+                let mut parsed = halfway::parse(&Source::new(name, output.to_bytes()), &options)
+                    .unwrap_or_else(|d| panic!("{program:?} {target:?}: {d}"));
+                // The host keeps binding what the original interface map says.
+                parsed.interface = compiled.parsed.interface.clone();
+                parsed
+            };
+            let read_back = CompiledProgram::new(
+                &format!("{} as {target:?}", original.name),
+                again(&original.vertex, Stage::Vertex),
+                again(&original.fragment, Stage::Fragment),
+                original.clip,
+            )
+            .unwrap_or_else(|e| panic!("{program:?} {target:?}: {e}"));
+            let m = accuracy::measure(
+                &mut gpu(),
+                &read_back,
+                program,
+                Via::Naga,
+                &scene(program, 64),
+            )
+            .unwrap_or_else(|e| panic!("{program:?} {target:?}: {e}"));
+            assert_identical_inputs(&m);
+        }
+    }
+}
+
+/// The canonical shader's Phong mode (`mode` 1: (R·V)^(shininess/4)), which the default
+/// scene never selects, drawn and compared with the reference's Phong model.
+#[test]
+fn render_phong_mode_identical_inputs() {
+    use halfway::scene::Specular;
+    for program in [Program::BlinnPhong, Program::BlinnPhongGouraud] {
+        let mut phong = scene(program, 64);
+        phong.material.specular_model = Specular::Phong;
+        let compiled = compile(program, Via::Naga);
+        let m = accuracy::measure(&mut gpu(), &compiled, program, Via::Naga, &phong)
+            .unwrap_or_else(|e| panic!("{program:?}: {e}"));
+        assert_identical_inputs(&m);
+        let blinn = measure(program, Via::Naga, 64);
+        assert_ne!(
+            m.frame.unorm.pixels, blinn.frame.unorm.pixels,
+            "{program:?}: the Phong mode draws the Blinn-Phong image"
+        );
+    }
 }

@@ -57,6 +57,11 @@ pub fn spirv_dis(words: &[u32]) -> String {
 
 /// Checks GLSL text with `glslangValidator` as a `stage` shader; panics with its report.
 pub fn glslang_validator(text: &str, stage: Stage) {
+    glslang_validator_accepts(text, stage).unwrap_or_else(|report| panic!("{report}"));
+}
+
+/// GLSL text through `glslangValidator` as a `stage` shader: its report when it rejects.
+pub fn glslang_validator_accepts(text: &str, stage: Stage) -> Result<(), String> {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join(format!("shader.{}", stage.extension()));
     std::fs::write(&path, text).unwrap();
@@ -66,10 +71,13 @@ pub fn glslang_validator(text: &str, stage: Stage) {
         &[path.to_str().unwrap()],
         None,
     );
-    assert!(
-        ok,
-        "glslangValidator rejected:\n{report}\n--- source ---\n{text}"
-    );
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "glslangValidator rejected:\n{report}\n--- source ---\n{text}"
+        ))
+    }
 }
 
 /// Parses and validates WGSL with naga again: a WGSL output must be valid WGSL input.
@@ -95,4 +103,44 @@ pub fn assert_no_placeholder_bindings(name: &str, text: &str) {
         !text.contains("fake"),
         "{name} has a placeholder binding:\n{text}"
     );
+}
+
+/// HLSL to SPIR-V with `glslangValidator -D -V` (halfway's register shifts: `s` +16, `t` +32,
+/// `u` +160), legalised or not (`-Od`): the baseline halfway's HLSL path is compared with.
+pub fn glslang_validator_hlsl(
+    path: &str,
+    stage: Stage,
+    entry: &str,
+    legalise: bool,
+) -> Result<Vec<u8>, String> {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out.spv");
+    let mut args = vec![
+        "-D",
+        "-V",
+        "-S",
+        stage.extension(),
+        "-e",
+        entry,
+        "--ssb",
+        "16",
+        "--stb",
+        "32",
+        "--suavb",
+        "160",
+        "--sib",
+        "160",
+        "-o",
+    ];
+    args.push(out.to_str().unwrap());
+    if !legalise {
+        args.push("-Od");
+    }
+    args.push(path);
+    let (ok, report) = run_tool("glslangValidator", "glslang-tools", &args, None);
+    if ok {
+        Ok(std::fs::read(&out).unwrap())
+    } else {
+        Err(report)
+    }
 }

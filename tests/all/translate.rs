@@ -93,7 +93,11 @@ fn msl_and_hlsl_versions_are_honoured() {
         text(halfway::write(&parsed, Target::Hlsl(ShaderModel::parse(model).unwrap())).unwrap())
     };
     assert!(hlsl("6.4").contains("dot4add_i8packed("), "{}", hlsl("6.4"));
-    assert!(!hlsl("5.1").contains("dot4add_i8packed("), "{}", hlsl("5.1"));
+    assert!(
+        !hlsl("5.1").contains("dot4add_i8packed("),
+        "{}",
+        hlsl("5.1")
+    );
     let msl = |version| text(halfway::write(&parsed, Target::Msl(version)).unwrap());
     assert!(msl(MslVersion(2, 1)).contains("packed_char4"));
     assert!(!msl(MslVersion(2, 0)).contains("packed_char4"));
@@ -143,7 +147,13 @@ fn msl_slots_follow_the_documented_rule_and_are_listed() {
     .map(|(b, t, s)| (b, t.to_owned(), s));
     assert_eq!(slots, expected);
     let msl = text(halfway::write(&parsed, Target::Msl(MslVersion::DEFAULT)).unwrap());
-    for attribute in ["[[buffer(0)]]", "[[texture(0)]]", "[[sampler(0)]]", "[[texture(1)]]", "[[sampler(1)]]"] {
+    for attribute in [
+        "[[buffer(0)]]",
+        "[[texture(0)]]",
+        "[[sampler(0)]]",
+        "[[texture(1)]]",
+        "[[sampler(1)]]",
+    ] {
         assert!(msl.contains(attribute), "no {attribute}:\n{msl}");
     }
     let json = serde_json::to_value(&parsed.interface).unwrap();
