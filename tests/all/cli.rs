@@ -60,17 +60,40 @@ fn translates_a_canonical_shader_to_every_target_by_extension() {
             .arg(&output)
             .assert()
             .success();
-        assert!(
-            std::fs::metadata(&output).unwrap().len() > 100,
-            "{ext} output is empty"
-        );
+        // Each file is in the language its extension names, as that language's reader says.
+        let bytes = std::fs::read(&output).unwrap();
+        let text = String::from_utf8_lossy(&bytes);
+        match ext {
+            "spv" => {
+                assert_eq!(
+                    &bytes[..4],
+                    &[0x03, 0x02, 0x23, 0x07],
+                    "SPIR-V magic number"
+                );
+                let words: Vec<u32> = bytes
+                    .chunks_exact(4)
+                    .map(|w| u32::from_le_bytes([w[0], w[1], w[2], w[3]]))
+                    .collect();
+                crate::tools::spirv_val(&words);
+            }
+            "wgsl" => crate::tools::wgsl_roundtrip(&text),
+            "metal" | "msl" => {
+                assert!(text.contains("#include <metal_stdlib>"), "{ext}: {text}");
+                assert!(text.contains("fragment "), "{ext}: {text}");
+                crate::tools::assert_no_placeholder_bindings(ext, &text);
+            }
+            "glsl" => {
+                assert!(text.starts_with("#version 300 es"), "{text}");
+                crate::tools::glslang_validator(&text, halfway::Stage::Fragment);
+            }
+            "hlsl" => {
+                let path = output.to_str().unwrap();
+                crate::tools::glslang_validator_hlsl(path, halfway::Stage::Fragment, "main", true)
+                    .unwrap_or_else(|r| panic!("{r}"));
+            }
+            _ => unreachable!(),
+        }
     }
-    let spv = std::fs::read(dir.path().join("out.spv")).unwrap();
-    assert_eq!(
-        &spv[..4],
-        &[0x03, 0x02, 0x23, 0x07],
-        "SPIR-V magic number, little-endian"
-    );
 }
 
 #[test]
@@ -365,4 +388,42 @@ fn nesting_at_the_limit_translates() {
                 .success();
         }
     }
+}
+
+#[test]
+#[cfg(feature = "glslang")]
+fn lang_names_the_input_language_where_the_name_does_not() {
+    let hlsl = std::fs::read("tests/hlsl/texture_ps.hlsl").unwrap();
+    let args = [
+        "translate",
+        "-",
+        "--stage",
+        "frag",
+        "--entry",
+        "PSMain",
+        "--to",
+        "wgsl",
+    ];
+    // Sniffed from stdin, HLSL reads as GLSL and fails.
+    halfway()
+        .args(args)
+        .write_stdin(hlsl.clone())
+        .assert()
+        .code(1);
+    let out = halfway()
+        .args(args)
+        .args(["--lang", "hlsl"])
+        .write_stdin(hlsl)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    crate::tools::wgsl_roundtrip(&String::from_utf8(out.stdout).unwrap());
+    halfway()
+        .args(["translate", "x.frag", "--lang", "cobol", "--to", "wgsl"])
+        .assert()
+        .code(2);
 }

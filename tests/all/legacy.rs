@@ -807,3 +807,28 @@ fn pair_shares_one_block_even_with_a_struct_only_one_stage_defines() {
     assert_eq!(e.0[0].file, "p.frag");
     assert_eq!(e.0[0].line_col(bad), Some((2, 15)), "{e}");
 }
+
+#[test]
+fn const_parameter_qualifiers_of_essl_100_are_read() {
+    // ESSL 1.00 §6.1.1: a parameter may be `const` (with `in` or none), in prototypes and
+    // definitions alike.
+    let text = "precision mediump float;\n\
+        uniform ivec4 u;\n\
+        bool inside(const in ivec4 p, const int limit);\n\
+        float twice(const float x) { return x * 2.0; }\n\
+        bool inside(const in ivec4 p, const int limit) { return p.x < limit && p.y < limit; }\n\
+        void main() {\n\
+            const float k = 0.25;\n\
+            gl_FragColor = vec4(inside(u, 4) ? twice(k) : 0.0);\n\
+        }\n";
+    let parsed = check("const_params.frag", text);
+    let lowered = glsl(&parsed);
+    assert!(!lowered.contains("const in"), "{lowered}");
+    // The local constant keeps its qualifier: only parameters lose theirs.
+    assert!(lowered.contains("const float k"), "{lowered}");
+    let spirv = halfway::write(&parsed, halfway::Target::SpirV).unwrap();
+    let halfway::Output::SpirV(words) = spirv else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+}

@@ -9,7 +9,7 @@ use halfway::image::Image;
 use halfway::reference::{self, Real, ShadingInputs, Surface};
 use halfway::scene::{math, Light, Material, Program, Scene, Specular};
 use proptest::prelude::*;
-use proptest::test_runner::RngSeed;
+use proptest::test_runner::{FileFailurePersistence, RngSeed};
 
 fn close(a: [f64; 3], b: [f64; 3], tol: f64) -> bool {
     a.iter().zip(&b).all(|(x, y)| (x - y).abs() <= tol)
@@ -692,8 +692,13 @@ prop_compose! {
 }
 
 proptest! {
-    // A fixed seed: the suite must give the same verdict on every run.
-    #![proptest_config(ProptestConfig { rng_seed: RngSeed::Fixed(0x04a1_f3a7), failure_persistence: None, ..ProptestConfig::default() })]
+    // A fixed seed: the suite must give the same verdict on every run; the cases that failed
+    // once (the regression file) are replayed first.
+    #![proptest_config(ProptestConfig {
+        rng_seed: RngSeed::Fixed(0x04a1_f3a7),
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct("tests/proptest-regressions/reference.txt"))),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn shading_is_never_nan((inputs, material) in case()) {

@@ -264,6 +264,16 @@ impl<'a> Rewriter<'a> {
         }
         match word {
             "lowp" | "mediump" | "highp" => return Ok(i + 1),
+            // `const` on a parameter (`f(const in ivec4 p)`, ESSL 1.00 §6.1.1): a promise not
+            // to write the parameter, which naga's GLSL front end does not parse. Dropped; the
+            // GLSL 1.x front end (glslang's reference check) enforces it.
+            "const"
+                if self.scopes.is_empty()
+                    && i > 0
+                    && (toks[i - 1].is(Punct::LeftParen) || toks[i - 1].is(Punct::Comma)) =>
+            {
+                return Ok(i + 1)
+            }
             "precision" => {
                 // A precision statement inside a function: drop it with its `;`.
                 let mut j = i;
