@@ -832,3 +832,33 @@ fn const_parameter_qualifiers_of_essl_100_are_read() {
     };
     crate::tools::spirv_val(&words);
 }
+
+#[test]
+fn builtin_constants_take_the_values_of_their_specification() {
+    // ESSL 1.00 §7.4 and GLSL 1.20 §7.4 give each built-in constant's (minimum) value; the
+    // shader sizes arrays with them and draws with their sums.
+    let es = "precision mediump float;\n\
+        uniform vec4 v[gl_MaxVaryingVectors];\n\
+        void main() {\n\
+            float n = float(gl_MaxVertexAttribs + gl_MaxVertexUniformVectors + gl_MaxVaryingVectors\n\
+                + gl_MaxVertexTextureImageUnits + gl_MaxCombinedTextureImageUnits + gl_MaxTextureImageUnits\n\
+                + gl_MaxFragmentUniformVectors + gl_MaxDrawBuffers);\n\
+            gl_FragColor = v[0] * n;\n\
+        }\n";
+    let parsed = check("limits_es.frag", es);
+    let lowered = glsl(&parsed);
+    assert!(lowered.contains("float(8 + 128 + 8\n"), "{lowered}");
+    assert!(lowered.contains("0 + 8 + 8\n"), "{lowered}");
+    assert!(lowered.contains("16 + 1)"), "{lowered}");
+    let (_, member) = parsed.interface.uniform("v").expect("the array uniform");
+    assert_eq!(member.array_len, Some(8));
+    let desktop = "#version 120\nvoid main() { gl_FragColor = vec4(float(gl_MaxVertexAttribs + gl_MaxLights + gl_MaxTextureCoords)); }\n";
+    let lowered = glsl(&check("limits_120.frag", desktop)).to_owned();
+    assert!(lowered.contains("float(16 + 8 + 2)"), "{lowered}");
+    // A constant of the other dialect is an error, located at it.
+    let (_, at) = error(
+        "other.frag",
+        "#version 120\nvoid main() { gl_FragColor = vec4(float(gl_MaxVaryingVectors)); }\n",
+    );
+    assert_eq!(at, (2, 41));
+}

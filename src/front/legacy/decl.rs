@@ -12,7 +12,7 @@ use pp_rs::token::Punct;
 use crate::diagnostic::Diagnostic;
 use crate::interface::Precision;
 
-use super::tokens::{Kind, Tok};
+use super::tokens::{Dialect, Kind, Tok};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Storage {
@@ -102,9 +102,13 @@ pub fn precision_of(word: &str) -> Option<Precision> {
 }
 
 /// Splits the token stream into global constructs and classifies them.
-pub fn globals(file: &str, toks: &[Tok]) -> Result<Globals, Diagnostic> {
+pub fn globals(file: &str, toks: &[Tok], dialect: Dialect) -> Result<Globals, Diagnostic> {
     let mut globals = Globals::default();
-    let mut consts: BTreeMap<String, u32> = BTreeMap::new();
+    // Array sizes may name a `const int` or a built-in constant (`gl_MaxVaryingVectors`).
+    let mut consts: BTreeMap<String, u32> = super::rewrite::builtin_constants(dialect)
+        .iter()
+        .map(|&(name, value)| (name.to_owned(), value))
+        .collect();
     for range in split(toks) {
         let item = classify(file, toks, range, &consts, &mut globals)?;
         if let ItemKind::Other { .. } = item.kind {

@@ -129,7 +129,7 @@ fn analyze<'t>(
     let pre = guard::isolate(file, "the GLSL preprocessor (pp-rs)", move || {
         tokens::preprocess(file, text, &defines)
     })??;
-    let globals = decl::globals(file, &pre.tokens)?;
+    let globals = decl::globals(file, &pre.tokens, pre.dialect)?;
     let mut a = Analysis {
         file,
         text,

@@ -144,18 +144,14 @@ const COMPATIBILITY: &[&str] = &[
     "gl_FogFragCoord",
     "gl_ClipVertex",
     "gl_SecondaryColor",
+    // Built-in constants of the other dialect (the own dialect's are `builtin_constant`'s).
     "gl_MaxLights",
     "gl_MaxClipPlanes",
     "gl_MaxTextureUnits",
     "gl_MaxTextureCoords",
-    "gl_MaxVertexAttribs",
     "gl_MaxVertexUniformComponents",
     "gl_MaxVaryingFloats",
-    "gl_MaxVertexTextureImageUnits",
-    "gl_MaxCombinedTextureImageUnits",
-    "gl_MaxTextureImageUnits",
     "gl_MaxFragmentUniformComponents",
-    "gl_MaxDrawBuffers",
     "gl_MaxVertexUniformVectors",
     "gl_MaxVaryingVectors",
     "gl_MaxFragmentUniformVectors",
@@ -466,6 +462,10 @@ impl<'a> Rewriter<'a> {
             .with_span(tok.span.clone())
             .with_label("wrong stage")
         };
+        if let Some(value) = builtin_constant(self.dialect, word) {
+            out.token(tok, &value.to_string());
+            return Ok(i + 1);
+        }
         match word {
             "gl_Position" | "gl_PointSize" if vertex => out.token(tok, word),
             "gl_FrontFacing" | "gl_PointCoord" if fragment => out.token(tok, word),
@@ -500,4 +500,46 @@ impl<'a> Rewriter<'a> {
         }
         Ok(i + 1)
     }
+}
+
+/// The built-in constants (ESSL 1.00 §7.4, GLSL 1.20 §7.4) of `dialect`, with the values the
+/// specifications give, which are the minimum every implementation provides: Vulkan GLSL has
+/// none of these names, so the lowering writes the value (and array sizes may use them).
+pub fn builtin_constants(dialect: Dialect) -> &'static [(&'static str, u32)] {
+    const ES: [(&str, u32); 8] = [
+        ("gl_MaxVertexAttribs", 8),
+        ("gl_MaxVertexUniformVectors", 128),
+        ("gl_MaxVaryingVectors", 8),
+        ("gl_MaxVertexTextureImageUnits", 0),
+        ("gl_MaxCombinedTextureImageUnits", 8),
+        ("gl_MaxTextureImageUnits", 8),
+        ("gl_MaxFragmentUniformVectors", 16),
+        ("gl_MaxDrawBuffers", 1),
+    ];
+    const DESKTOP: [(&str, u32); 12] = [
+        ("gl_MaxLights", 8),
+        ("gl_MaxClipPlanes", 6),
+        ("gl_MaxTextureUnits", 2),
+        ("gl_MaxTextureCoords", 2),
+        ("gl_MaxVertexAttribs", 16),
+        ("gl_MaxVertexUniformComponents", 512),
+        ("gl_MaxVaryingFloats", 32),
+        ("gl_MaxVertexTextureImageUnits", 0),
+        ("gl_MaxCombinedTextureImageUnits", 2),
+        ("gl_MaxTextureImageUnits", 2),
+        ("gl_MaxFragmentUniformComponents", 64),
+        ("gl_MaxDrawBuffers", 1),
+    ];
+    if dialect == Dialect::Es100 {
+        &ES
+    } else {
+        &DESKTOP
+    }
+}
+
+fn builtin_constant(dialect: Dialect, word: &str) -> Option<u32> {
+    builtin_constants(dialect)
+        .iter()
+        .find(|(name, _)| *name == word)
+        .map(|&(_, v)| v)
 }
