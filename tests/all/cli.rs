@@ -380,12 +380,21 @@ fn nesting_at_the_limit_translates() {
         let path = dir.path().join(name);
         std::fs::write(&path, text).unwrap();
         for target in ["spv", "wgsl", "msl", "glsl", "hlsl"] {
-            halfway()
+            let assert = halfway()
                 .arg("translate")
                 .arg(&path)
                 .args(["--to", target, "-o", "-"])
-                .assert()
-                .success();
+                .assert();
+            if name == "blocks.frag" && target == "wgsl" {
+                // WGSL readers may refuse blocks nested deeper than 127 (naga's does): the
+                // WGSL naga writes for this is refused, not written.
+                assert
+                    .code(1)
+                    .stdout("")
+                    .stderr(predicate::str::contains("brace nesting limit"));
+            } else {
+                assert.success();
+            }
         }
     }
 }
