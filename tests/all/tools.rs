@@ -107,6 +107,7 @@ pub fn assert_no_placeholder_bindings(name: &str, text: &str) {
 
 /// HLSL to SPIR-V with `glslangValidator -D -V` (halfway's register shifts: `s` +16, `t` +32,
 /// `u` +160), legalised or not (`-Od`): the baseline halfway's HLSL path is compared with.
+#[cfg(any(feature = "glslang", feature = "cli"))]
 pub fn glslang_validator_hlsl(
     path: &str,
     stage: Stage,
