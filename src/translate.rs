@@ -98,7 +98,13 @@ fn parse_unguarded(source: &Source, options: &FrontOptions) -> Result<Parsed, Di
             let stage = stage_of(source, options)?;
             reference_check(source, stage, options)?;
             let lowered = legacy::lower(&source.name, text, stage, &options.defines)?;
-            from_lowered(source, lowered, options)
+            from_lowered(source, lowered, options).or_else(|first| {
+                // Scalar `dot`, `matrixCompMult`, ...: naga lacks them; lower with stand-ins
+                // (only now, so that other shaders keep their plain built-in calls).
+                legacy::lower_with_stand_ins(&source.name, text, stage, &options.defines)
+                    .and_then(|again| from_lowered(source, again, options))
+                    .map_err(|_| first)
+            })
         }
         Language::Glsl => {
             let text = source.text()?;
@@ -154,15 +160,22 @@ fn parse_pair_unguarded(
     }
     reference_check(vert, Stage::Vertex, options)?;
     reference_check(frag, Stage::Fragment, options)?;
-    let (lowered_vert, lowered_frag) = legacy::lower_pair(
-        (&vert.name, vert.text()?),
-        (&frag.name, frag.text()?),
-        &options.defines,
-    )?;
-    Ok((
-        from_lowered(vert, lowered_vert, options)?,
-        from_lowered(frag, lowered_frag, options)?,
-    ))
+    let pair = (
+        (vert.name.as_str(), vert.text()?),
+        (frag.name.as_str(), frag.text()?),
+    );
+    let read = |(v, f): (legacy::Lowered, legacy::Lowered)| {
+        Ok((
+            from_lowered(vert, v, options)?,
+            from_lowered(frag, f, options)?,
+        ))
+    };
+    read(legacy::lower_pair(pair.0, pair.1, &options.defines)?).or_else(|first: Diagnostics| {
+        // As in `parse`: stand-ins for built-ins naga lacks, only when naga refused.
+        legacy::lower_pair_with_stand_ins(pair.0, pair.1, &options.defines)
+            .and_then(read)
+            .map_err(|_| first)
+    })
 }
 
 fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {

@@ -862,3 +862,39 @@ fn builtin_constants_take_the_values_of_their_specification() {
     );
     assert_eq!(at, (2, 41));
 }
+
+#[test]
+fn scalar_gentype_builtins_and_matrix_comp_mult_are_read() {
+    // ESSL 1.00 §8.4, §8.5: `dot`, `normalize`, `reflect`, `refract` and `faceforward` take
+    // any genType, `float` included; `matrixCompMult` every square matrix.
+    let text = "precision mediump float;\n\
+        uniform float a;\n\
+        uniform vec3 n;\n\
+        uniform mat2 m2;\n\
+        uniform mat3 m3;\n\
+        void main() {\n\
+            float s = dot(a, a) + normalize(a) + reflect(a, 1.0) + refract(a, 1.0, 0.5) + faceforward(a, a, 1.0);\n\
+            vec3 v = normalize(n) * dot(n, n) + reflect(n, n) + refract(n, n, 0.5) + faceforward(n, n, n);\n\
+            mat2 p = matrixCompMult(m2, m2);\n\
+            mat3 q = matrixCompMult(m3, m3);\n\
+            gl_FragColor = vec4(v * s, p[0][0] + q[2][2]);\n\
+        }\n";
+    let parsed = check("gentype.frag", text);
+    let lowered = glsl(&parsed);
+    assert!(
+        lowered.contains("float halfway_dot(float x, float y)"),
+        "{lowered}"
+    );
+    assert!(
+        lowered.contains("mat3 halfway_matrixCompMult(mat3 x, mat3 y) { return mat3(x[0] * y[0], x[1] * y[1], x[2] * y[2]); }"),
+        "{lowered}"
+    );
+    let spirv = halfway::write(&parsed, halfway::Target::SpirV).unwrap();
+    let halfway::Output::SpirV(words) = spirv else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+    // A shader naga reads as lowered keeps its plain built-in calls.
+    let plain = check("plain.frag", "precision mediump float;\nuniform vec3 n;\nvoid main() { gl_FragColor = vec4(dot(n, n)); }\n");
+    assert!(!glsl(&plain).contains("halfway_dot"), "{}", glsl(&plain));
+}

@@ -14,6 +14,7 @@
 //! locations, the uniform block, sampler bindings, renames); [`lower`] builds it from one
 //! stage, [`lower_pair`] from both.
 
+mod builtins;
 mod decl;
 mod emit;
 mod layout;
@@ -74,9 +75,31 @@ pub fn lower(
     stage: Stage,
     defines: &[(String, String)],
 ) -> Result<Lowered, Diagnostics> {
+    lower_one(file, text, stage, defines, false)
+}
+
+/// [`lower`], with calls of the built-ins naga lacks on some argument types (scalar `dot`,
+/// `matrixCompMult`, ...) written as calls of stand-ins (see `builtins.rs`): for when naga
+/// rejects what [`lower`] wrote.
+pub fn lower_with_stand_ins(
+    file: &str,
+    text: &str,
+    stage: Stage,
+    defines: &[(String, String)],
+) -> Result<Lowered, Diagnostics> {
+    lower_one(file, text, stage, defines, true)
+}
+
+fn lower_one(
+    file: &str,
+    text: &str,
+    stage: Stage,
+    defines: &[(String, String)],
+    stand_ins: bool,
+) -> Result<Lowered, Diagnostics> {
     let analysis = analyze(file, text, stage, defines)?;
     let program = Program::build(&[&analysis])?;
-    emit_stage(&analysis, 0, &program)
+    emit_stage(&analysis, 0, &program, stand_ins)
 }
 
 /// Lowers a vertex and a fragment shader together, so that they link: varyings get matching
@@ -85,6 +108,24 @@ pub fn lower_pair(
     vert: (&str, &str),
     frag: (&str, &str),
     defines: &[(String, String)],
+) -> Result<(Lowered, Lowered), Diagnostics> {
+    lower_two(vert, frag, defines, false)
+}
+
+/// [`lower_pair`] with stand-ins, as [`lower_with_stand_ins`].
+pub fn lower_pair_with_stand_ins(
+    vert: (&str, &str),
+    frag: (&str, &str),
+    defines: &[(String, String)],
+) -> Result<(Lowered, Lowered), Diagnostics> {
+    lower_two(vert, frag, defines, true)
+}
+
+fn lower_two(
+    vert: (&str, &str),
+    frag: (&str, &str),
+    defines: &[(String, String)],
+    stand_ins: bool,
 ) -> Result<(Lowered, Lowered), Diagnostics> {
     let v = analyze(vert.0, vert.1, Stage::Vertex, defines);
     let f = analyze(frag.0, frag.1, Stage::Fragment, defines);
@@ -97,7 +138,10 @@ pub fn lower_pair(
         (Err(e), _) | (_, Err(e)) => return Err(e),
     };
     let program = Program::build(&[&v, &f])?;
-    Ok((emit_stage(&v, 0, &program)?, emit_stage(&f, 1, &program)?))
+    Ok((
+        emit_stage(&v, 0, &program, stand_ins)?,
+        emit_stage(&f, 1, &program, stand_ins)?,
+    ))
 }
 
 /// One preprocessed, recognized stage.
@@ -756,7 +800,12 @@ fn dialect_name(d: Dialect) -> &'static str {
 }
 
 /// Writes one stage of the program.
-fn emit_stage(a: &Analysis<'_>, si: usize, p: &Program) -> Result<Lowered, Diagnostics> {
+fn emit_stage(
+    a: &Analysis<'_>,
+    si: usize,
+    p: &Program,
+    stand_ins: bool,
+) -> Result<Lowered, Diagnostics> {
     let toks = &a.pre.tokens;
     let mut out = emit::Out::new(a.text, &a.pre.lines);
     let mut interface = InterfaceMap {
@@ -791,6 +840,14 @@ fn emit_stage(a: &Analysis<'_>, si: usize, p: &Program) -> Result<Lowered, Diagn
                 location: *n,
                 ty: "vec4".into(),
             });
+        }
+    }
+
+    // Stand-ins for built-ins naga lacks on some argument types, before any user function.
+    if stand_ins {
+        let declarations = builtins::declarations(toks);
+        if !declarations.is_empty() {
+            out.gen(&declarations, None);
         }
     }
 
@@ -836,6 +893,7 @@ fn emit_stage(a: &Analysis<'_>, si: usize, p: &Program) -> Result<Lowered, Diagn
         _ => false,
     });
     rw.wrap_main = a.stage == Stage::Vertex || split_io;
+    rw.stand_ins = stand_ins;
     let mut copies = Copies::default();
     let mut attribute_location = 0;
     for (index, item) in items.iter().enumerate() {

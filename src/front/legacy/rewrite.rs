@@ -52,6 +52,8 @@ pub struct Rewriter<'a> {
     params: BTreeSet<String>,
     /// Whether the user's `main` becomes `halfway_main`, called by a generated `main`.
     pub wrap_main: bool,
+    /// Calls of built-ins naga lacks on some argument types go to stand-ins (`builtins.rs`).
+    pub stand_ins: bool,
 }
 
 /// Legacy lookup → (GLSL 450 function, sampler dimension it takes).
@@ -184,6 +186,7 @@ impl<'a> Rewriter<'a> {
             scopes: Vec::new(),
             params: BTreeSet::new(),
             wrap_main: stage == Stage::Vertex,
+            stand_ins: false,
         }
     }
 
@@ -331,6 +334,12 @@ impl<'a> Rewriter<'a> {
         }
         if let Some(&wrap) = self.wraps.get(word).filter(|_| !self.shadowed(word)) {
             return self.wrapped(i, end, wrap, out);
+        }
+        if let Some(stand_in) = super::builtins::replacement(word)
+            .filter(|_| self.stand_ins && next(1).is_some_and(|t| t.is(Punct::LeftParen)))
+        {
+            out.token(tok, &stand_in);
+            return Ok(i + 1);
         }
         out.token(tok, &self.name(word));
         Ok(i + 1)
