@@ -14,8 +14,11 @@ use pp_rs::token::Punct;
 
 use super::tokens::{Kind, Tok};
 
-/// The built-ins with stand-ins, and their declarations in GLSL 4.50.
-const STAND_INS: [(&str, fn() -> String); 6] = [
+/// Writes the declarations of one stand-in's overloads, in GLSL 4.50.
+type Declare = fn() -> String;
+
+/// The built-ins with stand-ins, and their declarations.
+const STAND_INS: [(&str, Declare); 6] = [
     ("dot", dot),
     ("normalize", normalize),
     ("reflect", reflect),
