@@ -441,8 +441,10 @@ fn bool_uniforms_are_stored_as_int() {
     assert!(out.contains("int enabled;"), "{out}");
     assert!(out.contains("(enabled != 0)"), "{out}");
     assert!(out.contains("notEqual(flags, ivec2(0))"), "{out}");
-    assert!(out.contains("(many[1] != 0)"), "{out}");
-    assert!(out.contains("mat2(rot[0], rot[1])"), "{out}");
+    // A bool array is stored with ivec4 elements (std140's stride), a mat2 as vec4 columns.
+    assert!(out.contains("ivec4 many[2];"), "{out}");
+    assert!(out.contains("(many[1].x != 0)"), "{out}");
+    assert!(out.contains("mat2(rot[0].xy, rot[1].xy)"), "{out}");
     let i = &parsed.interface;
     assert_eq!(i.uniform("enabled").unwrap().1.ty, "bool");
     assert_eq!(i.uniform("rot").unwrap().1.size, 32);
@@ -897,4 +899,49 @@ fn scalar_gentype_builtins_and_matrix_comp_mult_are_read() {
     // A shader naga reads as lowered keeps its plain built-in calls.
     let plain = check("plain.frag", "precision mediump float;\nuniform vec3 n;\nvoid main() { gl_FragColor = vec4(dot(n, n)); }\n");
     assert!(!glsl(&plain).contains("halfway_dot"), "{}", glsl(&plain));
+}
+
+#[test]
+fn uniform_arrays_of_scalars_and_vec2_and_mat2_keep_std140_and_write_valid_wgsl() {
+    // std140 gives each element of a float/vec2/int/bool array, and each column of a mat2,
+    // 16 bytes; the lowering stores them as vec4/ivec4 elements (the same offsets) and reads
+    // the components back, so that WGSL (which cannot give such an array that stride) says it.
+    let text = "precision mediump float;\n\
+        uniform float f[2];\n\
+        uniform vec2 v[3];\n\
+        uniform ivec2 iv[2];\n\
+        uniform bool flags[2];\n\
+        uniform bvec2 bv[2];\n\
+        uniform mat2 m;\n\
+        uniform int k;\n\
+        void main() {\n\
+            vec2 w = v[k + 1] + m[1] + vec2(iv[1]);\n\
+            float s = f[1] + v[0].y + float(flags[k]) + (any(bv[1]) ? 1.0 : 0.0);\n\
+            gl_FragColor = vec4(w, s, 1.0);\n\
+        }\n";
+    let parsed = check("padded.frag", text);
+    let lowered = glsl(&parsed);
+    assert!(lowered.contains("vec4 f[2]"), "{lowered}");
+    assert!(lowered.contains("ivec4 iv[2]"), "{lowered}");
+    for (name, offset, stride) in [("f", 0, 16), ("v", 32, 16), ("iv", 80, 16)] {
+        let (_, member) = parsed.interface.uniform(name).unwrap();
+        assert_eq!(
+            (member.offset, member.array_stride),
+            (offset, Some(stride)),
+            "{name}"
+        );
+    }
+    let wgsl = halfway::write(&parsed, halfway::Target::Wgsl).unwrap_or_else(|d| panic!("{d}"));
+    crate::tools::wgsl_roundtrip(wgsl.as_text().unwrap());
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+    // An array used whole cannot be rewritten: a located error.
+    let (_, at) = error(
+        "whole.frag",
+        "precision mediump float;\nuniform float f[2];\nfloat sum(float a[2]) { return a[0] + a[1]; }\nvoid main() { gl_FragColor = vec4(sum(f)); }\n",
+    );
+    assert_eq!(at, (4, 39));
 }

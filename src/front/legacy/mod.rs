@@ -457,6 +457,12 @@ impl Program {
         let mut wraps = BTreeMap::new();
         for (e, origin) in &entries {
             let wrap = match layout::builtin(&e.ty) {
+                Some(b) if e.array.is_some() && b.columns == 1 && b.rows <= 2 => {
+                    Some(Wrap::Padded {
+                        kind: b.kind,
+                        rows: b.rows,
+                    })
+                }
                 Some(b) if b.kind == 'b' => Some(if b.rows == 1 {
                     Wrap::Bool
                 } else {
@@ -1012,7 +1018,9 @@ fn emit_block(a: &Analysis<'_>, si: usize, p: &Program, out: &mut emit::Out<'_>)
         let (ty, array) = match p.wraps.get(&e.name) {
             Some(Wrap::Bool) => ("int".to_owned(), e.array),
             Some(Wrap::BVec(n)) => (format!("ivec{n}"), e.array),
-            Some(Wrap::Mat2Rows(c)) => ("vec2".to_owned(), Some(*c)),
+            Some(Wrap::Mat2Rows(c)) => ("vec4".to_owned(), Some(*c)),
+            Some(Wrap::Padded { kind: 'f', .. }) => ("vec4".to_owned(), e.array),
+            Some(Wrap::Padded { .. }) => ("ivec4".to_owned(), e.array),
             Some(Wrap::Index0) => (p.namer.get(&e.ty).to_owned(), Some(1)),
             None => (p.namer.get(&e.ty).to_owned(), e.array),
         };

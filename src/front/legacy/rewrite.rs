@@ -21,11 +21,17 @@ pub enum Wrap {
     Bool,
     /// `bvecN` stored as `ivecN`: read as `notEqual(x, ivecN(0))`.
     BVec(u32),
-    /// `matCx2` stored as `vec2 x[C]` (naga cannot lay out two-row matrices in std140): read
-    /// as `matCx2(x[0], ..)`.
+    /// `matCx2` stored as `vec4 x[C]` (naga cannot lay out two-row matrices in std140, and
+    /// WGSL has no `vec2` array with std140's 16-byte stride; `vec4` columns have the same
+    /// offsets): read as `matCx2(x[0].xy, ..)`.
     Mat2Rows(u32),
     /// A struct stored as a one-element array (for its std140 alignment): read as `x[0]`.
     Index0,
+    /// An array of a scalar or two-component vector (`float`, `int`, `bool`, `vec2`, `ivec2`,
+    /// `bvec2`; `kind` `f`, `i` or `b`, `rows` 1 or 2): std140 gives each element 16 bytes,
+    /// which WGSL cannot say of such an array, so it is stored as `vec4`/`ivec4 x[N]` (the
+    /// same offsets) and read as `x[i].x` / `x[i].xy` (bools compared with 0).
+    Padded { kind: char, rows: u32 },
 }
 
 /// What a combined sampler uniform became.
@@ -410,7 +416,7 @@ impl<'a> Rewriter<'a> {
                 } else {
                     format!("mat{columns}x2")
                 };
-                let cols: Vec<String> = (0..columns).map(|c| format!("{name}[{c}]")).collect();
+                let cols: Vec<String> = (0..columns).map(|c| format!("{name}[{c}].xy")).collect();
                 out.gen_after(tok, &format!("{ty}({})", cols.join(", ")));
                 Ok(i + 1)
             }
@@ -454,7 +460,49 @@ impl<'a> Rewriter<'a> {
                 }
                 Ok(after)
             }
+            Wrap::Padded { kind, rows } => {
+                let Some(close) = self.index_end(i + 1, end) else {
+                    return Err(self
+                        .err(tok, format!("the uniform array `{}` used without an index", tok.text), "index it here")
+                        .with_note("halfway stores this array with vec4 elements (std140's 16-byte stride) and rewrites indexed reads only"));
+                };
+                out.place(tok, "(");
+                match (kind, rows) {
+                    ('b', 1) => out.gen("(", span.clone()),
+                    ('b', _) => out.gen("notEqual(", span.clone()),
+                    _ => {}
+                }
+                out.gen_after(tok, &name);
+                self.rewrite(i + 1..close + 1, out)?;
+                let swizzle = if rows == 1 { ".x" } else { ".xy" };
+                match (kind, rows) {
+                    ('b', 1) => out.gen(&format!("{swizzle} != 0)"), span),
+                    ('b', _) => out.gen(&format!("{swizzle}, ivec2(0))"), span),
+                    _ => out.gen(swizzle, span),
+                }
+                Ok(close + 1)
+            }
         }
+    }
+
+    /// The index of the `]` closing the `[` at `open`, if `toks[open]` is one.
+    fn index_end(&self, open: usize, end: usize) -> Option<usize> {
+        let toks = self.toks;
+        if open >= end || !toks[open].is(Punct::LeftBracket) {
+            return None;
+        }
+        let mut depth = 0;
+        for (j, t) in toks.iter().enumerate().take(end).skip(open) {
+            if t.is(Punct::LeftBracket) {
+                depth += 1;
+            } else if t.is(Punct::RightBracket) {
+                depth -= 1;
+                if depth == 0 {
+                    return Some(j);
+                }
+            }
+        }
+        None
     }
 
     fn builtin(&mut self, i: usize, end: usize, out: &mut Out<'_>) -> Result<usize, Diagnostic> {
