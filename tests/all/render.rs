@@ -582,3 +582,71 @@ fn render_phong_mode_identical_inputs() {
         );
     }
 }
+
+/// A legacy `gl_FragCoord` shader drawn on lavapipe: GL's window origin is bottom-left, so
+/// with the lowering's flip the image is not mirrored: every covered pixel at row `r` (row 0
+/// at the top) and column `c` reads `gl_FragCoord.xy = (c + 0.5, height - r - 0.5)`.
+#[test]
+fn render_frag_coord_has_gl_origin() {
+    use halfway::{FrontOptions, Source};
+    let size = 64;
+    let vert = halfway::shaders::find("blinn_phong.vert").unwrap().source();
+    let frag = Source::new(
+        "coord.frag",
+        // The varyings are read (times 0) so that the pair's interface is complete.
+        "precision highp float;\nvarying vec3 normalInterp;\nvarying vec3 vertPos;\n\
+         void main() { gl_FragColor = vec4(gl_FragCoord.xy, 0.0 * (normalInterp.x + vertPos.x), 1.0); }\n",
+    );
+    let (v, f) = halfway::parse_pair(&vert, &frag, &FrontOptions::default())
+        .unwrap_or_else(|d| panic!("{d}"));
+    let program = CompiledProgram::new("frag_coord", v, f, ClipDepth::MinusOneToOne).unwrap();
+    let frame = vulkan::render(
+        &mut gpu(),
+        &program,
+        &scene(Program::BlinnPhong, size),
+        false,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert!(frame.messages.is_empty(), "{:#?}", frame.messages);
+    let mut covered = 0;
+    for (index, pixel) in frame.float.pixels.iter().enumerate() {
+        if pixel[0] == 0.0 {
+            continue; // background: the clear colour
+        }
+        covered += 1;
+        let (row, column) = (index as u32 / size, index as u32 % size);
+        let expected = [column as f32 + 0.5, (size - row) as f32 - 0.5];
+        assert_eq!(
+            [pixel[0], pixel[1]],
+            expected,
+            "pixel at row {row}, column {column}"
+        );
+    }
+    assert!(covered > 1000, "only {covered} covered pixels");
+}
+
+/// `gl_FragData[0]` (ESSL 1.00's other fragment output) drawn on lavapipe: the lowering's
+/// output at location 0 reaches the attachment.
+#[test]
+fn render_frag_data_reaches_the_attachment() {
+    use halfway::{FrontOptions, Source};
+    let vert = halfway::shaders::find("blinn_phong.vert").unwrap().source();
+    let frag = Source::new(
+        "data.frag",
+        "precision mediump float;\nvarying vec3 normalInterp;\nvarying vec3 vertPos;\n\
+         void main() { gl_FragData[0] = vec4(0.25, 0.5, 0.75, 1.0) + 0.0 * vec4(normalInterp + vertPos, 0.0); }\n",
+    );
+    let (v, f) = halfway::parse_pair(&vert, &frag, &FrontOptions::default())
+        .unwrap_or_else(|d| panic!("{d}"));
+    let program = CompiledProgram::new("frag_data", v, f, ClipDepth::MinusOneToOne).unwrap();
+    let frame = vulkan::render(&mut gpu(), &program, &scene(Program::BlinnPhong, 64), false)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(frame.messages.is_empty(), "{:#?}", frame.messages);
+    let written = frame
+        .float
+        .pixels
+        .iter()
+        .filter(|p| **p == [0.25, 0.5, 0.75, 1.0])
+        .count();
+    assert!(written > 1000, "only {written} pixels hold gl_FragData[0]");
+}
