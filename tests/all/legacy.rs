@@ -945,3 +945,31 @@ fn uniform_arrays_of_scalars_and_vec2_and_mat2_keep_std140_and_write_valid_wgsl(
     );
     assert_eq!(at, (4, 39));
 }
+
+#[test]
+fn bvec_constructors_any_all_and_relational_functions_are_read() {
+    // ESSL 1.00 §5.4.1 (bvec constructors from bools, numbers and vectors) and §8.6 (any,
+    // all, not, equal, notEqual, lessThan, ... on every vector type).
+    let text = "precision mediump float;\n\
+        uniform vec4 p;\n\
+        uniform ivec3 q;\n\
+        void main() {\n\
+            bvec2 a = bvec2(p.x > 0.0, p.y > 0.0);\n\
+            bvec2 b = bvec2(p.zw);\n\
+            bvec3 c = bvec3(q);\n\
+            bvec3 d = bvec3(true);\n\
+            bvec3 e = notEqual(q, ivec3(1, 2, 3));\n\
+            bvec2 f = notEqual(a, b);\n\
+            bvec4 g = lessThanEqual(p, vec4(0.5));\n\
+            bool h = any(a) || all(c) || any(not(d)) || all(e) || any(f) || all(g) || any(equal(p.xy, p.wx));\n\
+            gl_FragColor = vec4(h ? 1.0 : 0.0);\n\
+        }\n";
+    let parsed = check("bvec.frag", text);
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+    let wgsl = halfway::write(&parsed, halfway::Target::Wgsl).unwrap_or_else(|d| panic!("{d}"));
+    crate::tools::wgsl_roundtrip(wgsl.as_text().unwrap());
+}
