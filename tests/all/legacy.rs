@@ -973,3 +973,30 @@ fn bvec_constructors_any_all_and_relational_functions_are_read() {
     let wgsl = halfway::write(&parsed, halfway::Target::Wgsl).unwrap_or_else(|d| panic!("{d}"));
     crate::tools::wgsl_roundtrip(wgsl.as_text().unwrap());
 }
+
+#[test]
+fn depth_range_members_become_uniforms_the_host_sets() {
+    // ESSL 1.00 §7.5: `uniform gl_DepthRangeParameters gl_DepthRange` (near, far, diff).
+    let text = "precision mediump float;\n\
+        void main() { gl_FragColor = vec4(gl_DepthRange.near, gl_DepthRange.far, gl_DepthRange.diff, 1.0); }\n";
+    let parsed = check("depth_range.frag", text);
+    for member in ["near", "far", "diff"] {
+        let name = format!("halfway_DepthRange_{member}");
+        let (_, m) = parsed
+            .interface
+            .uniform(&name)
+            .unwrap_or_else(|| panic!("no {name}"));
+        assert_eq!(m.ty, "float");
+        assert!(m
+            .note
+            .as_deref()
+            .is_some_and(|n| n.contains(&format!("gl_DepthRange.{member}"))));
+    }
+    let wgsl = halfway::write(&parsed, halfway::Target::Wgsl).unwrap_or_else(|d| panic!("{d}"));
+    crate::tools::wgsl_roundtrip(wgsl.as_text().unwrap());
+    let (_, at) = error(
+        "whole.frag",
+        "precision mediump float;\nvoid main() { gl_FragColor = vec4(gl_DepthRange.near); float x = gl_DepthRange; }\n",
+    );
+    assert_eq!(at, (2, 66));
+}

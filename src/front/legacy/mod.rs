@@ -45,6 +45,10 @@ pub const BLOCK_NAME: &str = "halfway_Uniforms";
 /// Name of the block member the host sets to the framebuffer height (for `gl_FragCoord`).
 pub const VIEWPORT_HEIGHT: &str = "halfway_viewportHeight";
 
+/// The prefix of the uniforms `gl_DepthRange.near`, `.far` and `.diff` become (ESSL 1.00
+/// §7.5: a uniform struct GL sets from `glDepthRange`; Vulkan has none).
+pub const DEPTH_RANGE: &str = "halfway_DepthRange";
+
 /// A legacy shader rewritten as Vulkan-flavoured GLSL 450 that naga's GLSL front end reads.
 #[derive(Clone, Debug)]
 pub struct Lowered {
@@ -155,6 +159,8 @@ struct Analysis<'t> {
     frag_data: BTreeSet<u32>,
     frag_color: bool,
     frag_coord: bool,
+    /// `gl_DepthRange` is read (its members become uniforms the host sets).
+    depth_range: bool,
 }
 
 fn analyze<'t>(
@@ -183,6 +189,7 @@ fn analyze<'t>(
         frag_data: BTreeSet::new(),
         frag_color: false,
         frag_coord: false,
+        depth_range: false,
     };
     scan_outputs(&mut a)?;
     let toks = &a.pre.tokens;
@@ -218,6 +225,7 @@ fn scan_outputs(a: &mut Analysis<'_>) -> Result<(), Diagnostic> {
                 first_color.get_or_insert(t.span.clone());
             }
             Some("gl_FragCoord") => a.frag_coord = true,
+            Some("gl_DepthRange") => a.depth_range = true,
             Some("gl_FragData") if a.stage == Stage::Fragment => {
                 first_data.get_or_insert(t.span.clone());
                 let index = match (toks.get(i + 1), toks.get(i + 2), toks.get(i + 3)) {
@@ -434,6 +442,32 @@ impl Program {
                 },
                 None,
             ));
+        }
+
+        if stages.iter().any(|a| a.depth_range) {
+            for (member, what) in [
+                (
+                    "near",
+                    "glDepthRange's near value (Vulkan: the viewport's minDepth), 0 by default",
+                ),
+                (
+                    "far",
+                    "glDepthRange's far value (Vulkan: the viewport's maxDepth), 1 by default",
+                ),
+                ("diff", "far - near, 1 by default"),
+            ] {
+                entries.push((
+                    BlockEntry {
+                        name: format!("{DEPTH_RANGE}_{member}"),
+                        ty: "float".to_owned(),
+                        array: None,
+                        precision: None,
+                        default: None,
+                        note: Some(format!("gl_DepthRange.{member}, set by the host to {what}")),
+                    },
+                    None,
+                ));
+            }
         }
 
         // Varyings: by name, so that stages lowered one by one agree too.

@@ -123,7 +123,6 @@ const COMPATIBILITY: &[&str] = &[
     "gl_ModelViewProjectionMatrixInverse",
     "gl_ModelViewMatrixTranspose",
     "gl_NormalScale",
-    "gl_DepthRange",
     "gl_ClipPlane",
     "gl_Point",
     "gl_FrontMaterial",
@@ -534,6 +533,22 @@ impl<'a> Rewriter<'a> {
                 let index = toks.get(i + 2).map_or("0", |t| t.text.as_str());
                 out.token(tok, &format!("halfway_FragData{index}"));
                 return Ok((i + 4).min(end));
+            }
+            "gl_DepthRange" => {
+                let at = |k: usize| toks.get(i + k).filter(|_| i + k < end);
+                let member = match (at(1), at(2)) {
+                    (Some(dot), Some(m)) if dot.is(Punct::Dot) => m.ident(),
+                    _ => None,
+                };
+                return match member {
+                    Some(m @ ("near" | "far" | "diff")) => {
+                        out.token(tok, &format!("{}_{m}", super::DEPTH_RANGE));
+                        Ok(i + 3)
+                    }
+                    _ => Err(self
+                        .err(tok, "`gl_DepthRange` used other than as `gl_DepthRange.near`, `.far` or `.diff`", "read a member here")
+                        .with_note("halfway lowers each member to a uniform of its own")),
+                };
             }
             "gl_FragCoord" if fragment => {
                 // GL's window origin is bottom-left, Vulkan's (and naga's) top-left: flip y.
