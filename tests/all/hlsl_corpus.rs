@@ -83,6 +83,7 @@ fn check(name: &str, target: Target, output: &Output, stage: Stage, entry: &str)
         }
         (Target::Msl(_), Output::Text(text)) => tools::assert_no_placeholder_bindings(name, text),
         (Target::Hlsl(_), Output::Text(text)) => {
+            tools::assert_no_placeholder_bindings(name, text);
             let dir = tempfile::tempdir().unwrap();
             let out = dir.path().join("out.hlsl");
             std::fs::write(&out, text).unwrap();

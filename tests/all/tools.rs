@@ -97,12 +97,15 @@ pub fn wgsl_roundtrip(text: &str) {
 }
 
 /// Fails when `text` holds a placeholder binding: naga's `[[user(fakeN)]]` (MSL with
-/// `fake_missing_bindings`), or any attribute naming `fake`.
+/// `fake_missing_bindings`) or any other name with `fake`, and HLSL's placeholder register
+/// space `space255`.
 pub fn assert_no_placeholder_bindings(name: &str, text: &str) {
-    assert!(
-        !text.contains("fake"),
-        "{name} has a placeholder binding:\n{text}"
-    );
+    for placeholder in ["fake", "space255"] {
+        assert!(
+            !text.contains(placeholder),
+            "{name} has a placeholder binding (`{placeholder}`):\n{text}"
+        );
+    }
 }
 
 /// HLSL to SPIR-V with `glslangValidator -D -V` (halfway's register shifts: `s` +16, `t` +32,

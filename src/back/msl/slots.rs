@@ -29,12 +29,14 @@ pub fn slots(module: &Module) -> MslSlots {
         .filter_map(|(_, var)| {
             let binding = var.binding.as_ref()?;
             let table = table(module, var.space, var.ty)?;
-            Some((
-                binding.group,
-                binding.binding,
-                var.name.clone().unwrap_or_default(),
-                table,
-            ))
+            // An anonymous block (`uniform halfway_Uniforms { ... };`) goes by its type's name.
+            let name = var
+                .name
+                .clone()
+                .filter(|n| !n.is_empty())
+                .or_else(|| module.types[var.ty].name.clone())
+                .unwrap_or_default();
+            Some((binding.group, binding.binding, name, table))
         })
         .collect();
     resources.sort_by_key(|&(set, binding, ..)| (set, binding));
