@@ -5,7 +5,7 @@
 use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::front::{self, legacy};
 use crate::interface::InterfaceMap;
-use crate::source::{Language, Source, Stage};
+use crate::source::{InputLanguage, Language, Source, Stage};
 use crate::{back, guard, reflect, valid};
 
 pub use crate::back::{Output, Target};
@@ -33,6 +33,9 @@ pub struct FrontOptions {
     /// Also check GLSL sources with glslang, the reference front end, in their own dialect
     /// (feature `glslang`). Off by default: glslang costs tens of milliseconds a process.
     pub reference_check: bool,
+    /// The input language, where the file name does not tell it (`--lang`); `None`: from the
+    /// extension (and for GLSL from `#version`), or sniffed for a nameless input.
+    pub language: Option<InputLanguage>,
     /// Where glslang runs (feature `glslang`).
     #[cfg(feature = "glslang")]
     pub glslang_isolation: front::glslang::Isolation,
@@ -88,14 +91,20 @@ fn guarded<T: Send>(
 }
 
 fn parse_unguarded(source: &Source, options: &FrontOptions) -> Result<Parsed, Diagnostics> {
-    let language = source.language()?;
+    let language = source.language_as(options.language)?;
     match language {
         Language::LegacyGlsl => {
             let text = source.text()?;
             let stage = stage_of(source, options)?;
             reference_check(source, stage, options)?;
             let lowered = legacy::lower(&source.name, text, stage, &options.defines)?;
-            from_lowered(source, lowered, options)
+            from_lowered(source, lowered, options).or_else(|first| {
+                // Scalar `dot`, `matrixCompMult`, ...: naga lacks them; lower with stand-ins
+                // (only now, so that other shaders keep their plain built-in calls).
+                legacy::lower_with_stand_ins(&source.name, text, stage, &options.defines)
+                    .and_then(|again| from_lowered(source, again, options))
+                    .map_err(|_| first)
+            })
         }
         Language::Glsl => {
             let text = source.text()?;
@@ -136,8 +145,8 @@ fn parse_pair_unguarded(
     frag: &Source,
     options: &FrontOptions,
 ) -> Result<(Parsed, Parsed), Diagnostics> {
-    let legacy_pair =
-        vert.language()? == Language::LegacyGlsl && frag.language()? == Language::LegacyGlsl;
+    let legacy_pair = vert.language_as(options.language)? == Language::LegacyGlsl
+        && frag.language_as(options.language)? == Language::LegacyGlsl;
     if !legacy_pair {
         let vert_options = FrontOptions {
             stage: Some(Stage::Vertex),
@@ -151,15 +160,22 @@ fn parse_pair_unguarded(
     }
     reference_check(vert, Stage::Vertex, options)?;
     reference_check(frag, Stage::Fragment, options)?;
-    let (lowered_vert, lowered_frag) = legacy::lower_pair(
-        (&vert.name, vert.text()?),
-        (&frag.name, frag.text()?),
-        &options.defines,
-    )?;
-    Ok((
-        from_lowered(vert, lowered_vert, options)?,
-        from_lowered(frag, lowered_frag, options)?,
-    ))
+    let pair = (
+        (vert.name.as_str(), vert.text()?),
+        (frag.name.as_str(), frag.text()?),
+    );
+    let read = |(v, f): (legacy::Lowered, legacy::Lowered)| {
+        Ok((
+            from_lowered(vert, v, options)?,
+            from_lowered(frag, f, options)?,
+        ))
+    };
+    read(legacy::lower_pair(pair.0, pair.1, &options.defines)?).or_else(|first: Diagnostics| {
+        // As in `parse`: stand-ins for built-ins naga lacks, only when naga refused.
+        legacy::lower_pair_with_stand_ins(pair.0, pair.1, &options.defines)
+            .and_then(read)
+            .map_err(|_| first)
+    })
 }
 
 fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {
@@ -180,7 +196,15 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
         Target::SpirV => Output::SpirV(back::spv::write(file, module, info, chosen()?)?),
         Target::Wgsl => Output::Text(back::wgsl::write(file, module, info)?),
         Target::Msl(version) => {
-            Output::Text(back::msl::write(file, module, info, version, chosen()?)?)
+            let slots = &parsed.interface.msl;
+            Output::Text(back::msl::write(
+                file,
+                module,
+                info,
+                version,
+                chosen()?,
+                slots,
+            )?)
         }
         Target::Glsl(version) => {
             Output::Text(back::glsl::write(file, module, info, version, single()?)?)
@@ -261,10 +285,11 @@ fn finish(
         })?,
         None => valid::validate(&source.name, &module, &front::same_span)?,
     };
-    let (interface, lowered) = match lowered {
+    let (mut interface, lowered) = match lowered {
         Some(l) => (l.interface, Some(l.glsl)),
         None => (reflect::interface(&module), None),
     };
+    interface.msl = back::msl::slots::slots(&module);
     let entry = match &options.entry {
         Some(entry) => Some(entry.clone()),
         None => module

@@ -5,6 +5,18 @@
 //! is the right way up in plain GL; depth stays in naga's [0, 1] range, which GL draws
 //! correctly (it only leaves GL's [-1, 0) depth range unused; `glClipControl` with
 //! `GL_ZERO_TO_ONE` recovers it where available).
+//!
+//! naga names each uniform and storage block after its type, a counter and the stage
+//! (`halfway_Uniforms_block_0Vertex`), so the two stages of one program declare two different
+//! blocks, and GL links them as two. halfway renames each block after its set and binding
+//! (`halfway_Uniforms_block_0_0`): the stages of a pair that share a buffer declare the same
+//! block, as the interface map says, and a GL host binds it once by name.
+//!
+//! Where the dialect has `layout(binding = N)` (GLSL 4.20+, ES 3.10), each resource of set 0
+//! gets its interface-map binding as its GL binding (uniform-buffer binding point, texture
+//! unit): the two stages of a program then agree, as a linked GL program needs, and GL keeps
+//! buffer binding points and texture units apart, so Vulkan's one number space maps onto both.
+//! Other sets have no GL equivalent and stay unbound, to be bound by name.
 
 use naga::back::glsl;
 
@@ -25,9 +37,12 @@ pub fn write(
         GlslVersion::Desktop330 => glsl::Version::Desktop(330),
         GlslVersion::Desktop450 => glsl::Version::Desktop(450),
     };
+    refuse_sampler_arrays(file, module)?;
+    let binding_map = gl_bindings(module);
     let options = glsl::Options {
         version,
         writer_flags: glsl::WriterFlags::empty(),
+        binding_map,
         ..glsl::Options::default()
     };
     let pipeline = glsl::PipelineOptions {
@@ -36,7 +51,7 @@ pub fn write(
         multiview: None,
     };
     let mut text = String::new();
-    glsl::Writer::new(
+    let reflection = glsl::Writer::new(
         &mut text,
         module,
         info,
@@ -46,5 +61,51 @@ pub fn write(
     )
     .and_then(|mut w| w.write())
     .map_err(|e| Diagnostic::error(file, format!("GLSL back end: {}", full_message(&e))))?;
+    for (&handle, name) in &reflection.uniforms {
+        let var = &module.global_variables[handle];
+        if !matches!(
+            var.space,
+            naga::AddressSpace::Uniform | naga::AddressSpace::Storage { .. }
+        ) {
+            continue;
+        }
+        let (Some(binding), Some((prefix, _))) =
+            (var.binding.as_ref(), name.rsplit_once("_block_"))
+        else {
+            continue;
+        };
+        // The declaration `uniform NAME { ...` is the block name's only use.
+        let shared = format!("{prefix}_block_{}_{} ", binding.group, binding.binding);
+        text = text.replacen(&format!("{name} "), &shared, 1);
+    }
     Ok(text)
+}
+
+/// GL binding numbers by the rule in the module docs.
+fn gl_bindings(module: &naga::Module) -> glsl::BindingMap {
+    module
+        .global_variables
+        .iter()
+        .filter_map(|(_, var)| {
+            let binding = var.binding?;
+            let unit = u8::try_from(binding.binding).ok()?;
+            (binding.group == 0).then_some((binding, unit))
+        })
+        .collect()
+}
+
+/// naga's GLSL writer panics on an array of textures or samplers (GLSL combines them into one
+/// `sampler2D` per pair, which an array of each does not give); refused by name instead.
+fn refuse_sampler_arrays(file: &str, module: &naga::Module) -> Result<(), Diagnostic> {
+    for (_, var) in module.global_variables.iter() {
+        if let naga::TypeInner::BindingArray { .. } = module.types[var.ty].inner {
+            let name = var.name.as_deref().unwrap_or("(unnamed)");
+            return Err(Diagnostic::error(
+                file,
+                format!("GLSL back end: the array of resources `{name}` cannot be written as GLSL"),
+            )
+            .with_note("naga's GLSL writer does not combine arrays of textures and samplers"));
+        }
+    }
+    Ok(())
 }

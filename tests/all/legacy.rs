@@ -441,8 +441,10 @@ fn bool_uniforms_are_stored_as_int() {
     assert!(out.contains("int enabled;"), "{out}");
     assert!(out.contains("(enabled != 0)"), "{out}");
     assert!(out.contains("notEqual(flags, ivec2(0))"), "{out}");
-    assert!(out.contains("(many[1] != 0)"), "{out}");
-    assert!(out.contains("mat2(rot[0], rot[1])"), "{out}");
+    // A bool array is stored with ivec4 elements (std140's stride), a mat2 as vec4 columns.
+    assert!(out.contains("ivec4 many[2];"), "{out}");
+    assert!(out.contains("(many[1].x != 0)"), "{out}");
+    assert!(out.contains("mat2(rot[0].xy, rot[1].xy)"), "{out}");
     let i = &parsed.interface;
     assert_eq!(i.uniform("enabled").unwrap().1.ty, "bool");
     assert_eq!(i.uniform("rot").unwrap().1.size, 32);
@@ -806,4 +808,195 @@ fn pair_shares_one_block_even_with_a_struct_only_one_stage_defines() {
     .unwrap_err();
     assert_eq!(e.0[0].file, "p.frag");
     assert_eq!(e.0[0].line_col(bad), Some((2, 15)), "{e}");
+}
+
+#[test]
+fn const_parameter_qualifiers_of_essl_100_are_read() {
+    // ESSL 1.00 §6.1.1: a parameter may be `const` (with `in` or none), in prototypes and
+    // definitions alike.
+    let text = "precision mediump float;\n\
+        uniform ivec4 u;\n\
+        bool inside(const in ivec4 p, const int limit);\n\
+        float twice(const float x) { return x * 2.0; }\n\
+        bool inside(const in ivec4 p, const int limit) { return p.x < limit && p.y < limit; }\n\
+        void main() {\n\
+            const float k = 0.25;\n\
+            gl_FragColor = vec4(inside(u, 4) ? twice(k) : 0.0);\n\
+        }\n";
+    let parsed = check("const_params.frag", text);
+    let lowered = glsl(&parsed);
+    assert!(!lowered.contains("const in"), "{lowered}");
+    // The local constant keeps its qualifier: only parameters lose theirs.
+    assert!(lowered.contains("const float k"), "{lowered}");
+    let spirv = halfway::write(&parsed, halfway::Target::SpirV).unwrap();
+    let halfway::Output::SpirV(words) = spirv else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+}
+
+#[test]
+fn builtin_constants_take_the_values_of_their_specification() {
+    // ESSL 1.00 §7.4 and GLSL 1.20 §7.4 give each built-in constant's (minimum) value; the
+    // shader sizes arrays with them and draws with their sums.
+    let es = "precision mediump float;\n\
+        uniform vec4 v[gl_MaxVaryingVectors];\n\
+        void main() {\n\
+            float n = float(gl_MaxVertexAttribs + gl_MaxVertexUniformVectors + gl_MaxVaryingVectors\n\
+                + gl_MaxVertexTextureImageUnits + gl_MaxCombinedTextureImageUnits + gl_MaxTextureImageUnits\n\
+                + gl_MaxFragmentUniformVectors + gl_MaxDrawBuffers);\n\
+            gl_FragColor = v[0] * n;\n\
+        }\n";
+    let parsed = check("limits_es.frag", es);
+    let lowered = glsl(&parsed);
+    assert!(lowered.contains("float(8 + 128 + 8\n"), "{lowered}");
+    assert!(lowered.contains("0 + 8 + 8\n"), "{lowered}");
+    assert!(lowered.contains("16 + 1)"), "{lowered}");
+    let (_, member) = parsed.interface.uniform("v").expect("the array uniform");
+    assert_eq!(member.array_len, Some(8));
+    let desktop = "#version 120\nvoid main() { gl_FragColor = vec4(float(gl_MaxVertexAttribs + gl_MaxLights + gl_MaxTextureCoords)); }\n";
+    let lowered = glsl(&check("limits_120.frag", desktop)).to_owned();
+    assert!(lowered.contains("float(16 + 8 + 2)"), "{lowered}");
+    // A constant of the other dialect is an error, located at it.
+    let (_, at) = error(
+        "other.frag",
+        "#version 120\nvoid main() { gl_FragColor = vec4(float(gl_MaxVaryingVectors)); }\n",
+    );
+    assert_eq!(at, (2, 41));
+}
+
+#[test]
+fn scalar_gentype_builtins_and_matrix_comp_mult_are_read() {
+    // ESSL 1.00 §8.4, §8.5: `dot`, `normalize`, `reflect`, `refract` and `faceforward` take
+    // any genType, `float` included; `matrixCompMult` every square matrix.
+    let text = "precision mediump float;\n\
+        uniform float a;\n\
+        uniform vec3 n;\n\
+        uniform mat2 m2;\n\
+        uniform mat3 m3;\n\
+        void main() {\n\
+            float s = dot(a, a) + normalize(a) + reflect(a, 1.0) + refract(a, 1.0, 0.5) + faceforward(a, a, 1.0);\n\
+            vec3 v = normalize(n) * dot(n, n) + reflect(n, n) + refract(n, n, 0.5) + faceforward(n, n, n);\n\
+            mat2 p = matrixCompMult(m2, m2);\n\
+            mat3 q = matrixCompMult(m3, m3);\n\
+            gl_FragColor = vec4(v * s, p[0][0] + q[2][2]);\n\
+        }\n";
+    let parsed = check("gentype.frag", text);
+    let lowered = glsl(&parsed);
+    assert!(
+        lowered.contains("float halfway_dot(float x, float y)"),
+        "{lowered}"
+    );
+    assert!(
+        lowered.contains("mat3 halfway_matrixCompMult(mat3 x, mat3 y) { return mat3(x[0] * y[0], x[1] * y[1], x[2] * y[2]); }"),
+        "{lowered}"
+    );
+    let spirv = halfway::write(&parsed, halfway::Target::SpirV).unwrap();
+    let halfway::Output::SpirV(words) = spirv else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+    // A shader naga reads as lowered keeps its plain built-in calls.
+    let plain = check("plain.frag", "precision mediump float;\nuniform vec3 n;\nvoid main() { gl_FragColor = vec4(dot(n, n)); }\n");
+    assert!(!glsl(&plain).contains("halfway_dot"), "{}", glsl(&plain));
+}
+
+#[test]
+fn uniform_arrays_of_scalars_and_vec2_and_mat2_keep_std140_and_write_valid_wgsl() {
+    // std140 gives each element of a float/vec2/int/bool array, and each column of a mat2,
+    // 16 bytes; the lowering stores them as vec4/ivec4 elements (the same offsets) and reads
+    // the components back, so that WGSL (which cannot give such an array that stride) says it.
+    let text = "precision mediump float;\n\
+        uniform float f[2];\n\
+        uniform vec2 v[3];\n\
+        uniform ivec2 iv[2];\n\
+        uniform bool flags[2];\n\
+        uniform bvec2 bv[2];\n\
+        uniform mat2 m;\n\
+        uniform int k;\n\
+        void main() {\n\
+            vec2 w = v[k + 1] + m[1] + vec2(iv[1]);\n\
+            float s = f[1] + v[0].y + float(flags[k]) + (any(bv[1]) ? 1.0 : 0.0);\n\
+            gl_FragColor = vec4(w, s, 1.0);\n\
+        }\n";
+    let parsed = check("padded.frag", text);
+    let lowered = glsl(&parsed);
+    assert!(lowered.contains("vec4 f[2]"), "{lowered}");
+    assert!(lowered.contains("ivec4 iv[2]"), "{lowered}");
+    for (name, offset, stride) in [("f", 0, 16), ("v", 32, 16), ("iv", 80, 16)] {
+        let (_, member) = parsed.interface.uniform(name).unwrap();
+        assert_eq!(
+            (member.offset, member.array_stride),
+            (offset, Some(stride)),
+            "{name}"
+        );
+    }
+    let wgsl = halfway::write(&parsed, halfway::Target::Wgsl).unwrap_or_else(|d| panic!("{d}"));
+    crate::tools::wgsl_roundtrip(wgsl.as_text().unwrap());
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+    // An array used whole cannot be rewritten: a located error.
+    let (_, at) = error(
+        "whole.frag",
+        "precision mediump float;\nuniform float f[2];\nfloat sum(float a[2]) { return a[0] + a[1]; }\nvoid main() { gl_FragColor = vec4(sum(f)); }\n",
+    );
+    assert_eq!(at, (4, 39));
+}
+
+#[test]
+fn bvec_constructors_any_all_and_relational_functions_are_read() {
+    // ESSL 1.00 §5.4.1 (bvec constructors from bools, numbers and vectors) and §8.6 (any,
+    // all, not, equal, notEqual, lessThan, ... on every vector type).
+    let text = "precision mediump float;\n\
+        uniform vec4 p;\n\
+        uniform ivec3 q;\n\
+        void main() {\n\
+            bvec2 a = bvec2(p.x > 0.0, p.y > 0.0);\n\
+            bvec2 b = bvec2(p.zw);\n\
+            bvec3 c = bvec3(q);\n\
+            bvec3 d = bvec3(true);\n\
+            bvec3 e = notEqual(q, ivec3(1, 2, 3));\n\
+            bvec2 f = notEqual(a, b);\n\
+            bvec4 g = lessThanEqual(p, vec4(0.5));\n\
+            bool h = any(a) || all(c) || any(not(d)) || all(e) || any(f) || all(g) || any(equal(p.xy, p.wx));\n\
+            gl_FragColor = vec4(h ? 1.0 : 0.0);\n\
+        }\n";
+    let parsed = check("bvec.frag", text);
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+    let wgsl = halfway::write(&parsed, halfway::Target::Wgsl).unwrap_or_else(|d| panic!("{d}"));
+    crate::tools::wgsl_roundtrip(wgsl.as_text().unwrap());
+}
+
+#[test]
+fn depth_range_members_become_uniforms_the_host_sets() {
+    // ESSL 1.00 §7.5: `uniform gl_DepthRangeParameters gl_DepthRange` (near, far, diff).
+    let text = "precision mediump float;\n\
+        void main() { gl_FragColor = vec4(gl_DepthRange.near, gl_DepthRange.far, gl_DepthRange.diff, 1.0); }\n";
+    let parsed = check("depth_range.frag", text);
+    for member in ["near", "far", "diff"] {
+        let name = format!("halfway_DepthRange_{member}");
+        let (_, m) = parsed
+            .interface
+            .uniform(&name)
+            .unwrap_or_else(|| panic!("no {name}"));
+        assert_eq!(m.ty, "float");
+        assert!(m
+            .note
+            .as_deref()
+            .is_some_and(|n| n.contains(&format!("gl_DepthRange.{member}"))));
+    }
+    let wgsl = halfway::write(&parsed, halfway::Target::Wgsl).unwrap_or_else(|d| panic!("{d}"));
+    crate::tools::wgsl_roundtrip(wgsl.as_text().unwrap());
+    let (_, at) = error(
+        "whole.frag",
+        "precision mediump float;\nvoid main() { gl_FragColor = vec4(gl_DepthRange.near); float x = gl_DepthRange; }\n",
+    );
+    assert_eq!(at, (2, 66));
 }

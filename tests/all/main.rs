@@ -9,6 +9,8 @@ mod cli;
 mod gl;
 #[cfg(feature = "glslang")]
 mod glslang;
+#[cfg(feature = "glslang")]
+mod hlsl_corpus;
 mod legacy;
 #[cfg(feature = "render")]
 mod reference;

@@ -41,6 +41,7 @@ pub fn run(args: Args) -> i32 {
         entry: None,
         define,
         via: args.via,
+        lang: None,
     };
     let stages = match emit::canonical_stages(&front.options(false)) {
         Ok(stages) => stages,

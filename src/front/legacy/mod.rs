@@ -14,6 +14,7 @@
 //! locations, the uniform block, sampler bindings, renames); [`lower`] builds it from one
 //! stage, [`lower_pair`] from both.
 
+mod builtins;
 mod decl;
 mod emit;
 mod layout;
@@ -43,6 +44,10 @@ use tokens::{Dialect, Kind, Preprocessed, Tok};
 pub const BLOCK_NAME: &str = "halfway_Uniforms";
 /// Name of the block member the host sets to the framebuffer height (for `gl_FragCoord`).
 pub const VIEWPORT_HEIGHT: &str = "halfway_viewportHeight";
+
+/// The prefix of the uniforms `gl_DepthRange.near`, `.far` and `.diff` become (ESSL 1.00
+/// §7.5: a uniform struct GL sets from `glDepthRange`; Vulkan has none).
+pub const DEPTH_RANGE: &str = "halfway_DepthRange";
 
 /// A legacy shader rewritten as Vulkan-flavoured GLSL 450 that naga's GLSL front end reads.
 #[derive(Clone, Debug)]
@@ -74,9 +79,31 @@ pub fn lower(
     stage: Stage,
     defines: &[(String, String)],
 ) -> Result<Lowered, Diagnostics> {
+    lower_one(file, text, stage, defines, false)
+}
+
+/// [`lower`], with calls of the built-ins naga lacks on some argument types (scalar `dot`,
+/// `matrixCompMult`, ...) written as calls of stand-ins (see `builtins.rs`): for when naga
+/// rejects what [`lower`] wrote.
+pub fn lower_with_stand_ins(
+    file: &str,
+    text: &str,
+    stage: Stage,
+    defines: &[(String, String)],
+) -> Result<Lowered, Diagnostics> {
+    lower_one(file, text, stage, defines, true)
+}
+
+fn lower_one(
+    file: &str,
+    text: &str,
+    stage: Stage,
+    defines: &[(String, String)],
+    stand_ins: bool,
+) -> Result<Lowered, Diagnostics> {
     let analysis = analyze(file, text, stage, defines)?;
     let program = Program::build(&[&analysis])?;
-    emit_stage(&analysis, 0, &program)
+    emit_stage(&analysis, 0, &program, stand_ins)
 }
 
 /// Lowers a vertex and a fragment shader together, so that they link: varyings get matching
@@ -85,6 +112,24 @@ pub fn lower_pair(
     vert: (&str, &str),
     frag: (&str, &str),
     defines: &[(String, String)],
+) -> Result<(Lowered, Lowered), Diagnostics> {
+    lower_two(vert, frag, defines, false)
+}
+
+/// [`lower_pair`] with stand-ins, as [`lower_with_stand_ins`].
+pub fn lower_pair_with_stand_ins(
+    vert: (&str, &str),
+    frag: (&str, &str),
+    defines: &[(String, String)],
+) -> Result<(Lowered, Lowered), Diagnostics> {
+    lower_two(vert, frag, defines, true)
+}
+
+fn lower_two(
+    vert: (&str, &str),
+    frag: (&str, &str),
+    defines: &[(String, String)],
+    stand_ins: bool,
 ) -> Result<(Lowered, Lowered), Diagnostics> {
     let v = analyze(vert.0, vert.1, Stage::Vertex, defines);
     let f = analyze(frag.0, frag.1, Stage::Fragment, defines);
@@ -97,7 +142,10 @@ pub fn lower_pair(
         (Err(e), _) | (_, Err(e)) => return Err(e),
     };
     let program = Program::build(&[&v, &f])?;
-    Ok((emit_stage(&v, 0, &program)?, emit_stage(&f, 1, &program)?))
+    Ok((
+        emit_stage(&v, 0, &program, stand_ins)?,
+        emit_stage(&f, 1, &program, stand_ins)?,
+    ))
 }
 
 /// One preprocessed, recognized stage.
@@ -111,6 +159,8 @@ struct Analysis<'t> {
     frag_data: BTreeSet<u32>,
     frag_color: bool,
     frag_coord: bool,
+    /// `gl_DepthRange` is read (its members become uniforms the host sets).
+    depth_range: bool,
 }
 
 fn analyze<'t>(
@@ -129,7 +179,7 @@ fn analyze<'t>(
     let pre = guard::isolate(file, "the GLSL preprocessor (pp-rs)", move || {
         tokens::preprocess(file, text, &defines)
     })??;
-    let globals = decl::globals(file, &pre.tokens)?;
+    let globals = decl::globals(file, &pre.tokens, pre.dialect)?;
     let mut a = Analysis {
         file,
         text,
@@ -139,6 +189,7 @@ fn analyze<'t>(
         frag_data: BTreeSet::new(),
         frag_color: false,
         frag_coord: false,
+        depth_range: false,
     };
     scan_outputs(&mut a)?;
     let toks = &a.pre.tokens;
@@ -174,6 +225,7 @@ fn scan_outputs(a: &mut Analysis<'_>) -> Result<(), Diagnostic> {
                 first_color.get_or_insert(t.span.clone());
             }
             Some("gl_FragCoord") => a.frag_coord = true,
+            Some("gl_DepthRange") => a.depth_range = true,
             Some("gl_FragData") if a.stage == Stage::Fragment => {
                 first_data.get_or_insert(t.span.clone());
                 let index = match (toks.get(i + 1), toks.get(i + 2), toks.get(i + 3)) {
@@ -392,6 +444,32 @@ impl Program {
             ));
         }
 
+        if stages.iter().any(|a| a.depth_range) {
+            for (member, what) in [
+                (
+                    "near",
+                    "glDepthRange's near value (Vulkan: the viewport's minDepth), 0 by default",
+                ),
+                (
+                    "far",
+                    "glDepthRange's far value (Vulkan: the viewport's maxDepth), 1 by default",
+                ),
+                ("diff", "far - near, 1 by default"),
+            ] {
+                entries.push((
+                    BlockEntry {
+                        name: format!("{DEPTH_RANGE}_{member}"),
+                        ty: "float".to_owned(),
+                        array: None,
+                        precision: None,
+                        default: None,
+                        note: Some(format!("gl_DepthRange.{member}, set by the host to {what}")),
+                    },
+                    None,
+                ));
+            }
+        }
+
         // Varyings: by name, so that stages lowered one by one agree too.
         let mut slots = BTreeMap::new();
         let mut next = 0;
@@ -413,6 +491,12 @@ impl Program {
         let mut wraps = BTreeMap::new();
         for (e, origin) in &entries {
             let wrap = match layout::builtin(&e.ty) {
+                Some(b) if e.array.is_some() && b.columns == 1 && b.rows <= 2 => {
+                    Some(Wrap::Padded {
+                        kind: b.kind,
+                        rows: b.rows,
+                    })
+                }
                 Some(b) if b.kind == 'b' => Some(if b.rows == 1 {
                     Wrap::Bool
                 } else {
@@ -756,7 +840,12 @@ fn dialect_name(d: Dialect) -> &'static str {
 }
 
 /// Writes one stage of the program.
-fn emit_stage(a: &Analysis<'_>, si: usize, p: &Program) -> Result<Lowered, Diagnostics> {
+fn emit_stage(
+    a: &Analysis<'_>,
+    si: usize,
+    p: &Program,
+    stand_ins: bool,
+) -> Result<Lowered, Diagnostics> {
     let toks = &a.pre.tokens;
     let mut out = emit::Out::new(a.text, &a.pre.lines);
     let mut interface = InterfaceMap {
@@ -791,6 +880,14 @@ fn emit_stage(a: &Analysis<'_>, si: usize, p: &Program) -> Result<Lowered, Diagn
                 location: *n,
                 ty: "vec4".into(),
             });
+        }
+    }
+
+    // Stand-ins for built-ins naga lacks on some argument types, before any user function.
+    if stand_ins {
+        let declarations = builtins::declarations(toks);
+        if !declarations.is_empty() {
+            out.gen(&declarations, None);
         }
     }
 
@@ -836,6 +933,7 @@ fn emit_stage(a: &Analysis<'_>, si: usize, p: &Program) -> Result<Lowered, Diagn
         _ => false,
     });
     rw.wrap_main = a.stage == Stage::Vertex || split_io;
+    rw.stand_ins = stand_ins;
     let mut copies = Copies::default();
     let mut attribute_location = 0;
     for (index, item) in items.iter().enumerate() {
@@ -954,7 +1052,9 @@ fn emit_block(a: &Analysis<'_>, si: usize, p: &Program, out: &mut emit::Out<'_>)
         let (ty, array) = match p.wraps.get(&e.name) {
             Some(Wrap::Bool) => ("int".to_owned(), e.array),
             Some(Wrap::BVec(n)) => (format!("ivec{n}"), e.array),
-            Some(Wrap::Mat2Rows(c)) => ("vec2".to_owned(), Some(*c)),
+            Some(Wrap::Mat2Rows(c)) => ("vec4".to_owned(), Some(*c)),
+            Some(Wrap::Padded { kind: 'f', .. }) => ("vec4".to_owned(), e.array),
+            Some(Wrap::Padded { .. }) => ("ivec4".to_owned(), e.array),
             Some(Wrap::Index0) => (p.namer.get(&e.ty).to_owned(), Some(1)),
             None => (p.namer.get(&e.ty).to_owned(), e.array),
         };

@@ -21,11 +21,17 @@ pub enum Wrap {
     Bool,
     /// `bvecN` stored as `ivecN`: read as `notEqual(x, ivecN(0))`.
     BVec(u32),
-    /// `matCx2` stored as `vec2 x[C]` (naga cannot lay out two-row matrices in std140): read
-    /// as `matCx2(x[0], ..)`.
+    /// `matCx2` stored as `vec4 x[C]` (naga cannot lay out two-row matrices in std140, and
+    /// WGSL has no `vec2` array with std140's 16-byte stride; `vec4` columns have the same
+    /// offsets): read as `matCx2(x[0].xy, ..)`.
     Mat2Rows(u32),
     /// A struct stored as a one-element array (for its std140 alignment): read as `x[0]`.
     Index0,
+    /// An array of a scalar or two-component vector (`float`, `int`, `bool`, `vec2`, `ivec2`,
+    /// `bvec2`; `kind` `f`, `i` or `b`, `rows` 1 or 2): std140 gives each element 16 bytes,
+    /// which WGSL cannot say of such an array, so it is stored as `vec4`/`ivec4 x[N]` (the
+    /// same offsets) and read as `x[i].x` / `x[i].xy` (bools compared with 0).
+    Padded { kind: char, rows: u32 },
 }
 
 /// What a combined sampler uniform became.
@@ -52,6 +58,8 @@ pub struct Rewriter<'a> {
     params: BTreeSet<String>,
     /// Whether the user's `main` becomes `halfway_main`, called by a generated `main`.
     pub wrap_main: bool,
+    /// Calls of built-ins naga lacks on some argument types go to stand-ins (`builtins.rs`).
+    pub stand_ins: bool,
 }
 
 /// Legacy lookup → (GLSL 450 function, sampler dimension it takes).
@@ -115,7 +123,6 @@ const COMPATIBILITY: &[&str] = &[
     "gl_ModelViewProjectionMatrixInverse",
     "gl_ModelViewMatrixTranspose",
     "gl_NormalScale",
-    "gl_DepthRange",
     "gl_ClipPlane",
     "gl_Point",
     "gl_FrontMaterial",
@@ -144,18 +151,14 @@ const COMPATIBILITY: &[&str] = &[
     "gl_FogFragCoord",
     "gl_ClipVertex",
     "gl_SecondaryColor",
+    // Built-in constants of the other dialect (the own dialect's are `builtin_constant`'s).
     "gl_MaxLights",
     "gl_MaxClipPlanes",
     "gl_MaxTextureUnits",
     "gl_MaxTextureCoords",
-    "gl_MaxVertexAttribs",
     "gl_MaxVertexUniformComponents",
     "gl_MaxVaryingFloats",
-    "gl_MaxVertexTextureImageUnits",
-    "gl_MaxCombinedTextureImageUnits",
-    "gl_MaxTextureImageUnits",
     "gl_MaxFragmentUniformComponents",
-    "gl_MaxDrawBuffers",
     "gl_MaxVertexUniformVectors",
     "gl_MaxVaryingVectors",
     "gl_MaxFragmentUniformVectors",
@@ -188,6 +191,7 @@ impl<'a> Rewriter<'a> {
             scopes: Vec::new(),
             params: BTreeSet::new(),
             wrap_main: stage == Stage::Vertex,
+            stand_ins: false,
         }
     }
 
@@ -264,6 +268,16 @@ impl<'a> Rewriter<'a> {
         }
         match word {
             "lowp" | "mediump" | "highp" => return Ok(i + 1),
+            // `const` on a parameter (`f(const in ivec4 p)`, ESSL 1.00 §6.1.1): a promise not
+            // to write the parameter, which naga's GLSL front end does not parse. Dropped; the
+            // GLSL 1.x front end (glslang's reference check) enforces it.
+            "const"
+                if self.scopes.is_empty()
+                    && i > 0
+                    && (toks[i - 1].is(Punct::LeftParen) || toks[i - 1].is(Punct::Comma)) =>
+            {
+                return Ok(i + 1)
+            }
             "precision" => {
                 // A precision statement inside a function: drop it with its `;`.
                 let mut j = i;
@@ -325,6 +339,12 @@ impl<'a> Rewriter<'a> {
         }
         if let Some(&wrap) = self.wraps.get(word).filter(|_| !self.shadowed(word)) {
             return self.wrapped(i, end, wrap, out);
+        }
+        if let Some(stand_in) = super::builtins::replacement(word)
+            .filter(|_| self.stand_ins && next(1).is_some_and(|t| t.is(Punct::LeftParen)))
+        {
+            out.token(tok, &stand_in);
+            return Ok(i + 1);
         }
         out.token(tok, &self.name(word));
         Ok(i + 1)
@@ -395,7 +415,7 @@ impl<'a> Rewriter<'a> {
                 } else {
                     format!("mat{columns}x2")
                 };
-                let cols: Vec<String> = (0..columns).map(|c| format!("{name}[{c}]")).collect();
+                let cols: Vec<String> = (0..columns).map(|c| format!("{name}[{c}].xy")).collect();
                 out.gen_after(tok, &format!("{ty}({})", cols.join(", ")));
                 Ok(i + 1)
             }
@@ -439,7 +459,49 @@ impl<'a> Rewriter<'a> {
                 }
                 Ok(after)
             }
+            Wrap::Padded { kind, rows } => {
+                let Some(close) = self.index_end(i + 1, end) else {
+                    return Err(self
+                        .err(tok, format!("the uniform array `{}` used without an index", tok.text), "index it here")
+                        .with_note("halfway stores this array with vec4 elements (std140's 16-byte stride) and rewrites indexed reads only"));
+                };
+                out.place(tok, "(");
+                match (kind, rows) {
+                    ('b', 1) => out.gen("(", span.clone()),
+                    ('b', _) => out.gen("notEqual(", span.clone()),
+                    _ => {}
+                }
+                out.gen_after(tok, &name);
+                self.rewrite(i + 1..close + 1, out)?;
+                let swizzle = if rows == 1 { ".x" } else { ".xy" };
+                match (kind, rows) {
+                    ('b', 1) => out.gen(&format!("{swizzle} != 0)"), span),
+                    ('b', _) => out.gen(&format!("{swizzle}, ivec2(0))"), span),
+                    _ => out.gen(swizzle, span),
+                }
+                Ok(close + 1)
+            }
         }
+    }
+
+    /// The index of the `]` closing the `[` at `open`, if `toks[open]` is one.
+    fn index_end(&self, open: usize, end: usize) -> Option<usize> {
+        let toks = self.toks;
+        if open >= end || !toks[open].is(Punct::LeftBracket) {
+            return None;
+        }
+        let mut depth = 0;
+        for (j, t) in toks.iter().enumerate().take(end).skip(open) {
+            if t.is(Punct::LeftBracket) {
+                depth += 1;
+            } else if t.is(Punct::RightBracket) {
+                depth -= 1;
+                if depth == 0 {
+                    return Some(j);
+                }
+            }
+        }
+        None
     }
 
     fn builtin(&mut self, i: usize, end: usize, out: &mut Out<'_>) -> Result<usize, Diagnostic> {
@@ -456,6 +518,10 @@ impl<'a> Rewriter<'a> {
             .with_span(tok.span.clone())
             .with_label("wrong stage")
         };
+        if let Some(value) = builtin_constant(self.dialect, word) {
+            out.token(tok, &value.to_string());
+            return Ok(i + 1);
+        }
         match word {
             "gl_Position" | "gl_PointSize" if vertex => out.token(tok, word),
             "gl_FrontFacing" | "gl_PointCoord" if fragment => out.token(tok, word),
@@ -467,6 +533,22 @@ impl<'a> Rewriter<'a> {
                 let index = toks.get(i + 2).map_or("0", |t| t.text.as_str());
                 out.token(tok, &format!("halfway_FragData{index}"));
                 return Ok((i + 4).min(end));
+            }
+            "gl_DepthRange" => {
+                let at = |k: usize| toks.get(i + k).filter(|_| i + k < end);
+                let member = match (at(1), at(2)) {
+                    (Some(dot), Some(m)) if dot.is(Punct::Dot) => m.ident(),
+                    _ => None,
+                };
+                return match member {
+                    Some(m @ ("near" | "far" | "diff")) => {
+                        out.token(tok, &format!("{}_{m}", super::DEPTH_RANGE));
+                        Ok(i + 3)
+                    }
+                    _ => Err(self
+                        .err(tok, "`gl_DepthRange` used other than as `gl_DepthRange.near`, `.far` or `.diff`", "read a member here")
+                        .with_note("halfway lowers each member to a uniform of its own")),
+                };
             }
             "gl_FragCoord" if fragment => {
                 // GL's window origin is bottom-left, Vulkan's (and naga's) top-left: flip y.
@@ -490,4 +572,46 @@ impl<'a> Rewriter<'a> {
         }
         Ok(i + 1)
     }
+}
+
+/// The built-in constants (ESSL 1.00 §7.4, GLSL 1.20 §7.4) of `dialect`, with the values the
+/// specifications give, which are the minimum every implementation provides: Vulkan GLSL has
+/// none of these names, so the lowering writes the value (and array sizes may use them).
+pub fn builtin_constants(dialect: Dialect) -> &'static [(&'static str, u32)] {
+    const ES: [(&str, u32); 8] = [
+        ("gl_MaxVertexAttribs", 8),
+        ("gl_MaxVertexUniformVectors", 128),
+        ("gl_MaxVaryingVectors", 8),
+        ("gl_MaxVertexTextureImageUnits", 0),
+        ("gl_MaxCombinedTextureImageUnits", 8),
+        ("gl_MaxTextureImageUnits", 8),
+        ("gl_MaxFragmentUniformVectors", 16),
+        ("gl_MaxDrawBuffers", 1),
+    ];
+    const DESKTOP: [(&str, u32); 12] = [
+        ("gl_MaxLights", 8),
+        ("gl_MaxClipPlanes", 6),
+        ("gl_MaxTextureUnits", 2),
+        ("gl_MaxTextureCoords", 2),
+        ("gl_MaxVertexAttribs", 16),
+        ("gl_MaxVertexUniformComponents", 512),
+        ("gl_MaxVaryingFloats", 32),
+        ("gl_MaxVertexTextureImageUnits", 0),
+        ("gl_MaxCombinedTextureImageUnits", 2),
+        ("gl_MaxTextureImageUnits", 2),
+        ("gl_MaxFragmentUniformComponents", 64),
+        ("gl_MaxDrawBuffers", 1),
+    ];
+    if dialect == Dialect::Es100 {
+        &ES
+    } else {
+        &DESKTOP
+    }
+}
+
+fn builtin_constant(dialect: Dialect, word: &str) -> Option<u32> {
+    builtin_constants(dialect)
+        .iter()
+        .find(|(name, _)| *name == word)
+        .map(|&(_, v)| v)
 }
