@@ -31,10 +31,12 @@ pub mod run;
 pub mod scene;
 pub mod shaders;
 pub mod source;
+pub mod specialize;
 pub mod translate;
 pub mod valid;
 
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use interface::InterfaceMap;
 pub use source::{Language, Source, Stage};
+pub use specialize::{specialize, specialize_pair, Specialization};
 pub use translate::{parse, parse_pair, write, FrontOptions, Output, Parsed, Target, Via};

@@ -10,11 +10,13 @@
 //! - [`wgpu`]: the wgpu runner for the translator's WGSL.
 //! - [`accuracy`]: GPU output against the f64 reference, on identical inputs.
 //! - [`report`]: one render as `halfway render` asks for it.
+//! - [`specialized`]: a program specialised to its scene ([`crate::specialize`]).
 
 pub mod accuracy;
 pub mod capture;
 pub mod program;
 pub mod report;
+pub mod specialized;
 pub mod uniforms;
 pub mod vulkan;
 pub mod wgpu;

@@ -93,40 +93,8 @@ impl CompiledProgram {
     /// A canonical program through `via`. HLSL always goes through glslang (naga reads no
     /// HLSL), so `via` does not apply to it.
     pub fn canonical(program: Program, via: Via) -> Result<CompiledProgram, Error> {
-        let options = FrontOptions {
-            via,
-            ..FrontOptions::default()
-        };
-        match program {
-            Program::BlinnPhong | Program::BlinnPhongGouraud => {
-                let (_, v, f) = crate::shaders::PROGRAMS
-                    .iter()
-                    .find(|(n, _, _)| *n == program_name(program))
-                    .ok_or_else(|| {
-                        Error::Interface(format!("no canonical program {}", program_name(program)))
-                    })?;
-                let (vert, frag) = translate::parse_pair(&canonical(v)?, &canonical(f)?, &options)?;
-                CompiledProgram::new(program_name(program), vert, frag, ClipDepth::MinusOneToOne)
-            }
-            Program::Hlsl => {
-                let source = canonical("blinn_phong.hlsl")?;
-                let stage = |stage: Stage, entry: &str| {
-                    translate::parse(
-                        &source,
-                        &FrontOptions {
-                            stage: Some(stage),
-                            entry: Some(entry.into()),
-                            via: Via::Glslang,
-                            ..FrontOptions::default()
-                        },
-                    )
-                };
-                let vert = stage(Stage::Vertex, "VSMain")?;
-                let frag = stage(Stage::Fragment, "PSMain")?;
-                // D3D's clip space: the host hands it a projection with z in [0, w].
-                CompiledProgram::new("hlsl", vert, frag, ClipDepth::ZeroToOne)
-            }
-        }
+        let (vert, frag, clip) = canonical_pair(program, via)?;
+        CompiledProgram::new(program_name(program), vert, frag, clip)
     }
 
     /// Any parsed pair.
@@ -147,5 +115,45 @@ impl CompiledProgram {
     /// Both stages' interface maps, vertex first.
     pub fn interfaces(&self) -> [&crate::InterfaceMap; 2] {
         [self.vertex.interface(), self.fragment.interface()]
+    }
+}
+
+/// A canonical program's two stages, parsed and validated, with the clip-space depth range
+/// its vertex shader expects: what [`CompiledProgram::canonical`] compiles, and what a pass
+/// on the module (specialisation) starts from.
+pub fn canonical_pair(program: Program, via: Via) -> Result<(Parsed, Parsed, ClipDepth), Error> {
+    let options = FrontOptions {
+        via,
+        ..FrontOptions::default()
+    };
+    match program {
+        Program::BlinnPhong | Program::BlinnPhongGouraud => {
+            let (_, v, f) = crate::shaders::PROGRAMS
+                .iter()
+                .find(|(n, _, _)| *n == program_name(program))
+                .ok_or_else(|| {
+                    Error::Interface(format!("no canonical program {}", program_name(program)))
+                })?;
+            let (vert, frag) = translate::parse_pair(&canonical(v)?, &canonical(f)?, &options)?;
+            Ok((vert, frag, ClipDepth::MinusOneToOne))
+        }
+        Program::Hlsl => {
+            let source = canonical("blinn_phong.hlsl")?;
+            let stage = |stage: Stage, entry: &str| {
+                translate::parse(
+                    &source,
+                    &FrontOptions {
+                        stage: Some(stage),
+                        entry: Some(entry.into()),
+                        via: Via::Glslang,
+                        ..FrontOptions::default()
+                    },
+                )
+            };
+            let vert = stage(Stage::Vertex, "VSMain")?;
+            let frag = stage(Stage::Fragment, "PSMain")?;
+            // D3D's clip space: the host hands it a projection with z in [0, w].
+            Ok((vert, frag, ClipDepth::ZeroToOne))
+        }
     }
 }

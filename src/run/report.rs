@@ -36,6 +36,8 @@ pub struct Request {
     /// Measure the error against the reference.
     pub compare: bool,
     pub validation: bool,
+    /// Draw with the pair specialised to the scene ([`super::specialized`]).
+    pub specialize: bool,
 }
 
 /// What came out.
@@ -104,7 +106,7 @@ pub fn render(request: &Request) -> Result<Report, Error> {
                 device: request.device.clone(),
                 validation: request.validation,
             })?;
-            let program = CompiledProgram::canonical(scene.program, request.via)?;
+            let program = program_for(request)?;
             if request.compare {
                 let measured =
                     accuracy::measure(&mut gpu, &program, scene.program, request.via, scene)?;
@@ -134,7 +136,7 @@ pub fn render(request: &Request) -> Result<Report, Error> {
         }
         Backend::Wgpu => {
             let gpu = WgpuGpu::new(request.device.as_deref())?;
-            let program = CompiledProgram::canonical(scene.program, request.via)?;
+            let program = program_for(request)?;
             let (image, stats) = wgpu_runner::render(&gpu, &program, scene)?;
             let mut report = base(gpu.name.clone(), image);
             report.stats = Some(stats);
@@ -155,6 +157,15 @@ pub fn render(request: &Request) -> Result<Report, Error> {
             }
             Ok(report)
         }
+    }
+}
+
+/// The generic canonical program, or the one specialised to the scene.
+fn program_for(request: &Request) -> Result<CompiledProgram, Error> {
+    if request.specialize {
+        Ok(super::specialized::program(&request.scene, "scene", request.via)?.specialized)
+    } else {
+        CompiledProgram::canonical(request.scene.program, request.via)
     }
 }
 

@@ -155,6 +155,13 @@ pub struct Scene {
     pub geometry: Geometry,
     /// Clear colour, linear RGBA.
     pub background: [f64; 4],
+    /// Uniforms that stay uniforms when the shaders are specialised to this scene (`halfway
+    /// specialize`, `halfway render --specialize`); every other uniform the scene sets is
+    /// folded into the code. Spans locate errors in the scene file.
+    pub dynamic: Vec<toml::Spanned<String>>,
+    /// Values for uniforms or `override`s / spec constants the scene has no field for, by
+    /// name: `[constants]` then `NAME = 1.5`, `NAME = [1.0, 0.0, 0.0]`, `NAME = true`.
+    pub constants: std::collections::BTreeMap<String, toml::Spanned<toml::Value>>,
 }
 
 impl Default for Scene {
@@ -168,6 +175,8 @@ impl Default for Scene {
             material: Material::default(),
             geometry: Geometry::default(),
             background: [0.0, 0.0, 0.0, 1.0],
+            dynamic: Vec::new(),
+            constants: std::collections::BTreeMap::new(),
         }
     }
 }

@@ -10,5 +10,6 @@ mod legacy;
 mod reference;
 #[cfg(feature = "render")]
 mod render;
+mod specialize;
 mod tools;
 mod translate;

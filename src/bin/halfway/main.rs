@@ -7,6 +7,7 @@ mod emit;
 mod input;
 mod render;
 mod shaders;
+mod specialize;
 mod translate;
 mod validate;
 
@@ -37,6 +38,8 @@ enum Command {
     Emit(emit::Args),
     /// Render the canonical scene on Vulkan (lavapipe), wgpu or the CPU reference.
     Render(render::Args),
+    /// Specialise shaders to a scene: fixed uniforms and overrides folded, dead code removed.
+    Specialize(specialize::Args),
 }
 
 fn main() -> ExitCode {
@@ -53,6 +56,7 @@ fn main() -> ExitCode {
         Command::Shaders(args) => shaders::run(args),
         Command::Emit(args) => emit::run(args),
         Command::Render(args) => render::run(args),
+        Command::Specialize(args) => specialize::run(args),
     });
     match outcome {
         Ok(code) => ExitCode::from(code as u8),

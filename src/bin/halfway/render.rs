@@ -47,6 +47,10 @@ pub struct Args {
     /// Turn on the Vulkan validation layer (needs vulkan-validationlayers).
     #[arg(long)]
     validation: bool,
+    /// Draw with the pair specialised to the scene (`halfway specialize`), not the generic
+    /// one.
+    #[arg(long)]
+    specialize: bool,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -75,7 +79,19 @@ fn request(args: &Args) -> Result<Request, String> {
                 .map_err(|e| format!("{}: error: cannot read the scene: {e}", path.display()))?;
             let name = path.display().to_string();
             // Rendered diagnostics say `path:line:col: error:` themselves.
-            Scene::from_toml(&name, &text).map_err(|d| d.render(&text, false))?
+            let scene = Scene::from_toml(&name, &text).map_err(|d| d.render(&text, false))?;
+            if args.specialize {
+                // The scene's own mistakes (a `dynamic` name no shader has), located in it.
+                let via = match args.via {
+                    ViaArg::Naga => Via::Naga,
+                    ViaArg::Glslang => Via::Glslang,
+                };
+                halfway::run::specialized::program(&scene, &name, via).map_err(|e| match e {
+                    halfway::run::Error::Shader(d) => d.render(&text, false),
+                    other => format!("error: {other}"),
+                })?;
+            }
+            scene
         }
         None => Scene::default(),
     };
@@ -109,6 +125,7 @@ fn request(args: &Args) -> Result<Request, String> {
         device: args.device.clone(),
         compare,
         validation: args.validation,
+        specialize: args.specialize,
     })
 }
 

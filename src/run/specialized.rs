@@ -1,0 +1,209 @@
+//! A program specialised to its scene: the scene's values for the uniforms it fixes (every
+//! uniform it sets, less its `dynamic` list, plus its `[constants]` table) through
+//! [`crate::specialize`], and the pair compiled for the runners like any other.
+//!
+//! This lives with the runners because the meaning of a uniform's name (which scene value
+//! `lightPos` stands for) is [`super::uniforms::value`]'s.
+
+use std::collections::HashSet;
+
+use crate::diagnostic::{Diagnostic, Diagnostics};
+use crate::scene::Scene;
+use crate::specialize::{self, Constant, Origin, Report, Specialization};
+use crate::translate::{Parsed, Via};
+
+use super::program::{canonical_pair, program_name, CompiledProgram};
+use super::uniforms::{self, ClipDepth, Value};
+use super::Error;
+
+/// The values `scene` fixes for `stages`. `scene_file` names the scene in diagnostics (the
+/// spans of `dynamic` and `[constants]` point into it).
+pub fn specialization(
+    scene: &Scene,
+    scene_file: &str,
+    stages: &[&Parsed],
+    clip: ClipDepth,
+) -> Result<Specialization, Diagnostics> {
+    let at = |span: std::ops::Range<usize>| {
+        Some(Origin {
+            file: scene_file.to_owned(),
+            span: Some(span),
+        })
+    };
+    let mut dynamic = HashSet::new();
+    for name in &scene.dynamic {
+        if !stages
+            .iter()
+            .any(|p| p.interface.uniform(name.get_ref()).is_some())
+        {
+            return Err(Diagnostic::error(
+                scene_file,
+                format!(
+                    "`dynamic` names `{}`, which is no uniform of the shaders",
+                    name.get_ref()
+                ),
+            )
+            .with_span(name.span())
+            .with_note(format!(
+                "their uniforms: {}",
+                uniform_names(stages).join(", ")
+            ))
+            .into());
+        }
+        dynamic.insert(name.get_ref().clone());
+    }
+    let mut constants: Vec<Constant> = Vec::new();
+    let mut seen = HashSet::new();
+    for (name, value) in &scene.constants {
+        let components = toml_components(value.get_ref()).ok_or_else(|| {
+            Diagnostic::error(
+                scene_file,
+                format!("constant `{name}` must be a number, a boolean or an array of numbers"),
+            )
+            .with_span(value.span())
+        })?;
+        seen.insert(name.clone());
+        constants.push(Constant {
+            name: name.clone(),
+            value: components,
+            origin: at(value.span()),
+        });
+    }
+    for parsed in stages {
+        for block in &parsed.interface.uniform_blocks {
+            for member in &block.members {
+                if dynamic.contains(&member.name) || !seen.insert(member.name.clone()) {
+                    continue;
+                }
+                let Some(value) = uniforms::value(scene, &member.name, clip) else {
+                    continue;
+                };
+                let Some(components) = components(parsed, &member.name, value) else {
+                    continue;
+                };
+                constants.push(Constant {
+                    name: member.name.clone(),
+                    value: components,
+                    origin: Some(Origin {
+                        file: scene_file.to_owned(),
+                        span: None,
+                    }),
+                });
+            }
+        }
+    }
+    Ok(Specialization { constants })
+}
+
+fn uniform_names(stages: &[&Parsed]) -> Vec<String> {
+    let mut names: Vec<String> = stages
+        .iter()
+        .flat_map(|p| p.interface.uniform_blocks.iter())
+        .flat_map(|b| b.members.iter().map(|m| m.name.clone()))
+        .collect();
+    names.sort();
+    names.dedup();
+    names
+}
+
+/// A scene value as the member's components (a matrix cut to the member's columns and rows).
+fn components(parsed: &Parsed, name: &str, value: Value) -> Option<Vec<f64>> {
+    match value {
+        Value::Floats(v) => Some(v),
+        Value::Int(i) => Some(vec![i as f64]),
+        Value::Matrix(m) => {
+            let place = specialize::uniforms::place(&parsed.module, &parsed.interface, name)?;
+            let naga::TypeInner::Matrix { columns, rows, .. } = parsed.module.types[place.ty].inner
+            else {
+                return None;
+            };
+            Some(
+                m.iter()
+                    .take(columns as usize)
+                    .flat_map(|c| c.iter().take(rows as usize).copied())
+                    .collect(),
+            )
+        }
+    }
+}
+
+fn toml_components(value: &toml::Value) -> Option<Vec<f64>> {
+    match value {
+        toml::Value::Float(f) => Some(vec![*f]),
+        toml::Value::Integer(i) => Some(vec![*i as f64]),
+        toml::Value::Boolean(b) => Some(vec![*b as u8 as f64]),
+        toml::Value::Array(items) => items
+            .iter()
+            .map(|i| match i {
+                toml::Value::Float(f) => Some(*f),
+                toml::Value::Integer(i) => Some(*i as f64),
+                toml::Value::Boolean(b) => Some(*b as u8 as f64),
+                _ => None,
+            })
+            .collect(),
+        _ => None,
+    }
+}
+
+/// The scene's canonical program, generic and specialised to the scene, compiled for the
+/// runners, with what the specialisation did to each stage.
+pub struct Pair {
+    pub generic: CompiledProgram,
+    pub specialized: CompiledProgram,
+    pub reports: [Report; 2],
+}
+
+/// Compiles the scene's program twice: as written, and specialised to `scene`.
+pub fn program(scene: &Scene, scene_file: &str, via: Via) -> Result<Pair, Error> {
+    let (vert, frag, clip) = canonical_pair(scene.program, via)?;
+    let spec = specialization(scene, scene_file, &[&vert, &frag], clip)?;
+    let ((sv, rv), (sf, rf)) = specialize::specialize_pair_reported(&vert, &frag, &spec)?;
+    let name = program_name(scene.program);
+    Ok(Pair {
+        specialized: CompiledProgram::new(name, sv, sf, clip)?,
+        generic: CompiledProgram::new(name, vert, frag, clip)?,
+        reports: [rv, rf],
+    })
+}
+
+/// How far the specialised frame is from the generic one, pixel for pixel.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Difference {
+    /// Largest difference of an 8-bit channel (UNORM8 attachments).
+    pub max_lsb: u8,
+    /// Share of pixels whose four 8-bit channels are identical.
+    pub share_identical: f64,
+    /// Largest difference of an RGBA32F channel.
+    pub max_f32: f32,
+}
+
+/// Compares two frames of one scene channel by channel.
+pub fn difference(
+    generic: &super::vulkan::Frame,
+    specialized: &super::vulkan::Frame,
+) -> Difference {
+    let pairs = generic.unorm.pixels.iter().zip(&specialized.unorm.pixels);
+    let (mut max_lsb, mut same) = (0u8, 0usize);
+    for (a, b) in pairs {
+        let d = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| x.abs_diff(*y))
+            .max()
+            .unwrap_or(0);
+        max_lsb = max_lsb.max(d);
+        same += usize::from(d == 0);
+    }
+    let max_f32 = generic
+        .float
+        .pixels
+        .iter()
+        .zip(&specialized.float.pixels)
+        .flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs()))
+        .fold(0.0f32, f32::max);
+    Difference {
+        max_lsb,
+        share_identical: same as f64 / generic.unorm.pixels.len().max(1) as f64,
+        max_f32,
+    }
+}

@@ -1,0 +1,322 @@
+//! Dead code the fold leaves behind, removed: branches on constant conditions, loops that
+//! break at once, stores to locals nobody reads, statements with nothing left in them,
+//! locals and named expressions that nothing uses. naga has no dead-code elimination
+//! (`compact` drops unused arena items only, and keeps named expressions and every local
+//! alive), so halfway writes it here; `naga::compact` runs afterwards for the arenas.
+
+use std::collections::HashSet;
+
+use naga::{
+    Arena, Block, Expression, Function, Handle, LocalVariable, Span, Statement, SwitchValue,
+};
+
+use super::walk;
+
+/// Pushes Emit statements for `handles` (in order), leaving out the expressions naga wants
+/// un-emitted (literals, constants, variables, arguments).
+pub fn push_emits(
+    block: &mut Block,
+    handles: impl Iterator<Item = Handle<Expression>>,
+    arena: &Arena<Expression>,
+    span: Span,
+) {
+    let mut current: Option<(Handle<Expression>, Handle<Expression>)> = None;
+    let flush = |block: &mut Block,
+                 current: &mut Option<(Handle<Expression>, Handle<Expression>)>| {
+        if let Some((first, last)) = current.take() {
+            block.push(
+                Statement::Emit(naga::Range::new_from_bounds(first, last)),
+                span,
+            );
+        }
+    };
+    for h in handles {
+        if arena[h].needs_pre_emit() {
+            flush(block, &mut current);
+        } else {
+            match current.as_mut() {
+                Some((_, last)) if last.index() + 1 == h.index() => *last = h,
+                _ => {
+                    flush(block, &mut current);
+                    current = Some((h, h));
+                }
+            }
+        }
+    }
+    flush(block, &mut current);
+}
+
+/// What pruning removed from one function.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct Removed {
+    /// `if`s and `switch`es resolved at compile time, loops that never ran.
+    pub branches: usize,
+    /// Stores into locals that nothing reads.
+    pub stores: usize,
+    pub locals: usize,
+}
+
+/// Prunes `function` until nothing more goes.
+pub fn prune_function(function: &mut Function) -> Removed {
+    let mut removed = Removed::default();
+    loop {
+        let before = removed;
+        let mut body = std::mem::take(&mut function.body);
+        removed.branches += fold_branches(&mut body, &function.expressions);
+        function.body = body;
+        let (live, kept_locals) = liveness(function);
+        let mut body = std::mem::take(&mut function.body);
+        removed.stores += drop_dead_stores(&mut body, &function.expressions, &kept_locals);
+        trim(&mut body, &live, &function.expressions);
+        function.body = body;
+        if removed == before {
+            removed.locals += drop_locals(function, &live, &kept_locals);
+            return removed;
+        }
+    }
+}
+
+fn constant_bool(arena: &Arena<Expression>, h: Handle<Expression>) -> Option<bool> {
+    match arena[h] {
+        Expression::Literal(naga::Literal::Bool(b)) => Some(b),
+        _ => None,
+    }
+}
+
+fn constant_int(arena: &Arena<Expression>, h: Handle<Expression>) -> Option<i64> {
+    match arena[h] {
+        Expression::Literal(naga::Literal::I32(v)) => Some(v as i64),
+        Expression::Literal(naga::Literal::U32(v)) => Some(v as i64),
+        _ => None,
+    }
+}
+
+/// Whether `block` holds a `break` that would leave an enclosing switch (one not inside a
+/// nested loop or switch).
+fn breaks_out(block: &Block) -> bool {
+    block.iter().any(|s| match s {
+        Statement::Break => true,
+        Statement::Block(b) => breaks_out(b),
+        Statement::If { accept, reject, .. } => breaks_out(accept) || breaks_out(reject),
+        _ => false,
+    })
+}
+
+/// Replaces `if`/`switch` on constants by the taken branch and drops loops whose body starts
+/// with `break`. Returns how many went.
+fn fold_branches(block: &mut Block, arena: &Arena<Expression>) -> usize {
+    let mut count = 0;
+    let original = std::mem::take(block);
+    for (mut stmt, span) in original.span_into_iter() {
+        for child in walk::child_blocks_mut(&mut stmt) {
+            count += fold_branches(child, arena);
+        }
+        match stmt {
+            Statement::If {
+                condition,
+                accept,
+                reject,
+            } if constant_bool(arena, condition).is_some() => {
+                count += 1;
+                let taken = if constant_bool(arena, condition) == Some(true) {
+                    accept
+                } else {
+                    reject
+                };
+                splice(block, taken);
+            }
+            Statement::Switch { selector, cases } if constant_int(arena, selector).is_some() => {
+                let value = constant_int(arena, selector);
+                let index = cases
+                    .iter()
+                    .position(|c| match c.value {
+                        SwitchValue::I32(v) => Some(v as i64) == value,
+                        SwitchValue::U32(v) => Some(v as i64) == value,
+                        SwitchValue::Default => false,
+                    })
+                    .or_else(|| cases.iter().position(|c| c.value == SwitchValue::Default));
+                let simple = index.is_some_and(|i| {
+                    let mut body = cases[i].body.clone();
+                    if matches!(body.last(), Some(Statement::Break)) {
+                        body.cull(body.len() - 1..);
+                    }
+                    !cases[i].fall_through && !breaks_out(&body)
+                });
+                match index {
+                    Some(i) if simple => {
+                        count += 1;
+                        let mut body = cases.into_iter().nth(i).map(|c| c.body).unwrap_or_default();
+                        if matches!(body.last(), Some(Statement::Break)) {
+                            body.cull(body.len() - 1..);
+                        }
+                        splice(block, body);
+                    }
+                    _ => block.push(Statement::Switch { selector, cases }, span),
+                }
+            }
+            Statement::Loop { ref body, .. }
+                if matches!(
+                    body.iter().find(|s| !matches!(s, Statement::Emit(_))),
+                    Some(Statement::Break)
+                ) =>
+            {
+                count += 1;
+            }
+            stmt => block.push(stmt, span),
+        }
+        // Nothing after a terminator runs.
+        if matches!(
+            block.last(),
+            Some(
+                Statement::Return { .. } | Statement::Kill | Statement::Break | Statement::Continue
+            )
+        ) {
+            break;
+        }
+    }
+    count
+}
+
+fn splice(block: &mut Block, taken: Block) {
+    for (stmt, span) in taken.span_into_iter() {
+        block.push(stmt, span);
+    }
+}
+
+/// The local a pointer expression is rooted at.
+fn local_root(
+    arena: &Arena<Expression>,
+    mut h: Handle<Expression>,
+) -> Option<Handle<LocalVariable>> {
+    loop {
+        match arena[h] {
+            Expression::LocalVariable(l) => return Some(l),
+            Expression::AccessIndex { base, .. } | Expression::Access { base, .. } => h = base,
+            _ => return None,
+        }
+    }
+}
+
+/// The live expressions (reachable from the statements that stay) and the locals that
+/// something live reads. A store into a local counts only once that local is read: the
+/// least fixpoint, grown from nothing.
+fn liveness(function: &Function) -> (HashSet<Handle<Expression>>, HashSet<Handle<LocalVariable>>) {
+    let arena = &function.expressions;
+    let mut kept: HashSet<Handle<LocalVariable>> = HashSet::new();
+    loop {
+        let mut roots = Vec::new();
+        walk::each_statement(&function.body, &mut |stmt| {
+            if let Statement::Store { pointer, .. } = stmt {
+                if let Some(l) = local_root(arena, *pointer) {
+                    if !kept.contains(&l) {
+                        return;
+                    }
+                }
+            }
+            walk::statement_operands_mut(&mut stmt.clone(), &mut |h| roots.push(*h));
+        });
+        for (l, local) in function.local_variables.iter() {
+            if kept.contains(&l) {
+                roots.extend(local.init);
+            }
+        }
+        let mut live = HashSet::new();
+        while let Some(h) = roots.pop() {
+            if live.insert(h) {
+                roots.extend(walk::expression_operands(&arena[h]));
+            }
+        }
+        let now: HashSet<_> = live
+            .iter()
+            .filter_map(|&h| match arena[h] {
+                Expression::LocalVariable(l) => Some(l),
+                _ => None,
+            })
+            .collect();
+        if now == kept {
+            return (live, kept);
+        }
+        kept = now;
+    }
+}
+
+fn drop_dead_stores(
+    block: &mut Block,
+    arena: &Arena<Expression>,
+    kept: &HashSet<Handle<LocalVariable>>,
+) -> usize {
+    let mut count = 0;
+    let original = std::mem::take(block);
+    for (mut stmt, span) in original.span_into_iter() {
+        if let Statement::Store { pointer, .. } = stmt {
+            if local_root(arena, pointer).is_some_and(|l| !kept.contains(&l)) {
+                count += 1;
+                continue;
+            }
+        }
+        for child in walk::child_blocks_mut(&mut stmt) {
+            count += drop_dead_stores(child, arena, kept);
+        }
+        block.push(stmt, span);
+    }
+    count
+}
+
+/// Emit ranges shrink to live expressions; statements with nothing left go.
+fn trim(block: &mut Block, live: &HashSet<Handle<Expression>>, arena: &Arena<Expression>) {
+    let original = std::mem::take(block);
+    for (mut stmt, span) in original.span_into_iter() {
+        if let Statement::Emit(range) = &stmt {
+            push_emits(
+                block,
+                range.clone().filter(|h| live.contains(h)),
+                arena,
+                span,
+            );
+            continue;
+        }
+        for child in walk::child_blocks_mut(&mut stmt) {
+            trim(child, live, arena);
+        }
+        let empty = |b: &Block| b.is_empty();
+        match &stmt {
+            Statement::Block(b) if empty(b) => {}
+            Statement::If { accept, reject, .. } if empty(accept) && empty(reject) => {}
+            _ => block.push(stmt, span),
+        }
+    }
+}
+
+/// Removes the locals nothing live uses, and the names of dead expressions (naga's
+/// `compact` keeps every named expression alive). Returns how many locals went.
+fn drop_locals(
+    function: &mut Function,
+    live: &HashSet<Handle<Expression>>,
+    kept: &HashSet<Handle<LocalVariable>>,
+) -> usize {
+    function.named_expressions.retain(|h, _| live.contains(h));
+    let old = std::mem::take(&mut function.local_variables);
+    let mut map = vec![None; old.len()];
+    let mut fresh = Arena::new();
+    for (h, local) in old.iter() {
+        if kept.contains(&h) {
+            map[h.index()] = Some(fresh.append(local.clone(), old.get_span(h)));
+        }
+    }
+    let removed = old.len() - fresh.len();
+    function.local_variables = fresh;
+    for (h, expr) in function.expressions.iter_mut() {
+        if let Expression::LocalVariable(l) = expr {
+            match map[l.index()] {
+                Some(new) => *l = new,
+                // Dead (nothing live reads it); `compact` drops it. Made harmless here so
+                // that no handle points past the new arena.
+                None if !live.contains(&h) => {
+                    *expr = Expression::Literal(naga::Literal::Bool(false))
+                }
+                None => {}
+            }
+        }
+    }
+    removed
+}

@@ -1,0 +1,219 @@
+//! Uniforms by name: where an interface-map member (`lightPos`, `light.position`) lives in
+//! the naga module (its global and member path), and the block shrinking that drops the
+//! members nothing reads any more, with the interface map following.
+
+use std::collections::{BTreeSet, HashMap};
+
+use naga::{Expression, GlobalVariable, Handle, Module, Span, Type, TypeInner};
+
+use crate::interface::InterfaceMap;
+
+/// Where a uniform member lives: its global, the struct member indices down to it, its type.
+#[derive(Clone, Debug)]
+pub struct Place {
+    pub global: Handle<GlobalVariable>,
+    pub path: Vec<u32>,
+    pub ty: Handle<Type>,
+}
+
+/// The global bound at `set`/`binding` in the uniform address space.
+fn block_global(module: &Module, set: u32, binding: u32) -> Option<Handle<GlobalVariable>> {
+    module.global_variables.iter().find_map(|(h, g)| {
+        let b = g.binding.as_ref()?;
+        (g.space == naga::AddressSpace::Uniform && b.group == set && b.binding == binding)
+            .then_some(h)
+    })
+}
+
+/// Finds the interface-map uniform `name` in `module`: the block by its set and binding, then
+/// the member by its byte offset, descending through structs.
+pub fn place(module: &Module, interface: &InterfaceMap, name: &str) -> Option<Place> {
+    let (block, member) = interface.uniform(name)?;
+    let global = block_global(module, block.set, block.binding)?;
+    if member.array_len.is_some() {
+        return None;
+    }
+    let mut ty = module.global_variables[global].ty;
+    let mut offset = member.offset;
+    let mut path = Vec::new();
+    while let TypeInner::Struct { ref members, .. } = module.types[ty].inner {
+        let ctx = module.to_ctx();
+        let (i, m) = members.iter().enumerate().find(|(_, m)| {
+            m.offset <= offset && offset < m.offset + module.types[m.ty].inner.size(ctx)
+        })?;
+        path.push(i as u32);
+        offset -= m.offset;
+        ty = m.ty;
+    }
+    (offset == 0).then_some(Place { global, path, ty })
+}
+
+/// How many components a fixed value of `ty` has, and whether they are integers.
+pub fn components(module: &Module, ty: Handle<Type>) -> Option<(usize, bool)> {
+    let int = |s: naga::Scalar| s.kind != naga::ScalarKind::Float;
+    match module.types[ty].inner {
+        TypeInner::Scalar(s) => Some((1, int(s))),
+        TypeInner::Vector { size, scalar } => Some((size as usize, int(scalar))),
+        TypeInner::Matrix {
+            columns,
+            rows,
+            scalar,
+        } => Some((columns as usize * rows as usize, int(scalar))),
+        _ => None,
+    }
+}
+
+/// Drops the uniform-block members no expression reads (offsets stay, so that the two stages
+/// of a pair keep one layout; the block's size shrinks to its last read member) and keeps
+/// `interface` in step: blocks whose global went, members that went. Returns the names of
+/// the members removed.
+pub fn shrink(module: &mut Module, interface: &mut InterfaceMap) -> Vec<String> {
+    // Which top-level members each uniform struct global still has read.
+    let mut used: HashMap<Handle<GlobalVariable>, Option<BTreeSet<u32>>> = HashMap::new();
+    let functions = module
+        .functions
+        .iter()
+        .map(|(_, f)| f)
+        .chain(module.entry_points.iter().map(|ep| &ep.function));
+    for function in functions {
+        let arena = &function.expressions;
+        let mut member_bases = BTreeSet::new();
+        for (_, expr) in arena.iter() {
+            if let Expression::AccessIndex { base, index } = *expr {
+                if let Expression::GlobalVariable(g) = arena[base] {
+                    member_bases.insert(base);
+                    if let Some(Some(set)) = used.get_mut(&g) {
+                        set.insert(index);
+                    } else if !used.contains_key(&g) {
+                        used.insert(g, Some(BTreeSet::from([index])));
+                    }
+                }
+            }
+        }
+        // A global used other than through a constant member index keeps every member.
+        for (h, expr) in arena.iter() {
+            if let Expression::GlobalVariable(g) = *expr {
+                let other_use = arena.iter().any(|(_, e)| {
+                    !matches!(e, Expression::AccessIndex { .. })
+                        && super::walk::expression_operands(e).contains(&h)
+                });
+                if other_use || !member_bases.contains(&h) && references(function, h) {
+                    used.insert(g, None);
+                }
+            }
+        }
+    }
+    let mut removed = Vec::new();
+    let globals: Vec<_> = module.global_variables.iter().map(|(h, _)| h).collect();
+    let mut index_maps: HashMap<Handle<GlobalVariable>, Vec<Option<u32>>> = HashMap::new();
+    for g in globals {
+        let var = &module.global_variables[g];
+        let (naga::AddressSpace::Uniform, Some(binding)) = (var.space, var.binding.clone()) else {
+            continue;
+        };
+        let Some(Some(keep)) = used.get(&g) else {
+            continue;
+        };
+        let ty = module.types[var.ty].clone();
+        let TypeInner::Struct { members, span } = ty.inner else {
+            continue;
+        };
+        if keep.len() == members.len() {
+            continue;
+        }
+        let ctx = module.to_ctx();
+        let end = |m: &naga::StructMember| m.offset + module.types[m.ty].inner.size(ctx);
+        let kept: Vec<_> = members
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| keep.contains(&(*i as u32)))
+            .map(|(_, m)| m.clone())
+            .collect();
+        let new_span = kept
+            .iter()
+            .map(end)
+            .max()
+            .unwrap_or(0)
+            .next_multiple_of(16)
+            .min(span);
+        let mut index_map = vec![None; members.len()];
+        let mut next = 0;
+        for (i, slot) in index_map.iter_mut().enumerate() {
+            if keep.contains(&(i as u32)) {
+                *slot = Some(next);
+                next += 1;
+            }
+        }
+        if let Some(block) = interface
+            .uniform_blocks
+            .iter_mut()
+            .find(|b| (b.set, b.binding) == (binding.group, binding.binding))
+        {
+            let kept_ranges: Vec<_> = kept.iter().map(|m| m.offset..end(m)).collect();
+            block.members.retain(|m| {
+                let stays = kept_ranges.iter().any(|r| r.contains(&m.offset));
+                if !stays {
+                    removed.push(m.name.clone());
+                }
+                stays
+            });
+            block.size = new_span;
+        }
+        let new_ty = module.types.insert(
+            Type {
+                name: ty.name.clone(),
+                inner: TypeInner::Struct {
+                    members: kept,
+                    span: new_span,
+                },
+            },
+            Span::UNDEFINED,
+        );
+        module.global_variables[g].ty = new_ty;
+        index_maps.insert(g, index_map);
+    }
+    let renumber = |function: &mut naga::Function| {
+        let bases: HashMap<Handle<Expression>, Handle<GlobalVariable>> = function
+            .expressions
+            .iter()
+            .filter_map(|(h, e)| match *e {
+                Expression::GlobalVariable(g) if index_maps.contains_key(&g) => Some((h, g)),
+                _ => None,
+            })
+            .collect();
+        for (_, expr) in function.expressions.iter_mut() {
+            if let Expression::AccessIndex { base, index } = expr {
+                if let Some(g) = bases.get(base) {
+                    if let Some(Some(new)) = index_maps[g].get(*index as usize) {
+                        *index = *new;
+                    }
+                }
+            }
+        }
+    };
+    for (_, f) in module.functions.iter_mut() {
+        renumber(f);
+    }
+    for ep in module.entry_points.iter_mut() {
+        renumber(&mut ep.function);
+    }
+    // Blocks whose global is gone (nothing reads it) leave the map.
+    let module_ref = &*module;
+    interface.uniform_blocks.retain(|b| {
+        let stays = block_global(module_ref, b.set, b.binding).is_some();
+        if !stays {
+            removed.extend(b.members.iter().map(|m| m.name.clone()));
+        }
+        stays
+    });
+    removed
+}
+
+/// Whether a statement of `function` refers to `h` directly.
+fn references(function: &naga::Function, h: Handle<Expression>) -> bool {
+    let mut found = false;
+    super::walk::each_statement(&function.body, &mut |stmt| {
+        super::walk::statement_operands_mut(&mut stmt.clone(), &mut |e| found |= *e == h);
+    });
+    found
+}

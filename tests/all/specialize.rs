@@ -1,0 +1,308 @@
+//! The specialisation pass (`halfway::specialize`): what it folds and removes, that every
+//! target's output passes the independent checkers, that overrides and spec constants take
+//! their values, that bad scene input is located, and that the specialised pair draws the
+//! generic pair's image on lavapipe.
+
+use halfway::specialize::{self, stats, Constant, Specialization};
+use halfway::{FrontOptions, Parsed, Source, Target};
+
+use crate::tools;
+
+fn constant(name: &str, value: &[f64]) -> Constant {
+    Constant {
+        name: name.into(),
+        value: value.to_vec(),
+        origin: None,
+    }
+}
+
+fn canonical_pair() -> (Parsed, Parsed) {
+    let source = |n: &str| halfway::shaders::find(n).unwrap().source();
+    halfway::parse_pair(
+        &source("blinn_phong.vert"),
+        &source("blinn_phong.frag"),
+        &FrontOptions::default(),
+    )
+    .unwrap()
+}
+
+fn text(parsed: &Parsed, target: Target) -> String {
+    halfway::write(parsed, target)
+        .unwrap()
+        .as_text()
+        .unwrap()
+        .to_owned()
+}
+
+/// The naga-only part: fixing `mode` to Blinn–Phong removes the Phong branch (no `reflect`
+/// left), and the uniform leaves the block; the values the scene leaves alone stay uniforms.
+#[test]
+fn fixing_mode_removes_the_phong_branch_and_the_member() {
+    let (_, frag) = canonical_pair();
+    let spec = Specialization {
+        constants: vec![constant("mode", &[0.0])],
+    };
+    let (special, report) = specialize::specialize_reported(&frag, &spec, true).unwrap();
+    let wgsl = text(&special, Target::Wgsl);
+    assert!(text(&frag, Target::Wgsl).contains("reflect("));
+    assert!(!wgsl.contains("reflect("), "{wgsl}");
+    assert!(wgsl.contains("lightPos"), "{wgsl}");
+    assert!(special.interface.uniform("mode").is_none());
+    assert!(special.interface.uniform("lightPos").is_some());
+    assert!(report.removed.branches >= 1, "{report:?}");
+    assert_eq!(report.folded_uniforms, ["mode"]);
+    tools::wgsl_roundtrip(&wgsl);
+}
+
+/// A zero specular colour removes the whole specular term: no `pow` of the highlight, the
+/// member gone, the shininess no longer read.
+#[test]
+fn zero_specular_removes_the_specular_term() {
+    let (_, frag) = canonical_pair();
+    let spec = Specialization {
+        constants: vec![
+            constant("mode", &[0.0]),
+            constant("specColor", &[0.0, 0.0, 0.0]),
+        ],
+    };
+    let special = specialize::specialize(&frag, &spec).unwrap();
+    let wgsl = text(&special, Target::Wgsl);
+    // The gamma `pow` stays (screenGamma is dynamic here); the highlight's goes.
+    assert_eq!(wgsl.matches("pow(").count(), 1, "{wgsl}");
+    assert!(special.interface.uniform("shininess").is_none(), "{wgsl}");
+    tools::wgsl_roundtrip(&wgsl);
+}
+
+#[test]
+fn overrides_take_values_and_leave_no_override() {
+    let source = Source::new(
+        "fog.wgsl",
+        b"override gain: f32 = 1.0;\noverride use_fog: bool;\n@fragment fn main() -> @location(0) vec4<f32> {\n    var c = vec4<f32>(0.5) * gain;\n    if use_fog { c = c * 0.25; }\n    return c;\n}\n".to_vec(),
+    );
+    let parsed = halfway::parse(&source, &FrontOptions::default()).unwrap();
+    let spec = Specialization {
+        constants: vec![constant("use_fog", &[0.0]), constant("gain", &[2.0])],
+    };
+    let special = specialize::specialize(&parsed, &spec).unwrap();
+    let wgsl = text(&special, Target::Wgsl);
+    assert!(
+        !wgsl.contains("override") && !wgsl.contains("if "),
+        "{wgsl}"
+    );
+    assert!(
+        wgsl.contains("vec4<f32>(1f, 1f, 1f, 1f)") || wgsl.contains("1f"),
+        "{wgsl}"
+    );
+    tools::wgsl_roundtrip(&wgsl);
+    // Without a value for `use_fog` (it has no default) the error says what to do.
+    let err = specialize::specialize(&parsed, &Specialization::default()).unwrap_err();
+    assert!(err.to_string().contains("use_fog"), "{err}");
+}
+
+#[test]
+fn glsl_constant_id_to_spirv_validates() {
+    let source = Source::new(
+        "spec.frag",
+        b"#version 450\nlayout(constant_id = 3) const float k = 1.0;\nlayout(location = 0) out vec4 color;\nvoid main() { color = vec4(k, 0.0, 0.0, 1.0); }\n".to_vec(),
+    );
+    let parsed = halfway::parse(&source, &FrontOptions::default()).unwrap();
+    for name in ["k", "3"] {
+        let spec = Specialization {
+            constants: vec![constant(name, &[0.5])],
+        };
+        let special = specialize::specialize(&parsed, &spec).unwrap();
+        assert!(special.module.overrides.is_empty());
+        let words = match halfway::write(&special, Target::SpirV).unwrap() {
+            halfway::Output::SpirV(w) => w,
+            halfway::Output::Text(_) => unreachable!(),
+        };
+        tools::spirv_val(&words);
+    }
+}
+
+#[test]
+fn wrong_names_and_lengths_are_errors() {
+    let (vert, frag) = canonical_pair();
+    let bad = |c: Constant| {
+        specialize::specialize_pair(&vert, &frag, &Specialization { constants: vec![c] })
+            .unwrap_err()
+            .to_string()
+    };
+    assert!(bad(constant("nope", &[1.0])).contains("neither a uniform nor an override"));
+    assert!(bad(constant("lightPos", &[1.0, 2.0])).contains("3 components"));
+    assert!(bad(constant("mode", &[0.5])).contains("integers"));
+}
+
+#[cfg(feature = "render")]
+mod scenes {
+    use super::*;
+    use halfway::run::specialized;
+    use halfway::run::uniforms::ClipDepth;
+    use halfway::scene::Scene;
+
+    fn scene_error(toml: &str) -> String {
+        let scene = Scene::from_toml("s.toml", toml).unwrap();
+        let (vert, frag) = canonical_pair();
+        let spec = specialized::specialization(
+            &scene,
+            "s.toml",
+            &[&vert, &frag],
+            ClipDepth::MinusOneToOne,
+        );
+        let err = match spec {
+            Err(d) => d,
+            Ok(spec) => specialize::specialize_pair(&vert, &frag, &spec).unwrap_err(),
+        };
+        err.render(toml, false)
+    }
+
+    #[test]
+    fn scene_errors_point_into_the_scene_file() {
+        let e = scene_error("width = 64\ndynamic = [\"lightPosition\"]\n");
+        assert!(
+            e.contains("s.toml:2:12") && e.contains("lightPosition"),
+            "{e}"
+        );
+        let e = scene_error("[constants]\nlightPos = [1.0, 2.0]\n");
+        assert!(
+            e.contains("s.toml:2:12") && e.contains("3 components"),
+            "{e}"
+        );
+        let e = scene_error("[constants]\nfog = 1.0\n");
+        assert!(e.contains("s.toml:2:7") && e.contains("`fog`"), "{e}");
+        let e = scene_error("[constants]\nmode = \"phong\"\n");
+        assert!(e.contains("s.toml:2:8"), "{e}");
+    }
+
+    /// The canonical scene, every uniform fixed: the goal of the issue (at most 0.6 of the
+    /// generic SPIR-V instruction count for the fragment shader).
+    #[test]
+    fn canonical_fragment_meets_the_instruction_goal() {
+        let pair =
+            specialized::program(&Scene::default(), "canonical", halfway::Via::Naga).unwrap();
+        let g = stats::counts(&pair.generic.fragment.parsed).unwrap();
+        let s = stats::counts(&pair.specialized.fragment.parsed).unwrap();
+        let ratio = s.spirv_instructions as f64 / g.spirv_instructions as f64;
+        assert!(ratio <= 0.6, "{g:?} -> {s:?}: {ratio:.2}");
+        assert_eq!(s.uniform_bytes, 0, "{s:?}");
+    }
+}
+
+/// The scene matrix under `tests/scenes/`, each rendered on lavapipe (validation on) with the
+/// generic and the specialised pair.
+#[cfg(feature = "render")]
+mod matrix {
+    use std::sync::{Mutex, OnceLock};
+
+    use super::*;
+    use halfway::run::vulkan::{self, Gpu, GpuOptions};
+    use halfway::run::{accuracy, specialized};
+    use halfway::scene::Scene;
+    use halfway::Via;
+
+    fn gpu() -> std::sync::MutexGuard<'static, Gpu> {
+        static GPU: OnceLock<Mutex<Gpu>> = OnceLock::new();
+        GPU.get_or_init(|| {
+            let options = GpuOptions {
+                device: None,
+                validation: true,
+            };
+            Mutex::new(
+                Gpu::new(&options).unwrap_or_else(|e| panic!("cannot open the Vulkan device: {e}")),
+            )
+        })
+        .lock()
+        .unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// Every scene file of the matrix, read at 64×64.
+    fn scenes() -> Vec<(String, Scene)> {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/scenes");
+        let mut out: Vec<(String, Scene)> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+            .map(|p| {
+                let name = p.file_stem().unwrap().to_string_lossy().into_owned();
+                let text = std::fs::read_to_string(&p).unwrap();
+                let mut scene = Scene::from_toml(&name, &text).unwrap();
+                scene.width = 64;
+                scene.height = 64;
+                (name, scene)
+            })
+            .collect();
+        out.sort_by(|a, b| a.0.cmp(&b.0));
+        assert!(out.len() >= 8, "the matrix has {} scenes", out.len());
+        out
+    }
+
+    /// Generic and specialised images: identical where the arithmetic is the same, else at
+    /// most 1 LSB apart on at most 0.1% of pixels; the specialised one against the f64
+    /// reference as the generic ones are tested (99.9% within 1 LSB on identical inputs).
+    #[test]
+    fn specialised_pairs_draw_the_generic_image() {
+        for (name, scene) in scenes() {
+            let pair = specialized::program(&scene, &name, Via::Naga).unwrap();
+            let mut gpu = gpu();
+            let generic = vulkan::render(&mut gpu, &pair.generic, &scene, false).unwrap();
+            let special = vulkan::render(&mut gpu, &pair.specialized, &scene, false).unwrap();
+            assert!(
+                generic.messages.is_empty() && special.messages.is_empty(),
+                "{name}: {:?} {:?}",
+                generic.messages,
+                special.messages
+            );
+            let d = specialized::difference(&generic, &special);
+            eprintln!("{name}: {d:?}");
+            assert!(
+                d.max_lsb <= 1 && d.share_identical >= 0.999,
+                "{name}: {d:?}"
+            );
+            let measured = accuracy::measure(
+                &mut gpu,
+                &pair.specialized,
+                scene.program,
+                Via::Naga,
+                &scene,
+            )
+            .unwrap();
+            let a = &measured.accuracy;
+            assert!(a.messages.is_empty(), "{name}: {:?}", a.messages);
+            assert!(
+                a.identical.share_within_1_lsb >= 0.999,
+                "{name}: {:?}",
+                a.identical
+            );
+        }
+    }
+
+    /// Every specialised stage in every target passes the checkers the generic ones pass:
+    /// spirv-val, naga's WGSL re-parse, glslangValidator; MSL and HLSL are written by naga's
+    /// back ends from the validated module.
+    #[test]
+    fn specialised_outputs_pass_the_independent_checks() {
+        for (name, scene) in scenes() {
+            let pair = specialized::program(&scene, &name, Via::Naga).unwrap();
+            for (stage, compiled) in [
+                (halfway::Stage::Vertex, &pair.specialized.vertex),
+                (halfway::Stage::Fragment, &pair.specialized.fragment),
+            ] {
+                tools::spirv_val(&compiled.spirv);
+                tools::wgsl_roundtrip(&compiled.wgsl().unwrap());
+                let glsl = text(
+                    &compiled.parsed,
+                    Target::Glsl(halfway::back::GlslVersion::DEFAULT),
+                );
+                tools::glslang_validator(&glsl, stage);
+                text(
+                    &compiled.parsed,
+                    Target::Msl(halfway::back::MslVersion::DEFAULT),
+                );
+                text(
+                    &compiled.parsed,
+                    Target::Hlsl(halfway::back::ShaderModel::DEFAULT),
+                );
+            }
+        }
+    }
+}
