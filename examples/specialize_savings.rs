@@ -50,7 +50,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     let mut times = Vec::new();
     for file in &files {
-        let name = file.file_stem().unwrap_or_default().to_string_lossy().into_owned();
+        let name = file
+            .file_stem()
+            .unwrap_or_default()
+            .to_string_lossy()
+            .into_owned();
         let text = std::fs::read_to_string(file)?;
         let mut scene = Scene::from_toml(&name, &text).map_err(|d| d.render(&text, false))?;
         scene.width = size;
@@ -62,7 +66,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ] {
             println!("| {name} | {stage} | {} |", row(g, s)?);
         }
-        times.push((name, gpu_times(&mut gpu, &pair.generic, &pair.specialized, &scene, frames)?));
+        times.push((
+            name,
+            gpu_times(&mut gpu, &pair.generic, &pair.specialized, &scene, frames)?,
+        ));
     }
     println!();
     println!("| scene | GPU ms generic | GPU ms specialised | ratio |");

@@ -21,11 +21,19 @@ use naga::{
 
 use super::walk;
 
-/// The fixed values of one module: leaves of uniform globals, by global and member path
-/// (struct member indices from the global's type down), components in column-major order.
-#[derive(Debug, Default)]
+/// What a fixed value hangs from: a uniform global, or (inside one function) a pointer
+/// argument whose only caller passes a local holding constants.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Root {
+    Global(Handle<GlobalVariable>),
+    Argument(u32),
+}
+
+/// The fixed values: leaves by root and member path (struct member indices from the root's
+/// type down), components in column-major order.
+#[derive(Clone, Debug, Default)]
 pub struct Fixed {
-    pub leaves: HashMap<(Handle<GlobalVariable>, Vec<u32>), Vec<f64>>,
+    pub leaves: HashMap<(Root, Vec<u32>), Vec<f64>>,
 }
 
 /// Folds every function and entry point of `module`. `info` is `module`'s validation result
@@ -39,11 +47,10 @@ pub fn fold_module(
     layouter
         .update(module.to_ctx())
         .map_err(|e| e.to_string())?;
-    let mut functions = std::mem::take(&mut module.functions);
-    for (handle, function) in functions.iter_mut() {
-        fold_function(module, function, &info[handle], fixed, &mut layouter)?;
-    }
-    module.functions = functions;
+    let calls = call_counts(module);
+    // Callers first (naga's functions call only earlier ones), so that what a caller passes
+    // is folded before its callee is.
+    let mut passed: HashMap<Handle<Function>, Fixed> = HashMap::new();
     let mut entry_points = std::mem::take(&mut module.entry_points);
     for (i, ep) in entry_points.iter_mut().enumerate() {
         fold_function(
@@ -53,9 +60,320 @@ pub fn fold_module(
             fixed,
             &mut layouter,
         )?;
+        arguments_passed(module, &ep.function, &calls, &mut passed);
     }
     module.entry_points = entry_points;
+    let mut functions = std::mem::take(&mut module.functions);
+    let handles: Vec<_> = functions.iter().map(|(h, _)| h).rev().collect();
+    for handle in handles {
+        let mut own = fixed.clone();
+        if let Some(args) = passed.remove(&handle) {
+            own.leaves.extend(args.leaves);
+        }
+        fold_function(
+            module,
+            &mut functions[handle],
+            &info[handle],
+            &own,
+            &mut layouter,
+        )?;
+        arguments_passed_in(module, &functions, handle, &calls, &mut passed);
+    }
+    module.functions = functions;
     Ok(())
+}
+
+/// How many call statements name each function.
+fn call_counts(module: &Module) -> HashMap<Handle<Function>, usize> {
+    let mut counts = HashMap::new();
+    let bodies = module
+        .functions
+        .iter()
+        .map(|(_, f)| &f.body)
+        .chain(module.entry_points.iter().map(|ep| &ep.function.body));
+    for body in bodies {
+        walk::each_statement(body, &mut |stmt| {
+            if let Statement::Call { function, .. } = stmt {
+                *counts.entry(*function).or_insert(0) += 1;
+            }
+        });
+    }
+    counts
+}
+
+fn arguments_passed_in(
+    module: &Module,
+    functions: &Arena<Function>,
+    caller: Handle<Function>,
+    calls: &HashMap<Handle<Function>, usize>,
+    passed: &mut HashMap<Handle<Function>, Fixed>,
+) {
+    let mut found = HashMap::new();
+    arguments_passed_with(module, functions, &functions[caller], calls, &mut found);
+    passed.extend(found);
+}
+
+fn arguments_passed(
+    module: &Module,
+    caller: &Function,
+    calls: &HashMap<Handle<Function>, usize>,
+    passed: &mut HashMap<Handle<Function>, Fixed>,
+) {
+    arguments_passed_with(module, &module.functions, caller, calls, passed);
+}
+
+/// For each call in `caller`'s top-level body to a function called only there: the pointer
+/// arguments that point at a local holding constants at the call (every store into it comes
+/// before the call, in the same block, and stores a constant; the callee never writes
+/// through the pointer). Those become fixed leaves of the callee's argument.
+fn arguments_passed_with(
+    module: &Module,
+    functions: &Arena<Function>,
+    caller: &Function,
+    calls: &HashMap<Handle<Function>, usize>,
+    passed: &mut HashMap<Handle<Function>, Fixed>,
+) {
+    let arena = &caller.expressions;
+    let local_of = |h: Handle<Expression>| match arena[h] {
+        Expression::LocalVariable(l) => Some(l),
+        _ => None,
+    };
+    for (at, stmt) in caller.body.iter().enumerate() {
+        let Statement::Call {
+            function,
+            arguments,
+            ..
+        } = stmt
+        else {
+            continue;
+        };
+        if calls.get(function) != Some(&1) {
+            continue;
+        }
+        let callee = &functions[*function];
+        let mut fixed = Fixed::default();
+        for (i, &arg) in arguments.iter().enumerate() {
+            let Some(local) = local_of(arg) else { continue };
+            if writes_through(callee, i as u32) || !stored_only_before(caller, local, at, arg) {
+                continue;
+            }
+            for prior in &caller.body[..at] {
+                let Statement::Store { pointer, value } = *prior else {
+                    continue;
+                };
+                let Some((root, path)) = local_path(arena, pointer) else {
+                    continue;
+                };
+                if root != local {
+                    continue;
+                }
+                let ty = local_pointee(module, caller.local_variables[local].ty, &path);
+                if let Some(ty) = ty {
+                    fixed.leaves.retain(|(r, p), _| {
+                        !(*r == Root::Argument(i as u32) && p.starts_with(&path))
+                    });
+                    let mut path = path.clone();
+                    if !leaves_of(
+                        module,
+                        arena,
+                        value,
+                        ty,
+                        Root::Argument(i as u32),
+                        &mut path,
+                        &mut fixed,
+                    ) {
+                        fixed.leaves.retain(|(r, p), _| {
+                            !(*r == Root::Argument(i as u32) && p.starts_with(&path))
+                        });
+                    }
+                }
+            }
+        }
+        if !fixed.leaves.is_empty() {
+            passed.insert(*function, fixed);
+        }
+    }
+}
+
+/// The local and member path a pointer reaches through constant member indices.
+fn local_path(
+    arena: &Arena<Expression>,
+    mut pointer: Handle<Expression>,
+) -> Option<(Handle<naga::LocalVariable>, Vec<u32>)> {
+    let mut path = Vec::new();
+    loop {
+        match arena[pointer] {
+            Expression::AccessIndex { base, index } => {
+                path.push(index);
+                pointer = base;
+            }
+            Expression::LocalVariable(l) => {
+                path.reverse();
+                return Some((l, path));
+            }
+            _ => return None,
+        }
+    }
+}
+
+fn local_pointee(module: &Module, mut ty: Handle<Type>, path: &[u32]) -> Option<Handle<Type>> {
+    for &index in path {
+        match module.types[ty].inner {
+            TypeInner::Struct { ref members, .. } => ty = members.get(index as usize)?.ty,
+            _ => return None,
+        }
+    }
+    Some(ty)
+}
+
+/// Whether every store into `local` is a top-level statement before `at`, and the only call
+/// it is passed to is the one at `at` (as `arg`).
+fn stored_only_before(
+    caller: &Function,
+    local: Handle<naga::LocalVariable>,
+    at: usize,
+    arg: Handle<Expression>,
+) -> bool {
+    let arena = &caller.expressions;
+    let rooted = |h: Handle<Expression>| local_path(arena, h).is_some_and(|(l, _)| l == local);
+    let mut ok = true;
+    for (i, stmt) in caller.body.iter().enumerate() {
+        let top_level_prior = i < at;
+        let mut check = |stmt: &Statement| match stmt {
+            Statement::Store { pointer, .. } if rooted(*pointer) && !top_level_prior => ok = false,
+            Statement::Call { arguments, .. } => {
+                if arguments.iter().any(|&a| rooted(a))
+                    && !(std::ptr::eq(stmt, &caller.body[at]) && arguments.contains(&arg))
+                {
+                    ok = false;
+                }
+            }
+            Statement::Atomic { pointer, .. } if rooted(*pointer) => ok = false,
+            _ => {}
+        };
+        check(stmt);
+        for child in child_blocks(stmt) {
+            walk::each_statement(child, &mut |s| {
+                if let Statement::Store { pointer, .. } = s {
+                    if rooted(*pointer) {
+                        ok = false;
+                    }
+                }
+                if let Statement::Call { arguments, .. } = s {
+                    if arguments.iter().any(|&a| rooted(a)) {
+                        ok = false;
+                    }
+                }
+            });
+        }
+    }
+    ok
+}
+
+fn child_blocks(stmt: &Statement) -> Vec<&Block> {
+    match stmt {
+        Statement::Block(block) => vec![block],
+        Statement::If { accept, reject, .. } => vec![accept, reject],
+        Statement::Switch { cases, .. } => cases.iter().map(|c| &c.body).collect(),
+        Statement::Loop {
+            body, continuing, ..
+        } => vec![body, continuing],
+        _ => Vec::new(),
+    }
+}
+
+/// Whether `function` may write through its argument `index` (a store, an atomic, or passing
+/// it on).
+fn writes_through(function: &Function, index: u32) -> bool {
+    let arena = &function.expressions;
+    let rooted = |mut h: Handle<Expression>| loop {
+        match arena[h] {
+            Expression::FunctionArgument(i) => return i == index,
+            Expression::AccessIndex { base, .. } | Expression::Access { base, .. } => h = base,
+            _ => return false,
+        }
+    };
+    let mut writes = false;
+    walk::each_statement(&function.body, &mut |stmt| match stmt {
+        Statement::Store { pointer, .. } | Statement::Atomic { pointer, .. } => {
+            writes |= rooted(*pointer)
+        }
+        Statement::Call { arguments, .. } => writes |= arguments.iter().any(|&a| rooted(a)),
+        _ => {}
+    });
+    writes
+}
+
+/// Records the constant `h` of type `ty` as leaves under `root`/`path`; false when `h` is no
+/// constant this understands.
+fn leaves_of(
+    module: &Module,
+    arena: &Arena<Expression>,
+    h: Handle<Expression>,
+    ty: Handle<Type>,
+    root: Root,
+    path: &mut Vec<u32>,
+    out: &mut Fixed,
+) -> bool {
+    if let TypeInner::Struct { ref members, .. } = module.types[ty].inner {
+        let parts: Vec<Option<Handle<Expression>>> = match arena[h] {
+            Expression::Compose { ref components, .. } => {
+                components.iter().map(|c| Some(*c)).collect()
+            }
+            Expression::ZeroValue(_) => vec![None; members.len()],
+            _ => return false,
+        };
+        for (i, (member, part)) in members.iter().zip(parts).enumerate() {
+            path.push(i as u32);
+            let ok = match part {
+                Some(part) => leaves_of(module, arena, part, member.ty, root, path, out),
+                None => match uniforms_zero(module, member.ty) {
+                    Some(zeros) => {
+                        out.leaves.insert((root, path.clone()), zeros);
+                        true
+                    }
+                    None => false,
+                },
+            };
+            path.pop();
+            if !ok {
+                return false;
+            }
+        }
+        return true;
+    }
+    match scalars(module, arena, h) {
+        Some(values) => {
+            out.leaves.insert((root, path.clone()), values);
+            true
+        }
+        None => false,
+    }
+}
+
+fn uniforms_zero(module: &Module, ty: Handle<Type>) -> Option<Vec<f64>> {
+    super::uniforms::components(module, ty).map(|(n, _)| vec![0.0; n])
+}
+
+/// The components of a constant scalar, vector or matrix expression.
+fn scalars(module: &Module, arena: &Arena<Expression>, h: Handle<Expression>) -> Option<Vec<f64>> {
+    match arena[h] {
+        Expression::Literal(naga::Literal::Bool(b)) => Some(vec![b as u8 as f64]),
+        Expression::Literal(l) => Some(vec![literal_value(l)?]),
+        Expression::Compose { ref components, .. } => {
+            let mut out = Vec::new();
+            for c in components {
+                out.extend(scalars(module, arena, *c)?);
+            }
+            Some(out)
+        }
+        Expression::Splat { size, value } => {
+            let v = scalars(module, arena, value)?;
+            Some(v.repeat(size as usize))
+        }
+        Expression::ZeroValue(ty) => uniforms_zero(module, ty),
+        _ => None,
+    }
 }
 
 struct Rebuild<'a> {
@@ -104,7 +422,7 @@ impl Rebuild<'_> {
     fn uniform_value(
         &mut self,
         fixed: &Fixed,
-        global: Handle<GlobalVariable>,
+        global: Root,
         path: &mut Vec<u32>,
         ty: Handle<Type>,
         span: Span,
@@ -253,13 +571,13 @@ fn literal(scalar: Scalar, x: f64) -> Option<Literal> {
     })
 }
 
-/// The uniform global and member path a pointer expression reaches through constant member
-/// indices, if any.
+/// The uniform global (or pointer argument) and member path a pointer expression reaches
+/// through constant member indices, if any.
 fn uniform_path(
     module: &Module,
     arena: &Arena<Expression>,
     mut pointer: Handle<Expression>,
-) -> Option<(Handle<GlobalVariable>, Vec<u32>)> {
+) -> Option<(Root, Vec<u32>)> {
     let mut path = Vec::new();
     loop {
         match arena[pointer] {
@@ -271,7 +589,11 @@ fn uniform_path(
                 if module.global_variables[g].space == naga::AddressSpace::Uniform =>
             {
                 path.reverse();
-                return Some((g, path));
+                return Some((Root::Global(g), path));
+            }
+            Expression::FunctionArgument(i) => {
+                path.reverse();
+                return Some((Root::Argument(i), path));
             }
             _ => return None,
         }
@@ -300,7 +622,7 @@ fn fold_function(
         let mut new_h = None;
         if let Expression::Load { pointer } = *expr {
             if let Some((global, mut path)) = uniform_path(rebuild.module, &old, pointer) {
-                let ty = pointee_type(rebuild.module, global, &path);
+                let ty = pointee_type(rebuild.module, &function.arguments, global, &path);
                 new_h = ty.and_then(|ty| rebuild.uniform_value(fixed, global, &mut path, ty, span));
             }
         }
@@ -346,10 +668,17 @@ fn fold_function(
 /// The type a uniform global's member path points at.
 fn pointee_type(
     module: &Module,
-    global: Handle<GlobalVariable>,
+    arguments: &[naga::FunctionArgument],
+    root: Root,
     path: &[u32],
 ) -> Option<Handle<Type>> {
-    let mut ty = module.global_variables[global].ty;
+    let mut ty = match root {
+        Root::Global(g) => module.global_variables[g].ty,
+        Root::Argument(i) => match module.types[arguments.get(i as usize)?.ty].inner {
+            TypeInner::Pointer { base, .. } => base,
+            _ => return None,
+        },
+    };
     for &index in path {
         match module.types[ty].inner {
             TypeInner::Struct { ref members, .. } => ty = members.get(index as usize)?.ty,

@@ -260,9 +260,10 @@ fn specialize_unguarded(
             )
             .into());
         }
-        fixed
-            .leaves
-            .insert((place.global, place.path), c.value.clone());
+        fixed.leaves.insert(
+            (fold::Root::Global(place.global), place.path),
+            c.value.clone(),
+        );
         report.folded_uniforms.push(c.name.clone());
     }
     let bug = |what: &str, e: String| {
