@@ -104,7 +104,10 @@ fn row(g: &CompiledStage, s: &CompiledStage) -> Result<String, Box<dyn std::erro
     };
     Ok(format!(
         "{} | {} | {} | {} | {} | {} | {} | {} → {}",
-        ratio(cg.spirv_instructions, cs.spirv_instructions),
+        ratio(
+            cg.spirv_instructions.unwrap_or(0),
+            cs.spirv_instructions.unwrap_or(0)
+        ),
         ratio(og, os),
         ratio(cg.expressions, cs.expressions),
         ratio(cg.statements, cs.statements),

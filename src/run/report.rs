@@ -122,14 +122,21 @@ pub fn render(request: &Request) -> Result<Report, Error> {
                 report.heatmap = Some(heatmap);
                 Ok(report)
             } else {
-                let frame = vulkan::render(&mut gpu, &program, scene, false)?;
+                // A scene with an sRGB target draws the specialised pair into an SRGB
+                // attachment (the pair left its gamma `pow` out).
+                let srgb = request.specialize && scene.encoding == crate::scene::Encoding::Srgb;
+                let frame = vulkan::render(&mut gpu, &program, scene, srgb)?;
                 if !frame.messages.is_empty() {
                     return Err(Error::Interface(format!(
                         "validation: {}",
                         frame.messages.join("\n")
                     )));
                 }
-                let mut report = base(gpu.name.clone(), frame.unorm);
+                let image = match (srgb, frame.srgb) {
+                    (true, Some(image)) => image,
+                    _ => frame.unorm,
+                };
+                let mut report = base(gpu.name.clone(), image);
                 report.stats = Some(frame.stats);
                 Ok(report)
             }

@@ -8,7 +8,7 @@
 use std::collections::HashSet;
 
 use crate::diagnostic::{Diagnostic, Diagnostics};
-use crate::scene::Scene;
+use crate::scene::{Encoding, Scene};
 use crate::specialize::{self, Constant, Origin, Report, Specialization};
 use crate::translate::{Parsed, Via};
 
@@ -75,7 +75,14 @@ pub fn specialization(
                 if dynamic.contains(&member.name) || !seen.insert(member.name.clone()) {
                     continue;
                 }
-                let Some(value) = uniforms::value(scene, &member.name, clip) else {
+                let srgb_gamma = scene.encoding == Encoding::Srgb && member.name == "screenGamma";
+                let value = if srgb_gamma {
+                    // The SRGB attachment encodes: the shader's gamma `pow` goes.
+                    Some(Value::Floats(vec![1.0]))
+                } else {
+                    uniforms::value(scene, &member.name, clip)
+                };
+                let Some(value) = value else {
                     continue;
                 };
                 let Some(components) = components(parsed, &member.name, value) else {
@@ -182,9 +189,24 @@ pub fn difference(
     generic: &super::vulkan::Frame,
     specialized: &super::vulkan::Frame,
 ) -> Difference {
-    let pairs = generic.unorm.pixels.iter().zip(&specialized.unorm.pixels);
+    let mut d = difference_u8(&generic.unorm, &specialized.unorm);
+    d.max_f32 = generic
+        .float
+        .pixels
+        .iter()
+        .zip(&specialized.float.pixels)
+        .flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs()))
+        .fold(0.0f32, f32::max);
+    d
+}
+
+/// Compares two 8-bit images (an sRGB frame against a UNORM one, say); `max_f32` is 0.
+pub fn difference_u8(
+    generic: &crate::image::Image<u8>,
+    specialized: &crate::image::Image<u8>,
+) -> Difference {
     let (mut max_lsb, mut same) = (0u8, 0usize);
-    for (a, b) in pairs {
+    for (a, b) in generic.pixels.iter().zip(&specialized.pixels) {
         let d = a
             .iter()
             .zip(b)
@@ -194,16 +216,9 @@ pub fn difference(
         max_lsb = max_lsb.max(d);
         same += usize::from(d == 0);
     }
-    let max_f32 = generic
-        .float
-        .pixels
-        .iter()
-        .zip(&specialized.float.pixels)
-        .flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs()))
-        .fold(0.0f32, f32::max);
     Difference {
         max_lsb,
-        share_identical: same as f64 / generic.unorm.pixels.len().max(1) as f64,
-        max_f32,
+        share_identical: same as f64 / generic.pixels.len().max(1) as f64,
+        max_f32: 0.0,
     }
 }

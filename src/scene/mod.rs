@@ -142,6 +142,19 @@ impl Default for Geometry {
     }
 }
 
+/// How the colour attachment stores the shader's output.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Encoding {
+    /// UNORM8: the shader's own gamma `pow` encodes the colour.
+    #[default]
+    Unorm,
+    /// SRGB8: the attachment encodes it, so the shader specialised to the scene leaves its
+    /// gamma `pow` out (screenGamma fixed to 1). sRGB's curve is not `pow(c, 1/2.2)`: the
+    /// image changes, measured in the specialisation tests.
+    Srgb,
+}
+
 /// Everything one render needs.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -162,6 +175,8 @@ pub struct Scene {
     /// Values for uniforms or `override`s / spec constants the scene has no field for, by
     /// name: `[constants]` then `NAME = 1.5`, `NAME = [1.0, 0.0, 0.0]`, `NAME = true`.
     pub constants: std::collections::BTreeMap<String, toml::Spanned<toml::Value>>,
+    /// The colour attachment's encoding, for the specialised pair (`render --specialize`).
+    pub encoding: Encoding,
 }
 
 impl Default for Scene {
@@ -177,6 +192,7 @@ impl Default for Scene {
             background: [0.0, 0.0, 0.0, 1.0],
             dynamic: Vec::new(),
             constants: std::collections::BTreeMap::new(),
+            encoding: Encoding::Unorm,
         }
     }
 }

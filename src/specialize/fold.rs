@@ -241,12 +241,13 @@ fn stored_only_before(
         let top_level_prior = i < at;
         let mut check = |stmt: &Statement| match stmt {
             Statement::Store { pointer, .. } if rooted(*pointer) && !top_level_prior => ok = false,
-            Statement::Call { arguments, .. } => {
+            Statement::Call { arguments, .. }
                 if arguments.iter().any(|&a| rooted(a))
-                    && !(std::ptr::eq(stmt, &caller.body[at]) && arguments.contains(&arg))
-                {
-                    ok = false;
-                }
+                    && !(i == at
+                        && arguments.contains(&arg)
+                        && arguments.iter().filter(|&&a| rooted(a)).count() == 1) =>
+            {
+                ok = false
             }
             Statement::Atomic { pointer, .. } if rooted(*pointer) => ok = false,
             _ => {}
@@ -650,7 +651,7 @@ fn fold_function(
     }
     let Rebuild { arena, .. } = rebuild;
     let mut body = std::mem::take(&mut function.body);
-    remap_block(&mut body, &map, &born, &old, &arena);
+    remap_block(&mut body, &map, &born, &arena);
     function.body = body;
     function.expressions = arena;
     for (_, local) in function.local_variables.iter_mut() {
@@ -768,18 +769,16 @@ fn remap_block(
     block: &mut Block,
     map: &[Handle<Expression>],
     born: &[Range<u32>],
-    old: &Arena<Expression>,
     arena: &Arena<Expression>,
 ) {
     let handles: Vec<Handle<Expression>> = arena.iter().map(|(h, _)| h).collect();
-    remap_block_with(block, map, born, old, &handles, arena);
+    remap_block_with(block, map, born, &handles, arena);
 }
 
 fn remap_block_with(
     block: &mut Block,
     map: &[Handle<Expression>],
     born: &[Range<u32>],
-    old: &Arena<Expression>,
     handles: &[Handle<Expression>],
     arena: &Arena<Expression>,
 ) {
@@ -799,7 +798,7 @@ fn remap_block_with(
         }
         walk::statement_operands_mut(&mut stmt, &mut |h| *h = map[h.index()]);
         for child in walk::child_blocks_mut(&mut stmt) {
-            remap_block_with(child, map, born, old, handles, arena);
+            remap_block_with(child, map, born, handles, arena);
         }
         block.push(stmt, span);
     }

@@ -79,6 +79,9 @@ impl Specialization {
     }
 }
 
+/// A specialised module and what the pass did to it.
+pub type Specialized = (Parsed, Report);
+
 /// What one specialisation did.
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
 pub struct Report {
@@ -112,7 +115,7 @@ pub fn specialize_pair_reported(
     vert: &Parsed,
     frag: &Parsed,
     spec: &Specialization,
-) -> Result<((Parsed, Report), (Parsed, Report)), Diagnostics> {
+) -> Result<(Specialized, Specialized), Diagnostics> {
     if let Some(c) = spec
         .constants
         .iter()

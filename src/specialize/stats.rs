@@ -9,8 +9,9 @@ use crate::translate::{self, Output, Parsed, Target};
 /// The sizes of one module.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 pub struct Counts {
-    /// Instructions of halfway's SPIR-V for the module.
-    pub spirv_instructions: usize,
+    /// Instructions of halfway's SPIR-V for the module; `None` where it cannot be written as
+    /// it is (a generic module with `override`s: naga's SPIR-V writer needs their values).
+    pub spirv_instructions: Option<usize>,
     /// Expressions in every function and entry point.
     pub expressions: usize,
     /// Statements (Emit included), nested ones counted.
@@ -37,9 +38,11 @@ pub fn spirv_instructions(words: &[u32]) -> usize {
 
 /// Counts `parsed`.
 pub fn counts(parsed: &Parsed) -> Result<Counts, Diagnostics> {
-    let words = match translate::write(parsed, Target::SpirV)? {
-        Output::SpirV(words) => words,
-        Output::Text(_) => Vec::new(),
+    let words = match translate::write(parsed, Target::SpirV) {
+        Ok(Output::SpirV(words)) => Some(words),
+        Ok(Output::Text(_)) => None,
+        Err(_) if !parsed.module.overrides.is_empty() => None,
+        Err(e) => return Err(e),
     };
     let module = &parsed.module;
     let functions = module
@@ -58,7 +61,7 @@ pub fn counts(parsed: &Parsed) -> Result<Counts, Diagnostics> {
         .iter()
         .any(|ep| ep.stage == naga::ShaderStage::Vertex);
     Ok(Counts {
-        spirv_instructions: spirv_instructions(&words),
+        spirv_instructions: words.as_deref().map(spirv_instructions),
         expressions,
         statements,
         uniform_bytes: parsed.interface.uniform_blocks.iter().map(|b| b.size).sum(),

@@ -2,6 +2,7 @@
 //! the naga module (its global and member path), and the block shrinking that drops the
 //! members nothing reads any more, with the interface map following.
 
+use std::collections::hash_map::Entry;
 use std::collections::{BTreeSet, HashMap};
 
 use naga::{Expression, GlobalVariable, Handle, Module, Span, Type, TypeInner};
@@ -82,10 +83,15 @@ pub fn shrink(module: &mut Module, interface: &mut InterfaceMap) -> Vec<String> 
             if let Expression::AccessIndex { base, index } = *expr {
                 if let Expression::GlobalVariable(g) = arena[base] {
                     member_bases.insert(base);
-                    if let Some(Some(set)) = used.get_mut(&g) {
-                        set.insert(index);
-                    } else if !used.contains_key(&g) {
-                        used.insert(g, Some(BTreeSet::from([index])));
+                    match used.entry(g) {
+                        Entry::Occupied(mut e) => {
+                            if let Some(set) = e.get_mut() {
+                                set.insert(index);
+                            }
+                        }
+                        Entry::Vacant(e) => {
+                            e.insert(Some(BTreeSet::from([index])));
+                        }
                     }
                 }
             }
@@ -108,7 +114,7 @@ pub fn shrink(module: &mut Module, interface: &mut InterfaceMap) -> Vec<String> 
     let mut index_maps: HashMap<Handle<GlobalVariable>, Vec<Option<u32>>> = HashMap::new();
     for g in globals {
         let var = &module.global_variables[g];
-        let (naga::AddressSpace::Uniform, Some(binding)) = (var.space, var.binding.clone()) else {
+        let (naga::AddressSpace::Uniform, Some(binding)) = (var.space, var.binding) else {
             continue;
         };
         let Some(Some(keep)) = used.get(&g) else {

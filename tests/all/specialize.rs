@@ -182,7 +182,7 @@ mod scenes {
             specialized::program(&Scene::default(), "canonical", halfway::Via::Naga).unwrap();
         let g = stats::counts(&pair.generic.fragment.parsed).unwrap();
         let s = stats::counts(&pair.specialized.fragment.parsed).unwrap();
-        let ratio = s.spirv_instructions as f64 / g.spirv_instructions as f64;
+        let ratio = s.spirv_instructions.unwrap() as f64 / g.spirv_instructions.unwrap() as f64;
         assert!(ratio <= 0.6, "{g:?} -> {s:?}: {ratio:.2}");
         assert_eq!(s.uniform_bytes, 0, "{s:?}");
     }
@@ -197,7 +197,7 @@ mod matrix {
     use super::*;
     use halfway::run::vulkan::{self, Gpu, GpuOptions};
     use halfway::run::{accuracy, specialized};
-    use halfway::scene::Scene;
+    use halfway::scene::{Encoding, Scene};
     use halfway::Via;
 
     fn gpu() -> std::sync::MutexGuard<'static, Gpu> {
@@ -245,7 +245,22 @@ mod matrix {
             let pair = specialized::program(&scene, &name, Via::Naga).unwrap();
             let mut gpu = gpu();
             let generic = vulkan::render(&mut gpu, &pair.generic, &scene, false).unwrap();
-            let special = vulkan::render(&mut gpu, &pair.specialized, &scene, false).unwrap();
+            let srgb = scene.encoding == Encoding::Srgb;
+            let special = vulkan::render(&mut gpu, &pair.specialized, &scene, srgb).unwrap();
+            if srgb {
+                // Not "equal": the attachment's sRGB curve replaces pow(c, 1/2.2). Measured
+                // on lavapipe at 64x64: at most 9 LSB apart, 37.6% of pixels identical. A
+                // broken image (no gamma at all, a wrong colour) is tens of LSB off.
+                let d = specialized::difference_u8(&generic.unorm, special.srgb.as_ref().unwrap());
+                eprintln!("{name} (sRGB attachment vs the shader's pow): {d:?}");
+                assert!(d.max_lsb <= 10 && d.share_identical >= 0.3, "{name}: {d:?}");
+                assert!(
+                    special.messages.is_empty(),
+                    "{name}: {:?}",
+                    special.messages
+                );
+                continue;
+            }
             assert!(
                 generic.messages.is_empty() && special.messages.is_empty(),
                 "{name}: {:?} {:?}",
@@ -304,5 +319,132 @@ mod matrix {
                 );
             }
         }
+    }
+}
+
+/// The HLSL program passes its light to `GetPointLight` by pointer: the constants its only
+/// call site stores fold inside the callee, so the `diffusePower > 0` test goes.
+#[cfg(all(feature = "render", feature = "glslang"))]
+#[test]
+fn hlsl_light_folds_inside_the_callee() {
+    let scene = halfway::scene::Scene {
+        program: halfway::scene::Program::Hlsl,
+        ..Default::default()
+    };
+    let pair = halfway::run::specialized::program(&scene, "hlsl", halfway::Via::Glslang).unwrap();
+    let generic = text(&pair.generic.fragment.parsed, Target::Wgsl);
+    let wgsl = text(&pair.specialized.fragment.parsed, Target::Wgsl);
+    assert!(generic.contains("(*light).diffusePower"), "{generic}");
+    assert!(!wgsl.contains("(*light).diffusePower"), "{wgsl}");
+    tools::wgsl_roundtrip(&wgsl);
+}
+
+#[cfg(feature = "cli")]
+mod cli {
+    use assert_cmd::Command;
+
+    fn halfway() -> Command {
+        let mut cmd = Command::cargo_bin("halfway").unwrap();
+        cmd.env("NO_COLOR", "1")
+            .timeout(std::time::Duration::from_secs(60));
+        cmd
+    }
+
+    const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+    #[test]
+    fn specialize_writes_a_valid_pair_and_its_report() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("out");
+        let run = halfway()
+            .current_dir(ROOT)
+            .args(["specialize", "--scene", "tests/scenes/no_specular.toml"])
+            .args([
+                "shaders/blinn_phong.vert",
+                "shaders/blinn_phong.frag",
+                "--to",
+                "spv",
+                "--report",
+                "-o",
+            ])
+            .arg(&out)
+            .output()
+            .unwrap();
+        let stdout = String::from_utf8_lossy(&run.stdout);
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        assert!(
+            stdout.contains("SPIR-V instructions") && stdout.contains("specColor"),
+            "{stdout}"
+        );
+        for stage in ["vert", "frag"] {
+            let bytes = std::fs::read(out.join(format!("blinn_phong.{stage}.spv"))).unwrap();
+            let words: Vec<u32> = bytes
+                .chunks_exact(4)
+                .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+                .collect();
+            crate::tools::spirv_val(&words);
+        }
+    }
+
+    #[test]
+    fn specialize_json_and_constants_on_overrides() {
+        let dir = tempfile::tempdir().unwrap();
+        let input = dir.path().join("k.wgsl");
+        std::fs::write(&input, "override k: f32;\n@fragment fn main() -> @location(0) vec4<f32> { return vec4<f32>(k); }\n").unwrap();
+        let out = dir.path().join("k.out.wgsl");
+        let run = halfway()
+            .arg("specialize")
+            .arg(&input)
+            .args(["--constant", "k=0.25", "--json", "-o"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let json: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+        assert_eq!(json[0]["folded_overrides"][0], "k");
+        let wgsl = std::fs::read_to_string(&out).unwrap();
+        assert!(
+            wgsl.contains("0.25") && !wgsl.contains("override"),
+            "{wgsl}"
+        );
+        crate::tools::wgsl_roundtrip(&wgsl);
+    }
+
+    #[test]
+    fn specialize_bad_scene_exits_one_and_writes_nothing() {
+        let dir = tempfile::tempdir().unwrap();
+        let scene = dir.path().join("bad.toml");
+        std::fs::write(&scene, "dynamic = [\"lightPos\", \"lihgtColor\"]\n").unwrap();
+        let out = dir.path().join("out");
+        let run = halfway()
+            .current_dir(ROOT)
+            .arg("specialize")
+            .arg("--scene")
+            .arg(&scene)
+            .args([
+                "shaders/blinn_phong.vert",
+                "shaders/blinn_phong.frag",
+                "--to",
+                "wgsl",
+                "-o",
+            ])
+            .arg(&out)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert_eq!(run.status.code(), Some(1), "{stderr}");
+        assert!(
+            stderr.contains("bad.toml:1:24") && stderr.contains("lihgtColor"),
+            "{stderr}"
+        );
+        assert!(!out.exists());
     }
 }

@@ -249,33 +249,30 @@ fn table(reports: &[&StageReport]) -> String {
             r.report.removed_members.join(", ")
         );
         s += "  | | generic | specialised | ratio |\n  | --- | --- | --- | --- |\n";
-        let row = |name: &str, g: f64, sp: f64| {
-            let ratio = if g > 0.0 {
-                format!("{:.2}", sp / g)
-            } else {
-                "-".into()
+        let row = |name: &str, g: Option<f64>, sp: Option<f64>| {
+            let show = |v: Option<f64>| v.map_or("-".to_owned(), |v| v.to_string());
+            let ratio = match (g, sp) {
+                (Some(g), Some(sp)) if g > 0.0 => format!("{:.2}", sp / g),
+                _ => "-".into(),
             };
-            format!("  | {name} | {g} | {sp} | {ratio} |\n")
+            format!("  | {name} | {} | {} | {ratio} |\n", show(g), show(sp))
         };
         let (g, sp) = (&r.generic, &r.specialized);
+        let n = |v: usize| Some(v as f64);
         s += &row(
             "SPIR-V instructions",
-            g.spirv_instructions as f64,
-            sp.spirv_instructions as f64,
+            g.spirv_instructions.and_then(n),
+            sp.spirv_instructions.and_then(n),
         );
-        s += &row(
-            "naga expressions",
-            g.expressions as f64,
-            sp.expressions as f64,
-        );
-        s += &row("naga statements", g.statements as f64, sp.statements as f64);
+        s += &row("naga expressions", n(g.expressions), n(sp.expressions));
+        s += &row("naga statements", n(g.statements), n(sp.statements));
         s += &row(
             "uniform-block bytes",
-            g.uniform_bytes as f64,
-            sp.uniform_bytes as f64,
+            n(g.uniform_bytes as usize),
+            n(sp.uniform_bytes as usize),
         );
-        s += &row("varyings", g.varyings as f64, sp.varyings as f64);
-        s += &row("attributes", g.attributes as f64, sp.attributes as f64);
+        s += &row("varyings", n(g.varyings), n(sp.varyings));
+        s += &row("attributes", n(g.attributes), n(sp.attributes));
     }
     s
 }
