@@ -2,14 +2,15 @@
 //! (`tests/scenes/*.toml`), generic against specialised, side by side in one run.
 //!
 //! ```sh
-//! cargo run --release --example specialize_savings -- [--frames 30] [--size 1024] [SCENE.toml...]
+//! cargo run --example specialize_savings -- [--frames 30] [--size 1024] [SCENE.toml...]
 //! ```
 //!
 //! Per stage: SPIR-V instructions (halfway's, then after `spirv-opt -O`, the optimiser a user
 //! would reach for and the anchor here), naga expressions and statements, uniform-block
 //! bytes, varyings, attributes, and the lines of every text target. Per scene: the lavapipe
 //! GPU time of one frame (timestamp queries around the render pass), median of `--frames`
-//! frames after two warm-up frames, generic and specialised interleaved.
+//! frames after two warm-up frames, generic and specialised interleaved (`--frames 0`: counts
+//! only).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -66,10 +67,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ] {
             println!("| {name} | {stage} | {} |", row(g, s)?);
         }
-        times.push((
-            name,
-            gpu_times(&mut gpu, &pair.generic, &pair.specialized, &scene, frames)?,
-        ));
+        if frames > 0 {
+            let t = gpu_times(&mut gpu, &pair.generic, &pair.specialized, &scene, frames)?;
+            times.push((name, t));
+        }
+    }
+    if frames == 0 {
+        return Ok(());
     }
     println!();
     println!("| scene | GPU ms generic | GPU ms specialised | ratio |");

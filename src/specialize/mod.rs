@@ -123,10 +123,35 @@ pub fn specialize_pair_reported(
     {
         return Err(unknown(c, &format!("{} or {}", vert.file, frag.file)).into());
     }
-    Ok((
+    let (mut v, mut f) = (
         specialize_reported(vert, spec, false)?,
         specialize_reported(frag, spec, false)?,
-    ))
+    );
+    // The block both stages share shrinks to what either still reads, packed from 0.
+    let moved = uniforms::repack(&mut [
+        (&mut v.0.module, &mut v.0.interface),
+        (&mut f.0.module, &mut f.0.interface),
+    ]);
+    if moved {
+        for parsed in [&mut v.0, &mut f.0] {
+            let file = parsed.file.clone();
+            let module = &mut parsed.module;
+            guard::isolate(&file, "the specialisation pass", || {
+                naga::compact::compact(module, KeepUnused::No)
+            })?;
+            parsed.info =
+                valid::validate(&file, &parsed.module, &front::same_span).map_err(|d| {
+                    Diagnostic::error(
+                        &file,
+                        format!("specialisation failed in repacking: {}", d.message),
+                    )
+                    .with_note(
+                        "this is a bug in halfway: please report it with the shader and the scene",
+                    )
+                })?;
+        }
+    }
+    Ok((v, f))
 }
 
 /// Whether `name` is a uniform member or an override of `parsed`.

@@ -223,3 +223,110 @@ fn references(function: &naga::Function, h: Handle<Expression>) -> bool {
     });
     found
 }
+
+/// std140 alignment and size of a block member the repacking handles (scalars, vectors,
+/// matrices with 3 or 4 rows); `None` for anything else (structs, arrays, `matCx2`, whose
+/// layout differs between std140 and naga's).
+fn std140(module: &Module, ty: Handle<Type>) -> Option<(u32, u32)> {
+    match module.types[ty].inner {
+        TypeInner::Scalar(s) if s.width == 4 => Some((4, 4)),
+        TypeInner::Vector { size, scalar } if scalar.width == 4 => match size as u32 {
+            2 => Some((8, 8)),
+            3 => Some((16, 12)),
+            _ => Some((16, 16)),
+        },
+        TypeInner::Matrix {
+            columns,
+            rows,
+            scalar,
+        } if scalar.width == 4 && rows as u32 >= 3 => Some((16, 16 * columns as u32)),
+        _ => None,
+    }
+}
+
+/// Repacks the uniform blocks the stages of a pair still read: the members left keep their
+/// order and take std140 offsets from 0, in both stages alike (they share the block), and the
+/// interface maps follow. A block with a member the repacking does not handle keeps its
+/// offsets. Returns whether anything moved.
+pub fn repack(stages: &mut [(&mut Module, &mut InterfaceMap)]) -> bool {
+    let mut keys: Vec<(u32, u32)> = stages
+        .iter()
+        .flat_map(|(_, i)| i.uniform_blocks.iter().map(|b| (b.set, b.binding)))
+        .collect();
+    keys.sort();
+    keys.dedup();
+    let mut moved = false;
+    for (set, binding) in keys {
+        // The old offsets of the members left, in either stage, with their std140 layout.
+        let mut members: Vec<(u32, u32, u32)> = Vec::new();
+        let mut simple = true;
+        for (module, _) in stages.iter() {
+            let Some(g) = block_global(module, set, binding) else {
+                continue;
+            };
+            let TypeInner::Struct { members: ref m, .. } =
+                module.types[module.global_variables[g].ty].inner
+            else {
+                simple = false;
+                continue;
+            };
+            for member in m {
+                match std140(module, member.ty) {
+                    Some((align, size)) => members.push((member.offset, align, size)),
+                    None => simple = false,
+                }
+            }
+        }
+        if !simple || members.is_empty() {
+            continue;
+        }
+        members.sort();
+        members.dedup();
+        let mut new_offset: HashMap<u32, u32> = HashMap::new();
+        let mut at = 0u32;
+        for &(old, align, size) in &members {
+            at = at.next_multiple_of(align);
+            new_offset.insert(old, at);
+            at += size;
+        }
+        let span = at.next_multiple_of(16);
+        for (module, interface) in stages.iter_mut() {
+            let Some(g) = block_global(module, set, binding) else {
+                continue;
+            };
+            let ty = module.types[module.global_variables[g].ty].clone();
+            let TypeInner::Struct { members: m, .. } = ty.inner else {
+                continue;
+            };
+            let m: Vec<_> = m
+                .into_iter()
+                .map(|mut member| {
+                    moved |= new_offset[&member.offset] != member.offset;
+                    member.offset = new_offset[&member.offset];
+                    member
+                })
+                .collect();
+            let new_ty = module.types.insert(
+                Type {
+                    name: ty.name,
+                    inner: TypeInner::Struct { members: m, span },
+                },
+                Span::UNDEFINED,
+            );
+            module.global_variables[g].ty = new_ty;
+            if let Some(block) = interface
+                .uniform_blocks
+                .iter_mut()
+                .find(|b| (b.set, b.binding) == (set, binding))
+            {
+                for member in &mut block.members {
+                    if let Some(&new) = new_offset.get(&member.offset) {
+                        member.offset = new;
+                    }
+                }
+                block.size = span;
+            }
+        }
+    }
+    moved
+}

@@ -174,6 +174,29 @@ mod scenes {
         assert!(e.contains("s.toml:2:8"), "{e}");
     }
 
+    /// `dynamic = ["lightPos"]`: the one uniform left, packed at offset 0 of a 16-byte block
+    /// (the vertex stage reads nothing of the shared block any more), and still a uniform.
+    #[test]
+    fn dynamic_light_keeps_one_uniform_packed_from_zero() {
+        let scene = Scene::from_toml("d.toml", "dynamic = [\"lightPos\"]\n").unwrap();
+        let pair = specialized::program(&scene, "d.toml", halfway::Via::Naga).unwrap();
+        let frag = pair.specialized.fragment.interface();
+        let (block, member) = frag.uniform("lightPos").unwrap();
+        assert_eq!(
+            (block.size, block.members.len(), member.offset),
+            (16, 1, 0),
+            "{block:?}"
+        );
+        assert!(pair
+            .specialized
+            .vertex
+            .interface()
+            .uniform_blocks
+            .is_empty());
+        let wgsl = text(&pair.specialized.fragment.parsed, Target::Wgsl);
+        assert!(wgsl.contains("var<uniform>"), "{wgsl}");
+    }
+
     /// The canonical scene, every uniform fixed: the goal of the issue (at most 0.6 of the
     /// generic SPIR-V instruction count for the fragment shader).
     #[test]
