@@ -3,7 +3,7 @@
 //! their values, that bad scene input is located, and that the specialised pair draws the
 //! generic pair's image on lavapipe.
 
-use halfway::specialize::{self, stats, Constant, Specialization};
+use halfway::specialize::{self, Constant, Specialization};
 use halfway::{FrontOptions, Parsed, Source, Target};
 
 use crate::tools;
@@ -139,6 +139,7 @@ mod scenes {
     use halfway::run::specialized;
     use halfway::run::uniforms::ClipDepth;
     use halfway::scene::Scene;
+    use halfway::specialize::stats;
 
     fn scene_error(toml: &str) -> String {
         let scene = Scene::from_toml("s.toml", toml).unwrap();
