@@ -211,6 +211,13 @@ fn specialize_unguarded(
     // 1. Overrides.
     let mut constants = naga::back::PipelineConstants::default();
     for c in &spec.constants {
+        if c.value.iter().any(|v| !v.is_finite()) {
+            return Err(located(
+                c,
+                format!("the value of `{}` is not a finite number", c.name),
+            )
+            .into());
+        }
         if let Some(o) = override_of(&parsed.module, &c.name) {
             if c.value.len() != 1 {
                 return Err(located(

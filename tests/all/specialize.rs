@@ -131,6 +131,7 @@ fn wrong_names_and_lengths_are_errors() {
     assert!(bad(constant("nope", &[1.0])).contains("neither a uniform nor an override"));
     assert!(bad(constant("lightPos", &[1.0, 2.0])).contains("3 components"));
     assert!(bad(constant("mode", &[0.5])).contains("integers"));
+    assert!(bad(constant("lightPower", &[f64::NAN])).contains("not a finite number"));
 }
 
 #[cfg(feature = "render")]
