@@ -11,7 +11,8 @@
 //! 3. [`prune`]: branches on constants, loops that never run, stores nobody reads, locals;
 //! 4. `naga::compact` drops unused expressions, functions, globals, constants and types;
 //! 5. [`uniforms::shrink`]: uniform members nothing reads leave their block, and the
-//!    interface map follows (the host lays out its buffer from it);
+//!    interface map follows (the host lays out its buffer from it); for a pair,
+//!    [`uniforms::repack`] packs the block both stages share from offset 0;
 //! 6. the result is validated like every other module before a back end sees it.
 //!
 //! [`specialize`] takes values by name ([`Specialization`]); the scene file's part
