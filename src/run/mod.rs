@@ -12,6 +12,7 @@
 //! - [`feed`]: what attribute and uniform names mean, for runners fed by name.
 //! - [`accuracy`]: GPU output against the f64 reference, on identical inputs.
 //! - [`report`]: one render as `halfway render` asks for it.
+//! - [`specialized`]: a program specialised to its scene ([`crate::specialize`]).
 
 pub mod accuracy;
 pub mod capture;
@@ -19,6 +20,7 @@ pub mod feed;
 pub mod gl;
 pub mod program;
 pub mod report;
+pub mod specialized;
 pub mod uniforms;
 pub mod vulkan;
 pub mod wgpu;

@@ -43,6 +43,8 @@ pub struct Request {
     pub validation: bool,
     /// The variant of the scene's program (`crate::variant`).
     pub variant: Variant,
+    /// Draw with the pair specialised to the scene ([`super::specialized`]).
+    pub specialize: bool,
 }
 
 /// What came out.
@@ -133,7 +135,7 @@ pub fn render(request: &Request) -> Result<Report, Error> {
                 device: request.device.clone(),
                 validation: request.validation,
             })?;
-            let program = CompiledProgram::canonical_with(scene.program, request.via, &defines)?;
+            let program = program_for(request, scene, &defines)?;
             if request.compare {
                 let measured = accuracy::measure_with(
                     &mut gpu,
@@ -159,6 +161,10 @@ pub fn render(request: &Request) -> Result<Report, Error> {
                 report.heatmap = Some(heatmap);
                 Ok(report)
             } else {
+                // A scene with an sRGB target draws the specialised pair into an SRGB
+                // attachment (the pair left its gamma `pow` out).
+                let srgb =
+                    srgb || (request.specialize && scene.encoding == crate::scene::Encoding::Srgb);
                 let frame = vulkan::render(&mut gpu, &program, scene, srgb)?;
                 if !frame.messages.is_empty() {
                     return Err(Error::Interface(format!(
@@ -201,7 +207,7 @@ pub fn render(request: &Request) -> Result<Report, Error> {
         }
         Backend::Wgpu => {
             let gpu = WgpuGpu::new(request.device.as_deref())?;
-            let program = CompiledProgram::canonical_with(scene.program, request.via, &defines)?;
+            let program = program_for(request, scene, &defines)?;
             let (image, stats) = wgpu_runner::render(&gpu, &program, scene)?;
             let mut report = base(gpu.name.clone(), image);
             report.stats = Some(stats);
@@ -222,6 +228,20 @@ pub fn render(request: &Request) -> Result<Report, Error> {
             }
             Ok(report)
         }
+    }
+}
+
+/// The variant's program (`defines`, on the scene the variant made), generic or specialised
+/// to that scene.
+fn program_for(
+    request: &Request,
+    scene: &Scene,
+    defines: &[(String, String)],
+) -> Result<CompiledProgram, Error> {
+    if request.specialize {
+        Ok(super::specialized::program_with(scene, "scene", request.via, defines)?.specialized)
+    } else {
+        CompiledProgram::canonical_with(scene.program, request.via, defines)
     }
 }
 

@@ -16,5 +16,6 @@ mod legacy;
 mod reference;
 #[cfg(feature = "render")]
 mod render;
+mod specialize;
 mod tools;
 mod translate;

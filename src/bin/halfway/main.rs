@@ -9,6 +9,7 @@ mod emit;
 mod input;
 mod render;
 mod shaders;
+mod specialize;
 mod translate;
 mod validate;
 mod variants;
@@ -47,6 +48,8 @@ enum Command {
     Variants(variants::Args),
     /// Run time against error for every variant, with the flat-colour floor.
     Bench(bench::Args),
+    /// Specialise shaders to a scene: fixed uniforms and overrides folded, dead code removed.
+    Specialize(specialize::Args),
 }
 
 fn main() -> ExitCode {
@@ -66,6 +69,7 @@ fn main() -> ExitCode {
         Command::Crosscheck(args) => crosscheck::run(args),
         Command::Variants(args) => variants::run(args),
         Command::Bench(args) => bench::run(args),
+        Command::Specialize(args) => specialize::run(args),
     });
     match outcome {
         Ok(code) => ExitCode::from(code as u8),

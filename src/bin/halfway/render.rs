@@ -52,6 +52,10 @@ pub struct Args {
     /// A variant of the program (`halfway variants` lists them), e.g. `schlick+gamma_sqrt`.
     #[arg(long, default_value = "canonical")]
     variant: String,
+    /// Draw with the pair specialised to the scene (`halfway specialize`), not the generic
+    /// one.
+    #[arg(long)]
+    specialize: bool,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -81,7 +85,19 @@ fn request(args: &Args) -> Result<Request, String> {
                 .map_err(|e| format!("{}: error: cannot read the scene: {e}", path.display()))?;
             let name = path.display().to_string();
             // Rendered diagnostics say `path:line:col: error:` themselves.
-            Scene::from_toml(&name, &text).map_err(|d| d.render(&text, false))?
+            let scene = Scene::from_toml(&name, &text).map_err(|d| d.render(&text, false))?;
+            if args.specialize {
+                // The scene's own mistakes (a `dynamic` name no shader has), located in it.
+                let via = match args.via {
+                    ViaArg::Naga => Via::Naga,
+                    ViaArg::Glslang => Via::Glslang,
+                };
+                halfway::run::specialized::program(&scene, &name, via).map_err(|e| match e {
+                    halfway::run::Error::Shader(d) => d.render(&text, false),
+                    other => format!("error: {other}"),
+                })?;
+            }
+            scene
         }
         None => Scene::default(),
     };
@@ -118,6 +134,7 @@ fn request(args: &Args) -> Result<Request, String> {
         compare,
         validation: args.validation,
         variant: Variant::parse(&args.variant).map_err(|e| format!("error: {e}"))?,
+        specialize: args.specialize,
     })
 }
 
