@@ -36,6 +36,10 @@ pub struct Diagnostic {
     pub label: String,
     /// Further lines printed after the excerpt (hints, the failing stage, ...).
     pub notes: Vec<String>,
+    /// 1-based line and column of the span's start, once known ([`Diagnostics::located`]):
+    /// what `Display` prints, where no source text is at hand.
+    #[serde(skip)]
+    pub line_col: Option<(usize, usize)>,
 }
 
 impl Diagnostic {
@@ -47,6 +51,7 @@ impl Diagnostic {
             span: None,
             label: String::new(),
             notes: Vec::new(),
+            line_col: None,
         }
     }
 
@@ -151,8 +156,21 @@ impl Diagnostics {
         self.0.iter().map(|d| d.render(text, color)).collect()
     }
 
+    /// The first diagnostic's message.
     pub fn first_message(&self) -> &str {
         self.0.first().map_or("", |d| d.message.as_str())
+    }
+
+    /// Records line and column for the diagnostics about `file`, from its original `text`,
+    /// so that [`Display`](std::fmt::Display) keeps the location without the text.
+    pub fn located(mut self, file: &str, text: &str) -> Self {
+        if text.is_empty() {
+            return self;
+        }
+        for d in self.0.iter_mut().filter(|d| d.file == file) {
+            d.line_col = d.line_col.or_else(|| d.line_col(text));
+        }
+        self
     }
 }
 
@@ -165,7 +183,10 @@ impl From<Diagnostic> for Diagnostics {
 impl std::fmt::Display for Diagnostics {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         for d in &self.0 {
-            writeln!(f, "{}: {}", d.file, d.message)?;
+            match d.line_col {
+                Some((line, col)) => writeln!(f, "{}:{line}:{col}: {}", d.file, d.message)?,
+                None => writeln!(f, "{}: {}", d.file, d.message)?,
+            }
         }
         Ok(())
     }

@@ -13,6 +13,7 @@
 #![allow(clippy::result_large_err)]
 
 pub mod back;
+pub mod build;
 #[cfg(feature = "render")]
 pub mod compare;
 pub mod diagnostic;

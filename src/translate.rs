@@ -21,7 +21,11 @@ pub enum Via {
 }
 
 /// How to read an input.
+///
+/// `#[non_exhaustive]`: outside this crate, build one with [`FrontOptions::new`] and the
+/// builder methods, so that no code depends on which fields a feature adds.
 #[derive(Clone, Debug, Default)]
+#[non_exhaustive]
 pub struct FrontOptions {
     /// The stage, where the file name does not tell it (`.glsl`, `.hlsl`, stdin).
     pub stage: Option<Stage>,
@@ -29,13 +33,59 @@ pub struct FrontOptions {
     pub entry: Option<String>,
     /// `-D NAME=VALUE` preprocessor definitions (GLSL and HLSL).
     pub defines: Vec<(String, String)>,
+    /// Which front end reads GLSL.
     pub via: Via,
     /// Also check GLSL sources with glslang, the reference front end, in their own dialect
     /// (feature `glslang`). Off by default: glslang costs tens of milliseconds a process.
     pub reference_check: bool,
-    /// Where glslang runs (feature `glslang`).
+    /// Where glslang runs (feature `glslang`; set with [`FrontOptions::glslang_isolation`]).
     #[cfg(feature = "glslang")]
-    pub glslang_isolation: front::glslang::Isolation,
+    pub(crate) glslang_isolation: front::glslang::Isolation,
+}
+
+impl FrontOptions {
+    /// The defaults: stage from the file name, no defines, naga's GLSL front end.
+    pub fn new() -> Self {
+        FrontOptions::default()
+    }
+
+    /// Sets the stage (for `.glsl`, `.hlsl` and stdin, whose name does not tell it).
+    pub fn stage(mut self, stage: Stage) -> Self {
+        self.stage = Some(stage);
+        self
+    }
+
+    /// Sets the entry point (needed for HLSL).
+    pub fn entry(mut self, entry: impl Into<String>) -> Self {
+        self.entry = Some(entry.into());
+        self
+    }
+
+    /// Adds a `-D NAME=VALUE` preprocessor definition.
+    pub fn define(mut self, name: impl Into<String>, value: impl Into<String>) -> Self {
+        self.defines.push((name.into(), value.into()));
+        self
+    }
+
+    /// Chooses the GLSL front end.
+    pub fn via(mut self, via: Via) -> Self {
+        self.via = via;
+        self
+    }
+
+    /// Turns glslang's reference check of GLSL sources on or off (feature `glslang`).
+    pub fn reference_check(mut self, on: bool) -> Self {
+        self.reference_check = on;
+        self
+    }
+
+    /// Chooses where glslang runs: in this process, or in a worker process that survives
+    /// glslang's crashes.
+    #[cfg(feature = "glslang")]
+    pub fn glslang_isolation(mut self, isolation: front::glslang::Isolation) -> Self {
+        self.glslang_isolation = isolation;
+        self
+    }
 }
 
 /// A validated naga module and what the host needs to know about it.
@@ -60,6 +110,7 @@ pub struct Parsed {
 /// Reads one source to a validated naga module.
 pub fn parse(source: &Source, options: &FrontOptions) -> Result<Parsed, Diagnostics> {
     guarded(&source.name, || parse_unguarded(source, options))
+        .map_err(|d| d.located(&source.name, &source.display_text()))
 }
 
 /// Reads a legacy vertex/fragment pair together, so that they link: matching varying
@@ -70,7 +121,10 @@ pub fn parse_pair(
     frag: &Source,
     options: &FrontOptions,
 ) -> Result<(Parsed, Parsed), Diagnostics> {
-    guarded(&vert.name, || parse_pair_unguarded(vert, frag, options))
+    guarded(&vert.name, || parse_pair_unguarded(vert, frag, options)).map_err(|d| {
+        d.located(&vert.name, &vert.display_text())
+            .located(&frag.name, &frag.display_text())
+    })
 }
 
 /// Writes a parsed module to `target`.

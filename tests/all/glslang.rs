@@ -27,11 +27,7 @@ fn text(output: Output) -> String {
 }
 
 fn hlsl_options(entry: &str, stage: Stage) -> FrontOptions {
-    FrontOptions {
-        entry: Some(entry.into()),
-        stage: Some(stage),
-        ..FrontOptions::default()
-    }
+    FrontOptions::new().entry(entry).stage(stage)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -607,11 +603,7 @@ fn both_glsl_paths_give_valid_spirv() {
         let source = Source::new(name, text);
         let mut outputs = Vec::new();
         for via in [Via::Naga, Via::Glslang] {
-            let options = FrontOptions {
-                via,
-                reference_check: true,
-                ..FrontOptions::default()
-            };
+            let options = FrontOptions::new().via(via).reference_check(true);
             let parsed = halfway::parse(&source, &options)
                 .unwrap_or_else(|e| panic!("{name} via {via:?}: {e}"));
             let spv = words(halfway::write(&parsed, Target::SpirV).unwrap());
@@ -669,11 +661,7 @@ fn legacy_lowering_through_glslang_gives_valid_spirv() {
         ("blinn_phong_gouraud.vert", "blinn_phong_gouraud.frag"),
     ] {
         for via in [Via::Naga, Via::Glslang] {
-            let options = FrontOptions {
-                via,
-                reference_check: true,
-                ..FrontOptions::default()
-            };
+            let options = FrontOptions::new().via(via).reference_check(true);
             let (v, f) = halfway::parse_pair(&read(vert), &read(frag), &options)
                 .unwrap_or_else(|e| panic!("{vert}+{frag} via {via:?}: {e}"));
             for parsed in [&v, &f] {

@@ -1,6 +1,7 @@
 //! One integration-test binary for the whole suite: one link, shared build artefacts.
 //! Each module tests one room of the crate; rooms behind a feature are tested with it.
 
+mod build;
 #[cfg(feature = "cli")]
 mod cli;
 #[cfg(feature = "glslang")]

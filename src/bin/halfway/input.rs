@@ -31,18 +31,18 @@ pub enum ViaArg {
 
 impl FrontArgs {
     pub fn options(&self, reference_check: bool) -> FrontOptions {
-        FrontOptions {
-            stage: self.stage,
-            entry: self.entry.clone(),
-            defines: self.define.clone(),
-            via: match self.via {
+        let mut options = FrontOptions::new()
+            .via(match self.via {
                 ViaArg::Naga => Via::Naga,
                 ViaArg::Glslang => Via::Glslang,
-            },
-            reference_check,
-            #[cfg(feature = "glslang")]
-            glslang_isolation: glslang_worker(),
-        }
+            })
+            .reference_check(reference_check);
+        options.stage = self.stage;
+        options.entry = self.entry.clone();
+        options.defines = self.define.clone();
+        #[cfg(feature = "glslang")]
+        let options = options.glslang_isolation(glslang_worker());
+        options
     }
 }
 
