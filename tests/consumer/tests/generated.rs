@@ -7,7 +7,10 @@ use halfway_consumer::{blinn_phong, classic_uniforms, uniform_bytes};
 fn pair() -> (halfway::Parsed, halfway::Parsed) {
     let read = |name: &str| {
         let path = format!("{}/../../shaders/{name}", env!("CARGO_MANIFEST_DIR"));
-        Source::new(format!("../../shaders/{name}"), std::fs::read(path).unwrap())
+        Source::new(
+            format!("../../shaders/{name}"),
+            std::fs::read(path).unwrap(),
+        )
     };
     halfway::parse_pair(
         &read("blinn_phong.vert"),
@@ -34,7 +37,10 @@ fn uniform_values_land_at_the_interface_maps_offsets() {
     assert_eq!(block.set, blinn_phong::HalfwayUniforms::SET);
     assert_eq!(block.binding, blinn_phong::HalfwayUniforms::BINDING);
     let at = |name: &str, n: usize| {
-        let (_, m) = f.interface.uniform(name).unwrap_or_else(|| panic!("no {name}"));
+        let (_, m) = f
+            .interface
+            .uniform(name)
+            .unwrap_or_else(|| panic!("no {name}"));
         floats(&bytes[m.offset as usize..m.offset as usize + 4 * n])
     };
     assert_eq!(at("lightPos", 3), [1.0, 1.0, 1.0]);
@@ -54,6 +60,9 @@ fn embedded_spirv_is_the_translators() {
     };
     assert_eq!(blinn_phong::vert::SPIRV, words(&v).as_slice());
     assert_eq!(blinn_phong::frag::SPIRV, words(&f).as_slice());
-    assert_eq!(blinn_phong::vert::attribute::INPUT_POSITION, v.interface.attribute("inputPosition").unwrap().location);
+    assert_eq!(
+        blinn_phong::vert::attribute::INPUT_POSITION,
+        v.interface.attribute("inputPosition").unwrap().location
+    );
     assert!(blinn_phong::frag::WGSL.contains("@fragment"));
 }
