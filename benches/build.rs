@@ -24,7 +24,11 @@ fn sequential_against_parallel(c: &mut Criterion) {
         Shaders::new()
             .glob("shaders/*.vert")
             .glob("shaders/*.frag")
-            .targets([Target::SpirV, Target::Wgsl, Target::Msl(MslVersion::DEFAULT)])
+            .targets([
+                Target::SpirV,
+                Target::Wgsl,
+                Target::Msl(MslVersion::DEFAULT),
+            ])
             .parallel(parallel)
             .compile_into(package.path(), &out)
             .unwrap()

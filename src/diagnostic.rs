@@ -17,15 +17,20 @@ use codespan_reporting::term::{self, termcolor};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Severity {
+    /// Fails the step.
     Error,
+    /// Reported; the step goes on.
     Warning,
+    /// Extra information.
     Note,
 }
 
 /// One located message about one input file.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct Diagnostic {
+    /// How bad it is.
     pub severity: Severity,
+    /// What went wrong, in one line.
     pub message: String,
     /// The name the user knows the file by (a path, `<stdin>`, or an embedded shader's name).
     pub file: String,
@@ -43,6 +48,7 @@ pub struct Diagnostic {
 }
 
 impl Diagnostic {
+    /// An error about `file`, without a place yet.
     pub fn error(file: impl Into<String>, message: impl Into<String>) -> Self {
         Diagnostic {
             severity: Severity::Error,
@@ -55,6 +61,7 @@ impl Diagnostic {
         }
     }
 
+    /// A warning about `file`, without a place yet.
     pub fn warning(file: impl Into<String>, message: impl Into<String>) -> Self {
         Diagnostic {
             severity: Severity::Warning,
@@ -62,16 +69,19 @@ impl Diagnostic {
         }
     }
 
+    /// Places it at `span`, a byte range in the file's original text.
     pub fn with_span(mut self, span: Range<usize>) -> Self {
         self.span = Some(span);
         self
     }
 
+    /// Sets the text under the caret.
     pub fn with_label(mut self, label: impl Into<String>) -> Self {
         self.label = label.into();
         self
     }
 
+    /// Adds a note printed after the excerpt.
     pub fn with_note(mut self, note: impl Into<String>) -> Self {
         self.notes.push(note.into());
         self

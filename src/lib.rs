@@ -31,6 +31,8 @@ pub mod run;
 #[cfg(feature = "render")]
 pub mod scene;
 pub mod shaders;
+#[cfg(feature = "render")]
+pub mod smoke;
 pub mod source;
 pub mod translate;
 pub mod valid;

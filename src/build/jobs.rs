@@ -146,9 +146,7 @@ pub(super) fn find(manifest_dir: &Path, patterns: &[String], entries: &[EntryPoi
 /// build script for every change in it).
 fn literal_dir(pattern: &str) -> Option<String> {
     let parts: Vec<&str> = pattern.split('/').collect();
-    let first_wild = parts
-        .iter()
-        .position(|p| p.contains(['*', '?', '[']))?;
+    let first_wild = parts.iter().position(|p| p.contains(['*', '?', '[']))?;
     (first_wild > 0).then(|| parts[..first_wild].join("/"))
 }
 
@@ -240,9 +238,9 @@ fn run_job(
     defines: &[(String, String)],
     targets: &[Target],
 ) -> Result<JobOutput, Diagnostics> {
-    let base = defines
-        .iter()
-        .fold(FrontOptions::new(), |o, (n, v)| o.define(n.clone(), v.clone()));
+    let base = defines.iter().fold(FrontOptions::new(), |o, (n, v)| {
+        o.define(n.clone(), v.clone())
+    });
     let parsed: Vec<(String, Parsed)> = match job {
         Job::Pair { vert, frag, .. } => {
             let (v, f) = translate::parse_pair(vert, frag, &base)?;
@@ -323,4 +321,3 @@ fn render(job: &Job, diagnostics: &Diagnostics) -> Vec<String> {
         })
         .collect()
 }
-

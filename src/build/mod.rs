@@ -144,12 +144,14 @@ impl Shaders {
     /// there were; returning it from `main` works too, but makes cargo repeat the output.
     pub fn compile(self) -> Result<Compiled, Failed> {
         let env = |name: &str| {
-            std::env::var_os(name).map(PathBuf::from).ok_or_else(|| Failed {
-                errors: vec![format!(
-                    "halfway::build: `{name}` is not set: call `compile` from a build script"
-                )],
-                watch: Vec::new(),
-            })
+            std::env::var_os(name)
+                .map(PathBuf::from)
+                .ok_or_else(|| Failed {
+                    errors: vec![format!(
+                        "halfway::build: `{name}` is not set: call `compile` from a build script"
+                    )],
+                    watch: Vec::new(),
+                })
         };
         let result = self.compile_into(&env("CARGO_MANIFEST_DIR")?, &env("OUT_DIR")?);
         match &result {
@@ -182,10 +184,11 @@ impl Shaders {
         if !errors.is_empty() {
             return Err(Failed { errors, watch });
         }
-        let written = rust::write_all(out_dir, &compiled, &self.targets).map_err(|errors| Failed {
-            errors,
-            watch: watch.clone(),
-        })?;
+        let written =
+            rust::write_all(out_dir, &compiled, &self.targets).map_err(|errors| Failed {
+                errors,
+                watch: watch.clone(),
+            })?;
         Ok(Compiled {
             module: written.module,
             outputs: written.outputs,

@@ -54,7 +54,10 @@ pub fn write_all(
         names.push((name, &job.name));
     }
     for (i, t) in targets.iter().enumerate() {
-        if targets[..i].iter().any(|o| const_name(*o) == const_name(*t)) {
+        if targets[..i]
+            .iter()
+            .any(|o| const_name(*o) == const_name(*t))
+        {
             errors.push(format!(
                 "error: the target `{}` is listed twice: one version per target\n",
                 t.name()
@@ -75,7 +78,9 @@ pub fn write_all(
     if !errors.is_empty() {
         return Err(errors);
     }
-    let io = |path: &Path, e: std::io::Error| vec![format!("error: cannot write {}: {e}\n", path.display())];
+    let io = |path: &Path, e: std::io::Error| {
+        vec![format!("error: cannot write {}: {e}\n", path.display())]
+    };
     let mut outputs = Vec::new();
     for (path, bytes) in files {
         if let Some(parent) = path.parent() {
@@ -121,7 +126,12 @@ fn job_module(
         format!("`{}`", job.name)
     };
     writeln!(out, "\n/// The shaders of {what}.").ok();
-    writeln!(out, "#[allow(dead_code)]\npub mod {} {{", job_module_name(job)).ok();
+    writeln!(
+        out,
+        "#[allow(dead_code)]\npub mod {} {{",
+        job_module_name(job)
+    )
+    .ok();
     let mut blocks: Vec<&UniformBlock> = Vec::new();
     let mut samplers: Vec<&SamplerBinding> = Vec::new();
     for unit in &job.units {
@@ -148,7 +158,9 @@ fn job_module(
         out.push_str(&uniform_struct(block).map_err(|e| format!("{file}: error: {e}\n"))?);
     }
     if !samplers.is_empty() {
-        out.push_str("    /// Texture and sampler bindings of each legacy `sampler2D`/`samplerCube`.\n");
+        out.push_str(
+            "    /// Texture and sampler bindings of each legacy `sampler2D`/`samplerCube`.\n",
+        );
         out.push_str("    pub mod samplers {\n");
         for s in samplers {
             let name = s.name.to_shouty_snake_case();
@@ -207,7 +219,11 @@ fn unit_module(
         let name = const_name(*target);
         match output {
             Output::SpirV(words) => {
-                writeln!(out, "        /// SPIR-V, as words (so aligned for the driver).").ok();
+                writeln!(
+                    out,
+                    "        /// SPIR-V, as words (so aligned for the driver)."
+                )
+                .ok();
                 writeln!(out, "        pub const {name}: &[u32] = &[").ok();
                 for line in words.chunks(8) {
                     let line: Vec<String> = line.iter().map(|w| format!("{w:#010x}")).collect();

@@ -5,8 +5,8 @@
 use std::path::{Path, PathBuf};
 
 use halfway::build::{layout, Shaders};
-use heck::ToUpperCamelCase;
 use halfway::{FrontOptions, Source, Target};
+use heck::ToUpperCamelCase;
 
 use crate::tools;
 
@@ -107,7 +107,9 @@ fn canonical_pairs_compile_to_every_target_and_every_output_is_valid() {
         halfway::Output::SpirV(w) => w,
         halfway::Output::Text(_) => unreachable!(),
     };
-    let pair = &module[module.find("pub mod blinn_phong {").expect("no blinn_phong module")..];
+    let pair = &module[module
+        .find("pub mod blinn_phong {")
+        .expect("no blinn_phong module")..];
     assert_eq!(spirv_literal(pair, "pub mod vert {"), write(&v));
     assert_eq!(spirv_literal(pair, "pub mod frag {"), write(&f));
     assert!(module.contains("pub mod blinn_phong_gouraud {"));
@@ -206,7 +208,8 @@ fn field_names_are_snake_case_and_avoid_keywords() {
     assert_eq!(layout::field_name("match"), "match_");
 }
 
-const BAD_FRAG: &str = "precision mediump float;\nvoid main() {\n    gl_FragColor = vec4(undefinedThing);\n}\n";
+const BAD_FRAG: &str =
+    "precision mediump float;\nvoid main() {\n    gl_FragColor = vec4(undefinedThing);\n}\n";
 const BAD_VERT: &str = "attribute vec3 p;\nvoid main() {\n    gl_Position = vec4(p, 1.0) +;\n}\n";
 
 #[test]
@@ -214,7 +217,10 @@ fn every_error_of_every_file_is_reported_with_its_location_and_nothing_is_writte
     let dir = package(&[
         ("shaders/a.frag", BAD_FRAG),
         ("shaders/b.vert", BAD_VERT),
-        ("shaders/ok.frag", "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n"),
+        (
+            "shaders/ok.frag",
+            "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n",
+        ),
     ]);
     let out = out_dir(dir.path());
     let failed = Shaders::new()
@@ -230,7 +236,10 @@ fn every_error_of_every_file_is_reported_with_its_location_and_nothing_is_writte
     assert!(a.contains("undefinedThing"), "{a}");
     assert!(a.contains('│'), "no excerpt in {a}");
     assert!(
-        failed.errors.iter().any(|e| e.starts_with("shaders/b.vert:3:")),
+        failed
+            .errors
+            .iter()
+            .any(|e| e.starts_with("shaders/b.vert:3:")),
         "no located error for b.vert in {:#?}",
         failed.errors
     );
@@ -239,7 +248,11 @@ fn every_error_of_every_file_is_reported_with_its_location_and_nothing_is_writte
     assert!(lines.lines().all(|l| l.starts_with("cargo::error=")));
     assert!(lines.contains("cargo::error=shaders/a.frag:3:"));
     assert!(lines.contains("cargo::error=shaders/b.vert:3:"));
-    assert_eq!(std::fs::read_dir(&out).unwrap().count(), 0, "something was written");
+    assert_eq!(
+        std::fs::read_dir(&out).unwrap().count(),
+        0,
+        "something was written"
+    );
 }
 
 #[test]
@@ -287,14 +300,20 @@ fn an_unpaired_stage_compiles_alone() {
         .compile_into(dir.path(), &out)
         .unwrap_or_else(|f| panic!("{f}"));
     let module = std::fs::read_to_string(&compiled.module).unwrap();
-    assert!(module.contains("pub mod blinn_phong_gouraud_frag {"), "{module}");
+    assert!(
+        module.contains("pub mod blinn_phong_gouraud_frag {"),
+        "{module}"
+    );
     assert!(module.contains("pub mod frag {"));
 }
 
 #[test]
 fn diagnostics_display_keeps_file_line_and_column() {
-    let err = halfway::parse(&Source::new("shaders/a.frag", BAD_FRAG), &FrontOptions::new())
-        .expect_err("a broken shader parsed");
+    let err = halfway::parse(
+        &Source::new("shaders/a.frag", BAD_FRAG),
+        &FrontOptions::new(),
+    )
+    .expect_err("a broken shader parsed");
     let shown = err.to_string();
     assert!(shown.starts_with("shaders/a.frag:3:"), "{shown}");
 }
@@ -330,5 +349,9 @@ fn hlsl_without_an_entry_point_is_a_located_error() {
         .glob("shaders/*.hlsl")
         .compile_into(dir.path(), &out)
         .expect_err("HLSL without an entry point compiled");
-    assert!(failed.errors[0].starts_with("shaders/blinn_phong.hlsl: error:"), "{:#?}", failed.errors);
+    assert!(
+        failed.errors[0].starts_with("shaders/blinn_phong.hlsl: error:"),
+        "{:#?}",
+        failed.errors
+    );
 }

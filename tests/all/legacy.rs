@@ -27,7 +27,9 @@ fn check(name: &str, text: &str) -> halfway::Parsed {
 fn check_with(name: &str, text: &str, defines: &[(&str, &str)]) -> halfway::Parsed {
     let options = defines
         .iter()
-        .fold(FrontOptions::new(), |o, (name, value)| o.define(*name, *value));
+        .fold(FrontOptions::new(), |o, (name, value)| {
+            o.define(*name, *value)
+        });
     halfway::parse(&Source::new(name, text), &options).unwrap_or_else(|e| {
         let lowered = legacy::lower(name, text, stage_of(name), &options.defines)
             .map(|l| l.glsl)

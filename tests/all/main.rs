@@ -11,5 +11,7 @@ mod legacy;
 mod reference;
 #[cfg(feature = "render")]
 mod render;
+#[cfg(feature = "render")]
+mod smoke;
 mod tools;
 mod translate;

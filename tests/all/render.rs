@@ -15,7 +15,6 @@ use halfway::reference::{self, ShadingInputs};
 use halfway::run::accuracy::{self, Measured};
 use halfway::run::uniforms::{self, ClipDepth};
 use halfway::run::vulkan::{self, probe::as_uploaded, Gpu, GpuOptions};
-use halfway::run::wgpu::{self as wgpu_runner, WgpuGpu};
 use halfway::run::{CompiledProgram, Error};
 use halfway::scene::{Program, Scene};
 use halfway::Via;
@@ -35,13 +34,6 @@ fn gpu() -> MutexGuard<'static, Gpu> {
     })
     .lock()
     .unwrap_or_else(|poisoned| poisoned.into_inner())
-}
-
-fn wgpu_gpu() -> &'static WgpuGpu {
-    static GPU: OnceLock<WgpuGpu> = OnceLock::new();
-    GPU.get_or_init(|| {
-        WgpuGpu::new(None).unwrap_or_else(|e| panic!("cannot open wgpu's Vulkan adapter: {e}"))
-    })
 }
 
 fn scene(program: Program, size: u32) -> Scene {
@@ -184,64 +176,8 @@ fn render_orientation_is_gl() {
     );
 }
 
-fn max_lsb(a: &Image<u8>, b: &Image<u8>) -> u8 {
-    assert_eq!((a.width, a.height), (b.width, b.height));
-    a.pixels
-        .iter()
-        .zip(&b.pixels)
-        .flat_map(|(p, q)| (0..4).map(move |c| p[c].abs_diff(q[c])))
-        .max()
-        .unwrap_or(0)
-}
-
-#[test]
-#[cfg(feature = "glslang")]
-fn render_glsl_paths_agree() {
-    for program in [Program::BlinnPhong, Program::BlinnPhongGouraud] {
-        let s = scene(program, 64);
-        let naga = vulkan::render(&mut gpu(), &compile(program, Via::Naga), &s, false)
-            .unwrap_or_else(|e| panic!("{e}"));
-        let glslang = vulkan::render(&mut gpu(), &compile(program, Via::Glslang), &s, false)
-            .unwrap_or_else(|e| panic!("{e}"));
-        assert!(
-            naga.messages.is_empty() && glslang.messages.is_empty(),
-            "{:?} {:?}",
-            naga.messages,
-            glslang.messages
-        );
-        let d = max_lsb(&naga.unorm, &glslang.unorm);
-        assert!(
-            d <= 1,
-            "{program:?}: naga and glslang images differ by {d} LSB"
-        );
-    }
-}
-
-#[test]
-fn render_wgpu_matches_ash() {
-    let mut programs = vec![
-        (Program::BlinnPhong, Via::Naga),
-        (Program::BlinnPhongGouraud, Via::Naga),
-    ];
-    if cfg!(feature = "glslang") {
-        programs.push((Program::Hlsl, Via::Glslang));
-    }
-    for (program, via) in programs {
-        let compiled = compile(program, via);
-        let s = scene(program, 64);
-        let ash =
-            vulkan::render(&mut gpu(), &compiled, &s, false).unwrap_or_else(|e| panic!("{e}"));
-        assert!(ash.messages.is_empty(), "{:?}", ash.messages);
-        let (image, _) = wgpu_runner::render(wgpu_gpu(), &compiled, &s)
-            .unwrap_or_else(|e| panic!("{program:?}: {e}"));
-        let d = max_lsb(&ash.unorm, &image);
-        assert!(d <= 1, "{program:?}: wgpu and ash images differ by {d} LSB");
-        assert!(
-            image.pixels.iter().any(|p| p[0] > 200),
-            "{program:?}: the wgpu image has no lit pixel"
-        );
-    }
-}
+// The naga/glslang and ash/wgpu agreement tests are `smoke::*` (tests/all/smoke.rs), on
+// `halfway::smoke`'s `assert_paths_agree`.
 
 /// The framebuffer's sRGB encoding on top of the shader's own gamma: the shader's output
 /// treated as linear, as `compare_srgb8` models it.

@@ -130,3 +130,12 @@ pub fn write_output(path: &str, bytes: &[u8]) -> Result<(), i32> {
 pub fn print(text: &str) -> Result<(), i32> {
     write_output("-", text.as_bytes())
 }
+
+/// Reads a scene file (TOML); the error is rendered as `path:line:col: error:` with the
+/// excerpt.
+pub fn scene_file(path: &Path) -> Result<halfway::scene::Scene, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("{}: error: cannot read the scene: {e}", path.display()))?;
+    let name = path.display().to_string();
+    halfway::scene::Scene::from_toml(&name, &text).map_err(|d| d.render(&text, false))
+}

@@ -7,6 +7,7 @@ mod emit;
 mod input;
 mod render;
 mod shaders;
+mod smoke;
 mod translate;
 mod validate;
 
@@ -37,6 +38,9 @@ enum Command {
     Emit(emit::Args),
     /// Render the canonical scene on Vulkan (lavapipe), wgpu or the CPU reference.
     Render(render::Args),
+    /// Draw a vertex/fragment pair on lavapipe with validation on and check it (validation
+    /// messages, finite output, the compile and draw paths agree, a golden PNG).
+    Smoke(smoke::Args),
 }
 
 fn main() -> ExitCode {
@@ -53,6 +57,7 @@ fn main() -> ExitCode {
         Command::Shaders(args) => shaders::run(args),
         Command::Emit(args) => emit::run(args),
         Command::Render(args) => render::run(args),
+        Command::Smoke(args) => smoke::run(args),
     });
     match outcome {
         Ok(code) => ExitCode::from(code as u8),

@@ -70,13 +70,7 @@ fn parse_size(text: &str) -> Result<(u32, u32), String> {
 
 fn request(args: &Args) -> Result<Request, String> {
     let mut scene = match &args.scene {
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| format!("{}: error: cannot read the scene: {e}", path.display()))?;
-            let name = path.display().to_string();
-            // Rendered diagnostics say `path:line:col: error:` themselves.
-            Scene::from_toml(&name, &text).map_err(|d| d.render(&text, false))?
-        }
+        Some(path) => input::scene_file(path)?,
         None => Scene::default(),
     };
     if let Some(name) = &args.shader {

@@ -1,0 +1,85 @@
+//! `halfway smoke a.vert a.frag [--scene FILE] [--golden g.png] [--lsb N]`: a user's pair
+//! drawn on lavapipe with the validation layer on, held to `halfway::smoke`'s checks. Exit 1
+//! with the reason on the first failure.
+
+use std::path::PathBuf;
+
+use halfway::run::Error;
+use halfway::scene::Scene;
+use halfway::smoke::Program;
+
+use crate::input;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The vertex stage.
+    vert: PathBuf,
+    /// The fragment stage.
+    frag: PathBuf,
+    /// Scene file (TOML); absent fields keep the canonical defaults.
+    #[arg(long)]
+    scene: Option<PathBuf>,
+    /// Golden PNG to compare the image with (HALFWAY_BLESS=1 writes it).
+    #[arg(long)]
+    golden: Option<PathBuf>,
+    /// Codes per channel the image may differ from the golden by.
+    #[arg(long, default_value_t = 1)]
+    lsb: u32,
+}
+
+pub fn run(args: Args) -> i32 {
+    let scene = match &args.scene {
+        Some(path) => match input::scene_file(path) {
+            Ok(scene) => scene,
+            Err(message) => {
+                eprintln!("{}", message.trim_end());
+                return 1;
+            }
+        },
+        None => Scene::default(),
+    };
+    let rendered =
+        match Program::from_files(&args.vert, &args.frag).and_then(|p| p.scene(scene).render()) {
+            Ok(r) => r,
+            Err(Error::Shader(diagnostics)) => {
+                for d in &diagnostics.0 {
+                    let text = std::fs::read_to_string(&d.file).unwrap_or_default();
+                    eprint!("{}", d.render(&text, false));
+                }
+                return 1;
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                return 1;
+            }
+        };
+    let mut checks: Vec<(&str, Result<(), String>)> = vec![
+        (
+            "no validation messages",
+            rendered.check_no_validation_messages(),
+        ),
+        ("finite output", rendered.check_finite()),
+        (
+            "naga/glslang and ash/wgpu agree within 1 LSB",
+            rendered.check_paths_agree(),
+        ),
+    ];
+    if let Some(golden) = &args.golden {
+        checks.push((
+            "matches the golden PNG",
+            rendered.check_matches_png(golden, args.lsb),
+        ));
+    }
+    let mut report = String::new();
+    for (what, result) in &checks {
+        match result {
+            Ok(()) => report.push_str(&format!("ok: {what}\n")),
+            Err(why) => {
+                eprint!("{report}");
+                eprintln!("error: {}: {what}: {why}", rendered.name());
+                return 1;
+            }
+        }
+    }
+    input::print(&report).err().unwrap_or(0)
+}

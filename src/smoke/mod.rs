@@ -1,0 +1,362 @@
+//! Vulkan smoke tests in a few lines (feature `render`): a vertex/fragment pair through the
+//! translator, drawn on lavapipe with the validation layer on, and assertions on the result.
+//!
+//! ```no_run
+//! use halfway::smoke::Program;
+//! use halfway::scene::Scene;
+//!
+//! # fn main() -> Result<(), halfway::run::Error> {
+//! let scene = Scene { width: 64, height: 64, ..Scene::default() };
+//! Program::from_files("shaders/blinn_phong.vert", "shaders/blinn_phong.frag")?
+//!     .scene(scene)
+//!     .render()?
+//!     .assert_no_validation_messages()
+//!     .assert_finite()
+//!     .assert_paths_agree()
+//!     .assert_matches_png("tests/golden/blinn_phong.png", 1);
+//! # Ok(())
+//! # }
+//! ```
+//!
+//! It sits on top of `translate` and `run`: the program is parsed with [`crate::parse_pair`]
+//! (so a legacy pair is lowered together) and drawn by the ash runner ([`crate::run::vulkan`]);
+//! uniforms and vertex streams come from the interface map and the scene, as in the runners
+//! (a uniform the scene has no value for is an error that names it). The assertions panic
+//! with the reason, as `assert!` does, and return `&Self` so that they chain.
+
+mod golden;
+
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, MutexGuard, OnceLock};
+
+use crate::compare::{self, Stored};
+use crate::image::Image;
+use crate::run::uniforms::ClipDepth;
+use crate::run::vulkan::{self, Frame, Gpu, GpuOptions};
+use crate::run::wgpu::{self as wgpu_runner, WgpuGpu};
+use crate::run::{accuracy, CompiledProgram, Error};
+use crate::scene::{self, Scene};
+use crate::source::Source;
+use crate::translate::{self, FrontOptions, Via};
+
+pub use golden::BLESS_VAR;
+
+/// Where a program's sources come from: the user's files, or a canonical program (which has
+/// an f64 model to compare with).
+#[derive(Clone, Debug)]
+enum Origin {
+    Files { vert: Source, frag: Source },
+    Canonical(scene::Program),
+}
+
+/// A vertex/fragment pair to draw.
+#[derive(Clone, Debug)]
+pub struct Program {
+    origin: Origin,
+    scene: Scene,
+}
+
+impl Program {
+    /// A pair of files (any input language halfway reads; a legacy pair is lowered together).
+    /// The files are read now; an unreadable one is a located error.
+    pub fn from_files(vert: impl AsRef<Path>, frag: impl AsRef<Path>) -> Result<Program, Error> {
+        let read = |path: &Path| {
+            let name = path.to_string_lossy().into_owned();
+            std::fs::read(path)
+                .map(|bytes| Source::new(name.clone(), bytes))
+                .map_err(|e| crate::Diagnostic::error(name, format!("cannot read the file: {e}")))
+        };
+        Ok(Program {
+            origin: Origin::Files {
+                vert: read(vert.as_ref())?,
+                frag: read(frag.as_ref())?,
+            },
+            scene: Scene::default(),
+        })
+    }
+
+    /// A canonical program, which [`Rendered::assert_matches_reference`] can hold to the f64
+    /// model.
+    pub fn canonical(program: scene::Program) -> Program {
+        Program {
+            origin: Origin::Canonical(program),
+            scene: Scene {
+                program,
+                ..Scene::default()
+            },
+        }
+    }
+
+    /// The scene to draw (size, camera, light, material, geometry); default the canonical one.
+    /// For a canonical program, the scene's `program` is set to it.
+    pub fn scene(mut self, scene: Scene) -> Program {
+        self.scene = match self.origin {
+            Origin::Canonical(program) => Scene { program, ..scene },
+            Origin::Files { .. } => scene,
+        };
+        self
+    }
+
+    /// Translates the pair through `via`.
+    fn compile(&self, via: Via) -> Result<CompiledProgram, Error> {
+        match &self.origin {
+            Origin::Canonical(program) => CompiledProgram::canonical(*program, via),
+            Origin::Files { vert, frag } => {
+                let (v, f) = translate::parse_pair(vert, frag, &FrontOptions::new().via(via))?;
+                CompiledProgram::new(&vert.name, v, f, ClipDepth::MinusOneToOne)
+            }
+        }
+    }
+
+    /// Draws the scene on lavapipe (ash, the translator's SPIR-V, naga's GLSL front end) with
+    /// the validation layer on.
+    pub fn render(self) -> Result<Rendered, Error> {
+        let compiled = self.compile(Via::Naga)?;
+        let frame = vulkan::render(&mut *gpu()?, &compiled, &self.scene, false)?;
+        Ok(Rendered {
+            program: self,
+            compiled,
+            frame,
+        })
+    }
+}
+
+/// One instance and device per process, validation on: creating them costs more than a
+/// small render.
+fn gpu() -> Result<MutexGuard<'static, Gpu>, Error> {
+    static GPU: OnceLock<Mutex<Gpu>> = OnceLock::new();
+    if GPU.get().is_none() {
+        let gpu = Gpu::new(&GpuOptions {
+            device: None,
+            validation: true,
+        })?;
+        // Another thread may have set it meanwhile; either device will do.
+        let _ = GPU.set(Mutex::new(gpu));
+    }
+    let gpu = GPU
+        .get()
+        .ok_or_else(|| Error::NoDevice("no Vulkan device".into()))?;
+    Ok(gpu.lock().unwrap_or_else(|poisoned| poisoned.into_inner()))
+}
+
+fn wgpu_gpu() -> Result<&'static WgpuGpu, Error> {
+    static GPU: OnceLock<WgpuGpu> = OnceLock::new();
+    if GPU.get().is_none() {
+        let _ = GPU.set(WgpuGpu::new(None)?);
+    }
+    GPU.get()
+        .ok_or_else(|| Error::Wgpu("no wgpu adapter".into()))
+}
+
+/// A drawn program, to assert on.
+#[derive(Debug)]
+pub struct Rendered {
+    program: Program,
+    compiled: CompiledProgram,
+    frame: Frame,
+}
+
+impl Rendered {
+    /// The RGBA8 UNORM image (what a PNG shows).
+    pub fn image(&self) -> &Image<u8> {
+        &self.frame.unorm
+    }
+
+    /// The RGBA32F image: the fragment shader's output, unclamped.
+    pub fn float_image(&self) -> &Image<f32> {
+        &self.frame.float
+    }
+
+    /// The validation layer's messages during the render.
+    pub fn validation_messages(&self) -> &[String] {
+        &self.frame.messages
+    }
+
+    /// Panics if the validation layer said anything ([`Rendered::check_no_validation_messages`]).
+    pub fn assert_no_validation_messages(&self) -> &Self {
+        self.or_panic(self.check_no_validation_messages())
+    }
+
+    /// Panics if the float target holds a NaN or an infinity ([`Rendered::check_finite`]).
+    pub fn assert_finite(&self) -> &Self {
+        self.or_panic(self.check_finite())
+    }
+
+    /// Panics unless the image matches the golden PNG within `lsb` codes
+    /// ([`Rendered::check_matches_png`]).
+    pub fn assert_matches_png(&self, golden: impl AsRef<Path>, lsb: u32) -> &Self {
+        self.or_panic(self.check_matches_png(golden, lsb))
+    }
+
+    /// Panics unless the other compile and draw paths agree within 1 LSB
+    /// ([`Rendered::check_paths_agree`]).
+    pub fn assert_paths_agree(&self) -> &Self {
+        self.or_panic(self.check_paths_agree())
+    }
+
+    /// Panics unless a canonical program is within `lsb` codes of the f64 reference
+    /// ([`Rendered::check_matches_reference`]).
+    pub fn assert_matches_reference(&self, lsb: u32) -> &Self {
+        self.or_panic(self.check_matches_reference(lsb))
+    }
+
+    fn or_panic(&self, result: Result<(), String>) -> &Self {
+        if let Err(why) = result {
+            panic!("{}: {why}", self.name());
+        }
+        self
+    }
+
+    /// Whether the validation layer was silent; the error lists what it said.
+    pub fn check_no_validation_messages(&self) -> Result<(), String> {
+        if self.frame.messages.is_empty() {
+            return Ok(());
+        }
+        Err(format!(
+            "the validation layer reported {} message(s):\n{}",
+            self.frame.messages.len(),
+            self.frame.messages.join("\n")
+        ))
+    }
+
+    /// Whether the float target is free of NaN and infinity; the error names the first pixel.
+    pub fn check_finite(&self) -> Result<(), String> {
+        let float = &self.frame.float;
+        match float
+            .pixels
+            .iter()
+            .position(|p| p.iter().any(|v| !v.is_finite()))
+        {
+            None => Ok(()),
+            Some(i) => {
+                let w = float.width as usize;
+                Err(format!(
+                    "non-finite output {:?} at pixel ({}, {})",
+                    float.pixels[i],
+                    i % w,
+                    i / w
+                ))
+            }
+        }
+    }
+
+    /// Whether the image is within `lsb` codes of the golden PNG at `golden`, on every
+    /// channel of every pixel; on failure a heatmap of the difference is written next to it
+    /// ([`diff_path`]). With `HALFWAY_BLESS=1` the image is written as the new golden.
+    pub fn check_matches_png(&self, golden: impl AsRef<Path>, lsb: u32) -> Result<(), String> {
+        golden::check(&self.frame.unorm, golden.as_ref(), lsb)
+    }
+
+    /// Whether the other compile and draw paths give the same picture within 1 LSB: wgpu
+    /// drawing the translator's WGSL against ash drawing its SPIR-V, and (feature `glslang`,
+    /// GLSL inputs) glslang's GLSL front end against naga's.
+    pub fn check_paths_agree(&self) -> Result<(), String> {
+        let (wgpu_image, _) = wgpu_gpu()
+            .and_then(|gpu| wgpu_runner::render(gpu, &self.compiled, &self.program.scene))
+            .map_err(|e| format!("the wgpu render failed: {e}"))?;
+        let d = max_lsb(&self.frame.unorm, &wgpu_image);
+        if d > 1 {
+            return Err(format!("wgpu and ash images differ by {d} LSB"));
+        }
+        if cfg!(feature = "glslang") && self.reads_glsl() {
+            let glslang = self
+                .program
+                .compile(Via::Glslang)
+                .and_then(|c| vulkan::render(&mut *gpu()?, &c, &self.program.scene, false))
+                .map_err(|e| format!("the glslang path failed: {e}"))?;
+            if !glslang.messages.is_empty() {
+                return Err(format!(
+                    "validation messages on the glslang path: {:?}",
+                    glslang.messages
+                ));
+            }
+            let d = max_lsb(&self.frame.unorm, &glslang.unorm);
+            if d > 1 {
+                return Err(format!("naga and glslang images differ by {d} LSB"));
+            }
+        }
+        Ok(())
+    }
+
+    /// For a canonical program: whether the render is within `lsb` codes of the f64
+    /// reference on identical inputs (the interpolated values the GPU's fragment stage
+    /// received), with no validation message and nothing non-finite.
+    pub fn check_matches_reference(&self, lsb: u32) -> Result<(), String> {
+        let Origin::Canonical(model) = self.program.origin else {
+            return Err("the f64 reference needs a canonical program (Program::canonical): a user's shaders have no f64 model; check the paths or a golden PNG instead".into());
+        };
+        let via = if model == scene::Program::Hlsl {
+            Via::Glslang
+        } else {
+            Via::Naga
+        };
+        let measured = gpu()
+            .and_then(|mut gpu| {
+                accuracy::measure(&mut gpu, &self.compiled, model, via, &self.program.scene)
+            })
+            .map_err(|e| e.to_string())?;
+        let a = &measured.accuracy;
+        if !a.messages.is_empty() {
+            return Err(format!("validation messages: {:?}", a.messages));
+        }
+        let m = &a.identical;
+        if (m.nan_count, m.inf_count) != (0, 0) {
+            return Err(format!(
+                "non-finite output: {} NaN, {} Inf",
+                m.nan_count, m.inf_count
+            ));
+        }
+        if m.max_lsb > lsb {
+            return Err(format!(
+                "{} LSB from the f64 reference (allowed {lsb}); {:.4}% of {} pixels within 1 LSB",
+                m.max_lsb,
+                m.share_within_1_lsb * 100.0,
+                m.pixels_compared
+            ));
+        }
+        Ok(())
+    }
+
+    /// The program's name in messages: its files, or the canonical program's name.
+    pub fn name(&self) -> String {
+        match &self.program.origin {
+            Origin::Files { vert, frag } => format!("{} + {}", vert.name, frag.name),
+            Origin::Canonical(p) => crate::run::program::program_name(*p).to_owned(),
+        }
+    }
+
+    /// Whether naga's GLSL front end read the program (the path glslang can stand in for).
+    fn reads_glsl(&self) -> bool {
+        match &self.program.origin {
+            Origin::Canonical(p) => *p != scene::Program::Hlsl,
+            Origin::Files { vert, frag } => [vert, frag].iter().all(|s| {
+                matches!(
+                    s.language(),
+                    Ok(crate::Language::LegacyGlsl | crate::Language::Glsl)
+                )
+            }),
+        }
+    }
+}
+
+/// The largest difference, in 8-bit codes, between two images of one size on any channel.
+///
+/// # Panics
+/// If the sizes differ.
+pub fn max_lsb(a: &Image<u8>, b: &Image<u8>) -> u32 {
+    let as_reference = Image {
+        width: b.width,
+        height: b.height,
+        pixels: b
+            .pixels
+            .iter()
+            .map(|p| p.map(|c| c as f64 / 255.0))
+            .collect(),
+    };
+    compare::compare(Stored::Unorm8(a), &as_reference, None).max_lsb
+}
+
+/// Where [`Rendered::assert_matches_png`] writes the difference heatmap for `golden`.
+pub fn diff_path(golden: &Path) -> PathBuf {
+    golden::diff_path(golden)
+}

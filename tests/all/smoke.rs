@@ -1,0 +1,222 @@
+//! `halfway::smoke`, the harness a user's own Vulkan smoke tests are written with, and
+//! halfway's own smoke tests written with it: every canonical program against the f64
+//! reference and across compile and draw paths, a user's pair against a golden PNG.
+//! Like the render tests, these need lavapipe and the validation layer and fail without them.
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use halfway::scene::{Program as Canonical, Scene};
+use halfway::smoke::{self, Program};
+
+fn scene(size: u32) -> Scene {
+    Scene {
+        width: size,
+        height: size,
+        ..Scene::default()
+    }
+}
+
+/// A user's own pair: the canonical vertex stage and a half-Lambert fragment stage that has
+/// no f64 model in halfway.
+fn user_pair() -> (tempfile::TempDir, std::path::PathBuf, std::path::PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    let vert = dir.path().join("wrap.vert");
+    let frag = dir.path().join("wrap.frag");
+    std::fs::write(
+        &vert,
+        halfway::shaders::find("blinn_phong.vert").unwrap().text,
+    )
+    .unwrap();
+    std::fs::write(
+        &frag,
+        "precision mediump float;\n\
+         varying vec3 normalInterp;\nvarying vec3 vertPos;\n\
+         uniform vec3 lightPos;\nuniform vec3 diffuseColor;\n\
+         void main() {\n\
+           vec3 l = normalize(lightPos - vertPos);\n\
+           float wrap = dot(normalize(normalInterp), l) * 0.5 + 0.5;\n\
+           gl_FragColor = vec4(diffuseColor * wrap * wrap, 1.0);\n\
+         }\n",
+    )
+    .unwrap();
+    (dir, vert, frag)
+}
+
+#[test]
+fn smoke_canonical_programs_match_the_reference_and_every_path_agrees() {
+    let mut programs = vec![Canonical::BlinnPhong, Canonical::BlinnPhongGouraud];
+    if cfg!(feature = "glslang") {
+        programs.push(Canonical::Hlsl);
+    }
+    for program in programs {
+        // Measured on lavapipe at 64×64: 0 LSB (Blinn–Phong, HLSL), 1 LSB (Gouraud).
+        Program::canonical(program)
+            .scene(scene(64))
+            .render()
+            .unwrap_or_else(|e| panic!("{program:?}: {e}"))
+            .assert_no_validation_messages()
+            .assert_finite()
+            .assert_matches_reference(1)
+            .assert_paths_agree();
+    }
+}
+
+#[test]
+fn smoke_a_users_pair_matches_its_golden_png() {
+    let (_dir, vert, frag) = user_pair();
+    let golden =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/all/golden/wrap_lighting.png");
+    let rendered = Program::from_files(&vert, &frag)
+        .unwrap()
+        .scene(scene(64))
+        .render()
+        .unwrap_or_else(|e| panic!("{e}"));
+    rendered
+        .assert_no_validation_messages()
+        .assert_finite()
+        .assert_paths_agree()
+        .assert_matches_png(&golden, 1);
+    assert!(
+        rendered.image().pixels.iter().any(|p| p[0] > 100),
+        "the user's pair drew no lit pixel"
+    );
+}
+
+#[test]
+fn smoke_a_changed_picture_fails_against_the_golden_and_leaves_a_heatmap() {
+    let (dir, vert, frag) = user_pair();
+    let golden = dir.path().join("golden.png");
+    let render = |scene: Scene| {
+        Program::from_files(&vert, &frag)
+            .unwrap()
+            .scene(scene)
+            .render()
+            .unwrap_or_else(|e| panic!("{e}"))
+    };
+    let first = render(scene(32));
+    first.image().save_png(&golden).unwrap();
+    first.assert_matches_png(&golden, 0);
+    assert!(!smoke::diff_path(&golden).exists());
+    let mut moved = scene(32);
+    moved.light.position = [-1.0, 1.0, 1.0];
+    let second = render(moved);
+    let failure = catch_unwind(AssertUnwindSafe(|| {
+        second.assert_matches_png(&golden, 1);
+    }))
+    .expect_err("a render with the light moved matched the golden");
+    let message = failure
+        .downcast_ref::<String>()
+        .cloned()
+        .unwrap_or_default();
+    assert!(message.contains("LSB"), "{message}");
+    assert!(
+        smoke::diff_path(&golden).exists(),
+        "no heatmap next to the golden: {message}"
+    );
+}
+
+#[test]
+fn smoke_a_missing_golden_says_how_to_bless_it() {
+    let (dir, vert, frag) = user_pair();
+    let rendered = Program::from_files(&vert, &frag)
+        .unwrap()
+        .scene(scene(16))
+        .render()
+        .unwrap_or_else(|e| panic!("{e}"));
+    let failure = catch_unwind(AssertUnwindSafe(|| {
+        rendered.assert_matches_png(dir.path().join("none.png"), 1);
+    }))
+    .expect_err("a missing golden passed");
+    let message = failure
+        .downcast_ref::<String>()
+        .cloned()
+        .unwrap_or_default();
+    assert!(message.contains("HALFWAY_BLESS=1"), "{message}");
+}
+
+#[test]
+fn smoke_the_reference_is_for_canonical_programs_only() {
+    let (_dir, vert, frag) = user_pair();
+    let rendered = Program::from_files(&vert, &frag)
+        .unwrap()
+        .scene(scene(16))
+        .render()
+        .unwrap_or_else(|e| panic!("{e}"));
+    let failure = catch_unwind(AssertUnwindSafe(|| {
+        rendered.assert_matches_reference(1);
+    }))
+    .expect_err("a user's pair was compared with a model it does not have");
+    let message = failure
+        .downcast_ref::<String>()
+        .cloned()
+        .unwrap_or_default();
+    assert!(message.contains("canonical"), "{message}");
+}
+
+#[test]
+fn smoke_an_unreadable_file_is_a_located_error() {
+    let err = Program::from_files("no/such.vert", "no/such.frag").expect_err("read nothing");
+    assert!(err.to_string().starts_with("no/such.vert"), "{err}");
+}
+
+#[cfg(feature = "cli")]
+#[test]
+fn smoke_cli_checks_a_users_pair_and_fails_with_the_reason() {
+    let (dir, vert, frag) = user_pair();
+    let size = dir.path().join("small.toml");
+    std::fs::write(&size, "width = 32\nheight = 32\n").unwrap();
+    let out = assert_cmd::Command::cargo_bin("halfway")
+        .unwrap()
+        .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+        .arg("smoke")
+        .args([&vert, &frag])
+        .arg("--scene")
+        .arg(&size)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.contains("ok: no validation messages"), "{stdout}");
+    assert!(stdout.contains("ok: finite output"), "{stdout}");
+    // A golden of another size fails the run, with the reason.
+    let golden = dir.path().join("g.png");
+    halfway::image::Image::<u8>::new(8, 8)
+        .save_png(&golden)
+        .unwrap();
+    let out = assert_cmd::Command::cargo_bin("halfway")
+        .unwrap()
+        .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+        .arg("smoke")
+        .args([&vert, &frag])
+        .arg("--scene")
+        .arg(&size)
+        .arg("--golden")
+        .arg(&golden)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("matches the golden PNG") && stderr.contains("8x8"),
+        "{stderr}"
+    );
+    // A broken shader is a located error.
+    std::fs::write(&frag, "void main() { gl_FragColor = vec4(nope); }\n").unwrap();
+    let out = assert_cmd::Command::cargo_bin("halfway")
+        .unwrap()
+        .arg("smoke")
+        .args([&vert, &frag])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    let located = format!("{}:1:", frag.display());
+    assert!(
+        stderr.contains(&located) && stderr.contains("nope"),
+        "{stderr}"
+    );
+}
