@@ -1,5 +1,5 @@
 //! The translation pipeline: a [`Source`] through its front end to a validated naga module
-//! ([`parse`], [`parse_pair`]), and a module out to a [`Target`] ([`write`]). The CLI, the
+//! ([`parse`], [`parse_pair`]), and a module out to a [`Target`] ([`write()`]). The CLI, the
 //! runners, the tests and the benchmarks all translate through these three functions.
 
 use crate::diagnostic::{Diagnostic, Diagnostics};
@@ -93,12 +93,15 @@ impl FrontOptions {
 pub struct Parsed {
     /// The input's name, for diagnostics from the back ends.
     pub file: String,
+    /// The input language, as the name and `#version` told it.
     pub language: Language,
     /// The stage, for single-stage inputs (all but WGSL and SPIR-V, which may hold several).
     pub stage: Option<Stage>,
     /// The entry point the back ends write: `--entry`, else the module's only one.
     pub entry: Option<String>,
+    /// The module, validated.
     pub module: naga::Module,
+    /// The validator's facts about `module`, which every back end needs.
     pub info: naga::valid::ModuleInfo,
     /// Locations, bindings and uniform layout: the legacy lowering's choices for legacy GLSL,
     /// read back from the module for everything else.

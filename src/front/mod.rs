@@ -5,7 +5,7 @@
 //!   lowering, since neither naga nor glslang takes these dialects to SPIR-V), which then goes
 //!   through [`glsl`] or, with `--via glslang`, through glslang and [`spirv`].
 //! - [`glsl`], [`wgsl`], [`spirv`]: naga's readers, guarded against panics.
-//! - [`glslang`] (feature `glslang`): Debian's glslang, the reference GLSL front end and the
+//! - `glslang` (feature `glslang`): Debian's glslang, the reference GLSL front end and the
 //!   HLSL front end.
 
 pub mod glsl;

@@ -1,4 +1,4 @@
-//! One request to glslang and its answer, as plain data: what [`super::ffi::run`] takes and
+//! One request to glslang and its answer, as plain data: what `ffi::run` takes and
 //! gives, and what travels between halfway and its worker process as JSON.
 
 use serde::{Deserialize, Serialize};

@@ -3,14 +3,14 @@
 //! Neither naga nor glslang takes the legacy dialects to SPIR-V, so halfway rewrites them: on
 //! pp-rs tokens (never on raw text), with every emitted piece mapped back to the user's span.
 //!
-//! - [`tokens`]: pp-rs preprocessing, dialect, byte spans (also for macro-expanded tokens).
-//! - [`decl`]: the global declarations to rewrite (`attribute`, `varying`, `uniform`, ...).
-//! - [`layout`]: std140 offsets and interface locations.
-//! - [`names`]: renames of identifiers that GLSL 450 reserves.
-//! - [`rewrite`]: function bodies and other globals, token by token.
-//! - [`emit`]: the output text and its source map.
+//! - `tokens`: pp-rs preprocessing, dialect, byte spans (also for macro-expanded tokens).
+//! - `decl`: the global declarations to rewrite (`attribute`, `varying`, `uniform`, ...).
+//! - `layout`: std140 offsets and interface locations.
+//! - `names`: renames of identifiers that GLSL 450 reserves.
+//! - `rewrite`: function bodies and other globals, token by token.
+//! - `emit`: the output text and its source map.
 //!
-//! One [`Program`] holds every choice that must agree between the stages of a pair (varying
+//! One `Program` holds every choice that must agree between the stages of a pair (varying
 //! locations, the uniform block, sampler bindings, renames); [`lower`] builds it from one
 //! stage, [`lower_pair`] from both.
 
