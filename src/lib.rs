@@ -6,7 +6,36 @@
 //! WGSL and SPIR-V readers, glslang) → a validated naga module ([`valid`]) → back ends
 //! ([`back`]) → runners (`run`) → comparison with the reference (`reference`, `compare`).
 //! [`translate`] is the one entry point that walks the front half of that path.
-
+//!
+//! Two rooms sit on top, for users' crates: [`build`] (a build-script dependency, naga only)
+//! and `smoke` (feature `render`: Vulkan smoke tests on lavapipe).
+//!
+//! ```no_run
+//! // build.rs
+//! halfway::build::Shaders::new()
+//!     .glob("shaders/*.vert")
+//!     .glob("shaders/*.frag")
+//!     .targets([halfway::Target::SpirV, halfway::Target::Wgsl])
+//!     .compile()
+//!     .ok(); // every error is already logged for cargo, which fails the build
+//! ```
+//!
+#![cfg_attr(
+    feature = "render",
+    doc = r#"
+```no_run
+// a test
+# fn main() -> Result<(), halfway::run::Error> {
+halfway::smoke::Program::from_files("shaders/blinn_phong.vert", "shaders/blinn_phong.frag")?
+    .render()?
+    .assert_no_validation_messages()
+    .assert_finite()
+    .assert_paths_agree();
+# Ok(())
+# }
+```
+"#
+)]
 // A `Diagnostic` (message, file, span, notes) is large, and it is the error type of nearly
 // every function here. Errors are the cold path of a translator; boxing them all would only
 // add noise.

@@ -220,3 +220,53 @@ fn smoke_cli_checks_a_users_pair_and_fails_with_the_reason() {
         "{stderr}"
     );
 }
+
+#[cfg(feature = "cli")]
+#[test]
+fn render_cli_draws_a_users_pair_and_holds_it_to_a_golden() {
+    let (dir, vert, frag) = user_pair();
+    let size = dir.path().join("small.toml");
+    std::fs::write(&size, "width = 32\nheight = 32\n").unwrap();
+    let png = dir.path().join("out.png");
+    let render = |extra: &[&std::ffi::OsStr]| {
+        assert_cmd::Command::cargo_bin("halfway")
+            .unwrap()
+            .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+            .arg("render")
+            .arg("--vert")
+            .arg(&vert)
+            .arg("--frag")
+            .arg(&frag)
+            .arg("--scene")
+            .arg(&size)
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let out = render(&["-o".as_ref(), png.as_os_str()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let written = image::open(&png).unwrap();
+    assert_eq!((written.width(), written.height()), (32, 32));
+    // The image it wrote is its own golden; a black one of the same size is not.
+    let out = render(&["--golden".as_ref(), png.as_os_str()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let black = dir.path().join("black.png");
+    halfway::image::Image::<u8>::new(32, 32)
+        .save_png(&black)
+        .unwrap();
+    let out = render(&["--golden".as_ref(), black.as_os_str()]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("LSB") && stderr.contains("diff.png"),
+        "{stderr}"
+    );
+}

@@ -1,7 +1,7 @@
 //! `halfway render [--scene FILE] [--backend vulkan|wgpu|cpu] [--shader NAME] -o out.png ...`:
 //! parses arguments, calls `halfway::run::report`, writes and prints what it returns.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use halfway::run::program::program_by_name;
 use halfway::run::report::{self, Backend, Request};
@@ -47,6 +47,17 @@ pub struct Args {
     /// Turn on the Vulkan validation layer (needs vulkan-validationlayers).
     #[arg(long)]
     validation: bool,
+    /// Draw your own pair instead of a canonical program: the vertex stage (uniform values
+    /// come from the scene by name; Vulkan with validation on).
+    #[arg(long, requires = "frag")]
+    vert: Option<PathBuf>,
+    /// The fragment stage that goes with --vert.
+    #[arg(long, requires = "vert")]
+    frag: Option<PathBuf>,
+    /// With --vert/--frag: a golden PNG the image must match within 1 LSB (HALFWAY_BLESS=1
+    /// writes it).
+    #[arg(long, requires = "vert")]
+    golden: Option<PathBuf>,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -86,7 +97,7 @@ fn request(args: &Args) -> Result<Request, String> {
     }
     scene.check("--size").map_err(|d| d.render("", false))?;
     let compare = args.compare || args.heatmap.is_some();
-    if args.output.is_none() && !compare && !args.json {
+    if args.output.is_none() && !compare && !args.json && args.golden.is_none() {
         return Err("error: nothing to do: pass -o FILE.png, --compare or --json".into());
     }
     Ok(Request {
@@ -114,6 +125,9 @@ pub fn run(args: Args) -> i32 {
             return 1;
         }
     };
+    if let (Some(vert), Some(frag)) = (&args.vert, &args.frag) {
+        return render_pair(&args, request.scene, vert, frag);
+    }
     let report = match report::render(&request) {
         Ok(r) => r,
         Err(e) => {
@@ -147,4 +161,37 @@ pub fn run(args: Args) -> i32 {
         return 0;
     };
     input::print(&text).err().unwrap_or(0)
+}
+
+/// `--vert`/`--frag`: a user's pair through `halfway::smoke` (ash on lavapipe, validation on).
+fn render_pair(args: &Args, scene: Scene, vert: &Path, frag: &Path) -> i32 {
+    if args.compare || args.heatmap.is_some() || args.json || args.shader.is_some() {
+        eprintln!("error: --vert/--frag draw a pair that has no f64 model: --compare, --heatmap, --json and --shader do not apply (`halfway smoke` checks a pair)");
+        return 2;
+    }
+    if args.backend != BackendArg::Vulkan {
+        eprintln!("error: --vert/--frag draw on Vulkan (ash); `halfway smoke` also checks wgpu");
+        return 2;
+    }
+    let rendered = match crate::smoke::render(vert, frag, scene) {
+        Ok(r) => r,
+        Err(code) => return code,
+    };
+    if let Err(why) = rendered.check_no_validation_messages() {
+        eprintln!("error: {}: {why}", rendered.name());
+        return 1;
+    }
+    if let Some(path) = &args.output {
+        if let Err(e) = rendered.image().save_png(path) {
+            eprintln!("error: {e}");
+            return 1;
+        }
+    }
+    if let Some(golden) = &args.golden {
+        if let Err(why) = rendered.check_matches_png(golden, 1) {
+            eprintln!("error: {}: {why}", rendered.name());
+            return 1;
+        }
+    }
+    0
 }

@@ -2,11 +2,11 @@
 //! drawn on lavapipe with the validation layer on, held to `halfway::smoke`'s checks. Exit 1
 //! with the reason on the first failure.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use halfway::run::Error;
 use halfway::scene::Scene;
-use halfway::smoke::Program;
+use halfway::smoke::{Program, Rendered};
 
 use crate::input;
 
@@ -38,21 +38,10 @@ pub fn run(args: Args) -> i32 {
         },
         None => Scene::default(),
     };
-    let rendered =
-        match Program::from_files(&args.vert, &args.frag).and_then(|p| p.scene(scene).render()) {
-            Ok(r) => r,
-            Err(Error::Shader(diagnostics)) => {
-                for d in &diagnostics.0 {
-                    let text = std::fs::read_to_string(&d.file).unwrap_or_default();
-                    eprint!("{}", d.render(&text, false));
-                }
-                return 1;
-            }
-            Err(e) => {
-                eprintln!("error: {e}");
-                return 1;
-            }
-        };
+    let rendered = match render(&args.vert, &args.frag, scene) {
+        Ok(r) => r,
+        Err(code) => return code,
+    };
     let mut checks: Vec<(&str, Result<(), String>)> = vec![
         (
             "no validation messages",
@@ -82,4 +71,23 @@ pub fn run(args: Args) -> i32 {
         }
     }
     input::print(&report).err().unwrap_or(0)
+}
+
+/// Draws a user's pair; on failure prints the reason (diagnostics with their excerpts) and
+/// gives the exit status.
+pub fn render(vert: &Path, frag: &Path, scene: Scene) -> Result<Rendered, i32> {
+    match Program::from_files(vert, frag).and_then(|p| p.scene(scene).render()) {
+        Ok(r) => Ok(r),
+        Err(Error::Shader(diagnostics)) => {
+            for d in &diagnostics.0 {
+                let text = std::fs::read_to_string(&d.file).unwrap_or_default();
+                eprint!("{}", d.render(&text, false));
+            }
+            Err(1)
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            Err(1)
+        }
+    }
 }
