@@ -83,10 +83,14 @@ pub(super) fn find(manifest_dir: &Path, patterns: &[String], entries: &[EntryPoi
         if let Some(dir) = literal_dir(pattern) {
             found.watch.push(manifest_dir.join(dir));
         }
-        let full = format!(
-            "{}/{pattern}",
-            glob::Pattern::escape(&manifest_dir.to_string_lossy())
-        );
+        let full = if Path::new(pattern).is_absolute() {
+            pattern.clone()
+        } else {
+            format!(
+                "{}/{pattern}",
+                glob::Pattern::escape(&manifest_dir.to_string_lossy())
+            )
+        };
         let paths = match glob::glob(&full) {
             Ok(paths) => paths,
             Err(e) => {

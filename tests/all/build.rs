@@ -355,3 +355,38 @@ fn hlsl_without_an_entry_point_is_a_located_error() {
         failed.errors
     );
 }
+
+#[test]
+fn two_files_that_would_share_a_rust_module_are_an_error() {
+    let frag = "precision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }\n";
+    let dir = package(&[("shaders/a/x.frag", frag), ("shaders/b/x.frag", frag)]);
+    let out = out_dir(dir.path());
+    let failed = Shaders::new()
+        .glob("shaders/**/*.frag")
+        .compile_into(dir.path(), &out)
+        .expect_err("two `x_frag` modules were generated");
+    assert!(
+        failed.errors.iter().any(|e| e.contains("`x_frag`")
+            && e.contains("shaders/a/x.frag")
+            && e.contains("shaders/b/x.frag")),
+        "{:#?}",
+        failed.errors
+    );
+    assert_eq!(
+        std::fs::read_dir(&out).unwrap().count(),
+        0,
+        "something was written"
+    );
+}
+
+#[test]
+fn an_absolute_pattern_is_read_as_it_is() {
+    let dir = canonical_package();
+    let out = out_dir(dir.path());
+    let pattern = format!("{}/shaders/blinn_phong.*", dir.path().display());
+    let compiled = Shaders::new()
+        .glob(pattern)
+        .compile_into(Path::new("/nonexistent"), &out)
+        .unwrap_or_else(|f| panic!("{f}"));
+    assert_eq!(compiled.outputs.len(), 2);
+}
