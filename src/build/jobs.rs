@@ -11,7 +11,7 @@ use crate::translate::{self, FrontOptions, Output, Parsed, Target};
 
 /// What one job reads: a pair lowered together, or one file.
 #[derive(Clone, Debug)]
-pub enum Job {
+pub(super) enum Job {
     /// A `.vert` and a `.frag` with the same stem in one folder.
     Pair {
         /// The shared path without extension (`shaders/blinn_phong`).
@@ -32,7 +32,7 @@ pub enum Job {
 
 impl Job {
     /// The sources the job reads.
-    pub fn sources(&self) -> Vec<&Source> {
+    pub(super) fn sources(&self) -> Vec<&Source> {
         match self {
             Job::Pair { vert, frag, .. } => vec![vert, frag],
             Job::Single { source, .. } => vec![source],
@@ -42,7 +42,7 @@ impl Job {
 
 /// One compiled shader of a job: its parsed module and its outputs, one per target.
 #[derive(Debug)]
-pub struct Unit {
+pub(super) struct Unit {
     /// The name the generated module gives it: `vert`, `frag`, `comp`, an entry point, or
     /// `module` for a WGSL or SPIR-V file compiled whole.
     pub name: String,
@@ -56,7 +56,7 @@ pub struct Unit {
 
 /// The units of one job, with the job's name (`shaders/blinn_phong`, `shaders/a.hlsl`).
 #[derive(Debug)]
-pub struct JobOutput {
+pub(super) struct JobOutput {
     /// The pair's stem or the single file's name, relative to the manifest.
     pub name: String,
     /// True for a pair (its stages share one uniform layout).

@@ -51,8 +51,6 @@ use std::path::{Path, PathBuf};
 use crate::source::Stage;
 use crate::translate::Target;
 
-pub use jobs::{Job, Unit};
-
 /// The file name of the generated module in `OUT_DIR`.
 pub const MODULE_FILE: &str = "halfway_shaders.rs";
 
@@ -141,7 +139,8 @@ impl Shaders {
     /// The build-script call: reads `CARGO_MANIFEST_DIR` and `OUT_DIR`, compiles, prints
     /// `cargo::rerun-if-changed` for every path it watched and, on failure, every diagnostic
     /// as `cargo::error=` lines (cargo then fails the build). The `Err` says how many errors
-    /// there were; returning it from `main` works too, but makes cargo repeat the output.
+    /// there were and repeats them; returning it from `main` works too, but makes cargo
+    /// repeat the output.
     pub fn compile(self) -> Result<Compiled, Failed> {
         let env = |name: &str| {
             std::env::var_os(name)

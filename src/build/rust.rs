@@ -26,7 +26,7 @@ use crate::interface::{SamplerBinding, UniformBlock};
 use crate::translate::{Output, Target};
 
 /// What [`write_all`] wrote.
-pub struct Written {
+pub(super) struct Written {
     /// The generated module.
     pub module: PathBuf,
     /// The output files.
@@ -36,7 +36,7 @@ pub struct Written {
 /// Writes every unit's outputs under `out_dir/halfway/` and the module to
 /// `out_dir/halfway_shaders.rs`. The module is generated first, so that an interface no
 /// Rust type fits leaves nothing written.
-pub fn write_all(
+pub(super) fn write_all(
     out_dir: &Path,
     jobs: &[JobOutput],
     targets: &[Target],
