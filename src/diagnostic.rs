@@ -17,15 +17,20 @@ use codespan_reporting::term::{self, termcolor};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Severity {
+    /// Fails the step.
     Error,
+    /// Reported; the step goes on.
     Warning,
+    /// Extra information.
     Note,
 }
 
 /// One located message about one input file.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct Diagnostic {
+    /// How bad it is.
     pub severity: Severity,
+    /// What went wrong, in one line.
     pub message: String,
     /// The name the user knows the file by (a path, `<stdin>`, or an embedded shader's name).
     pub file: String,
@@ -36,9 +41,14 @@ pub struct Diagnostic {
     pub label: String,
     /// Further lines printed after the excerpt (hints, the failing stage, ...).
     pub notes: Vec<String>,
+    /// 1-based line and column of the span's start, once known ([`Diagnostics::located`]):
+    /// what `Display` prints, where no source text is at hand.
+    #[serde(skip)]
+    pub line_col: Option<(usize, usize)>,
 }
 
 impl Diagnostic {
+    /// An error about `file`, without a place yet.
     pub fn error(file: impl Into<String>, message: impl Into<String>) -> Self {
         Diagnostic {
             severity: Severity::Error,
@@ -47,9 +57,11 @@ impl Diagnostic {
             span: None,
             label: String::new(),
             notes: Vec::new(),
+            line_col: None,
         }
     }
 
+    /// A warning about `file`, without a place yet.
     pub fn warning(file: impl Into<String>, message: impl Into<String>) -> Self {
         Diagnostic {
             severity: Severity::Warning,
@@ -57,16 +69,19 @@ impl Diagnostic {
         }
     }
 
+    /// Places it at `span`, a byte range in the file's original text.
     pub fn with_span(mut self, span: Range<usize>) -> Self {
         self.span = Some(span);
         self
     }
 
+    /// Sets the text under the caret.
     pub fn with_label(mut self, label: impl Into<String>) -> Self {
         self.label = label.into();
         self
     }
 
+    /// Adds a note printed after the excerpt.
     pub fn with_note(mut self, note: impl Into<String>) -> Self {
         self.notes.push(note.into());
         self
@@ -151,8 +166,21 @@ impl Diagnostics {
         self.0.iter().map(|d| d.render(text, color)).collect()
     }
 
+    /// The first diagnostic's message.
     pub fn first_message(&self) -> &str {
         self.0.first().map_or("", |d| d.message.as_str())
+    }
+
+    /// Records line and column for the diagnostics about `file`, from its original `text`,
+    /// so that [`Display`](std::fmt::Display) keeps the location without the text.
+    pub fn located(mut self, file: &str, text: &str) -> Self {
+        if text.is_empty() {
+            return self;
+        }
+        for d in self.0.iter_mut().filter(|d| d.file == file) {
+            d.line_col = d.line_col.or_else(|| d.line_col(text));
+        }
+        self
     }
 }
 
@@ -165,7 +193,10 @@ impl From<Diagnostic> for Diagnostics {
 impl std::fmt::Display for Diagnostics {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         for d in &self.0 {
-            writeln!(f, "{}: {}", d.file, d.message)?;
+            match d.line_col {
+                Some((line, col)) => writeln!(f, "{}:{line}:{col}: {}", d.file, d.message)?,
+                None => writeln!(f, "{}: {}", d.file, d.message)?,
+            }
         }
         Ok(())
     }

@@ -1,5 +1,5 @@
 //! The translation pipeline: a [`Source`] through its front end to a validated naga module
-//! ([`parse`], [`parse_pair`]), and a module out to a [`Target`] ([`write`]). The CLI, the
+//! ([`parse`], [`parse_pair`]), and a module out to a [`Target`] ([`write()`]). The CLI, the
 //! runners, the tests and the benchmarks all translate through these three functions.
 
 use crate::diagnostic::{Diagnostic, Diagnostics};
@@ -21,7 +21,11 @@ pub enum Via {
 }
 
 /// How to read an input.
+///
+/// `#[non_exhaustive]`: outside this crate, build one with [`FrontOptions::new`] and the
+/// builder methods, so that no code depends on which fields a feature adds.
 #[derive(Clone, Debug, Default)]
+#[non_exhaustive]
 pub struct FrontOptions {
     /// The stage, where the file name does not tell it (`.glsl`, `.hlsl`, stdin).
     pub stage: Option<Stage>,
@@ -29,6 +33,7 @@ pub struct FrontOptions {
     pub entry: Option<String>,
     /// `-D NAME=VALUE` preprocessor definitions (GLSL and HLSL).
     pub defines: Vec<(String, String)>,
+    /// Which front end reads GLSL.
     pub via: Via,
     /// Also check GLSL sources with glslang, the reference front end, in their own dialect
     /// (feature `glslang`). Off by default: glslang costs tens of milliseconds a process.
@@ -36,9 +41,60 @@ pub struct FrontOptions {
     /// The input language, where the file name does not tell it (`--lang`); `None`: from the
     /// extension (and for GLSL from `#version`), or sniffed for a nameless input.
     pub language: Option<InputLanguage>,
-    /// Where glslang runs (feature `glslang`).
+    /// Where glslang runs (feature `glslang`; set with [`FrontOptions::glslang_isolation`]).
     #[cfg(feature = "glslang")]
-    pub glslang_isolation: front::glslang::Isolation,
+    pub(crate) glslang_isolation: front::glslang::Isolation,
+}
+
+impl FrontOptions {
+    /// The defaults: stage from the file name, no defines, naga's GLSL front end.
+    pub fn new() -> Self {
+        FrontOptions::default()
+    }
+
+    /// Sets the stage (for `.glsl`, `.hlsl` and stdin, whose name does not tell it).
+    pub fn stage(mut self, stage: Stage) -> Self {
+        self.stage = Some(stage);
+        self
+    }
+
+    /// Names the input language where the file name does not tell it (`--lang`).
+    pub fn language(mut self, language: InputLanguage) -> Self {
+        self.language = Some(language);
+        self
+    }
+
+    /// Sets the entry point (needed for HLSL).
+    pub fn entry(mut self, entry: impl Into<String>) -> Self {
+        self.entry = Some(entry.into());
+        self
+    }
+
+    /// Adds a `-D NAME=VALUE` preprocessor definition.
+    pub fn define(mut self, name: impl Into<String>, value: impl Into<String>) -> Self {
+        self.defines.push((name.into(), value.into()));
+        self
+    }
+
+    /// Chooses the GLSL front end.
+    pub fn via(mut self, via: Via) -> Self {
+        self.via = via;
+        self
+    }
+
+    /// Turns glslang's reference check of GLSL sources on or off (feature `glslang`).
+    pub fn reference_check(mut self, on: bool) -> Self {
+        self.reference_check = on;
+        self
+    }
+
+    /// Chooses where glslang runs: in this process, or in a worker process that survives
+    /// glslang's crashes.
+    #[cfg(feature = "glslang")]
+    pub fn glslang_isolation(mut self, isolation: front::glslang::Isolation) -> Self {
+        self.glslang_isolation = isolation;
+        self
+    }
 }
 
 /// A validated naga module and what the host needs to know about it.
@@ -46,12 +102,15 @@ pub struct FrontOptions {
 pub struct Parsed {
     /// The input's name, for diagnostics from the back ends.
     pub file: String,
+    /// The input language, as the name and `#version` told it.
     pub language: Language,
     /// The stage, for single-stage inputs (all but WGSL and SPIR-V, which may hold several).
     pub stage: Option<Stage>,
     /// The entry point the back ends write: `--entry`, else the module's only one.
     pub entry: Option<String>,
+    /// The module, validated.
     pub module: naga::Module,
+    /// The validator's facts about `module`, which every back end needs.
     pub info: naga::valid::ModuleInfo,
     /// Locations, bindings and uniform layout: the legacy lowering's choices for legacy GLSL,
     /// read back from the module for everything else.
@@ -63,6 +122,7 @@ pub struct Parsed {
 /// Reads one source to a validated naga module.
 pub fn parse(source: &Source, options: &FrontOptions) -> Result<Parsed, Diagnostics> {
     guarded(&source.name, || parse_unguarded(source, options))
+        .map_err(|d| d.located(&source.name, &source.display_text()))
 }
 
 /// Reads a legacy vertex/fragment pair together, so that they link: matching varying
@@ -73,7 +133,10 @@ pub fn parse_pair(
     frag: &Source,
     options: &FrontOptions,
 ) -> Result<(Parsed, Parsed), Diagnostics> {
-    guarded(&vert.name, || parse_pair_unguarded(vert, frag, options))
+    guarded(&vert.name, || parse_pair_unguarded(vert, frag, options)).map_err(|d| {
+        d.located(&vert.name, &vert.display_text())
+            .located(&frag.name, &frag.display_text())
+    })
 }
 
 /// Writes a parsed module to `target`.

@@ -37,11 +37,7 @@ fn corpus() -> Vec<(String, Stage, &'static str)> {
 }
 
 fn options(stage: Stage, entry: &str) -> FrontOptions {
-    FrontOptions {
-        stage: Some(stage),
-        entry: Some(entry.to_owned()),
-        ..FrontOptions::default()
-    }
+    FrontOptions::new().stage(stage).entry(entry)
 }
 
 /// HLSL naga writes that glslang's HLSL front end does not read, listed in the README.
@@ -140,11 +136,9 @@ fn every_hlsl_output_halfway_writes_is_valid_and_legalisation_makes_the_differen
             .unwrap_or_else(|r| panic!("{path}: glslangValidator -Od: {r}"));
         let from_spv = halfway::parse(
             &Source::new("baseline.spv", spv),
-            &FrontOptions {
-                language: Some(InputLanguage::SpirV),
-                stage: Some(*stage),
-                ..FrontOptions::default()
-            },
+            &FrontOptions::new()
+                .language(InputLanguage::SpirV)
+                .stage(*stage),
         );
         if let Ok(wgsl) = from_spv.map(|p| halfway::write(&p, Target::Wgsl)) {
             if wgsl.is_ok() {
@@ -191,10 +185,7 @@ fn hlsl_in_a_frag_file_is_read_with_lang_hlsl() {
     assert!(halfway::parse(&source, &options(Stage::Fragment, "PSMain")).is_err());
     let parsed = halfway::parse(
         &source,
-        &FrontOptions {
-            language: Some(InputLanguage::Hlsl),
-            ..options(Stage::Fragment, "PSMain")
-        },
+        &options(Stage::Fragment, "PSMain").language(InputLanguage::Hlsl),
     )
     .unwrap_or_else(|d| panic!("{d}"));
     assert_eq!(parsed.language, halfway::Language::Hlsl);

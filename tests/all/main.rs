@@ -3,6 +3,7 @@
 
 #[cfg(feature = "render")]
 mod bench;
+mod build;
 #[cfg(feature = "cli")]
 mod cli;
 #[cfg(feature = "render")]
@@ -16,6 +17,8 @@ mod legacy;
 mod reference;
 #[cfg(feature = "render")]
 mod render;
+#[cfg(feature = "render")]
+mod smoke;
 mod specialize;
 mod tools;
 mod translate;

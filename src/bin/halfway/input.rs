@@ -35,19 +35,19 @@ pub enum ViaArg {
 
 impl FrontArgs {
     pub fn options(&self, reference_check: bool) -> FrontOptions {
-        FrontOptions {
-            stage: self.stage,
-            entry: self.entry.clone(),
-            defines: self.define.clone(),
-            via: match self.via {
+        let mut options = FrontOptions::new()
+            .via(match self.via {
                 ViaArg::Naga => Via::Naga,
                 ViaArg::Glslang => Via::Glslang,
-            },
-            reference_check,
-            language: self.lang,
-            #[cfg(feature = "glslang")]
-            glslang_isolation: glslang_worker(),
-        }
+            })
+            .reference_check(reference_check);
+        options.stage = self.stage;
+        options.entry = self.entry.clone();
+        options.defines = self.define.clone();
+        options.language = self.lang;
+        #[cfg(feature = "glslang")]
+        let options = options.glslang_isolation(glslang_worker());
+        options
     }
 }
 
@@ -153,4 +153,13 @@ pub fn variant_defines(name: &str) -> Result<Vec<(String, String)>, i32> {
             eprintln!("error: {e}");
             1
         })
+}
+
+/// Reads a scene file (TOML); the error is rendered as `path:line:col: error:` with the
+/// excerpt.
+pub fn scene_file(path: &Path) -> Result<halfway::scene::Scene, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("{}: error: cannot read the scene: {e}", path.display()))?;
+    let name = path.display().to_string();
+    halfway::scene::Scene::from_toml(&name, &text).map_err(|d| d.render(&text, false))
 }

@@ -3,12 +3,13 @@
 //!
 //! Exit status: 0 success, 1 invalid input (diagnostics on stderr), 2 usage error.
 
-mod crosscheck;
 mod bench;
+mod crosscheck;
 mod emit;
 mod input;
 mod render;
 mod shaders;
+mod smoke;
 mod specialize;
 mod translate;
 mod validate;
@@ -50,6 +51,9 @@ enum Command {
     Bench(bench::Args),
     /// Specialise shaders to a scene: fixed uniforms and overrides folded, dead code removed.
     Specialize(specialize::Args),
+    /// Draw a vertex/fragment pair on lavapipe with validation on and check it (validation
+    /// messages, finite output, the compile and draw paths agree, a golden PNG).
+    Smoke(smoke::Args),
 }
 
 fn main() -> ExitCode {
@@ -70,6 +74,7 @@ fn main() -> ExitCode {
         Command::Variants(args) => variants::run(args),
         Command::Bench(args) => bench::run(args),
         Command::Specialize(args) => specialize::run(args),
+        Command::Smoke(args) => smoke::run(args),
     });
     match outcome {
         Ok(code) => ExitCode::from(code as u8),
