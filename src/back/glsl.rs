@@ -77,8 +77,43 @@ pub fn write(
         // The declaration `uniform NAME { ...` is the block name's only use.
         let shared = format!("{prefix}_block_{}_{} ", binding.group, binding.binding);
         text = text.replacen(&format!("{name} "), &shared, 1);
+        // naga names the block's one member after the stage too (`_group_0_binding_0_vs`),
+        // and GL links a block only where both stages declare the same members: the stage
+        // suffix goes.
+        let member = format!("_group_{}_binding_{}", binding.group, binding.binding);
+        let staged = format!("{member}_{}", stage_suffix(entry.stage));
+        text = rename_identifier(&text, &staged, &member);
     }
     Ok(text)
+}
+
+/// The suffix naga's GLSL writer gives a block member for `stage`.
+fn stage_suffix(stage: naga::ShaderStage) -> &'static str {
+    match stage {
+        naga::ShaderStage::Vertex => "vs",
+        naga::ShaderStage::Fragment => "fs",
+        _ => "cs",
+    }
+}
+
+/// `text` with every whole identifier `from` replaced by `to` (not inside longer names).
+fn rename_identifier(text: &str, from: &str, to: &str) -> String {
+    let is_ident = |c: char| c.is_ascii_alphanumeric() || c == '_';
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(at) = rest.find(from) {
+        let before = rest[..at].chars().next_back();
+        let after = rest[at + from.len()..].chars().next();
+        out.push_str(&rest[..at]);
+        if before.is_some_and(is_ident) || after.is_some_and(is_ident) {
+            out.push_str(from);
+        } else {
+            out.push_str(to);
+        }
+        rest = &rest[at + from.len()..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// GL binding numbers by the rule in the module docs.
