@@ -108,6 +108,9 @@ impl Diagnostic {
 
     fn excerpt(&self, text: &str, span: Range<usize>, color: bool) -> String {
         // codespan wants char boundaries and a span inside the text; clamp, never panic.
+        let original = text;
+        let (text, span) = cut_long_line(text, span);
+        let cut = matches!(text, std::borrow::Cow::Owned(_));
         let text = text.replace('\0', "\u{2400}");
         let start = floor_char_boundary(&text, span.start.min(text.len()));
         let end = floor_char_boundary(&text, span.end.clamp(start, text.len()));
@@ -132,13 +135,65 @@ impl Diagnostic {
         if term::emit(&mut buffer, &config, &file, &diag).is_err() {
             return String::new();
         }
-        let rendered = String::from_utf8_lossy(buffer.as_slice()).into_owned();
+        let mut rendered = String::from_utf8_lossy(buffer.as_slice()).into_owned();
+        if cut {
+            // codespan counted the column in the cut line; say the real one.
+            if let (Some((line, col)), Some((_, cut_col))) =
+                (self.line_col(original), cut_line_col(&text, start))
+            {
+                rendered = rendered.replacen(
+                    &format!("{}:{line}:{cut_col}", self.file),
+                    &format!("{}:{line}:{col}", self.file),
+                    1,
+                );
+            }
+        }
         // The first line codespan prints is a bare severity word: our header already said it.
         rendered
             .split_once('\n')
             .map(|(_, rest)| rest.to_owned())
             .unwrap_or(rendered)
     }
+}
+
+/// 1-based line and column of byte `at` in `text`.
+fn cut_line_col(text: &str, at: usize) -> Option<(usize, usize)> {
+    Diagnostic::error("", "").with_span(at..at).line_col(text)
+}
+
+/// Longest source line an excerpt shows whole, in bytes; a longer one is cut around the span.
+pub const EXCERPT_LINE_MAX: usize = 240;
+
+/// The text and span an excerpt is drawn from. When the span's line is longer than
+/// [`EXCERPT_LINE_MAX`] (minified or generated code, a million-character line), only a window
+/// around the span is kept, between `…` marks, so that the message stays small. The lines
+/// before it are kept as empty lines, so that codespan still prints the right line number.
+fn cut_long_line(text: &str, span: Range<usize>) -> (std::borrow::Cow<'_, str>, Range<usize>) {
+    let start = floor_char_boundary(text, span.start);
+    let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text[start..].find('\n').map_or(text.len(), |i| start + i);
+    if line_end - line_start <= EXCERPT_LINE_MAX {
+        return (std::borrow::Cow::Borrowed(text), span);
+    }
+    let margin = EXCERPT_LINE_MAX / 3;
+    let end = floor_char_boundary(text, span.end.clamp(start, line_end));
+    let end = end.min(floor_char_boundary(text, start + EXCERPT_LINE_MAX - 2 * margin));
+    let from = floor_char_boundary(text, start.saturating_sub(margin).max(line_start));
+    let to = floor_char_boundary(text, (end + margin).min(line_end));
+    let newlines = text[..line_start].matches('\n').count();
+    let mut cut = "\n".repeat(newlines);
+    if from > line_start {
+        cut.push('…');
+    }
+    let at = cut.len();
+    cut.push_str(&text[from..to]);
+    if to < line_end {
+        cut.push('…');
+    }
+    (
+        std::borrow::Cow::Owned(cut),
+        at + (start - from)..at + (end - from),
+    )
 }
 
 /// All the diagnostics of one failed step; never empty.

@@ -18,7 +18,9 @@ use std::sync::Once;
 
 use crate::diagnostic::Diagnostic;
 
-/// Deepest bracket nesting accepted. Real shaders stay far below; naga's recursive parsers
+mod depth;
+
+/// Deepest nesting accepted (see [`check_nesting`] for what counts as a level). Real shaders stay far below; naga's recursive parsers
 /// use a few KiB of stack a level (tens of KiB in debug builds).
 pub const MAX_NESTING: usize = 256;
 
@@ -46,19 +48,25 @@ thread_local! {
 /// Nested calls (the pipeline guards a whole `parse` or `write`, and the naga calls inside it
 /// again) find the stack already large and run in place.
 pub fn isolate<T>(file: &str, what: &str, f: impl FnOnce() -> T) -> Result<T, Diagnostic> {
+    catch(f).map_err(|message| {
+        Diagnostic::error(
+            file,
+            format!("{what} failed on this input (internal error: {message})"),
+        )
+        .with_note("this is a bug in the shader compiler, not in your shader's syntax; the input was rejected instead of crashing")
+    })
+}
+
+/// [`isolate`] for callers that word the error themselves (having found where in the input
+/// the panic comes from): the panic's message as the error.
+pub fn catch<T>(f: impl FnOnce() -> T) -> Result<T, String> {
     quiet_guard_panics();
     GUARD_DEPTH.with(|d| d.set(d.get() + 1));
     let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         stacker::maybe_grow(STACK_NEEDED, STACK_BYTES, f)
     }));
     GUARD_DEPTH.with(|d| d.set(d.get() - 1));
-    outcome.map_err(|payload| {
-        Diagnostic::error(
-            file,
-            format!("{what} failed on this input (internal error: {})", panic_message(&payload)),
-        )
-        .with_note("this is a bug in the shader compiler, not in your shader's syntax; the input was rejected instead of crashing")
-    })
+    outcome.map_err(|payload| panic_message(&payload))
 }
 
 fn panic_message(payload: &Box<dyn Any + Send>) -> String {
@@ -85,28 +93,19 @@ fn quiet_guard_panics() {
     });
 }
 
-/// Rejects bracket nesting deeper than [`MAX_NESTING`], pointing at the bracket that crossed
-/// it. Counts `(`, `[` and `{` in the raw text: comments and strings may overcount, which only
-/// matters for inputs that are pathological anyway.
+/// Rejects nesting deeper than [`MAX_NESTING`] levels, pointing at the token that crossed
+/// it. The depth is the real one the parsers recurse on: brackets, but also braceless
+/// statement chains (`if (c) if (c) ...`), `else if` chains, conditionals and prefix-operator
+/// runs (see [`depth`]). Comments and preprocessor lines are skipped.
 pub fn check_nesting(file: &str, text: &str) -> Result<(), Diagnostic> {
-    let mut depth = 0usize;
-    for (i, b) in text.bytes().enumerate() {
-        match b {
-            b'(' | b'[' | b'{' => {
-                depth += 1;
-                if depth > MAX_NESTING {
-                    return Err(Diagnostic::error(
-                        file,
-                        format!("nesting deeper than {MAX_NESTING} levels"),
-                    )
-                    .with_span(i..i + 1)
-                    .with_label("too deep")
-                    .with_note("halfway refuses such input before parsing it, to keep the parsers' recursion bounded"));
-                }
-            }
-            b')' | b']' | b'}' => depth = depth.saturating_sub(1),
-            _ => {}
-        }
+    match depth::first_excess(text, MAX_NESTING) {
+        None => Ok(()),
+        Some(span) => Err(Diagnostic::error(
+            file,
+            format!("nesting deeper than {MAX_NESTING} levels (brackets, nested statements, conditionals and prefix operators together)"),
+        )
+        .with_span(span)
+        .with_label("too deep")
+        .with_note("halfway refuses such input before parsing it: the parsers and back ends recurse once per level, and no target holds it anyway (WGSL allows 127 nested blocks, SPIR-V validators about 1024)")),
     }
-    Ok(())
 }

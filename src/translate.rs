@@ -55,6 +55,19 @@ pub struct Parsed {
     pub interface: InterfaceMap,
     /// For legacy GLSL: the Vulkan GLSL 450 the lowering wrote.
     pub lowered: Option<String>,
+    /// For legacy GLSL: from spans in [`Parsed::lowered`] (the module's) to the user's file,
+    /// for errors the back ends find in the module.
+    pub source_map: Option<legacy::SourceMap>,
+}
+
+impl Parsed {
+    /// A span of the module (in the text naga parsed) as a span in the user's file.
+    pub fn original_span(&self, span: std::ops::Range<usize>) -> Option<std::ops::Range<usize>> {
+        match &self.source_map {
+            Some(map) => map.original_span(span),
+            None => Some(span),
+        }
+    }
 }
 
 /// Reads one source to a validated naga module.
@@ -176,6 +189,7 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
             single().map(Some)
         }
     };
+    back::support::check(file, module, info, target, &|span| parsed.original_span(span))?;
     let output = match target {
         Target::SpirV => Output::SpirV(back::spv::write(file, module, info, chosen()?)?),
         Target::Wgsl => Output::Text(back::wgsl::write(file, module, info)?),
@@ -258,12 +272,16 @@ fn finish(
     let info = match &lowered {
         Some(l) => valid::validate(&source.name, &module, &|span| {
             l.source_map.original_span(span)
-        })?,
-        None => valid::validate(&source.name, &module, &front::same_span)?,
-    };
-    let (interface, lowered) = match lowered {
-        Some(l) => (l.interface, Some(l.glsl)),
-        None => (reflect::interface(&module), None),
+        }),
+        None => valid::validate(&source.name, &module, &front::same_span),
+    }
+    .map_err(|d| match source.text() {
+        Ok(text) if d.span.is_none() => place_built_in(d, text, language),
+        _ => d,
+    })?;
+    let (interface, lowered, source_map) = match lowered {
+        Some(l) => (l.interface, Some(l.glsl), Some(l.source_map)),
+        None => (reflect::interface(&module), None, None),
     };
     let entry = match &options.entry {
         Some(entry) => Some(entry.clone()),
@@ -284,7 +302,28 @@ fn finish(
         info,
         interface,
         lowered,
+        source_map,
     })
+}
+
+/// The validator's entry-point interface errors carry no span; "Built-in type for ViewIndex
+/// is invalid" is about the place the built-in is declared, found by its name.
+fn place_built_in(diag: Diagnostic, text: &str, language: Language) -> Diagnostic {
+    let Some(name) = diag
+        .message
+        .split_once("Built-in type for ")
+        .and_then(|(_, rest)| rest.split_whitespace().next())
+    else {
+        return diag;
+    };
+    let spelled = match language {
+        Language::Wgsl => front::locate::snake_case(name),
+        _ => format!("gl_{name}"),
+    };
+    match front::locate::word(text, &spelled) {
+        Some(span) => diag.with_span(span),
+        None => diag,
+    }
 }
 
 #[cfg(feature = "glslang")]

@@ -6,6 +6,17 @@ use crate::back::ShaderModel;
 use crate::diagnostic::Diagnostic;
 use crate::valid::full_message;
 
+/// Where a push-constant (immediates) block goes: D3D has no push constants, they become a
+/// constant buffer. halfway's convention: `register(b0, space255)`, a space of its own, clear
+/// of the descriptor sets' registers.
+pub const IMMEDIATES: hlsl::BindTarget = hlsl::BindTarget {
+    space: 255,
+    register: 0,
+    binding_array_size: None,
+    dynamic_storage_buffer_offsets_index: None,
+    restrict_indexing: false,
+};
+
 /// Writes HLSL for `entry` (`None`: every entry point).
 pub fn write(
     file: &str,
@@ -16,6 +27,7 @@ pub fn write(
 ) -> Result<String, Diagnostic> {
     let options = hlsl::Options {
         shader_model: model.0,
+        immediates_target: Some(IMMEDIATES),
         ..hlsl::Options::default()
     };
     let pipeline = hlsl::PipelineOptions {

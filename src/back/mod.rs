@@ -5,6 +5,7 @@ pub mod glsl;
 pub mod hlsl;
 pub mod msl;
 pub mod spv;
+pub mod support;
 pub mod wgsl;
 
 use crate::diagnostic::Diagnostic;

@@ -12,6 +12,7 @@ pub mod glsl;
 #[cfg(feature = "glslang")]
 pub mod glslang;
 pub mod legacy;
+pub mod locate;
 pub mod spirv;
 pub mod wgsl;
 

@@ -828,7 +828,7 @@ const CHILD_ENV: &str = "HALFWAY_TEST_GLSLANG_WORKER_STACK";
 /// Not a test: the body of a real glslang worker process, for the tests below. Until the lead
 /// wires `__glslang-worker` into the halfway binary, this test binary plays the worker: a
 /// script runs it with only this "test" selected and `CHILD_ENV` set, and it then serves one
-/// job on stdin/stdout exactly as `halfway __glslang-worker` will (`worker_main`).
+/// job on its stdin socket exactly as `halfway __glslang-worker` does (`worker_main`).
 #[test]
 #[ignore = "runs only as a child process of the worker tests"]
 fn worker_child() {
@@ -837,7 +837,7 @@ fn worker_child() {
     };
     let code = worker::serve_with_stack(
         &mut std::io::stdin().lock(),
-        &mut std::io::stdout().lock(),
+        &mut worker::answer_channel().unwrap(),
         stack,
     );
     std::process::exit(code);

@@ -10,5 +10,7 @@ mod legacy;
 mod reference;
 #[cfg(feature = "render")]
 mod render;
+#[cfg(all(feature = "cli", feature = "glslang"))]
+mod robustness;
 mod tools;
 mod translate;

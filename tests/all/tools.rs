@@ -87,3 +87,32 @@ pub fn wgsl_roundtrip(text: &str) {
     .validate(&module)
     .unwrap_or_else(|e| panic!("WGSL does not validate again: {e:?}\n{text}"));
 }
+
+/// Checks HLSL text with glslang's HLSL front end (`glslangValidator -D -V`, entry `main`,
+/// naga's name for the entry point it writes); panics with its report.
+pub fn hlsl_validator(text: &str, stage: Stage) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("shader.hlsl");
+    std::fs::write(&path, text).unwrap();
+    let out = dir.path().join("shader.spv");
+    let (ok, report) = run_tool(
+        "glslangValidator",
+        "glslang-tools",
+        &[
+            "-D",
+            "-V",
+            "-S",
+            stage.extension(),
+            "-e",
+            "main",
+            path.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert!(
+        ok,
+        "glslangValidator rejected the HLSL:\n{report}\n--- source ---\n{text}"
+    );
+}

@@ -18,6 +18,8 @@ use crate::diagnostic::{Diagnostic, Diagnostics};
 #[derive(Clone, Debug, PartialEq, Eq)]
 struct Message<'a> {
     line: Option<usize>,
+    /// 1-based column, where glslang gives one (its HLSL grammar errors).
+    col: Option<usize>,
     token: &'a str,
     text: &'a str,
 }
@@ -47,12 +49,16 @@ pub fn errors(file: &str, text: &str, log: &str) -> Diagnostics {
 /// (warnings, notes, blank lines).
 fn error_line(line: &str) -> Option<Message<'_>> {
     let line = line.trim_end();
+    if let Some(m) = grammar_error(line) {
+        return Some(m);
+    }
     let rest = ["ERROR: ", "INTERNAL ERROR: ", "UNIMPLEMENTED: "]
         .iter()
         .find_map(|prefix| line.strip_prefix(prefix))
         .or_else(|| line.strip_prefix("error: "))?;
     Some(located(rest).unwrap_or(Message {
         line: None,
+        col: None,
         token: "",
         text: rest,
     }))
@@ -71,8 +77,23 @@ fn located(rest: &str) -> Option<Message<'_>> {
     };
     Some(Message {
         line: Some(line),
+        col: None,
         token,
         text,
+    })
+}
+
+/// glslang's HLSL grammar errors have a form of their own, without the `ERROR:` prefix:
+/// `(12): error at column 5, HLSL parsing failed.`
+fn grammar_error(line: &str) -> Option<Message<'_>> {
+    let rest = line.strip_prefix('(')?;
+    let (number, rest) = rest.split_once("): error at column ")?;
+    let (col, text) = rest.split_once(", ")?;
+    Some(Message {
+        line: Some(number.parse().ok()?),
+        col: Some(col.parse().ok()?),
+        token: "",
+        text: text.trim_end_matches('.'),
     })
 }
 
@@ -95,7 +116,27 @@ fn to_diagnostic(file: &str, text: &str, m: &Message<'_>) -> Diagnostic {
         Diagnostic::error(file, message).with_note("reported by glslang, the reference front end");
     // In `';' : Expected` the token is what is missing, not what is on the line.
     let token = if m.text == "Expected" { "" } else { m.token };
-    match m.line.and_then(|line| span(text, line, token)) {
+    let at_column = |line: usize, col: usize| {
+        let whole = span(text, line, "")?;
+        let line_start = text[..whole.start].rfind('\n').map_or(0, |i| i + 1);
+        let start = text[line_start..]
+            .char_indices()
+            .nth(col.saturating_sub(1))
+            .map_or(whole.end, |(i, _)| line_start + i)
+            .min(text.len());
+        let len = text[start..].chars().next().map_or(0, char::len_utf8);
+        Some(start..start + len)
+    };
+    let located = match (m.line, m.col) {
+        (Some(line), Some(col)) => at_column(line, col),
+        (Some(line), None) => span(text, line, token),
+        // `#version: compute shaders require ...` is about the `#version` line.
+        (None, _) if m.text.starts_with("#version") => text
+            .find("#version")
+            .map(|i| i..i + "#version".len()),
+        _ => None,
+    };
+    match located {
         Some(span) => {
             diag.with_span(span)
                 .with_label(if m.token.is_empty() { "here" } else { m.token })

@@ -3,13 +3,20 @@
 //! glslang is C++; an input that makes it abort, overflow its stack or segfault would take the
 //! calling process with it, and no Rust code can catch that. With
 //! [`Isolation::Worker`](super::Isolation::Worker) each compile runs in a child: the halfway
-//! executable run with the hidden argument [`WORKER_ARG`], which calls [`worker_main`]. The
-//! parent writes the [`Job`] as JSON on the child's stdin and reads the [`Outcome`] as one
-//! JSON line from its stdout (the last non-empty line, in case glslang itself prints). A child
+//! executable run with the hidden argument [`WORKER_ARG`], which calls [`worker_main`]. A child
 //! that dies on a signal, exits without an answer, or runs past the timeout (then it is
 //! killed) becomes a [`Failure`], which `mod.rs` turns into a located diagnostic.
+//!
+//! The job and the [`Outcome`] travel as JSON over a Unix socket pair that is the child's
+//! stdin: the parent writes the job and shuts its writing half, the child reads it to the end
+//! and answers on the same socket. glslang never writes to its stdin, but it does print to
+//! stdout (two `#version` lines make it dump its built-in declarations there), so stdout and
+//! stderr are only drained and shown when something goes wrong; they are never parsed.
 
 use std::io::{Read, Write};
+use std::net::Shutdown;
+use std::os::fd::{AsFd, OwnedFd};
+use std::os::unix::net::UnixStream;
 use std::path::Path;
 use std::process::{Command, ExitStatus, Stdio};
 use std::time::{Duration, Instant};
@@ -18,7 +25,7 @@ use super::ffi;
 use super::job::{Job, Outcome};
 
 /// The hidden command-line argument that makes the halfway binary a glslang worker:
-/// `halfway __glslang-worker` reads a job on stdin and writes the outcome on stdout.
+/// `halfway __glslang-worker` reads a job from its stdin (a socket) and answers on it.
 pub const WORKER_ARG: &str = "__glslang-worker";
 
 /// How long a worker may run before it is killed. A real shader compiles in milliseconds;
@@ -28,10 +35,22 @@ pub const DEFAULT_TIMEOUT: Duration = Duration::from_secs(10);
 /// Overrides [`DEFAULT_TIMEOUT`], in milliseconds (for slow machines, and for tests).
 pub const TIMEOUT_ENV: &str = "HALFWAY_GLSLANG_TIMEOUT_MS";
 
-/// The worker process's whole job: one [`Job`] from stdin, one [`Outcome`] to stdout. Returns
-/// the process exit code. Call it from `main` when the first argument is [`WORKER_ARG`].
+/// The worker process's whole job: one [`Job`] from stdin, one [`Outcome`] back on the same
+/// socket (see the module's doc). Returns the process exit code. Call it from `main` when the
+/// first argument is [`WORKER_ARG`].
 pub fn worker_main() -> i32 {
-    serve(&mut std::io::stdin().lock(), &mut std::io::stdout().lock())
+    match answer_channel() {
+        Ok(mut channel) => serve(&mut std::io::stdin().lock(), &mut channel),
+        Err(error) => {
+            eprintln!("halfway {WORKER_ARG}: stdin is not the answer socket: {error}");
+            2
+        }
+    }
+}
+
+/// The worker's side of the answer channel: its stdin, which [`run`] makes a Unix socket.
+pub fn answer_channel() -> std::io::Result<UnixStream> {
+    Ok(UnixStream::from(std::io::stdin().as_fd().try_clone_to_owned()?))
 }
 
 /// [`worker_main`] over any streams: reads the job as JSON from `input` to its end, runs it
@@ -61,8 +80,7 @@ pub fn serve_with_stack(input: &mut impl Read, output: &mut impl Write, stack_by
     let Ok(line) = serde_json::to_string(&outcome) else {
         return 2;
     };
-    // A leading newline keeps the answer on its own line even if glslang printed a partial one.
-    match writeln!(output, "\n{line}").and_then(|()| output.flush()) {
+    match writeln!(output, "{line}").and_then(|()| output.flush()) {
         Ok(()) => 0,
         Err(_) => 2,
     }
@@ -78,7 +96,7 @@ pub enum Failure {
     /// Killed after running past the timeout.
     Timeout(Duration),
     /// Exited without a readable answer (`code` is its exit status; `detail` its stderr or
-    /// what was wrong with its stdout).
+    /// what was wrong with its answer).
     NoAnswer { code: Option<i32>, detail: String },
 }
 
@@ -96,24 +114,23 @@ pub fn run(exe: &Path, job: &Job, timeout: Duration) -> Result<Outcome, Failure>
         code: None,
         detail: format!("cannot encode the job: {e}"),
     })?;
+    let (ours, theirs) = UnixStream::pair().map_err(Failure::Spawn)?;
     let mut child = Command::new(exe)
         .arg(WORKER_ARG)
-        .stdin(Stdio::piped())
+        .stdin(OwnedFd::from(theirs))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
         .map_err(Failure::Spawn)?;
-    // Writing, reading stdout and reading stderr each on their own thread: a child that fills
-    // one pipe while the parent blocks on another would otherwise deadlock both.
-    let mut stdin = child.stdin.take();
-    let mut stdout = child.stdout.take();
-    let mut stderr = child.stderr.take();
+    // The child's end of the socket went with the `Command`: the answer reader sees the end
+    // of the stream when the child exits. Writing the job, reading the answer, and draining
+    // stdout and stderr each run on their own thread: a child that fills one pipe while the
+    // parent blocks on another would otherwise deadlock both.
+    let mut writing = ours.try_clone().map_err(Failure::Spawn)?;
     let writer = std::thread::spawn(move || {
-        if let Some(stdin) = stdin.as_mut() {
-            // A child that dies early closes the pipe: the write error is expected then.
-            let _ = stdin.write_all(&request);
-        }
-        // Dropping stdin closes it: the child reads to its end.
+        // A child that dies early closes the socket: the write error is expected then.
+        let _ = writing.write_all(&request);
+        let _ = writing.shutdown(Shutdown::Write);
     });
     let read_all = |pipe: Option<Box<dyn Read + Send>>| {
         std::thread::spawn(move || {
@@ -124,33 +141,34 @@ pub fn run(exe: &Path, job: &Job, timeout: Duration) -> Result<Outcome, Failure>
             bytes
         })
     };
-    let out_reader = read_all(stdout.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
-    let err_reader = read_all(stderr.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
+    let answer_reader = read_all(Some(Box::new(ours)));
+    let out_reader = read_all(child.stdout.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
+    let err_reader = read_all(child.stderr.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
 
     let status = wait(&mut child, timeout);
     let _ = writer.join();
+    let answer = answer_reader.join().unwrap_or_default();
     let out = out_reader.join().unwrap_or_default();
     let err = err_reader.join().unwrap_or_default();
     let status = status?;
     if let Some(signal) = signal_of(&status) {
         return Err(Failure::Signal(signal));
     }
-    let out = String::from_utf8_lossy(&out);
-    let answer = out
-        .lines()
-        .rev()
-        .find(|l| !l.trim().is_empty())
-        .unwrap_or("");
-    match serde_json::from_str::<Outcome>(answer) {
+    let answer = String::from_utf8_lossy(&answer);
+    match serde_json::from_str::<Outcome>(answer.trim()) {
         Ok(outcome) if status.success() => Ok(outcome),
         _ => Err(Failure::NoAnswer {
             code: status.code(),
             detail: {
-                let err = String::from_utf8_lossy(&err).trim().to_owned();
-                if err.is_empty() {
-                    format!("its output was {:?}", truncate(answer, 200))
+                let printed = format!(
+                    "{}{}",
+                    String::from_utf8_lossy(&err).trim(),
+                    String::from_utf8_lossy(&out).trim()
+                );
+                if printed.is_empty() {
+                    format!("its answer was {:?}", truncate(answer.trim(), 200))
                 } else {
-                    truncate(&err, 500).to_owned()
+                    truncate(&printed, 500).to_owned()
                 }
             },
         }),
