@@ -205,63 +205,75 @@ fn floor(text: &str, i: usize) -> usize {
 mod tests {
     use super::first_excess;
 
-    fn depth_ok(text: &str, max: usize) -> bool {
-        first_excess(text, max).is_none()
+    /// The depth of `text`: the smallest limit it passes.
+    fn depth(text: &str) -> usize {
+        (0..).find(|&max| first_excess(text, max).is_none()).unwrap()
+    }
+
+    fn main_with(body: &str) -> usize {
+        depth(&format!("void main() {{ {body} }}"))
     }
 
     #[test]
     fn braceless_chains_count_each_level() {
-        let chain = format!("void main() {{ {}x = 1; }}", "if (true) ".repeat(10));
-        assert!(depth_ok(&chain, 11));
-        assert!(!depth_ok(&chain, 10));
-        let whiles = format!("void main() {{ {}x = 1; }}", "while (false) ".repeat(10));
-        assert!(!depth_ok(&whiles, 10));
+        let base = main_with("x = 1;");
+        assert_eq!(base, 1);
+        for keyword in ["if (true) ", "while (false) ", "for (;;) ", "else "] {
+            let chain = main_with(&(keyword.repeat(10) + "x = 1;"));
+            let paren = usize::from(keyword.contains('('));
+            assert_eq!(chain, base + 10 + paren, "{keyword}: ten levels and an open `(`");
+        }
     }
 
     #[test]
     fn a_braced_body_is_one_level_with_its_keyword() {
-        let nested = format!(
-            "void main() {{ {}x = 1;{} }}",
-            "if (u > 0.0) {".repeat(10),
-            "}".repeat(10)
-        );
-        assert!(depth_ok(&nested, 11));
-        assert!(!depth_ok(&nested, 10));
+        let nested = |k: usize| {
+            main_with(&format!(
+                "{}x = 1;{}",
+                "if (u > 0.0) {".repeat(k),
+                "}".repeat(k)
+            ))
+        };
+        assert_eq!(nested(20) - nested(10), 10);
     }
 
     #[test]
     fn sequential_statements_do_not_add_up() {
-        let flat = format!(
-            "void main() {{ {} }}",
-            "if (a) { x = 1; } else { x = 2; } for (int i = 0; i < 4; i++) x += 1; ".repeat(100)
-        );
-        assert!(depth_ok(&flat, 4));
+        let flat = |k: usize| {
+            main_with(
+                &"if (a) { x = 1; } else { x = 2; } for (int i = 0; i < 4; i++) x += 1; while (b) x = -x; "
+                    .repeat(k),
+            )
+        };
+        assert_eq!(flat(1), flat(100));
     }
 
     #[test]
     fn else_if_chains_nest() {
-        let chain = format!(
-            "void main() {{ if (a) {{ }} {} }}",
-            "else if (a) { } ".repeat(20)
-        );
-        assert!(!depth_ok(&chain, 20));
-        assert!(depth_ok(&chain, 22));
+        let chain = |k: usize| {
+            main_with(&format!(
+                "if (a) {{ }} {}",
+                "else if (a) { x = 1; } ".repeat(k)
+            ))
+        };
+        assert_eq!(chain(20) - chain(10), 10);
     }
 
     #[test]
     fn prefix_operators_and_conditionals_count() {
-        let unary = format!("x = {}1.0;", "- ".repeat(30));
-        assert!(!depth_ok(&unary, 29));
-        assert!(depth_ok(&unary, 30));
-        let binary = format!("x = 1.0{};", " - 1.0".repeat(1000));
-        assert!(depth_ok(&binary, 1));
-        let ternary = format!("x = {}1.0;", "a ? 1.0 : ".repeat(30));
-        assert!(!depth_ok(&ternary, 29));
+        let unary = |k: usize| depth(&format!("x = {}1.0;", "- ".repeat(k)));
+        assert_eq!(unary(30) - unary(10), 20);
+        let mixed = |k: usize| depth(&format!("x = {}y;", "!~-".repeat(k)));
+        assert_eq!(mixed(10) - mixed(5), 15);
+        let binary = |k: usize| depth(&format!("x = 1.0{};", " - 1.0".repeat(k)));
+        assert_eq!(binary(1), binary(1000));
+        let ternary = |k: usize| depth(&format!("x = {}1.0;", "a ? 1.0 : ".repeat(k)));
+        assert_eq!(ternary(30) - ternary(10), 20);
     }
 
     #[test]
     fn comments_directives_and_exponents_are_not_operators() {
         let text = "#define A if (x) if (y) if (z)\n// - - - - -\n/* if if if */ x = 1e-5 - 2.0E+3;";
-        assert!(depth_ok(text, 1));
+        assert_eq!(depth(text), 0);
     }
 }

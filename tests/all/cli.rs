@@ -12,7 +12,8 @@ fn halfway() -> Command {
 }
 
 /// Runs `halfway translate` on `bytes` saved as `name` and checks that it failed cleanly:
-/// status 1 (never 101, a panic, nor a signal), an `error:` on stderr, and no panic text.
+/// status 1 (never 101, a panic, nor a signal), an `error:` on stderr, no panic text, and no
+/// caught panic either (`internal error`): a diagnostic that says what is wrong.
 fn assert_rejected(name: &str, bytes: &[u8], extra: &[&str]) -> String {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join(name);
@@ -38,6 +39,10 @@ fn assert_rejected(name: &str, bytes: &[u8], extra: &[&str]) -> String {
     assert!(
         !stderr.contains("panicked"),
         "{name}: a panic reached the user:\n{stderr}"
+    );
+    assert!(
+        !stderr.contains("internal error"),
+        "{name}: a caught panic, not a diagnostic:\n{stderr}"
     );
     stderr
 }
@@ -342,7 +347,8 @@ fn hostile_inputs_are_rejected_cleanly() {
 }
 
 /// Nesting just under the limit the guard enforces must translate, not overflow a stack: the
-/// stack the guard provides has to carry naga's recursion at its deepest.
+/// stack the guard provides has to carry naga's recursion at its deepest. WGSL holds no more
+/// than 127 nested blocks, so there the nested `if`s are refused with that limit.
 #[test]
 fn nesting_at_the_limit_translates() {
     let depth = halfway::guard::MAX_NESTING - 4;
@@ -357,12 +363,18 @@ fn nesting_at_the_limit_translates() {
         let path = dir.path().join(name);
         std::fs::write(&path, text).unwrap();
         for target in ["spv", "wgsl", "msl", "glsl", "hlsl"] {
-            halfway()
+            let run = halfway()
                 .arg("translate")
                 .arg(&path)
                 .args(["--to", target, "-o", "-"])
-                .assert()
-                .success();
+                .assert();
+            if name == "blocks.frag" && target == "wgsl" {
+                run.code(1).stdout("").stderr(predicate::str::contains(
+                    "WGSL allows at most 127 nested blocks",
+                ));
+            } else {
+                run.success();
+            }
         }
     }
 }

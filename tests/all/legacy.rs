@@ -734,16 +734,42 @@ fn hostile_input_never_panics() {
         huge,
         deep,
     ];
+    // Every outcome is a translation or diagnostics that say what is wrong: never a caught
+    // panic (`internal error`), never an empty message.
+    let clean = |what: &str, text: &str, result: Result<(), halfway::Diagnostics>| {
+        if let Err(errors) = result {
+            assert!(!errors.0.is_empty(), "{what}: no diagnostic");
+            for d in &errors.0 {
+                assert!(
+                    !d.message.is_empty() && !d.message.contains("internal error"),
+                    "{what} on {:?}: {}",
+                    &text[..text.len().min(60)],
+                    d.message
+                );
+            }
+        }
+    };
+    let mut parsed = 0;
     for text in &inputs {
         for stage in [Stage::Vertex, Stage::Fragment, Stage::Compute] {
-            let _ = legacy::lower("h.glsl", text, stage, &[]);
+            clean("lower", text, legacy::lower("h.glsl", text, stage, &[]).map(drop));
         }
-        let _ = legacy::lower_pair(("h.vert", text), ("h.frag", text), &[]);
+        clean(
+            "lower_pair",
+            text,
+            legacy::lower_pair(("h.vert", text), ("h.frag", text), &[]).map(drop),
+        );
         for name in ["h.vert", "h.frag"] {
-            let _ = halfway::parse(&Source::new(name, text.as_str()), &FrontOptions::default());
+            let result = halfway::parse(&Source::new(name, text.as_str()), &FrontOptions::default());
+            parsed += usize::from(result.is_ok());
+            clean("parse", text, result.map(drop));
         }
     }
+    // Of these inputs only the long valid shader translates (as a fragment shader).
+    assert_eq!(parsed, 1);
     assert!(legacy::lower("h.frag", "", Stage::Fragment, &[]).is_err());
+    let deep = legacy::lower("h.frag", &"(".repeat(10_000), Stage::Fragment, &[]).unwrap_err();
+    assert!(deep.first_message().starts_with("nesting deeper than"), "{deep}");
 }
 
 #[test]
