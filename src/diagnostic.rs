@@ -177,7 +177,10 @@ fn cut_long_line(text: &str, span: Range<usize>) -> (std::borrow::Cow<'_, str>, 
     }
     let margin = EXCERPT_LINE_MAX / 3;
     let end = floor_char_boundary(text, span.end.clamp(start, line_end));
-    let end = end.min(floor_char_boundary(text, start + EXCERPT_LINE_MAX - 2 * margin));
+    let end = end.min(floor_char_boundary(
+        text,
+        start + EXCERPT_LINE_MAX - 2 * margin,
+    ));
     let from = floor_char_boundary(text, start.saturating_sub(margin).max(line_start));
     let to = floor_char_boundary(text, (end + margin).min(line_end));
     let newlines = text[..line_start].matches('\n').count();

@@ -189,7 +189,9 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
             single().map(Some)
         }
     };
-    back::support::check(file, module, info, target, &|span| parsed.original_span(span))?;
+    back::support::check(file, module, info, target, &|span| {
+        parsed.original_span(span)
+    })?;
     let output = match target {
         Target::SpirV => Output::SpirV(back::spv::write(file, module, info, chosen()?)?),
         Target::Wgsl => Output::Text(back::wgsl::write(file, module, info)?),

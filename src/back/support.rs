@@ -13,6 +13,7 @@
 //!   (naga writes an invalid case construct).
 //! - GLSL ES 3.00: the integer bit functions and 4x8 packing, which ES 3.10 added.
 //! - GLSL ES, GLSL 3.30 and MSL: 64-bit floats (none of them has `double`).
+//! - GLSL: the sample mask (naga writes a scalar where GLSL has an `int` array).
 //!
 //! Spans in the module point into the text naga parsed; `map_span` takes them to the user's
 //! file (the legacy lowering's source map).
@@ -97,6 +98,13 @@ pub fn check(
                     ));
                 }
             }
+            if let Some(span) = sample_mask(module) {
+                return Err(at(
+                    span,
+                    "GLSL output cannot carry a `sample_mask` built-in yet".to_owned(),
+                    "naga writes it as a scalar `uint`, and GLSL's gl_SampleMask and gl_SampleMaskIn are `int` arrays (glslangValidator rejects the file); GLSL ES has them only from 3.20; WGSL, MSL and HLSL output can hold it",
+                ));
+            }
             if version != GlslVersion::Desktop450 {
                 if let Some(span) = f64_use(module, info) {
                     return Err(at(
@@ -146,9 +154,9 @@ fn too_deep(block: &Block, level: usize) -> Option<Option<Range<usize>>> {
                 body, continuing, ..
             } => too_deep(body, level + 1).or_else(|| too_deep(continuing, level + 2)),
             // `switch x {` and `case n: {`.
-            Statement::Switch { cases, .. } => {
-                cases.iter().find_map(|case| too_deep(&case.body, level + 2))
-            }
+            Statement::Switch { cases, .. } => cases
+                .iter()
+                .find_map(|case| too_deep(&case.body, level + 2)),
             _ => None,
         };
         if let Some(found) = found {
@@ -163,18 +171,22 @@ fn too_deep(block: &Block, level: usize) -> Option<Option<Range<usize>>> {
 /// into a built-in), the span of the statement that evaluates it.
 fn expression_span(f: &naga::Function, h: Handle<Expression>) -> Option<Range<usize>> {
     fn emitted_in(block: &Block, h: Handle<Expression>) -> Option<Option<Range<usize>>> {
-        block.span_iter().find_map(|(statement, span)| match statement {
-            Statement::Emit(range) if range.clone().any(|e| e == h) => Some(span.to_range()),
-            Statement::Block(inner) => emitted_in(inner, h),
-            Statement::If { accept, reject, .. } => {
-                emitted_in(accept, h).or_else(|| emitted_in(reject, h))
-            }
-            Statement::Loop {
-                body, continuing, ..
-            } => emitted_in(body, h).or_else(|| emitted_in(continuing, h)),
-            Statement::Switch { cases, .. } => cases.iter().find_map(|c| emitted_in(&c.body, h)),
-            _ => None,
-        })
+        block
+            .span_iter()
+            .find_map(|(statement, span)| match statement {
+                Statement::Emit(range) if range.clone().any(|e| e == h) => Some(span.to_range()),
+                Statement::Block(inner) => emitted_in(inner, h),
+                Statement::If { accept, reject, .. } => {
+                    emitted_in(accept, h).or_else(|| emitted_in(reject, h))
+                }
+                Statement::Loop {
+                    body, continuing, ..
+                } => emitted_in(body, h).or_else(|| emitted_in(continuing, h)),
+                Statement::Switch { cases, .. } => {
+                    cases.iter().find_map(|c| emitted_in(&c.body, h))
+                }
+                _ => None,
+            })
     }
     f.expressions
         .get_span(h)

@@ -23,9 +23,8 @@ pub fn parse(
         stage: stage.to_naga(),
         defines: defines.iter().cloned().collect::<FastHashMap<_, _>>(),
     };
-    let run = |text: &str| {
-        guard::catch(|| naga::front::glsl::Frontend::default().parse(&options, text))
-    };
+    let run =
+        |text: &str| guard::catch(|| naga::front::glsl::Frontend::default().parse(&options, text));
     let result = match run(text) {
         Ok(result) => result,
         // A panic inside naga: find the token that triggers it.

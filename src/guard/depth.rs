@@ -89,7 +89,9 @@ pub fn first_excess(text: &str, max: usize) -> Option<Range<usize>> {
         };
 
         // A statement that ended before this token: it stays open only for an `else`.
-        let frame = frames.last_mut().expect("the outermost frame is never popped");
+        let frame = frames
+            .last_mut()
+            .expect("the outermost frame is never popped");
         if frame.ended {
             frame.ended = false;
             if word != Some("else") {
@@ -129,7 +131,9 @@ pub fn first_excess(text: &str, max: usize) -> Option<Range<usize>> {
                     let inner = frames.pop().expect("more than one frame");
                     extra -= inner.pending + inner.unary;
                 }
-                let frame = frames.last_mut().expect("the outermost frame is never popped");
+                let frame = frames
+                    .last_mut()
+                    .expect("the outermost frame is never popped");
                 extra -= frame.unary;
                 frame.unary = 0;
                 if b == b'}' {
@@ -207,7 +211,9 @@ mod tests {
 
     /// The depth of `text`: the smallest limit it passes.
     fn depth(text: &str) -> usize {
-        (0..).find(|&max| first_excess(text, max).is_none()).unwrap()
+        (0..)
+            .find(|&max| first_excess(text, max).is_none())
+            .unwrap()
     }
 
     fn main_with(body: &str) -> usize {
@@ -221,7 +227,11 @@ mod tests {
         for keyword in ["if (true) ", "while (false) ", "for (;;) ", "else "] {
             let chain = main_with(&(keyword.repeat(10) + "x = 1;"));
             let paren = usize::from(keyword.contains('('));
-            assert_eq!(chain, base + 10 + paren, "{keyword}: ten levels and an open `(`");
+            assert_eq!(
+                chain,
+                base + 10 + paren,
+                "{keyword}: ten levels and an open `(`"
+            );
         }
     }
 
@@ -273,7 +283,8 @@ mod tests {
 
     #[test]
     fn comments_directives_and_exponents_are_not_operators() {
-        let text = "#define A if (x) if (y) if (z)\n// - - - - -\n/* if if if */ x = 1e-5 - 2.0E+3;";
+        let text =
+            "#define A if (x) if (y) if (z)\n// - - - - -\n/* if if if */ x = 1e-5 - 2.0E+3;";
         assert_eq!(depth(text), 0);
     }
 }

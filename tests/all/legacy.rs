@@ -752,7 +752,11 @@ fn hostile_input_never_panics() {
     let mut parsed = 0;
     for text in &inputs {
         for stage in [Stage::Vertex, Stage::Fragment, Stage::Compute] {
-            clean("lower", text, legacy::lower("h.glsl", text, stage, &[]).map(drop));
+            clean(
+                "lower",
+                text,
+                legacy::lower("h.glsl", text, stage, &[]).map(drop),
+            );
         }
         clean(
             "lower_pair",
@@ -760,7 +764,8 @@ fn hostile_input_never_panics() {
             legacy::lower_pair(("h.vert", text), ("h.frag", text), &[]).map(drop),
         );
         for name in ["h.vert", "h.frag"] {
-            let result = halfway::parse(&Source::new(name, text.as_str()), &FrontOptions::default());
+            let result =
+                halfway::parse(&Source::new(name, text.as_str()), &FrontOptions::default());
             parsed += usize::from(result.is_ok());
             clean("parse", text, result.map(drop));
         }
@@ -769,7 +774,10 @@ fn hostile_input_never_panics() {
     assert_eq!(parsed, 1);
     assert!(legacy::lower("h.frag", "", Stage::Fragment, &[]).is_err());
     let deep = legacy::lower("h.frag", &"(".repeat(10_000), Stage::Fragment, &[]).unwrap_err();
-    assert!(deep.first_message().starts_with("nesting deeper than"), "{deep}");
+    assert!(
+        deep.first_message().starts_with("nesting deeper than"),
+        "{deep}"
+    );
 }
 
 #[test]

@@ -3,6 +3,8 @@
 
 #[cfg(feature = "cli")]
 mod cli;
+#[cfg(all(feature = "cli", feature = "glslang"))]
+mod fuzz;
 #[cfg(feature = "glslang")]
 mod glslang;
 mod legacy;

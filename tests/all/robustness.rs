@@ -42,7 +42,7 @@ fn check_output(output: &Output, target: Target, stage: Stage) {
         (Output::SpirV(words), _) => tools::spirv_val(words),
         (Output::Text(text), Target::Wgsl) => tools::wgsl_roundtrip(text),
         (Output::Text(text), Target::Glsl(_)) => tools::glslang_validator(text, stage),
-        (Output::Text(text), Target::Hlsl(_)) => tools::hlsl_validator(text, stage),
+        (Output::Text(text), Target::Hlsl(_)) => tools::hlsl_validator(text, stage, "main"),
         // No Metal compiler runs on Linux (NOTES.md); naga validated the module it wrote.
         (Output::Text(_), Target::Msl(_)) => {}
         (Output::Text(_), Target::SpirV) => panic!("SPIR-V output as text"),
@@ -111,7 +111,10 @@ fn each_stored_input_is_a_located_error_or_a_valid_file() {
         let stage = Source::new(name, text.clone())
             .stage_from_extension()
             .unwrap_or(Stage::Fragment);
-        match (translate(name, &text, target, &FrontOptions::default()), expected) {
+        match (
+            translate(name, &text, target, &FrontOptions::default()),
+            expected,
+        ) {
             (Ok(output), None) => check_output(&output, target, stage),
             (Err(errors), Some((at, message))) => {
                 let (line_col, first) = located(name, &text, &errors);
@@ -137,7 +140,9 @@ fn glslang_crashes_on_hlsl_end_as_located_errors_through_the_cli() {
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{name}: {stderr}");
         assert!(
-            stderr.starts_with(&format!("{DIR}/{name}:1:1: error: glslang crashed on this input")),
+            stderr.starts_with(&format!(
+                "{DIR}/{name}:1:1: error: glslang crashed on this input"
+            )),
             "{name}: {stderr}"
         );
     }
@@ -173,15 +178,59 @@ fn deep_statement_and_expression_chains_are_refused_with_the_limit() {
         format!("@fragment fn main(@location(0) u: f32) -> @location(0) vec4<f32> {{\n{body}\n}}\n")
     };
     let cases = [
-        ("deep_if.frag", legacy("if (true) ".repeat(5000) + "gl_FragColor = vec4(1.0);")),
-        ("deep_while.frag", glsl450("while (false) ".repeat(5000) + "o = vec4(1.0);")),
-        ("deep_unary.wgsl", wgsl(format!("return vec4<f32>({}1.0);", "- ".repeat(20_000)))),
-        ("deep_for.frag", legacy("for (int i = 0; i < 2; i++) ".repeat(3000) + "gl_FragColor = vec4(1.0);")),
-        ("deep_else_if.frag", glsl450("if (u > 0.0) { o = vec4(0.0); } ".to_owned() + &"else if (u > 1.0) { o = vec4(1.0); } ".repeat(3000))),
-        ("deep_ternary.frag", legacy(format!("gl_FragColor = vec4({}1.0);", "u > 0.0 ? 0.5 : ".repeat(3000)))),
-        ("deep_not.frag", glsl450(format!("bool b = {}(u > 0.0); o = vec4(float(b));", "!".repeat(5000)))),
-        ("deep_if.wgsl", wgsl("if u > 0.0 { ".repeat(3000) + "return vec4<f32>(1.0);" + &"}".repeat(3000) + " return vec4<f32>(0.0);")),
-        ("deep_neg.wgsl", wgsl(format!("return vec4<f32>({}u);", "-(".repeat(3000) + &")".repeat(3000)))),
+        (
+            "deep_if.frag",
+            legacy("if (true) ".repeat(5000) + "gl_FragColor = vec4(1.0);"),
+        ),
+        (
+            "deep_while.frag",
+            glsl450("while (false) ".repeat(5000) + "o = vec4(1.0);"),
+        ),
+        (
+            "deep_unary.wgsl",
+            wgsl(format!("return vec4<f32>({}1.0);", "- ".repeat(20_000))),
+        ),
+        (
+            "deep_for.frag",
+            legacy("for (int i = 0; i < 2; i++) ".repeat(3000) + "gl_FragColor = vec4(1.0);"),
+        ),
+        (
+            "deep_else_if.frag",
+            glsl450(
+                "if (u > 0.0) { o = vec4(0.0); } ".to_owned()
+                    + &"else if (u > 1.0) { o = vec4(1.0); } ".repeat(3000),
+            ),
+        ),
+        (
+            "deep_ternary.frag",
+            legacy(format!(
+                "gl_FragColor = vec4({}1.0);",
+                "u > 0.0 ? 0.5 : ".repeat(3000)
+            )),
+        ),
+        (
+            "deep_not.frag",
+            glsl450(format!(
+                "bool b = {}(u > 0.0); o = vec4(float(b));",
+                "!".repeat(5000)
+            )),
+        ),
+        (
+            "deep_if.wgsl",
+            wgsl(
+                "if u > 0.0 { ".repeat(3000)
+                    + "return vec4<f32>(1.0);"
+                    + &"}".repeat(3000)
+                    + " return vec4<f32>(0.0);",
+            ),
+        ),
+        (
+            "deep_neg.wgsl",
+            wgsl(format!(
+                "return vec4<f32>({}u);",
+                "-(".repeat(3000) + &")".repeat(3000)
+            )),
+        ),
     ];
     let dir = tempfile::tempdir().unwrap();
     for (name, text) in cases {
@@ -203,7 +252,11 @@ fn deep_statement_and_expression_chains_are_refused_with_the_limit() {
             );
             let place = first.strip_prefix(path.to_str().unwrap()).unwrap();
             assert!(
-                place.starts_with(':') && place[1..].split(':').take(2).all(|n| n.parse::<usize>().is_ok()),
+                place.starts_with(':')
+                    && place[1..]
+                        .split(':')
+                        .take(2)
+                        .all(|n| n.parse::<usize>().is_ok()),
                 "{name}: not located: {first}"
             );
             assert!(out.stdout.is_empty(), "{name}: wrote output");
@@ -250,8 +303,18 @@ fn wgsl_nesting_limits_are_exact() {
         )
     };
     let cases: [(&str, &dyn Fn(usize) -> String, std::ops::Range<usize>, &str); 2] = [
-        ("blocks.frag", &blocks, 120..132, "at most 127 nested blocks"),
-        ("arrays.frag", &arrays, 180..200, "array types nested more than 190 deep"),
+        (
+            "blocks.frag",
+            &blocks,
+            120..132,
+            "at most 127 nested blocks",
+        ),
+        (
+            "arrays.frag",
+            &arrays,
+            180..200,
+            "array types nested more than 190 deep",
+        ),
     ];
     for (name, make, range, limit) in cases {
         let (mut accepted, mut refused) = (0, 0);
@@ -259,7 +322,10 @@ fn wgsl_nesting_limits_are_exact() {
             let text = make(k);
             match translate(name, text.as_bytes(), WGSL, &FrontOptions::default()) {
                 Ok(output) => {
-                    assert_eq!(refused, 0, "{name}: {k} accepted after a shallower one was refused");
+                    assert_eq!(
+                        refused, 0,
+                        "{name}: {k} accepted after a shallower one was refused"
+                    );
                     tools::wgsl_roundtrip(output.as_text().unwrap());
                     accepted += 1;
                 }
@@ -270,25 +336,36 @@ fn wgsl_nesting_limits_are_exact() {
                 }
             }
         }
-        assert!(accepted > 0 && refused > 0, "{name}: the range must straddle the limit");
+        assert!(
+            accepted > 0 && refused > 0,
+            "{name}: the range must straddle the limit"
+        );
     }
 }
 
-/// `@builtin(sample_mask)` in every position an entry point can have it: SPIR-V refuses it
-/// (naga would write an invalid module), the other targets write it.
+/// `@builtin(sample_mask)` in every position an entry point can have it: SPIR-V and GLSL
+/// refuse it (naga would write a scalar where both need an array), the other targets write
+/// it (HLSL checked by glslang's HLSL front end).
 #[test]
-fn sample_mask_is_refused_for_spirv_in_every_position() {
+fn sample_mask_is_refused_for_spirv_and_glsl_in_every_position() {
     let inputs = [
         "@fragment fn main(@builtin(sample_mask) m: u32) -> @location(0) vec4<f32> { return vec4<f32>(f32(m)); }",
         "struct In { @builtin(sample_mask) m: u32, @location(0) c: f32 }\n@fragment fn main(i: In) -> @location(0) vec4<f32> { return vec4<f32>(f32(i.m) * i.c); }",
         "struct Out { @builtin(sample_mask) m: u32, @location(0) c: vec4<f32> }\n@fragment fn main() -> Out { return Out(1u, vec4<f32>(1.0)); }",
     ];
     for text in inputs {
-        let error = translate("m.wgsl", text.as_bytes(), SPV, &FrontOptions::default()).unwrap_err();
-        let (_, message) = located("m.wgsl", text.as_bytes(), &error);
-        assert!(message.contains("sample_mask"), "{message}");
+        for target in [SPV, ES300, Target::Glsl(GlslVersion::Desktop450)] {
+            let error =
+                translate("m.wgsl", text.as_bytes(), target, &FrontOptions::default()).unwrap_err();
+            let (_, message) = located("m.wgsl", text.as_bytes(), &error);
+            assert!(
+                message.contains("cannot carry a `sample_mask` built-in"),
+                "{message}"
+            );
+        }
         for target in [WGSL, MSL, HLSL] {
-            let output = translate("m.wgsl", text.as_bytes(), target, &FrontOptions::default()).unwrap();
+            let output =
+                translate("m.wgsl", text.as_bytes(), target, &FrontOptions::default()).unwrap();
             check_output(&output, target, Stage::Fragment);
         }
     }
@@ -333,11 +410,13 @@ fn glsl_es_300_output_has_only_es_300_functions() {
     ];
     for (name, expr) in es310 {
         let text = shader(expr);
-        let error = translate("f.frag", text.as_bytes(), ES300, &FrontOptions::default()).unwrap_err();
+        let error =
+            translate("f.frag", text.as_bytes(), ES300, &FrontOptions::default()).unwrap_err();
         let (_, message) = located("f.frag", text.as_bytes(), &error);
         assert_eq!(message, format!("GLSL ES 3.00 has no `{name}`"));
         let target = Target::Glsl(GlslVersion::Es310);
-        let output = translate("f.frag", text.as_bytes(), target, &FrontOptions::default()).unwrap();
+        let output =
+            translate("f.frag", text.as_bytes(), target, &FrontOptions::default()).unwrap();
         check_output(&output, target, Stage::Fragment);
     }
     for expr in ["packHalf2x16(v.xy)", "floatBitsToUint(v.x)"] {
@@ -353,13 +432,15 @@ fn glsl_es_300_output_has_only_es_300_functions() {
 fn doubles_are_refused_only_where_the_target_has_none() {
     let text = "#version 450\nlayout(location = 0) out vec4 o;\nlayout(location = 0) in float x;\nvoid main() {\n    double d = double(x) * double(2.0);\n    o = vec4(float(d));\n}\n";
     for target in [MSL, ES300, Target::Glsl(GlslVersion::Desktop330)] {
-        let error = translate("d.frag", text.as_bytes(), target, &FrontOptions::default()).unwrap_err();
+        let error =
+            translate("d.frag", text.as_bytes(), target, &FrontOptions::default()).unwrap_err();
         let (at, message) = located("d.frag", text.as_bytes(), &error);
         assert_eq!(at.0, 5, "{target:?}: {message}");
         assert!(message.contains("64-bit floating point"), "{message}");
     }
     for target in [SPV, Target::Glsl(GlslVersion::Desktop450)] {
-        let output = translate("d.frag", text.as_bytes(), target, &FrontOptions::default()).unwrap();
+        let output =
+            translate("d.frag", text.as_bytes(), target, &FrontOptions::default()).unwrap();
         check_output(&output, target, Stage::Fragment);
     }
 }
@@ -374,19 +455,31 @@ fn a_huge_line_gives_a_small_message() {
         .with_label("here");
     let rendered = diag.render(&text, false);
     assert!(rendered.len() < 1_000, "{} bytes", rendered.len());
-    assert!(rendered.starts_with("long.frag:1:900001: error: "), "{rendered}");
-    assert_eq!(rendered.matches("long.frag:1:900001").count(), 2, "{rendered}");
+    assert!(
+        rendered.starts_with("long.frag:1:900001: error: "),
+        "{rendered}"
+    );
+    assert_eq!(
+        rendered.matches("long.frag:1:900001").count(),
+        2,
+        "{rendered}"
+    );
     assert!(rendered.contains("xnopey"), "{rendered}");
     // The same through naga's own spans, on a line of 50,000 characters.
     let text = format!(
         "#version 450\nlayout(location = 0) out vec4 o;\nvoid main() {{ float a = 0.0; {} o = vec4(nope); }}\n",
         "a += 1.0; ".repeat(5_000)
     );
-    let errors = translate("long.frag", text.as_bytes(), WGSL, &FrontOptions::default()).unwrap_err();
+    let errors =
+        translate("long.frag", text.as_bytes(), WGSL, &FrontOptions::default()).unwrap_err();
     let rendered = errors.render(&text, false);
     assert!(rendered.len() < 1_000, "{} bytes", rendered.len());
     let (line, col) = errors.0[0].line_col(&text).unwrap();
     assert_eq!(line, 3);
-    assert_eq!(rendered.matches(&format!("long.frag:3:{col}")).count(), 2, "{rendered}");
+    assert_eq!(
+        rendered.matches(&format!("long.frag:3:{col}")).count(),
+        2,
+        "{rendered}"
+    );
     assert!(rendered.contains("vec4(nope)"), "{rendered}");
 }

@@ -88,9 +88,9 @@ pub fn wgsl_roundtrip(text: &str) {
     .unwrap_or_else(|e| panic!("WGSL does not validate again: {e:?}\n{text}"));
 }
 
-/// Checks HLSL text with glslang's HLSL front end (`glslangValidator -D -V`, entry `main`,
-/// naga's name for the entry point it writes); panics with its report.
-pub fn hlsl_validator(text: &str, stage: Stage) {
+/// Checks HLSL text with glslang's HLSL front end (`glslangValidator -D -V`) as a `stage`
+/// shader starting at `entry`; panics with its report.
+pub fn hlsl_validator(text: &str, stage: Stage, entry: &str) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("shader.hlsl");
     std::fs::write(&path, text).unwrap();
@@ -104,7 +104,7 @@ pub fn hlsl_validator(text: &str, stage: Stage) {
             "-S",
             stage.extension(),
             "-e",
-            "main",
+            entry,
             path.to_str().unwrap(),
             "-o",
             out.to_str().unwrap(),

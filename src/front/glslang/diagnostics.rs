@@ -131,9 +131,9 @@ fn to_diagnostic(file: &str, text: &str, m: &Message<'_>) -> Diagnostic {
         (Some(line), Some(col)) => at_column(line, col),
         (Some(line), None) => span(text, line, token),
         // `#version: compute shaders require ...` is about the `#version` line.
-        (None, _) if m.text.starts_with("#version") => text
-            .find("#version")
-            .map(|i| i..i + "#version".len()),
+        (None, _) if m.text.starts_with("#version") => {
+            text.find("#version").map(|i| i..i + "#version".len())
+        }
         _ => None,
     };
     match located {

@@ -50,7 +50,9 @@ pub fn worker_main() -> i32 {
 
 /// The worker's side of the answer channel: its stdin, which [`run`] makes a Unix socket.
 pub fn answer_channel() -> std::io::Result<UnixStream> {
-    Ok(UnixStream::from(std::io::stdin().as_fd().try_clone_to_owned()?))
+    Ok(UnixStream::from(
+        std::io::stdin().as_fd().try_clone_to_owned()?,
+    ))
 }
 
 /// [`worker_main`] over any streams: reads the job as JSON from `input` to its end, runs it
@@ -142,8 +144,18 @@ pub fn run(exe: &Path, job: &Job, timeout: Duration) -> Result<Outcome, Failure>
         })
     };
     let answer_reader = read_all(Some(Box::new(ours)));
-    let out_reader = read_all(child.stdout.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
-    let err_reader = read_all(child.stderr.take().map(|p| Box::new(p) as Box<dyn Read + Send>));
+    let out_reader = read_all(
+        child
+            .stdout
+            .take()
+            .map(|p| Box::new(p) as Box<dyn Read + Send>),
+    );
+    let err_reader = read_all(
+        child
+            .stderr
+            .take()
+            .map(|p| Box::new(p) as Box<dyn Read + Send>),
+    );
 
     let status = wait(&mut child, timeout);
     let _ = writer.join();
