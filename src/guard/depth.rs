@@ -190,9 +190,8 @@ fn directive_end(bytes: &[u8], mut i: usize) -> usize {
 fn number_end(bytes: &[u8], mut i: usize) -> usize {
     while i < bytes.len() {
         let c = bytes[i];
-        if c.is_ascii_alphanumeric() || c == b'.' || c == b'_' {
-            i += 1;
-        } else if (c == b'-' || c == b'+') && matches!(bytes[i - 1], b'e' | b'E') {
+        let exponent_sign = (c == b'-' || c == b'+') && matches!(bytes[i - 1], b'e' | b'E');
+        if c.is_ascii_alphanumeric() || c == b'.' || c == b'_' || exponent_sign {
             i += 1;
         } else {
             break;

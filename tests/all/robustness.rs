@@ -71,6 +71,12 @@ fn located(name: &str, text: &[u8], errors: &Diagnostics) -> ((usize, usize), St
     )
 }
 
+/// Where the error is (line, column) and what its message says; `None`: a valid output.
+type Expected = Option<((usize, usize), &'static str)>;
+
+/// A generated input at a nesting depth.
+type Generator<'a> = &'a dyn Fn(usize) -> String;
+
 const WGSL: Target = Target::Wgsl;
 const SPV: Target = Target::SpirV;
 const ES300: Target = Target::Glsl(GlslVersion::Es300);
@@ -84,7 +90,7 @@ const HLSL: Target = Target::Hlsl(ShaderModel::DEFAULT);
 #[test]
 fn each_stored_input_is_a_located_error_or_a_valid_file() {
     #[rustfmt::skip]
-    let cases: &[(&str, Target, Option<((usize, usize), &str)>)] = &[
+    let cases: &[(&str, Target, Expected)] = &[
         ("contained_hlsl_immediates.vert", HLSL, None),
         ("contained_msl_f64.frag", MSL, Some(((4, 18), "Metal has no 64-bit floating point"))),
         ("contained_naga_index_oob.frag", WGSL, Some(((4, 24), "naga's GLSL front end cannot read the code here"))),
@@ -302,7 +308,7 @@ fn wgsl_nesting_limits_are_exact() {
             "[1]".repeat(k)
         )
     };
-    let cases: [(&str, &dyn Fn(usize) -> String, std::ops::Range<usize>, &str); 2] = [
+    let cases: [(&str, Generator, std::ops::Range<usize>, &str); 2] = [
         (
             "blocks.frag",
             &blocks,
