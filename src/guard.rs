@@ -24,6 +24,11 @@ mod depth;
 /// use a few KiB of stack a level (tens of KiB in debug builds).
 pub const MAX_NESTING: usize = 256;
 
+/// Longest chain of binary operators in one expression (`x + x + ... + x`). Measured in an
+/// optimized build on the CLI's 8 MiB main thread: 4,000 go through every target, 8,000
+/// overflow the stack.
+pub const MAX_CHAIN: usize = 1024;
+
 /// Stack that guarded code may use: with less than this left, `stacker` switches to a fresh
 /// segment of [`STACK_BYTES`]. Measured: an optimized build needs under 1 MiB to read and
 /// write a shader nested [`MAX_NESTING`] deep, so 4 MiB lets the CLI's main thread (8 MiB)
@@ -93,19 +98,26 @@ fn quiet_guard_panics() {
     });
 }
 
-/// Rejects nesting deeper than [`MAX_NESTING`] levels, pointing at the token that crossed
-/// it. The depth is the real one the parsers recurse on: brackets, but also braceless
+/// Rejects nesting deeper than [`MAX_NESTING`] levels, and expressions chaining more than
+/// [`MAX_CHAIN`] binary operators, pointing at the token that crossed the limit. The depth is the real one the parsers recurse on: brackets, but also braceless
 /// statement chains (`if (c) if (c) ...`), `else if` chains, conditionals and prefix-operator
 /// runs (see [`depth`]). Comments and preprocessor lines are skipped.
 pub fn check_nesting(file: &str, text: &str) -> Result<(), Diagnostic> {
-    match depth::first_excess(text, MAX_NESTING) {
+    match depth::first_excess(text, MAX_NESTING, MAX_CHAIN) {
         None => Ok(()),
-        Some(span) => Err(Diagnostic::error(
+        Some((span, depth::Excess::Depth)) => Err(Diagnostic::error(
             file,
             format!("nesting deeper than {MAX_NESTING} levels (brackets, nested statements, conditionals and prefix operators together)"),
         )
         .with_span(span)
         .with_label("too deep")
         .with_note("halfway refuses such input before parsing it: the parsers and back ends recurse once per level, and no target holds it anyway (WGSL allows 127 nested blocks, SPIR-V validators about 1024)")),
+        Some((span, depth::Excess::Chain)) => Err(Diagnostic::error(
+            file,
+            format!("an expression chains more than {MAX_CHAIN} binary operators"),
+        )
+        .with_span(span)
+        .with_label("too long")
+        .with_note("halfway refuses such input before parsing it: naga's expression trees are as deep as the chain, and its passes recurse on them; split the expression with local variables")),
     }
 }

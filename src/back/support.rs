@@ -6,8 +6,10 @@
 //! independent checker (spirv-val, naga's WGSL parser, glslangValidator):
 //!
 //! - WGSL: more than [`WGSL_BRACE_NESTING`] nested blocks in a function (the WGSL
-//!   specification's limit, which naga's WGSL parser enforces), and array types nested deeper
-//!   than [`WGSL_TYPE_NESTING`] (naga's parser stops there).
+//!   specification's limit, which naga's WGSL parser enforces), array types nested deeper
+//!   than [`WGSL_TYPE_NESTING`] and expressions deeper than [`WGSL_EXPRESSION_NESTING`]
+//!   (naga's parser stops there); an `override` initialised by an operation (the writer
+//!   panics).
 //! - SPIR-V: `SampleMask` built-ins (naga declares a scalar `u32`; Vulkan requires an array of
 //!   32-bit integers), and a loop whose body holds two `switch` statements that `continue`
 //!   (naga writes an invalid case construct).
@@ -32,6 +34,11 @@ pub const WGSL_BRACE_NESTING: usize = 127;
 /// Deepest array-in-array type naga's WGSL parser reads back (it stops at a recursion depth
 /// of 200, of which the declaration around the type uses a few).
 pub const WGSL_TYPE_NESTING: usize = 190;
+
+/// Deepest expression the WGSL writer may write: it parenthesises every binary operation,
+/// and naga's WGSL parser stops at a recursion depth of 200, of which each parenthesised
+/// level takes more than one.
+pub const WGSL_EXPRESSION_NESTING: usize = 64;
 
 /// Refuses what `target` cannot hold in `module`.
 pub fn check(
@@ -62,6 +69,13 @@ pub fn check(
                     span,
                     "naga's WGSL writer cannot write this `override`'s initializer: only a literal or another constant".to_owned(),
                     "naga stops on an operator in an override's initializer (it would panic); give the override a literal default, or make it a `const`",
+                ));
+            }
+            if let Some(span) = deep_expression(module, info) {
+                return Err(at(
+                    span,
+                    format!("WGSL cannot read back expressions nested more than {WGSL_EXPRESSION_NESTING} deep, and this one is deeper"),
+                    "naga's WGSL writer puts every operation of a chain in parentheses, and its parser stops at that depth; split the expression with local variables",
                 ));
             }
             if let Some(span) = deep_type(module) {
@@ -215,6 +229,73 @@ fn override_expression(module: &Module) -> Option<Option<Range<usize>>> {
         .iter()
         .find(|(_, o)| o.init.is_some_and(|init| !writable(module, init)))
         .map(|(h, _)| module.overrides.get_span(h).to_range())
+}
+
+/// The first expression nested deeper than [`WGSL_EXPRESSION_NESTING`] as the WGSL writer
+/// writes it: operands used more than once get a `let` of their own and start again at 0.
+fn deep_expression(
+    module: &Module,
+    info: &naga::valid::ModuleInfo,
+) -> Option<Option<Range<usize>>> {
+    let handles = module.functions.iter().map(|(h, f)| (Some(h), f));
+    let entries = module.entry_points.iter().map(|ep| (None, &ep.function));
+    for (index, (handle, f)) in handles.chain(entries).enumerate() {
+        let fun_info = match handle {
+            Some(h) => &info[h],
+            None => info.get_entry_point(index - module.functions.len()),
+        };
+        let mut depth = vec![0usize; f.expressions.len()];
+        for (h, e) in f.expressions.iter() {
+            let inline = |o: &Handle<Expression>| {
+                let i = o.index();
+                if i < h.index() && fun_info[*o].ref_count <= 1 {
+                    depth[i]
+                } else {
+                    0
+                }
+            };
+            let d = 1 + operands(e).iter().map(inline).max().unwrap_or(0);
+            if d > WGSL_EXPRESSION_NESTING {
+                return Some(expression_span(f, h));
+            }
+            depth[h.index()] = d;
+        }
+    }
+    None
+}
+
+/// The operands the WGSL writer writes inside an expression.
+fn operands(e: &Expression) -> Vec<Handle<Expression>> {
+    match *e {
+        Expression::Access { base, index } => vec![base, index],
+        Expression::AccessIndex { base, .. } => vec![base],
+        Expression::Splat { value, .. } => vec![value],
+        Expression::Swizzle { vector, .. } => vec![vector],
+        Expression::Compose { ref components, .. } => components.clone(),
+        Expression::Load { pointer } => vec![pointer],
+        Expression::Unary { expr, .. }
+        | Expression::Derivative { expr, .. }
+        | Expression::As { expr, .. } => vec![expr],
+        Expression::Binary { left, right, .. } => vec![left, right],
+        Expression::Select {
+            condition,
+            accept,
+            reject,
+        } => vec![condition, accept, reject],
+        Expression::Relational { argument, .. } => vec![argument],
+        Expression::Math {
+            arg,
+            arg1,
+            arg2,
+            arg3,
+            ..
+        } => [Some(arg), arg1, arg2, arg3]
+            .into_iter()
+            .flatten()
+            .collect(),
+        Expression::ArrayLength(e) => vec![e],
+        _ => Vec::new(),
+    }
 }
 
 /// A type nested deeper than [`WGSL_TYPE_NESTING`] as WGSL writes it (`array<array<...>>`;

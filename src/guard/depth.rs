@@ -26,6 +26,9 @@ struct Frame {
     pending: usize,
     /// Prefix operators waiting for their operand.
     unary: usize,
+    /// Binary operators chained in the current expression (naga's expression trees are as
+    /// deep as the chain is long, and its writers recurse on them).
+    binary: usize,
     /// A statement ended (`;` or `}`): `pending` is dropped unless the next token is `else`.
     ended: bool,
 }
@@ -33,8 +36,18 @@ struct Frame {
 /// Keywords that open a statement nested in the one being parsed.
 const CONTROL: [&str; 7] = ["if", "else", "for", "while", "do", "switch", "loop"];
 
-/// The first place where the depth exceeds `max`, as the byte span of the token there.
-pub fn first_excess(text: &str, max: usize) -> Option<Range<usize>> {
+/// What was too deep.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Excess {
+    /// Nesting deeper than the limit.
+    Depth,
+    /// More binary operators chained in one expression than the limit.
+    Chain,
+}
+
+/// The first place where the depth exceeds `max`, or one expression chains more than
+/// `max_chain` binary operators, as the byte span of the token there.
+pub fn first_excess(text: &str, max: usize, max_chain: usize) -> Option<(Range<usize>, Excess)> {
     let bytes = text.as_bytes();
     let mut frames = vec![Frame::default()];
     // Sum of `pending + unary` over all frames; the depth is that plus the open brackets.
@@ -141,10 +154,11 @@ pub fn first_excess(text: &str, max: usize) -> Option<Range<usize>> {
                 }
                 after_operand = b != b'}';
             }
-            (None, b';') => {
-                frame.ended = true;
+            (None, b';' | b',') => {
+                frame.ended = b == b';';
                 extra -= frame.unary;
                 frame.unary = 0;
+                frame.binary = 0;
                 after_operand = false;
             }
             (None, b'?') => {
@@ -156,10 +170,19 @@ pub fn first_excess(text: &str, max: usize) -> Option<Range<usize>> {
                 frame.unary += 1;
                 extra += 1;
             }
+            (None, b'+' | b'-' | b'*' | b'/' | b'%' | b'&' | b'|' | b'^' | b'<' | b'>' | b'=') => {
+                if after_operand {
+                    frame.binary += 1;
+                    if frame.binary > max_chain {
+                        return Some((start..i, Excess::Chain));
+                    }
+                }
+                after_operand = false;
+            }
             _ => after_operand = false,
         }
         if frames.len() - 1 + extra > max {
-            return Some(start..i.max(start + 1));
+            return Some((start..i.max(start + 1), Excess::Depth));
         }
     }
     None
@@ -206,13 +229,31 @@ fn floor(text: &str, i: usize) -> usize {
 
 #[cfg(test)]
 mod tests {
-    use super::first_excess;
+    use super::{first_excess, Excess};
 
     /// The depth of `text`: the smallest limit it passes.
     fn depth(text: &str) -> usize {
         (0..)
-            .find(|&max| first_excess(text, max).is_none())
+            .find(|&max| first_excess(text, max, usize::MAX).is_none())
             .unwrap()
+    }
+
+    #[test]
+    fn binary_chains_count_per_expression() {
+        let chain = |k: usize| {
+            format!(
+                "x = y{}; z = f(y{}, y);",
+                " + y".repeat(k),
+                " * y".repeat(k)
+            )
+        };
+        // The assignment's `=` is one of the chain.
+        assert_eq!(first_excess(&chain(10), 64, 11), None);
+        let (span, excess) = first_excess(&chain(11), 64, 11).unwrap();
+        assert_eq!(excess, Excess::Chain);
+        assert_eq!(span.start, "x = y".len() + 10 * " + y".len() + 1);
+        // `a == -b`, `x = -1`: a prefix after an operator is no second binary operator.
+        assert_eq!(first_excess("x = -1; a == -b;", 64, 2), None);
     }
 
     fn main_with(body: &str) -> usize {

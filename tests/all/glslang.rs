@@ -908,24 +908,23 @@ fn a_real_glslang_crash_in_the_worker_leaves_this_process_alive() {
     let dir = tempfile::tempdir().unwrap();
     let exe = test_binary_as_worker(dir.path(), 8 << 20);
     let text = stack_bomb();
-    let error = glslang::compile(
-        "bomb.frag",
-        &text,
-        Stage::Fragment,
-        Input::Glsl,
-        &[],
-        &Isolation::Worker(exe),
-    )
-    .unwrap_err();
+    // The job goes to the worker directly: `compile` itself refuses so long a chain before
+    // glslang sees it (below).
+    let bomb = job(Dialect::Glsl, Stage::Fragment, &text, None);
+    let failure = worker::run(&exe, &bomb, Duration::from_secs(60)).unwrap_err();
     // Rust's stack-overflow handler aborts (SIGABRT); a fault past the guard page is SIGSEGV.
-    let message = error.first_message();
     assert!(
-        message == "glslang crashed on this input (signal 6, SIGABRT)"
-            || message == "glslang crashed on this input (signal 11, SIGSEGV)",
-        "{message}"
+        matches!(failure, worker::Failure::Signal(6 | 11)),
+        "{failure:?}"
     );
     // In this process, glslang's 256 MiB stack takes the same input.
-    glslang::compile(
+    let request = serde_json::to_vec(&bomb).unwrap();
+    let mut answer = Vec::new();
+    assert_eq!(worker::serve(&mut request.as_slice(), &mut answer), 0);
+    let outcome: glslang::job::Outcome = serde_json::from_slice(&answer).unwrap();
+    assert!(outcome.ok, "{}", outcome.log);
+    // Through `compile`, the chain is refused, located, before glslang runs.
+    let error = glslang::compile(
         "bomb.frag",
         &text,
         Stage::Fragment,
@@ -933,7 +932,14 @@ fn a_real_glslang_crash_in_the_worker_leaves_this_process_alive() {
         &[],
         &Isolation::InProcess,
     )
-    .unwrap();
+    .unwrap_err();
+    assert!(
+        error
+            .first_message()
+            .starts_with("an expression chains more than"),
+        "{error}"
+    );
+    assert_eq!(error.0[0].line_col(&text).map(|(line, _)| line), Some(4));
 }
 
 #[test]

@@ -171,7 +171,8 @@ fn glslang_printing_to_stdout_does_not_hide_the_workers_answer() {
 
 /// The three generated inputs of the robustness README (each aborted the process with a stack
 /// overflow) and variants of each class: braceless statement chains, `else if` chains,
-/// conditionals, prefix operators, in legacy GLSL, GLSL 450 and WGSL.
+/// conditionals, prefix operators and binary-operator chains, in legacy GLSL, GLSL 450, WGSL
+/// and HLSL.
 #[test]
 fn deep_statement_and_expression_chains_are_refused_with_the_limit() {
     let legacy = |body: String| {
@@ -237,6 +238,22 @@ fn deep_statement_and_expression_chains_are_refused_with_the_limit() {
                 "-(".repeat(3000) + &")".repeat(3000)
             )),
         ),
+        // Binary chains close every level, but naga's expression trees are as deep.
+        (
+            "deep_sum.frag",
+            glsl450(format!("o = vec4(u{});", " + u".repeat(20_000))),
+        ),
+        (
+            "deep_product.wgsl",
+            wgsl(format!("return vec4<f32>(u{});", " * u".repeat(20_000))),
+        ),
+        (
+            "deep_sum.hlsl",
+            format!(
+                "float4 PSMain(float4 p : SV_Position) : SV_Target {{ float u = p.x; return float4(u{}, 1, 1, 1); }}",
+                " + u".repeat(20_000)
+            ),
+        ),
     ];
     let dir = tempfile::tempdir().unwrap();
     for (name, text) in cases {
@@ -247,15 +264,18 @@ fn deep_statement_and_expression_chains_are_refused_with_the_limit() {
                 .arg("translate")
                 .arg(&path)
                 .args(["--to", target, "-o", "-"])
+                .args(["--stage", "frag", "--entry", "PSMain"])
                 .output()
                 .unwrap();
             let stderr = String::from_utf8_lossy(&out.stderr);
             assert_eq!(out.status.code(), Some(1), "{name} → {target}: {stderr}");
             let first = stderr.lines().next().unwrap_or("");
-            assert!(
-                first.contains(": error: nesting deeper than 256 levels"),
-                "{name} → {target}: {first}"
-            );
+            let limit = if name.starts_with("deep_sum") || name.starts_with("deep_product") {
+                ": error: an expression chains more than 1024 binary operators"
+            } else {
+                ": error: nesting deeper than 256 levels"
+            };
+            assert!(first.contains(limit), "{name} → {target}: {first}");
             let place = first.strip_prefix(path.to_str().unwrap()).unwrap();
             assert!(
                 place.starts_with(':')
@@ -308,7 +328,19 @@ fn wgsl_nesting_limits_are_exact() {
             "[1]".repeat(k)
         )
     };
-    let cases: [(&str, Generator, std::ops::Range<usize>, &str); 2] = [
+    let chain = |k: usize| {
+        format!(
+            "#version 450\nlayout(location = 0) out vec4 o;\nlayout(location = 0) in float y;\nvoid main() {{ float x = y; o = vec4(x{}); }}\n",
+            " + x".repeat(k)
+        )
+    };
+    let cases: [(&str, Generator, std::ops::Range<usize>, &str); 3] = [
+        (
+            "chain.frag",
+            &chain,
+            50..80,
+            "expressions nested more than 64 deep",
+        ),
         (
             "blocks.frag",
             &blocks,
