@@ -19,6 +19,7 @@ pub fn parse(
     for (name, value) in defines {
         check_define(file, name, value)?;
     }
+    check_expanded_nesting(file, text, defines)?;
     let options = naga::front::glsl::Options {
         stage: stage.to_naga(),
         defines: defines.iter().cloned().collect::<FastHashMap<_, _>>(),
@@ -63,5 +64,50 @@ pub fn parse(
                 })
                 .collect(),
         )
+    })
+}
+
+/// naga expands macros before it parses, and a `#define` can hide any depth
+/// (`#define X while (false)` used 5,000 times): a text with one is checked again after
+/// expansion by pp-rs, the preprocessor naga uses. The error points at the token's origin
+/// (for an expanded token, the macro's body). Preprocessor errors are left to naga to report.
+fn check_expanded_nesting(
+    file: &str,
+    text: &str,
+    defines: &[(String, String)],
+) -> Result<(), Diagnostic> {
+    use pp_rs::token::TokenValue;
+    if !text.contains("#define") && defines.is_empty() {
+        return Ok(());
+    }
+    let mut pp = pp_rs::pp::Preprocessor::new(text);
+    for (name, value) in defines {
+        if pp.add_define(name, value).is_err() {
+            return Ok(());
+        }
+    }
+    let mut expanded = String::new();
+    let mut origins: Vec<(usize, std::ops::Range<usize>)> = Vec::new();
+    for item in pp {
+        let Ok(token) = item else {
+            return Ok(());
+        };
+        let piece = match &token.value {
+            TokenValue::Ident(name) => name.as_str(),
+            TokenValue::Integer(_) | TokenValue::Float(_) => "0",
+            TokenValue::Punct(p) => crate::front::legacy::tokens::punct_str(*p),
+            _ => continue,
+        };
+        let start = crate::diagnostic::floor_char_boundary(text, token.location.start as usize);
+        let end = crate::diagnostic::floor_char_boundary(text, token.location.end as usize);
+        origins.push((expanded.len(), start..end.max(start)));
+        expanded.push_str(piece);
+        expanded.push(' ');
+    }
+    guard::check_nesting(file, &expanded).map_err(|mut diag| {
+        let at = diag.span.as_ref().map_or(0, |s| s.start);
+        let i = origins.partition_point(|(offset, _)| *offset <= at);
+        diag.span = i.checked_sub(1).map(|i| origins[i].1.clone());
+        diag.with_note("counted after macro expansion: the place is where the token came from")
     })
 }

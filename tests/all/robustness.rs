@@ -238,6 +238,14 @@ fn deep_statement_and_expression_chains_are_refused_with_the_limit() {
                 "-(".repeat(3000) + &")".repeat(3000)
             )),
         ),
+        // A macro hides the depth until naga expands it.
+        (
+            "deep_macro.frag",
+            format!(
+                "#version 450\nlayout(location=0) out vec4 o;\n#define X while (false)\nvoid main() {{\n{}o = vec4(1.0);\n}}\n",
+                "X ".repeat(5000)
+            ),
+        ),
         // Binary chains close every level, but naga's expression trees are as deep.
         (
             "deep_sum.frag",

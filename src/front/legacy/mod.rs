@@ -19,7 +19,7 @@ mod emit;
 mod layout;
 mod names;
 mod rewrite;
-mod tokens;
+pub(crate) mod tokens;
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::ops::Range;
