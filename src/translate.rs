@@ -58,12 +58,16 @@ pub struct Parsed {
     /// For legacy GLSL: from spans in [`Parsed::lowered`] (the module's) to the user's file,
     /// for errors the back ends find in the module.
     pub source_map: Option<legacy::SourceMap>,
+    /// Whether the module's spans are byte ranges of the text naga parsed; not for modules
+    /// read from glslang's SPIR-V (HLSL, `--via glslang`), whose spans are SPIR-V offsets.
+    pub spans_in_text: bool,
 }
 
 impl Parsed {
     /// A span of the module (in the text naga parsed) as a span in the user's file.
     pub fn original_span(&self, span: std::ops::Range<usize>) -> Option<std::ops::Range<usize>> {
         match &self.source_map {
+            _ if !self.spans_in_text => None,
             Some(map) => map.original_span(span),
             None => Some(span),
         }
@@ -305,6 +309,7 @@ fn finish(
         interface,
         lowered,
         source_map,
+        spans_in_text: language != Language::Hlsl && options.via != Via::Glslang,
     })
 }
 

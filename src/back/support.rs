@@ -15,7 +15,8 @@
 //!   (naga writes an invalid case construct).
 //! - GLSL ES 3.00: the integer bit functions and 4x8 packing, which ES 3.10 added.
 //! - GLSL ES, GLSL 3.30 and MSL: 64-bit floats (none of them has `double`).
-//! - GLSL: the sample mask (naga writes a scalar where GLSL has an `int` array).
+//! - GLSL: the sample mask (naga writes a scalar where GLSL has an `int` array), and a
+//!   function with a result that ends in `discard` (naga writes no `return` after it).
 //!
 //! Spans in the module point into the text naga parsed; `map_span` takes them to the user's
 //! file (the legacy lowering's source map).
@@ -111,6 +112,13 @@ pub fn check(
                         "ES 3.10 added it: pass --glsl-version 310es (or 330/450)",
                     ));
                 }
+            }
+            if let Some(span) = ends_in_discard(module) {
+                return Err(at(
+                    span,
+                    "GLSL output cannot hold a function that returns a value but ends in `discard`".to_owned(),
+                    "GLSL requires such a function to return a value, and naga writes no `return` after the `discard` (glslangValidator rejects the file); WGSL, MSL, HLSL and SPIR-V output can hold it",
+                ));
             }
             if let Some(span) = sample_mask(module) {
                 return Err(at(
@@ -409,6 +417,25 @@ fn continues_in_switches(block: &Block, in_switch: bool, out: &mut Vec<Option<Ra
             _ => {}
         }
     }
+}
+
+/// The `discard` that ends a function with a result (glslang drops the unreachable `return`
+/// after an unconditional `discard`).
+fn ends_in_discard(module: &Module) -> Option<Option<Range<usize>>> {
+    fn last_kill(block: &Block) -> Option<Option<Range<usize>>> {
+        let (statement, span) = block
+            .span_iter()
+            .filter(|(s, _)| !matches!(s, Statement::Emit(_)))
+            .last()?;
+        match statement {
+            Statement::Kill => Some(span.to_range()),
+            Statement::Block(inner) => last_kill(inner),
+            _ => None,
+        }
+    }
+    functions(module)
+        .filter(|f| f.result.is_some())
+        .find_map(|f| last_kill(&f.body))
 }
 
 /// The first call of a function GLSL ES 3.00 lacks, and its GLSL name.

@@ -246,7 +246,9 @@ fn mutate(rng: &mut TestRng, text: &str) -> String {
         0 => {
             let i = pick(rng, toks.len());
             let mut t = toks.clone();
-            t.remove(i.min(t.len().saturating_sub(1)));
+            if i < t.len() {
+                t.remove(i);
+            }
             t.concat()
         }
         1 => {

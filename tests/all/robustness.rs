@@ -529,3 +529,29 @@ fn a_huge_line_gives_a_small_message() {
     );
     assert!(rendered.contains("vec4(nope)"), "{rendered}");
 }
+
+/// Found by the fuzzer: after an unconditional `discard`, glslang drops the `return`, and
+/// naga's GLSL writer leaves the function without one, which GLSL rejects. GLSL output is
+/// refused; the other targets write it validly.
+#[test]
+fn a_function_ending_in_discard_is_refused_for_glsl_only() {
+    let text = "float4 PSMain(float4 color : COLOR0) : SV_Target\n{\n    {\n        discard;\n    }\n    return color;\n}\n";
+    let options = FrontOptions {
+        stage: Some(Stage::Fragment),
+        entry: Some("PSMain".to_owned()),
+        ..FrontOptions::default()
+    };
+    for target in [ES300, Target::Glsl(GlslVersion::Desktop450)] {
+        let error = translate("kill.hlsl", text.as_bytes(), target, &options).unwrap_err();
+        assert!(
+            error
+                .first_message()
+                .contains("returns a value but ends in `discard`"),
+            "{error}"
+        );
+    }
+    for target in [SPV, WGSL] {
+        let output = translate("kill.hlsl", text.as_bytes(), target, &options).unwrap();
+        check_output(&output, target, Stage::Fragment);
+    }
+}
