@@ -275,7 +275,10 @@ fn finish(
     options: &FrontOptions,
     lowered: Option<legacy::Lowered>,
 ) -> Result<Parsed, Diagnostics> {
+    // glslang's SPIR-V gives spans in the SPIR-V, not in the user's text.
+    let spans_in_text = language != Language::Hlsl && options.via != Via::Glslang;
     let info = match &lowered {
+        _ if !spans_in_text => valid::validate(&source.name, &module, &|_| None),
         Some(l) => valid::validate(&source.name, &module, &|span| {
             l.source_map.original_span(span)
         }),
@@ -309,7 +312,7 @@ fn finish(
         interface,
         lowered,
         source_map,
-        spans_in_text: language != Language::Hlsl && options.via != Via::Glslang,
+        spans_in_text,
     })
 }
 
