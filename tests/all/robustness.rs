@@ -555,3 +555,19 @@ fn a_function_ending_in_discard_is_refused_for_glsl_only() {
         check_output(&output, target, Stage::Fragment);
     }
 }
+
+/// glslang's HLSL grammar errors come as `(LINE): error at column COL, ...`, not in its
+/// `ERROR: 0:LINE:` form: the column is taken as given.
+#[test]
+fn glslang_grammar_errors_keep_their_column() {
+    let text = "// a comment line\nfloat4 PSMain() : SV_Target { return 1; } }\n";
+    let options = FrontOptions {
+        stage: Some(Stage::Fragment),
+        entry: Some("PSMain".to_owned()),
+        ..FrontOptions::default()
+    };
+    let error = translate("g.hlsl", text.as_bytes(), WGSL, &options).unwrap_err();
+    let (at, message) = located("g.hlsl", text.as_bytes(), &error);
+    assert_eq!(at, (2, 41), "{message}");
+    assert_eq!(message, "HLSL parsing failed");
+}
