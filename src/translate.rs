@@ -117,6 +117,23 @@ pub struct Parsed {
     pub interface: InterfaceMap,
     /// For legacy GLSL: the Vulkan GLSL 450 the lowering wrote.
     pub lowered: Option<String>,
+    /// For legacy GLSL: from spans in [`Parsed::lowered`] (the module's) to the user's file,
+    /// for errors the back ends find in the module.
+    pub source_map: Option<legacy::SourceMap>,
+    /// Whether the module's spans are byte ranges of the text naga parsed; not for modules
+    /// read from glslang's SPIR-V (HLSL, `--via glslang`), whose spans are SPIR-V offsets.
+    pub spans_in_text: bool,
+}
+
+impl Parsed {
+    /// A span of the module (in the text naga parsed) as a span in the user's file.
+    pub fn original_span(&self, span: std::ops::Range<usize>) -> Option<std::ops::Range<usize>> {
+        match &self.source_map {
+            _ if !self.spans_in_text => None,
+            Some(map) => map.original_span(span),
+            None => Some(span),
+        }
+    }
 }
 
 /// Reads one source to a validated naga module.
@@ -255,6 +272,9 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
             single().map(Some)
         }
     };
+    back::support::check(file, module, info, target, &|span| {
+        parsed.original_span(span)
+    })?;
     let output = match target {
         Target::SpirV => Output::SpirV(back::spv::write(file, module, info, chosen()?)?),
         Target::Wgsl => Output::Text(back::wgsl::write(file, module, info)?),
@@ -342,15 +362,22 @@ fn finish(
     options: &FrontOptions,
     lowered: Option<legacy::Lowered>,
 ) -> Result<Parsed, Diagnostics> {
+    // glslang's SPIR-V gives spans in the SPIR-V, not in the user's text.
+    let spans_in_text = language != Language::Hlsl && options.via != Via::Glslang;
     let info = match &lowered {
+        _ if !spans_in_text => valid::validate(&source.name, &module, &|_| None),
         Some(l) => valid::validate(&source.name, &module, &|span| {
             l.source_map.original_span(span)
-        })?,
-        None => valid::validate(&source.name, &module, &front::same_span)?,
-    };
-    let (mut interface, lowered) = match lowered {
-        Some(l) => (l.interface, Some(l.glsl)),
-        None => (reflect::interface(&module), None),
+        }),
+        None => valid::validate(&source.name, &module, &front::same_span),
+    }
+    .map_err(|d| match source.text() {
+        Ok(text) if d.span.is_none() => place_built_in(d, text, language),
+        _ => d,
+    })?;
+    let (mut interface, lowered, source_map) = match lowered {
+        Some(l) => (l.interface, Some(l.glsl), Some(l.source_map)),
+        None => (reflect::interface(&module), None, None),
     };
     interface.msl = back::msl::slots::slots(&module);
     let entry = match &options.entry {
@@ -372,7 +399,29 @@ fn finish(
         info,
         interface,
         lowered,
+        source_map,
+        spans_in_text,
     })
+}
+
+/// The validator's entry-point interface errors carry no span; "Built-in type for ViewIndex
+/// is invalid" is about the place the built-in is declared, found by its name.
+fn place_built_in(diag: Diagnostic, text: &str, language: Language) -> Diagnostic {
+    let Some(name) = diag
+        .message
+        .split_once("Built-in type for ")
+        .and_then(|(_, rest)| rest.split_whitespace().next())
+    else {
+        return diag;
+    };
+    let spelled = match language {
+        Language::Wgsl => front::locate::snake_case(name),
+        _ => format!("gl_{name}"),
+    };
+    match front::locate::word(text, &spelled) {
+        Some(span) => diag.with_span(span),
+        None => diag,
+    }
 }
 
 #[cfg(feature = "glslang")]

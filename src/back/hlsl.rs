@@ -13,6 +13,19 @@ use crate::back::ShaderModel;
 use crate::diagnostic::Diagnostic;
 use crate::valid::full_message;
 
+/// Where a push-constant (immediates) block goes: D3D has no push constants, they become a
+/// constant buffer. halfway's convention: `register(b0, spaceN)` with N one past the highest
+/// descriptor set the module uses, a space of its own, clear of the sets' registers (and not
+/// naga's placeholder `space255`).
+pub fn immediates_target(module: &naga::Module) -> hlsl::BindTarget {
+    let last_set = module
+        .global_variables
+        .iter()
+        .filter_map(|(_, var)| var.binding.map(|b| b.group))
+        .max();
+    target(last_set.map_or(0, |set| set.saturating_add(1)), 0)
+}
+
 /// Writes HLSL for `entry` (`None`: every entry point).
 pub fn write(
     file: &str,
@@ -26,6 +39,7 @@ pub fn write(
         binding_map: binding_map(module),
         sampler_buffer_binding_map: sampler_index_buffers(module),
         fake_missing_bindings: false,
+        immediates_target: Some(immediates_target(module)),
         ..hlsl::Options::default()
     };
     let pipeline = hlsl::PipelineOptions {

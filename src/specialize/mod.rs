@@ -342,6 +342,10 @@ fn specialize_unguarded(
             info,
             interface,
             lowered: None,
+            // Kept statements keep their spans, so errors a back end finds still point into
+            // the user's file.
+            source_map: parsed.source_map.clone(),
+            spans_in_text: parsed.spans_in_text,
         },
         report,
     ))

@@ -820,7 +820,7 @@ const CHILD_ENV: &str = "HALFWAY_TEST_GLSLANG_WORKER_STACK";
 /// Not a test: the body of a real glslang worker process, for the tests below. Until the lead
 /// wires `__glslang-worker` into the halfway binary, this test binary plays the worker: a
 /// script runs it with only this "test" selected and `CHILD_ENV` set, and it then serves one
-/// job on stdin/stdout exactly as `halfway __glslang-worker` will (`worker_main`).
+/// job on its stdin socket exactly as `halfway __glslang-worker` does (`worker_main`).
 #[test]
 #[ignore = "runs only as a child process of the worker tests"]
 fn worker_child() {
@@ -829,7 +829,7 @@ fn worker_child() {
     };
     let code = worker::serve_with_stack(
         &mut std::io::stdin().lock(),
-        &mut std::io::stdout().lock(),
+        &mut worker::answer_channel().unwrap(),
         stack,
     );
     std::process::exit(code);
@@ -900,24 +900,23 @@ fn a_real_glslang_crash_in_the_worker_leaves_this_process_alive() {
     let dir = tempfile::tempdir().unwrap();
     let exe = test_binary_as_worker(dir.path(), 8 << 20);
     let text = stack_bomb();
-    let error = glslang::compile(
-        "bomb.frag",
-        &text,
-        Stage::Fragment,
-        Input::Glsl,
-        &[],
-        &Isolation::Worker(exe),
-    )
-    .unwrap_err();
+    // The job goes to the worker directly: `compile` itself refuses so long a chain before
+    // glslang sees it (below).
+    let bomb = job(Dialect::Glsl, Stage::Fragment, &text, None);
+    let failure = worker::run(&exe, &bomb, Duration::from_secs(60)).unwrap_err();
     // Rust's stack-overflow handler aborts (SIGABRT); a fault past the guard page is SIGSEGV.
-    let message = error.first_message();
     assert!(
-        message == "glslang crashed on this input (signal 6, SIGABRT)"
-            || message == "glslang crashed on this input (signal 11, SIGSEGV)",
-        "{message}"
+        matches!(failure, worker::Failure::Signal(6 | 11)),
+        "{failure:?}"
     );
     // In this process, glslang's 256 MiB stack takes the same input.
-    glslang::compile(
+    let request = serde_json::to_vec(&bomb).unwrap();
+    let mut answer = Vec::new();
+    assert_eq!(worker::serve(&mut request.as_slice(), &mut answer), 0);
+    let outcome: glslang::job::Outcome = serde_json::from_slice(&answer).unwrap();
+    assert!(outcome.ok, "{}", outcome.log);
+    // Through `compile`, the chain is refused, located, before glslang runs.
+    let error = glslang::compile(
         "bomb.frag",
         &text,
         Stage::Fragment,
@@ -925,7 +924,14 @@ fn a_real_glslang_crash_in_the_worker_leaves_this_process_alive() {
         &[],
         &Isolation::InProcess,
     )
-    .unwrap();
+    .unwrap_err();
+    assert!(
+        error
+            .first_message()
+            .starts_with("an expression chains more than"),
+        "{error}"
+    );
+    assert_eq!(error.0[0].line_col(&text).map(|(line, _)| line), Some(4));
 }
 
 #[test]

@@ -6,6 +6,8 @@ mod bench;
 mod build;
 #[cfg(feature = "cli")]
 mod cli;
+#[cfg(all(feature = "cli", feature = "glslang"))]
+mod fuzz;
 #[cfg(feature = "render")]
 mod gl;
 #[cfg(feature = "glslang")]
@@ -17,6 +19,8 @@ mod legacy;
 mod reference;
 #[cfg(feature = "render")]
 mod render;
+#[cfg(all(feature = "cli", feature = "glslang"))]
+mod robustness;
 #[cfg(feature = "render")]
 mod smoke;
 mod specialize;

@@ -148,3 +148,32 @@ pub fn glslang_validator_hlsl(
         Err(report)
     }
 }
+
+/// Checks HLSL text with glslang's HLSL front end (`glslangValidator -D -V`) as a `stage`
+/// shader starting at `entry`; panics with its report.
+pub fn hlsl_validator(text: &str, stage: Stage, entry: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("shader.hlsl");
+    std::fs::write(&path, text).unwrap();
+    let out = dir.path().join("shader.spv");
+    let (ok, report) = run_tool(
+        "glslangValidator",
+        "glslang-tools",
+        &[
+            "-D",
+            "-V",
+            "-S",
+            stage.extension(),
+            "-e",
+            entry,
+            path.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert!(
+        ok,
+        "glslangValidator rejected the HLSL:\n{report}\n--- source ---\n{text}"
+    );
+}
