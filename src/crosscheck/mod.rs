@@ -15,11 +15,14 @@ use serde::Serialize;
 
 use crate::compare::{self, Metrics, Stored};
 use crate::image::Image;
+use crate::interface::SamplerBinding;
 use crate::run::feed::{Geometry, SceneFeed};
+use crate::run::gl::Feed;
 use crate::run::gl::{self, Api, GlShader};
 use crate::run::program::CompiledProgram;
+use crate::run::texture::{Texture, TextureKind};
 use crate::run::uniforms::{self, ClipDepth};
-use crate::run::vulkan::draw::{self as vk_draw, Draw, Format, Shader};
+use crate::run::vulkan::draw::{self as vk_draw, Draw, Format, Shader, TextureBinding};
 use crate::run::vulkan::render::unorm_image;
 use crate::run::vulkan::{Gpu, GpuOptions};
 use crate::run::{Error, RenderStats};
@@ -107,6 +110,33 @@ fn via_name(via: Via) -> &'static str {
     }
 }
 
+/// Every sampler of the program's stages once (a sampler both stages read is one binding),
+/// with the texture the GL side binds to the same name (the feed's).
+fn program_textures(
+    program: &CompiledProgram,
+    feed: &dyn Feed,
+) -> Result<Vec<(SamplerBinding, Texture)>, Error> {
+    let mut out: Vec<(SamplerBinding, Texture)> = Vec::new();
+    for map in program.interfaces() {
+        for s in &map.samplers {
+            if out
+                .iter()
+                .any(|(o, _)| (o.set, o.texture_binding) == (s.set, s.texture_binding))
+            {
+                continue;
+            }
+            let kind = TextureKind::from_glsl(&s.ty).ok_or_else(|| {
+                Error::Interface(format!(
+                    "sampler `{}` is a {}: the cross-check binds sampler2D and samplerCube only",
+                    s.name, s.ty
+                ))
+            })?;
+            out.push((s.clone(), feed.texture(&s.name, kind)));
+        }
+    }
+    Ok(out)
+}
+
 /// Draws the pair in GL and on lavapipe (once per front end) and compares.
 pub fn crosscheck(request: &Request) -> Result<Report, Error> {
     let mut gpu = Gpu::new(&GpuOptions {
@@ -182,14 +212,16 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> 
         };
         let (v, f) = translate::parse_pair(&vertex, fragment, &options)?;
         let program = CompiledProgram::new(&fragment.name, v, f, ClipDepth::MinusOneToOne)?;
-        for map in program.interfaces() {
-            if let Some(s) = map.samplers.first() {
-                return Err(Error::Interface(format!(
-                    "sampler `{}`: the cross-check binds no textures yet",
-                    s.name
-                )));
-            }
-        }
+        let textures = program_textures(&program, &feed)?;
+        let bindings: Vec<TextureBinding<'_>> = textures
+            .iter()
+            .map(|(s, texture)| TextureBinding {
+                set: s.set,
+                texture_binding: s.texture_binding,
+                sampler_binding: s.sampler_binding,
+                texture,
+            })
+            .collect();
         let streams = feed.vertex_streams(&program.vertex.interface().attributes)?;
         let blocks = uniforms::program_blocks(&program.interfaces())?;
         let buffers = uniforms::uniform_buffers_with(&blocks, &|name| feed.value(name))?;
@@ -203,6 +235,7 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> 
                 indices: (!geometry.mesh.indices.is_empty()).then_some(&geometry.mesh.indices[..]),
                 topology: gl::render::topology(&geometry),
                 uniforms: &buffers,
+                textures: &bindings,
                 width: scene.width,
                 height: scene.height,
                 targets: &[(Format::Rgba8Unorm, clear)],

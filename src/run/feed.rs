@@ -6,7 +6,8 @@
 //! normals, `uv`/`texcoord`/`tex` its texture coordinates, `pos`/`vertex` its positions
 //! (`inputPosition`, `position`, `a_position`, `aVertex`), case aside. Uniforms come from the
 //! caller's values first (a `--uniforms` file), then from the scene where the name is a
-//! canonical one (`uniforms::value`).
+//! canonical one (`uniforms::value`). Samplers sample the generated texture of their name
+//! ([`Texture::generated`]), on both sides.
 
 use std::collections::BTreeMap;
 
@@ -15,6 +16,7 @@ use crate::scene::mesh::Mesh;
 use crate::scene::Scene;
 
 use super::gl::Feed;
+use super::texture::{Texture, TextureKind};
 use super::uniforms::{self, ClipDepth, Value, VertexStream};
 use super::Error;
 
@@ -183,5 +185,9 @@ impl Feed for SceneFeed<'_> {
 
     fn uniform(&self, name: &str) -> Option<Value> {
         self.value(name)
+    }
+
+    fn texture(&self, name: &str, kind: TextureKind) -> Texture {
+        Texture::generated(kind, name)
     }
 }

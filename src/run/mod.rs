@@ -13,6 +13,7 @@
 //! - [`accuracy`]: GPU output against the f64 reference, on identical inputs.
 //! - [`report`]: one render as `halfway render` asks for it.
 //! - [`specialized`]: a program specialised to its scene ([`crate::specialize`]).
+//! - [`texture`]: the generated textures every runner binds to a sampler of the same name.
 
 pub mod accuracy;
 pub mod capture;
@@ -21,6 +22,7 @@ pub mod gl;
 pub mod program;
 pub mod report;
 pub mod specialized;
+pub mod texture;
 pub mod uniforms;
 pub mod vulkan;
 pub mod wgpu;

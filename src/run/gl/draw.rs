@@ -12,9 +12,10 @@ use std::time::Instant;
 
 use glow::HasContext;
 
-use super::context::GlContext;
+use super::context::{Api, GlContext};
 use super::log::compile_log;
 use crate::diagnostic::{Diagnostic, Diagnostics};
+use crate::run::texture::{Texture, TextureKind};
 use crate::run::uniforms::Value;
 use crate::run::vulkan::draw::{Format, Topology};
 use crate::run::Error;
@@ -34,6 +35,8 @@ pub trait Feed {
     /// The value of uniform `name` as the source spells it (`lightPos`, `light.position`,
     /// `lights[1].color`; an array without its `[0]`).
     fn uniform(&self, name: &str) -> Option<Value>;
+    /// The texture sampler uniform `name` of `kind` samples.
+    fn texture(&self, name: &str, kind: TextureKind) -> Texture;
 }
 
 /// Everything one draw needs.
@@ -201,6 +204,7 @@ struct Objects<'g> {
     renderbuffers: Vec<glow::Renderbuffer>,
     framebuffers: Vec<glow::Framebuffer>,
     queries: Vec<glow::Query>,
+    textures: Vec<glow::Texture>,
 }
 
 impl Drop for Objects<'_> {
@@ -220,6 +224,9 @@ impl Drop for Objects<'_> {
                 .iter()
                 .for_each(|o| self.gl.delete_framebuffer(*o));
             self.queries.iter().for_each(|o| self.gl.delete_query(*o));
+            self.textures
+                .iter()
+                .for_each(|o| self.gl.delete_texture(*o));
         }
     }
 }
@@ -235,6 +242,7 @@ pub fn draw(ctx: &GlContext, d: &GlDraw<'_>) -> Result<GlOutput, Error> {
         renderbuffers: Vec::new(),
         framebuffers: Vec::new(),
         queries: Vec::new(),
+        textures: Vec::new(),
     };
     // SAFETY: the context is current on this thread (GlContext is not Send); every object
     // used is created here and outlives its uses; slices passed to GL hold the sizes given.
@@ -300,6 +308,10 @@ pub fn draw(ctx: &GlContext, d: &GlDraw<'_>) -> Result<GlOutput, Error> {
             gl.vertex_attrib_pointer_f32(location, components as i32, glow::FLOAT, false, 0, 0);
         }
 
+        if ctx.api == Api::Gl {
+            // GL ES filters across cube faces always, as Vulkan does; desktop GL on request.
+            gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS);
+        }
         feed_uniforms(gl, program, d, &mut o)?;
 
         if let Some(indices) = d.indices {
@@ -450,6 +462,7 @@ unsafe fn feed_uniforms(
         param(glow::UNIFORM_MATRIX_STRIDE),
     );
     let blocks = gl.get_program_parameter_i32(program, glow::ACTIVE_UNIFORM_BLOCKS) as u32;
+    let mut units = 0u32;
     let mut block_bytes: Vec<Vec<u8>> = (0..blocks)
         .map(|b| {
             let size = gl.get_active_uniform_block_parameter_i32(
@@ -485,11 +498,25 @@ unsafe fn feed_uniforms(
             )
         })?;
         if kind == Kind::Sampler {
-            return Err(located(
-                d,
-                &name,
-                format!("uniform `{name}`: the GL runner binds no textures"),
-            ));
+            let texture_kind = if u.utype == glow::SAMPLER_CUBE {
+                TextureKind::Cube
+            } else {
+                TextureKind::TwoD
+            };
+            if u.size != 1 {
+                return Err(located(
+                    d,
+                    &name,
+                    format!("uniform `{name}`: the GL runner binds no arrays of samplers"),
+                ));
+            }
+            bind_texture(gl, o, units, &d.feed.texture(&name, texture_kind))?;
+            gl.uniform_1_i32(
+                gl.get_uniform_location(program, &u.name).as_ref(),
+                units as i32,
+            );
+            units += 1;
+            continue;
         }
         let per = (components * columns) as usize;
         let want = per * u.size as usize;
@@ -563,6 +590,64 @@ unsafe fn feed_uniforms(
         gl.buffer_data_u8_slice(glow::UNIFORM_BUFFER, bytes, glow::STATIC_DRAW);
         gl.bind_buffer_base(glow::UNIFORM_BUFFER, b as u32, Some(buffer));
         gl.uniform_block_binding(program, b as u32, b as u32);
+    }
+    Ok(())
+}
+
+/// Uploads `texture` with its mip chain into a new texture object on `unit`: linear and
+/// mipmapped, GL's default wrap (repeat; the cube clamped to its edges), the same sampling
+/// the Vulkan runner sets up.
+unsafe fn bind_texture(
+    gl: &glow::Context,
+    o: &mut Objects<'_>,
+    unit: u32,
+    texture: &Texture,
+) -> Result<(), Error> {
+    let object = gl.create_texture().map_err(Error::Gl)?;
+    o.textures.push(object);
+    let (target, wrap) = match texture.kind {
+        TextureKind::TwoD => (glow::TEXTURE_2D, glow::REPEAT),
+        TextureKind::Cube => (glow::TEXTURE_CUBE_MAP, glow::CLAMP_TO_EDGE),
+    };
+    gl.active_texture(glow::TEXTURE0 + unit);
+    gl.bind_texture(target, Some(object));
+    gl.pixel_store_i32(glow::UNPACK_ALIGNMENT, 1);
+    for (level, faces) in texture.levels.iter().enumerate() {
+        let size = texture.level_size(level as u32) as i32;
+        for (face, pixels) in faces.iter().enumerate() {
+            let image = match texture.kind {
+                TextureKind::TwoD => glow::TEXTURE_2D,
+                TextureKind::Cube => glow::TEXTURE_CUBE_MAP_POSITIVE_X + face as u32,
+            };
+            // Unsized RGBA: what GL ES 2.0 accepts; ES 3 and desktop GL make it RGBA8.
+            gl.tex_image_2d(
+                image,
+                level as i32,
+                glow::RGBA as i32,
+                size,
+                size,
+                0,
+                glow::RGBA,
+                glow::UNSIGNED_BYTE,
+                glow::PixelUnpackData::Slice(Some(pixels)),
+            );
+        }
+    }
+    let linear = glow::LINEAR as i32;
+    gl.tex_parameter_i32(
+        target,
+        glow::TEXTURE_MIN_FILTER,
+        glow::LINEAR_MIPMAP_LINEAR as i32,
+    );
+    gl.tex_parameter_i32(target, glow::TEXTURE_MAG_FILTER, linear);
+    gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_S, wrap as i32);
+    gl.tex_parameter_i32(target, glow::TEXTURE_WRAP_T, wrap as i32);
+    let error = gl.get_error();
+    if error != glow::NO_ERROR {
+        return Err(Error::Gl(format!(
+            "GL error {error:#x} uploading a {:?} texture",
+            texture.kind
+        )));
     }
     Ok(())
 }

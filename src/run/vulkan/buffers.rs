@@ -21,6 +21,7 @@ pub(crate) struct Resources<'g> {
     pub command_pools: Vec<vk::CommandPool>,
     pub query_pools: Vec<vk::QueryPool>,
     pub fences: Vec<vk::Fence>,
+    pub samplers: Vec<vk::Sampler>,
 }
 
 impl<'g> Resources<'g> {
@@ -39,6 +40,7 @@ impl<'g> Resources<'g> {
             command_pools: Vec::new(),
             query_pools: Vec::new(),
             fences: Vec::new(),
+            samplers: Vec::new(),
         }
     }
 
@@ -148,24 +150,75 @@ impl<'g> Resources<'g> {
         usage: vk::ImageUsageFlags,
         aspect: vk::ImageAspectFlags,
     ) -> Result<(vk::Image, vk::ImageView), Error> {
+        let needed = if aspect == vk::ImageAspectFlags::DEPTH {
+            vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT
+        } else {
+            vk::FormatFeatureFlags::COLOR_ATTACHMENT
+        };
+        self.image_with(
+            &ImageShape {
+                format,
+                size: (width, height),
+                levels: 1,
+                cube: false,
+            },
+            usage,
+            aspect,
+            needed,
+        )
+    }
+
+    /// A sampled RGBA8 texture (2-D or cube, every mip level) with a view, to be filled by a
+    /// copy from a buffer.
+    pub fn texture(
+        &mut self,
+        size: u32,
+        levels: u32,
+        cube: bool,
+    ) -> Result<(vk::Image, vk::ImageView), Error> {
+        self.image_with(
+            &ImageShape {
+                format: vk::Format::R8G8B8A8_UNORM,
+                size: (size, size),
+                levels,
+                cube,
+            },
+            vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_DST,
+            vk::ImageAspectFlags::COLOR,
+            vk::FormatFeatureFlags::SAMPLED_IMAGE
+                | vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR
+                | vk::FormatFeatureFlags::TRANSFER_DST,
+        )
+    }
+
+    fn image_with(
+        &mut self,
+        shape: &ImageShape,
+        usage: vk::ImageUsageFlags,
+        aspect: vk::ImageAspectFlags,
+        needed: vk::FormatFeatureFlags,
+    ) -> Result<(vk::Image, vk::ImageView), Error> {
         let device = &self.gpu.device;
+        let format = shape.format;
+        let (width, height) = shape.size;
+        let layers = if shape.cube { 6 } else { 1 };
         // SAFETY: a query on a physical device of this instance.
         let props = unsafe {
             self.gpu
                 .instance
                 .get_physical_device_format_properties(self.gpu.physical, format)
         };
-        let needed = if aspect == vk::ImageAspectFlags::DEPTH {
-            vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT
-        } else {
-            vk::FormatFeatureFlags::COLOR_ATTACHMENT
-        };
         if !props.optimal_tiling_features.contains(needed) {
             return Err(Error::NoDevice(format!(
-                "the device cannot render to {format:?}"
+                "the device lacks {needed:?} for {format:?}"
             )));
         }
         let info = vk::ImageCreateInfo::default()
+            .flags(if shape.cube {
+                vk::ImageCreateFlags::CUBE_COMPATIBLE
+            } else {
+                vk::ImageCreateFlags::empty()
+            })
             .image_type(vk::ImageType::TYPE_2D)
             .format(format)
             .extent(vk::Extent3D {
@@ -173,8 +226,8 @@ impl<'g> Resources<'g> {
                 height,
                 depth: 1,
             })
-            .mip_levels(1)
-            .array_layers(1)
+            .mip_levels(shape.levels)
+            .array_layers(layers)
             .samples(vk::SampleCountFlags::TYPE_1)
             .tiling(vk::ImageTiling::OPTIMAL)
             .usage(usage)
@@ -219,15 +272,19 @@ impl<'g> Resources<'g> {
         }
         let view_info = vk::ImageViewCreateInfo::default()
             .image(image)
-            .view_type(vk::ImageViewType::TYPE_2D)
+            .view_type(if shape.cube {
+                vk::ImageViewType::CUBE
+            } else {
+                vk::ImageViewType::TYPE_2D
+            })
             .format(format)
             .subresource_range(
                 vk::ImageSubresourceRange::default()
                     .aspect_mask(aspect)
-                    .level_count(1)
-                    .layer_count(1),
+                    .level_count(shape.levels)
+                    .layer_count(layers),
             );
-        // SAFETY: the view matches the image's format, type and single subresource.
+        // SAFETY: the view matches the image's format, type, levels and layers.
         let view = match unsafe { device.create_image_view(&view_info, None) } {
             Ok(v) => v,
             Err(result) => {
@@ -245,6 +302,15 @@ impl<'g> Resources<'g> {
         self.images.push((image, memory, view));
         Ok((image, view))
     }
+}
+
+/// What [`Resources::image_with`] creates: a 2-D image of `levels` mip levels, six layers
+/// (a cube) where `cube`.
+struct ImageShape {
+    format: vk::Format,
+    size: (u32, u32),
+    levels: u32,
+    cube: bool,
 }
 
 impl Drop for Resources<'_> {
@@ -283,6 +349,9 @@ impl Drop for Resources<'_> {
             self.modules
                 .drain(..)
                 .for_each(|x| d.destroy_shader_module(x, None));
+            self.samplers
+                .drain(..)
+                .for_each(|x| d.destroy_sampler(x, None));
             for (image, memory, view) in self.images.drain(..) {
                 d.destroy_image_view(view, None);
                 d.destroy_image(image, None);

@@ -8,6 +8,7 @@ use ash::vk;
 
 use super::buffers::Resources;
 use super::Gpu;
+use crate::run::texture::{Texture, TextureKind};
 use crate::run::uniforms::{UniformBuffer, VertexStream};
 use crate::run::{vk_check, Error};
 
@@ -60,6 +61,17 @@ pub enum Topology {
     Points,
 }
 
+/// A texture bound to a legacy sampler's split pair (README "The interface map"): the image
+/// with its whole mip chain at `texture_binding`, a linear, mipmapped sampler (repeating for
+/// 2-D, clamped for a cube, as GL's defaults the GL runner keeps) at `sampler_binding`.
+#[derive(Clone, Copy, Debug)]
+pub struct TextureBinding<'a> {
+    pub set: u32,
+    pub texture_binding: u32,
+    pub sampler_binding: u32,
+    pub texture: &'a Texture,
+}
+
 /// Everything one draw needs.
 #[derive(Clone, Debug)]
 pub struct Draw<'a> {
@@ -70,6 +82,7 @@ pub struct Draw<'a> {
     pub indices: Option<&'a [u32]>,
     pub topology: Topology,
     pub uniforms: &'a [UniformBuffer],
+    pub textures: &'a [TextureBinding<'a>],
     pub width: u32,
     pub height: u32,
     /// Colour targets at locations 0, 1, ... with their clear colours.
@@ -178,25 +191,40 @@ fn prepare_one<'g>(gpu: &'g Gpu, d: &Draw<'_>) -> Result<Prepared<'g>, Error> {
     }
     let (vs, fs) = (r.modules[0], r.modules[1]);
 
-    // Descriptor sets: one layout per set number 0..=max, uniform buffers at their bindings.
-    let set_count = d.uniforms.iter().map(|u| u.set + 1).max().unwrap_or(0);
+    // Descriptor sets: one layout per set number 0..=max, uniform buffers, textures and
+    // samplers at their bindings.
+    let set_count = d
+        .uniforms
+        .iter()
+        .map(|u| u.set + 1)
+        .chain(d.textures.iter().map(|t| t.set + 1))
+        .max()
+        .unwrap_or(0);
     let stages = vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT;
+    let binding = |n: u32, ty: vk::DescriptorType| {
+        vk::DescriptorSetLayoutBinding::default()
+            .binding(n)
+            .descriptor_type(ty)
+            .descriptor_count(1)
+            .stage_flags(stages)
+    };
     for set in 0..set_count {
-        let bindings: Vec<vk::DescriptorSetLayoutBinding> = d
+        let mut bindings: Vec<vk::DescriptorSetLayoutBinding> = d
             .uniforms
             .iter()
             .filter(|u| u.set == set)
-            .map(|u| {
-                vk::DescriptorSetLayoutBinding::default()
-                    .binding(u.binding)
-                    .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
-                    .descriptor_count(1)
-                    .stage_flags(stages)
-            })
+            .map(|u| binding(u.binding, vk::DescriptorType::UNIFORM_BUFFER))
             .collect();
+        for t in d.textures.iter().filter(|t| t.set == set) {
+            bindings.push(binding(
+                t.texture_binding,
+                vk::DescriptorType::SAMPLED_IMAGE,
+            ));
+            bindings.push(binding(t.sampler_binding, vk::DescriptorType::SAMPLER));
+        }
         let info = vk::DescriptorSetLayoutCreateInfo::default().bindings(&bindings);
-        // SAFETY: binding numbers are unique per set (the interface map's blocks are keyed by
-        // set and binding).
+        // SAFETY: binding numbers are unique per set (the interface map's blocks and
+        // samplers are keyed by set and binding).
         let layout = vk_check("vkCreateDescriptorSetLayout", unsafe {
             device.create_descriptor_set_layout(&info, None)
         })?;
@@ -210,10 +238,21 @@ fn prepare_one<'g>(gpu: &'g Gpu, d: &Draw<'_>) -> Result<Prepared<'g>, Error> {
     r.layouts.push(pipeline_layout);
 
     let mut sets = Vec::new();
+    let mut uploads = Vec::new();
     if set_count > 0 {
-        let sizes = [vk::DescriptorPoolSize::default()
-            .ty(vk::DescriptorType::UNIFORM_BUFFER)
-            .descriptor_count(d.uniforms.len().max(1) as u32)];
+        let sizes: Vec<vk::DescriptorPoolSize> = [
+            (vk::DescriptorType::UNIFORM_BUFFER, d.uniforms.len()),
+            (vk::DescriptorType::SAMPLED_IMAGE, d.textures.len()),
+            (vk::DescriptorType::SAMPLER, d.textures.len()),
+        ]
+        .into_iter()
+        .filter(|(_, n)| *n > 0)
+        .map(|(ty, n)| {
+            vk::DescriptorPoolSize::default()
+                .ty(ty)
+                .descriptor_count(n as u32)
+        })
+        .collect();
         let info = vk::DescriptorPoolCreateInfo::default()
             .max_sets(set_count)
             .pool_sizes(&sizes);
@@ -245,7 +284,19 @@ fn prepare_one<'g>(gpu: &'g Gpu, d: &Draw<'_>) -> Result<Prepared<'g>, Error> {
                     .range(vk::WHOLE_SIZE)]
             })
             .collect();
-        let writes: Vec<vk::WriteDescriptorSet> = buffers
+        let mut image_infos = Vec::new();
+        for t in d.textures {
+            let upload = upload(&mut r, t.texture)?;
+            image_infos.push((
+                t,
+                [vk::DescriptorImageInfo::default()
+                    .image_view(upload.view)
+                    .image_layout(vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL)],
+                [vk::DescriptorImageInfo::default().sampler(sampler(&mut r, t.texture)?)],
+            ));
+            uploads.push(upload);
+        }
+        let mut writes: Vec<vk::WriteDescriptorSet> = buffers
             .iter()
             .zip(&infos)
             .map(|((u, _), info)| {
@@ -256,7 +307,24 @@ fn prepare_one<'g>(gpu: &'g Gpu, d: &Draw<'_>) -> Result<Prepared<'g>, Error> {
                     .buffer_info(info)
             })
             .collect();
-        // SAFETY: the sets are not in use by any command buffer yet; buffers are live.
+        for (t, image, sampler) in &image_infos {
+            writes.push(
+                vk::WriteDescriptorSet::default()
+                    .dst_set(sets[t.set as usize])
+                    .dst_binding(t.texture_binding)
+                    .descriptor_type(vk::DescriptorType::SAMPLED_IMAGE)
+                    .image_info(image),
+            );
+            writes.push(
+                vk::WriteDescriptorSet::default()
+                    .dst_set(sets[t.set as usize])
+                    .dst_binding(t.sampler_binding)
+                    .descriptor_type(vk::DescriptorType::SAMPLER)
+                    .image_info(sampler),
+            );
+        }
+        // SAFETY: the sets are not in use by any command buffer yet; buffers, views and
+        // samplers are live.
         unsafe { device.update_descriptor_sets(&writes, &[]) };
     }
 
@@ -561,6 +629,9 @@ fn prepare_one<'g>(gpu: &'g Gpu, d: &Draw<'_>) -> Result<Prepared<'g>, Error> {
             "vkBeginCommandBuffer",
             device.begin_command_buffer(cmd, &begin),
         )?;
+        for u in &uploads {
+            record_upload(device, cmd, u);
+        }
         if let Some(q) = queries {
             device.cmd_reset_query_pool(cmd, q, 0, 2);
             device.cmd_write_timestamp(cmd, vk::PipelineStageFlags::TOP_OF_PIPE, q, 0);
@@ -694,4 +765,134 @@ impl Prepared<'_> {
         };
         Ok(Timing { gpu_ms, submit_ms })
     }
+}
+
+/// A texture's image and the staging buffer its levels are copied from.
+struct Upload {
+    image: vk::Image,
+    view: vk::ImageView,
+    staging: vk::Buffer,
+    regions: Vec<vk::BufferImageCopy>,
+    levels: u32,
+    layers: u32,
+}
+
+/// Creates `texture`'s image and a staging buffer holding every level of every face.
+fn upload(r: &mut Resources<'_>, texture: &Texture) -> Result<Upload, Error> {
+    let cube = texture.kind == TextureKind::Cube;
+    let (image, view) = r.texture(texture.size, texture.level_count(), cube)?;
+    let mut bytes = Vec::new();
+    let mut regions = Vec::new();
+    for (level, faces) in texture.levels.iter().enumerate() {
+        let size = texture.level_size(level as u32);
+        for (face, pixels) in faces.iter().enumerate() {
+            regions.push(
+                vk::BufferImageCopy::default()
+                    .buffer_offset(bytes.len() as u64)
+                    .image_subresource(
+                        vk::ImageSubresourceLayers::default()
+                            .aspect_mask(vk::ImageAspectFlags::COLOR)
+                            .mip_level(level as u32)
+                            .base_array_layer(face as u32)
+                            .layer_count(1),
+                    )
+                    .image_extent(vk::Extent3D {
+                        width: size,
+                        height: size,
+                        depth: 1,
+                    }),
+            );
+            bytes.extend_from_slice(pixels);
+        }
+    }
+    let staging = r.buffer_with(&bytes, vk::BufferUsageFlags::TRANSFER_SRC)?;
+    Ok(Upload {
+        image,
+        view,
+        staging,
+        regions,
+        levels: texture.level_count(),
+        layers: texture.kind.faces(),
+    })
+}
+
+/// A linear, mipmapped sampler with GL's default wrap for the texture's kind.
+fn sampler(r: &mut Resources<'_>, texture: &Texture) -> Result<vk::Sampler, Error> {
+    let wrap = match texture.kind {
+        TextureKind::TwoD => vk::SamplerAddressMode::REPEAT,
+        TextureKind::Cube => vk::SamplerAddressMode::CLAMP_TO_EDGE,
+    };
+    let info = vk::SamplerCreateInfo::default()
+        .mag_filter(vk::Filter::LINEAR)
+        .min_filter(vk::Filter::LINEAR)
+        .mipmap_mode(vk::SamplerMipmapMode::LINEAR)
+        .address_mode_u(wrap)
+        .address_mode_v(wrap)
+        .address_mode_w(wrap)
+        .min_lod(0.0)
+        .max_lod(vk::LOD_CLAMP_NONE);
+    // SAFETY: a valid sampler description (no anisotropy, no compare) on a live device.
+    let sampler = vk_check("vkCreateSampler", unsafe {
+        r.gpu.device.create_sampler(&info, None)
+    })?;
+    r.samplers.push(sampler);
+    Ok(sampler)
+}
+
+/// Records the copy of an upload's staging buffer into its image, between the barriers that
+/// make the image a transfer destination and then readable by both shader stages. Recorded
+/// in the draw's own command buffer before the render pass: a batch's resubmit copies again,
+/// which leaves the same texels.
+///
+/// # Safety
+/// `cmd` is recording; the upload's image and buffer live as long as it.
+unsafe fn record_upload(device: &ash::Device, cmd: vk::CommandBuffer, u: &Upload) {
+    let range = vk::ImageSubresourceRange::default()
+        .aspect_mask(vk::ImageAspectFlags::COLOR)
+        .level_count(u.levels)
+        .layer_count(u.layers);
+    let to_transfer = [vk::ImageMemoryBarrier::default()
+        .src_access_mask(vk::AccessFlags::SHADER_READ)
+        .dst_access_mask(vk::AccessFlags::TRANSFER_WRITE)
+        .old_layout(vk::ImageLayout::UNDEFINED)
+        .new_layout(vk::ImageLayout::TRANSFER_DST_OPTIMAL)
+        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .image(u.image)
+        .subresource_range(range)];
+    let shaders = vk::PipelineStageFlags::VERTEX_SHADER | vk::PipelineStageFlags::FRAGMENT_SHADER;
+    device.cmd_pipeline_barrier(
+        cmd,
+        shaders,
+        vk::PipelineStageFlags::TRANSFER,
+        vk::DependencyFlags::empty(),
+        &[],
+        &[],
+        &to_transfer,
+    );
+    device.cmd_copy_buffer_to_image(
+        cmd,
+        u.staging,
+        u.image,
+        vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+        &u.regions,
+    );
+    let to_shaders = [vk::ImageMemoryBarrier::default()
+        .src_access_mask(vk::AccessFlags::TRANSFER_WRITE)
+        .dst_access_mask(vk::AccessFlags::SHADER_READ)
+        .old_layout(vk::ImageLayout::TRANSFER_DST_OPTIMAL)
+        .new_layout(vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL)
+        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .image(u.image)
+        .subresource_range(range)];
+    device.cmd_pipeline_barrier(
+        cmd,
+        vk::PipelineStageFlags::TRANSFER,
+        shaders,
+        vk::DependencyFlags::empty(),
+        &[],
+        &[],
+        &to_shaders,
+    );
 }

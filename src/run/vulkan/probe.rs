@@ -111,6 +111,7 @@ pub fn probe(
             indices: None,
             topology: Topology::Points,
             uniforms: &buffers,
+            textures: &[],
             width,
             height,
             targets: &targets,

@@ -1,0 +1,145 @@
+//! The textures the runners bind to a shader's samplers: generated, deterministic RGBA8
+//! images, so that GL drawing the original and lavapipe drawing the translation sample the
+//! same texels. Each mip level has its own colour (blue channel) on top of a checker and a
+//! gradient, so that a wrong level of detail (a lost bias, a `Lod` read as 0) changes the
+//! picture; each face of a cube its own tint, so that a wrong face does too; and the name of
+//! the sampler shifts the pattern, so that two samplers swapped show.
+
+/// A 2-D texture or a cube map.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TextureKind {
+    TwoD,
+    Cube,
+}
+
+impl TextureKind {
+    /// The kind a GLSL sampler type (`sampler2D`, `samplerCube`) binds, if any.
+    pub fn from_glsl(ty: &str) -> Option<TextureKind> {
+        match ty {
+            "sampler2D" => Some(TextureKind::TwoD),
+            "samplerCube" => Some(TextureKind::Cube),
+            _ => None,
+        }
+    }
+
+    /// Six layers for a cube (+X, −X, +Y, −Y, +Z, −Z: GL's face order is Vulkan's layer
+    /// order), one otherwise.
+    pub fn faces(self) -> u32 {
+        match self {
+            TextureKind::TwoD => 1,
+            TextureKind::Cube => 6,
+        }
+    }
+}
+
+/// A square RGBA8 texture with its full mip chain.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Texture {
+    pub kind: TextureKind,
+    /// Width and height of level 0 (a power of two).
+    pub size: u32,
+    /// `levels[level][face]`: tightly packed rows, row 0 at t = 0 (GL's first row given to
+    /// `glTexImage2D` and Vulkan's first row of a copied image are both at t = 0, so the
+    /// same bytes mean the same texels on both sides).
+    pub levels: Vec<Vec<Vec<u8>>>,
+}
+
+/// Level 0's size for 2-D textures and cube faces.
+const SIZE: u32 = 32;
+
+impl Texture {
+    /// The texture a sampler called `name` of `kind` is drawn with, on every runner.
+    pub fn generated(kind: TextureKind, name: &str) -> Texture {
+        // FNV-1a of the name: a stable shift of the pattern per sampler.
+        let seed = name.bytes().fold(0x811c_9dc5u32, |h, b| {
+            (h ^ b as u32).wrapping_mul(0x0100_0193)
+        });
+        let levels = (0..mip_levels(SIZE))
+            .map(|level| {
+                let size = SIZE >> level;
+                (0..kind.faces())
+                    .map(|face| level_pixels(size, level, face, seed))
+                    .collect()
+            })
+            .collect();
+        Texture {
+            kind,
+            size: SIZE,
+            levels,
+        }
+    }
+
+    pub fn level_count(&self) -> u32 {
+        self.levels.len() as u32
+    }
+
+    /// Width and height of `level`.
+    pub fn level_size(&self, level: u32) -> u32 {
+        (self.size >> level).max(1)
+    }
+}
+
+/// Levels of a full chain down to 1 × 1.
+fn mip_levels(size: u32) -> u32 {
+    32 - size.max(1).leading_zeros()
+}
+
+/// One level of one face: red a gradient in s, green in t, both halved on a checker of 4 × 4
+/// cells (shifted in s by the seed), blue the level's own value, plus a per-face tint in red and green.
+fn level_pixels(size: u32, level: u32, face: u32, seed: u32) -> Vec<u8> {
+    let cells = (size / 4).max(1);
+    let offset = seed % size;
+    let blue = (40 * level + 20).min(255) as u8;
+    let tint = 24 * face;
+    let mut out = Vec::with_capacity((size * size * 4) as usize);
+    for y in 0..size {
+        for x in 0..size {
+            let ramp = |i: u32| 32 + 191 * i / (size - 1).max(1);
+            let dark = ((x + offset) / cells + y / cells) % 2 == 1;
+            let shade = |v: u32| if dark { v / 2 } else { v };
+            out.extend_from_slice(&[
+                shade(ramp(x) + tint / 2).min(255) as u8,
+                shade(ramp(y) + tint / 3).min(255) as u8,
+                blue,
+                255,
+            ]);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn full_chain_with_distinct_levels_and_faces() {
+        let t = Texture::generated(TextureKind::Cube, "env");
+        assert_eq!(t.level_count(), 6); // 32, 16, 8, 4, 2, 1
+        for (level, faces) in t.levels.iter().enumerate() {
+            let s = t.level_size(level as u32) as usize;
+            assert_eq!(faces.len(), 6);
+            assert!(faces.iter().all(|f| f.len() == s * s * 4));
+            assert_ne!(
+                faces[0], faces[1],
+                "faces 0 and 1 of level {level} are equal"
+            );
+        }
+        let blues: Vec<u8> = t.levels.iter().map(|l| l[0][2]).collect();
+        let mut distinct = blues.clone();
+        distinct.dedup();
+        assert_eq!(
+            distinct.len(),
+            blues.len(),
+            "levels share a blue: {blues:?}"
+        );
+    }
+
+    #[test]
+    fn names_shift_the_pattern() {
+        let a = Texture::generated(TextureKind::TwoD, "a");
+        let b = Texture::generated(TextureKind::TwoD, "b");
+        assert_ne!(a.levels[0], b.levels[0]);
+        assert_eq!(a, Texture::generated(TextureKind::TwoD, "a"));
+    }
+}
