@@ -107,39 +107,3 @@ fn level_pixels(size: u32, level: u32, face: u32, seed: u32) -> Vec<u8> {
     }
     out
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn full_chain_with_distinct_levels_and_faces() {
-        let t = Texture::generated(TextureKind::Cube, "env");
-        assert_eq!(t.level_count(), 6); // 32, 16, 8, 4, 2, 1
-        for (level, faces) in t.levels.iter().enumerate() {
-            let s = t.level_size(level as u32) as usize;
-            assert_eq!(faces.len(), 6);
-            assert!(faces.iter().all(|f| f.len() == s * s * 4));
-            assert_ne!(
-                faces[0], faces[1],
-                "faces 0 and 1 of level {level} are equal"
-            );
-        }
-        let blues: Vec<u8> = t.levels.iter().map(|l| l[0][2]).collect();
-        let mut distinct = blues.clone();
-        distinct.dedup();
-        assert_eq!(
-            distinct.len(),
-            blues.len(),
-            "levels share a blue: {blues:?}"
-        );
-    }
-
-    #[test]
-    fn names_shift_the_pattern() {
-        let a = Texture::generated(TextureKind::TwoD, "a");
-        let b = Texture::generated(TextureKind::TwoD, "b");
-        assert_ne!(a.levels[0], b.levels[0]);
-        assert_eq!(a, Texture::generated(TextureKind::TwoD, "a"));
-    }
-}

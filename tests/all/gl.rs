@@ -10,6 +10,7 @@ use std::sync::{Mutex, MutexGuard, OnceLock};
 use halfway::crosscheck::{self, values, Report, Request};
 use halfway::run::accuracy;
 use halfway::run::gl::{canonical, Api, GlContext};
+use halfway::run::texture::{Texture, TextureKind};
 use halfway::run::vulkan::{Gpu, GpuOptions};
 use halfway::run::CompiledProgram;
 use halfway::scene::{Program, Scene};
@@ -449,6 +450,70 @@ fn desktop_glsl_120_pair_in_a_compatibility_context() {
     let report = check(Some(vert), frag, "", small_scene(64, 64));
     assert_eq!(report.gl_api, Api::Gl);
     assert_match(&report);
+}
+
+/// The generated texture has its full chain (32 down to 1), each level its own blue (what
+/// `assert_mip_levels_seen` counts), each cube face its own texels.
+#[test]
+fn generated_texture_has_distinct_levels_and_faces() {
+    let t = Texture::generated(TextureKind::Cube, "env");
+    assert_eq!(t.level_count(), 6);
+    for (level, faces) in t.levels.iter().enumerate() {
+        let s = t.level_size(level as u32) as usize;
+        assert_eq!(s, 32 >> level);
+        assert_eq!(faces.len(), 6);
+        assert!(faces.iter().all(|f| f.len() == s * s * 4));
+        for (i, a) in faces.iter().enumerate() {
+            for b in &faces[i + 1..] {
+                assert_ne!(a, b, "two faces of level {level} are equal");
+            }
+        }
+    }
+    let blues: Vec<u8> = t.levels.iter().map(|l| l[0][2]).collect();
+    assert_eq!(blues, [20, 60, 100, 140, 180, 220]);
+}
+
+/// The pattern depends on the sampler's name (two samplers swapped would show) and on
+/// nothing else (both runners generate the same bytes).
+#[test]
+fn generated_texture_depends_on_the_name_only() {
+    let a = Texture::generated(TextureKind::TwoD, "a");
+    assert_ne!(
+        a.levels[0],
+        Texture::generated(TextureKind::TwoD, "b").levels[0]
+    );
+    assert_eq!(a, Texture::generated(TextureKind::TwoD, "a"));
+}
+
+/// An array of samplers is refused by the GL runner, located at its declaration: never a
+/// silent black texture.
+#[test]
+fn sampler_array_is_a_located_refusal() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nuniform sampler2D tex[2];\nvoid main() { gl_FragColor = texture2D(tex[0], uv) + texture2D(tex[1], uv); }\n";
+    // With a vertex shader given, GL draws first (halfway's lowering refuses sampler arrays
+    // too, but that is the lowering's test): this is the GL runner's refusal.
+    let vert = "attribute vec3 position;\nvarying vec2 uv;\nvoid main() { uv = position.xy; gl_Position = vec4(position, 1.0); }\n";
+    let request = Request {
+        vertex: Some(Source::new("tex.vert", vert)),
+        fragment: Source::new("tex.frag", frag),
+        scene: small_scene(16, 16),
+        values: Default::default(),
+        points: false,
+        tolerance_lsb: 1,
+        device: None,
+        validation: true,
+    };
+    match crosscheck::crosscheck_on(&mut gpu(), &request) {
+        Err(halfway::run::Error::Shader(d)) => {
+            assert_eq!(d.0[0].line_col(frag), Some((3, 19)), "{}", d.0[0].message);
+            assert!(
+                d.0[0].message.contains("no arrays of samplers"),
+                "{}",
+                d.0[0].message
+            );
+        }
+        other => panic!("expected a located refusal, got {other:?}"),
+    }
 }
 
 /// The generated textures code each mip level in blue (20, 60, 100, ...): GL's image of the
