@@ -1,7 +1,8 @@
 //! One offscreen GL draw from source text: compile and link the shaders as GL reads them,
 //! feed every active attribute and uniform GL reports (by name, through GL's own interface:
 //! `glGetActiveAttrib` / `glBindAttribLocation`, `glGetActiveUniform` / `glGetUniformLocation`,
-//! and for uniform blocks the offsets GL gives), draw into a framebuffer object per colour
+//! for uniform blocks the offsets GL gives, and for each sampler the feed's texture on a unit
+//! of its own), draw into a framebuffer object per colour
 //! target, and read the pixels back top row first, like the Vulkan runner.
 //!
 //! Nothing here reads halfway's interface map: what a name means is the [`Feed`]'s business,
@@ -309,7 +310,8 @@ pub fn draw(ctx: &GlContext, d: &GlDraw<'_>) -> Result<GlOutput, Error> {
         }
 
         if ctx.api == Api::Gl {
-            // GL ES filters across cube faces always, as Vulkan does; desktop GL on request.
+            // GL ES 3 (Mesa's ES contexts are 3.2) filters across cube faces always, as Vulkan
+            // does; desktop GL only on request.
             gl.enable(glow::TEXTURE_CUBE_MAP_SEAMLESS);
         }
         feed_uniforms(gl, program, d, &mut o)?;
@@ -595,8 +597,8 @@ unsafe fn feed_uniforms(
 }
 
 /// Uploads `texture` with its mip chain into a new texture object on `unit`: linear and
-/// mipmapped, GL's default wrap (repeat; the cube clamped to its edges), the same sampling
-/// the Vulkan runner sets up.
+/// mipmapped, repeating for 2-D (GL's default) and clamped to the edge for a cube: the same
+/// sampling the Vulkan runner sets up.
 unsafe fn bind_texture(
     gl: &glow::Context,
     o: &mut Objects<'_>,

@@ -63,7 +63,7 @@ pub enum Topology {
 
 /// A texture bound to a legacy sampler's split pair (README "The interface map"): the image
 /// with its whole mip chain at `texture_binding`, a linear, mipmapped sampler (repeating for
-/// 2-D, clamped for a cube, as GL's defaults the GL runner keeps) at `sampler_binding`.
+/// 2-D, clamped to the edge for a cube, as the GL runner sets them) at `sampler_binding`.
 #[derive(Clone, Copy, Debug)]
 pub struct TextureBinding<'a> {
     pub set: u32,
@@ -816,7 +816,7 @@ fn upload(r: &mut Resources<'_>, texture: &Texture) -> Result<Upload, Error> {
     })
 }
 
-/// A linear, mipmapped sampler with GL's default wrap for the texture's kind.
+/// A linear, mipmapped sampler wrapping as the GL runner's does for the texture's kind.
 fn sampler(r: &mut Resources<'_>, texture: &Texture) -> Result<vk::Sampler, Error> {
     let wrap = match texture.kind {
         TextureKind::TwoD => vk::SamplerAddressMode::REPEAT,
