@@ -485,6 +485,20 @@ mod crosscheck {
                 "a.vert:2:16: error: cannot feed attribute `wobble`",
             ));
     }
+
+    /// A sampler is no longer refused: both sides bind the generated texture of its name.
+    #[test]
+    fn textured_fragment_shader_matches() {
+        let dir = tempfile::tempdir().unwrap();
+        let frag = dir.path().join("t.frag");
+        std::fs::write(&frag, "precision highp float;\nvarying vec2 uv;\nuniform sampler2D tex;\nvoid main() { gl_FragColor = texture2D(tex, uv * 2.0, 1.0); }\n").unwrap();
+        halfway()
+            .arg("crosscheck")
+            .arg(&frag)
+            .assert()
+            .code(0)
+            .stdout(predicate::str::contains("via naga").and(predicate::str::contains("match")));
+    }
 }
 
 /// `halfway render --backend gl`: the original and every GLSL output drawn by GL, each
