@@ -327,11 +327,13 @@ fn loose_uniform_mat2_in_struct() {
     assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
 }
 
-/// The built-in constants must have GL's values on both sides (ESSL 1.00 §7.4 gives the
-/// minimums; the implementation's own values are what GL compiles in, e.g. Mesa's
-/// `gl_MaxDrawBuffers` is 8 where ESSL 1.00's minimum is 1).
+/// The built-in constants differ by design: halfway's lowering gives them ESSL 1.00 §7.4's
+/// minimum values (no device is known when a shader is translated, and a shader sized by
+/// the minimums runs on every device), while GL compiles in the implementation's own (Mesa's
+/// `gl_MaxDrawBuffers` is 8 where the minimum is 1). `tests/all/legacy.rs` checks the
+/// lowering's values; this check waits for an option to translate for a known device.
 #[test]
-#[ignore = "the lowering does not define the built-in constants yet (issue 11)"]
+#[ignore = "by design: the lowering uses ESSL 1.00's minimums, GL its own limits"]
 fn built_in_constants() {
     let frag = "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(float(gl_MaxDrawBuffers) / 16.0, float(gl_MaxTextureImageUnits) / 64.0, float(gl_MaxVertexAttribs) / 64.0, float(gl_MaxFragmentUniformVectors) / 4096.0);\n}\n";
     let report = check(None, frag, "", small_scene(8, 8));
