@@ -3,30 +3,20 @@
 //! identical inputs, and `halfway bench --quick`'s report. Nothing here checks a timing.
 #![cfg(feature = "render")]
 
-use std::sync::{Mutex, MutexGuard, OnceLock};
+use std::sync::MutexGuard;
 
 use halfway::bench::pareto::{self, Point};
 use halfway::reference::{self, ShadingInputs};
 use halfway::run::accuracy;
-use halfway::run::vulkan::{Gpu, GpuOptions};
+use halfway::run::vulkan::Gpu;
 use halfway::run::CompiledProgram;
 use halfway::scene::{Light, Material, Scene};
 use halfway::variant::{self, Forms, Gamma, Normalize, SpecularPower, Variant};
 use halfway::Via;
 
+/// The process's shared lavapipe device, validation on.
 fn gpu() -> MutexGuard<'static, Gpu> {
-    static GPU: OnceLock<Mutex<Gpu>> = OnceLock::new();
-    GPU.get_or_init(|| {
-        let options = GpuOptions {
-            device: None,
-            validation: true,
-        };
-        Mutex::new(
-            Gpu::new(&options).unwrap_or_else(|e| panic!("cannot open the Vulkan device: {e}")),
-        )
-    })
-    .lock()
-    .unwrap_or_else(|poisoned| poisoned.into_inner())
+    Gpu::shared().unwrap_or_else(|e| panic!("cannot open the Vulkan device: {e}"))
 }
 
 #[test]

@@ -5,30 +5,20 @@
 //! install; nothing here skips.
 #![cfg(feature = "render")]
 
-use std::sync::{Mutex, MutexGuard, OnceLock};
+use std::sync::MutexGuard;
 
 use halfway::crosscheck::{self, values, Report, Request};
 use halfway::run::accuracy;
 use halfway::run::gl::{canonical, Api, GlContext};
 use halfway::run::texture::{Texture, TextureKind};
-use halfway::run::vulkan::{Gpu, GpuOptions};
+use halfway::run::vulkan::Gpu;
 use halfway::run::CompiledProgram;
 use halfway::scene::{Program, Scene};
 use halfway::{Source, Via};
 
+/// The process's shared lavapipe device, validation on.
 fn gpu() -> MutexGuard<'static, Gpu> {
-    static GPU: OnceLock<Mutex<Gpu>> = OnceLock::new();
-    GPU.get_or_init(|| {
-        let options = GpuOptions {
-            device: None,
-            validation: true,
-        };
-        Mutex::new(
-            Gpu::new(&options).unwrap_or_else(|e| panic!("cannot open the Vulkan device: {e}")),
-        )
-    })
-    .lock()
-    .unwrap_or_else(|poisoned| poisoned.into_inner())
+    Gpu::shared().unwrap_or_else(|e| panic!("cannot open the Vulkan device: {e}"))
 }
 
 fn small_scene(width: u32, height: u32) -> Scene {

@@ -6,7 +6,7 @@
 //! `cli` feature (both default).
 #![cfg(feature = "render")]
 
-use std::sync::{Mutex, MutexGuard, OnceLock};
+use std::sync::MutexGuard;
 
 #[cfg(feature = "cli")]
 use assert_cmd::Command;
@@ -19,21 +19,9 @@ use halfway::run::{CompiledProgram, Error};
 use halfway::scene::{Program, Scene};
 use halfway::Via;
 
-/// One instance and device per test process: creating them costs more than a small render.
-/// Validation is always on.
+/// The process's shared lavapipe device, validation on.
 fn gpu() -> MutexGuard<'static, Gpu> {
-    static GPU: OnceLock<Mutex<Gpu>> = OnceLock::new();
-    GPU.get_or_init(|| {
-        let options = GpuOptions {
-            device: None,
-            validation: true,
-        };
-        Mutex::new(
-            Gpu::new(&options).unwrap_or_else(|e| panic!("cannot open the Vulkan device: {e}")),
-        )
-    })
-    .lock()
-    .unwrap_or_else(|poisoned| poisoned.into_inner())
+    Gpu::shared().unwrap_or_else(|e| panic!("cannot open the Vulkan device: {e}"))
 }
 
 fn scene(program: Program, size: u32) -> Scene {

@@ -2,7 +2,7 @@
 //! process is enough (tests share one behind a mutex), and everything else borrows it.
 
 use std::ffi::{c_void, CStr, CString};
-use std::sync::Mutex;
+use std::sync::{Mutex, MutexGuard, OnceLock};
 
 use ash::{ext::debug_utils, vk};
 
@@ -98,6 +98,26 @@ fn messenger_info(sink: &Mutex<Vec<String>>) -> vk::DebugUtilsMessengerCreateInf
 }
 
 impl Gpu {
+    /// The process's one lavapipe device with validation on, for harnesses and tests that
+    /// draw many small frames: creating an instance and a device costs more than a small
+    /// render. Callers take turns through the lock; a caller that panicked leaves the device
+    /// usable.
+    pub fn shared() -> Result<MutexGuard<'static, Gpu>, Error> {
+        static GPU: OnceLock<Mutex<Gpu>> = OnceLock::new();
+        if GPU.get().is_none() {
+            let gpu = Gpu::new(&GpuOptions {
+                device: None,
+                validation: true,
+            })?;
+            // Another thread may have set it meanwhile; either device will do.
+            let _ = GPU.set(Mutex::new(gpu));
+        }
+        let gpu = GPU
+            .get()
+            .ok_or_else(|| Error::NoDevice("no Vulkan device".into()))?;
+        Ok(gpu.lock().unwrap_or_else(|poisoned| poisoned.into_inner()))
+    }
+
     /// Loads Vulkan, creates an instance (with validation when asked) and opens the chosen
     /// device.
     pub fn new(options: &GpuOptions) -> Result<Gpu, Error> {
