@@ -13,6 +13,9 @@
 //! 5. [`uniforms::shrink`]: uniform members nothing reads leave their block, and the
 //!    interface map follows (the host lays out its buffer from it); for a pair,
 //!    [`uniforms::repack`] packs the block both stages share from offset 0;
+//! 5a. for a pair, [`varyings::shrink`]: varyings the fragment stage no longer reads leave
+//!    both stages, attributes that only fed them leave the vertex stage (before the repack,
+//!    so that uniforms only they read leave too);
 //! 6. the result is validated like every other module before a back end sees it.
 //!
 //! [`specialize`] takes values by name ([`Specialization`]); the scene file's part
@@ -23,6 +26,7 @@ pub mod fold;
 pub mod prune;
 pub mod stats;
 pub mod uniforms;
+pub mod varyings;
 mod walk;
 
 use std::ops::Range;
@@ -93,6 +97,10 @@ pub struct Report {
     /// Uniform members that left the block (folded or no longer read).
     pub removed_members: Vec<String>,
     pub removed: prune::Removed,
+    /// Varyings that left the pair (nothing in the fragment stage reads them any more).
+    pub removed_varyings: Vec<String>,
+    /// Vertex attributes that left (they only fed removed varyings).
+    pub removed_attributes: Vec<String>,
 }
 
 /// Specialises one module: every name in `spec` must be a uniform member or an override of
@@ -128,12 +136,27 @@ pub fn specialize_pair_reported(
         specialize_reported(vert, spec, false)?,
         specialize_reported(frag, spec, false)?,
     );
+    // Varyings the fragment stage no longer reads, and what only fed them.
+    let file = v.0.file.clone();
+    let shrunk = guard::isolate(&file, "the specialisation pass", || {
+        varyings::shrink(&mut v.0, &mut f.0)
+    })?;
+    let narrowed = !shrunk.varyings.is_empty();
+    if narrowed {
+        for (parsed, report) in [(&mut v.0, &mut v.1), (&mut f.0, &mut f.1)] {
+            naga::compact::compact(&mut parsed.module, KeepUnused::No);
+            let members = uniforms::shrink(&mut parsed.module, &mut parsed.interface);
+            report.removed_members.extend(members);
+            report.removed_varyings = shrunk.varyings.clone();
+        }
+        v.1.removed_attributes = shrunk.attributes;
+    }
     // The block both stages share shrinks to what either still reads, packed from 0.
     let moved = uniforms::repack(&mut [
         (&mut v.0.module, &mut v.0.interface),
         (&mut f.0.module, &mut f.0.interface),
     ]);
-    if moved {
+    if moved || narrowed {
         for parsed in [&mut v.0, &mut f.0] {
             let file = parsed.file.clone();
             let module = &mut parsed.module;
@@ -144,7 +167,10 @@ pub fn specialize_pair_reported(
                 valid::validate(&file, &parsed.module, &front::same_span).map_err(|d| {
                     Diagnostic::error(
                         &file,
-                        format!("specialisation failed in repacking: {}", d.message),
+                        format!(
+                            "specialisation failed in shrinking the interface: {}",
+                            d.message
+                        ),
                     )
                     .with_note(
                         "this is a bug in halfway: please report it with the shader and the scene",

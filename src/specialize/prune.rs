@@ -320,3 +320,105 @@ fn drop_locals(
     }
     removed
 }
+
+/// The expression a pointer's access chain starts at, and the dynamic indices along it.
+fn pointer_root(
+    arena: &Arena<Expression>,
+    mut h: Handle<Expression>,
+) -> (Handle<Expression>, Vec<Handle<Expression>>) {
+    let mut indices = Vec::new();
+    loop {
+        match arena[h] {
+            Expression::AccessIndex { base, .. } => h = base,
+            Expression::Access { base, index } => {
+                indices.push(index);
+                h = base;
+            }
+            _ => return (h, indices),
+        }
+    }
+}
+
+/// The private global a store writes into, if it writes into one.
+fn stored_private(
+    module_globals: &Arena<naga::GlobalVariable>,
+    arena: &Arena<Expression>,
+    pointer: Handle<Expression>,
+) -> Option<Handle<naga::GlobalVariable>> {
+    match arena[pointer_root(arena, pointer).0] {
+        Expression::GlobalVariable(g)
+            if module_globals[g].space == naga::AddressSpace::Private =>
+        {
+            Some(g)
+        }
+        _ => None,
+    }
+}
+
+/// Removes every store into a private global that no function reads (a store's own pointer
+/// is no read; a call's pointer argument is). naga's front ends pass varyings through such
+/// globals, so this is how an input nothing reads becomes an unused argument. Returns how
+/// many stores went; run [`prune_function`] afterwards for what they fed.
+pub fn drop_unread_privates(module: &mut naga::Module) -> usize {
+    let globals = &module.global_variables;
+    let mut read = HashSet::new();
+    let functions = module
+        .functions
+        .iter()
+        .map(|(_, f)| f)
+        .chain(module.entry_points.iter().map(|ep| &ep.function));
+    for function in functions {
+        let arena = &function.expressions;
+        let mut roots = Vec::new();
+        walk::each_statement(&function.body, &mut |stmt| match stmt {
+            Statement::Store { pointer, value } if stored_private(globals, arena, *pointer).is_some() => {
+                roots.push(*value);
+                roots.extend(pointer_root(arena, *pointer).1);
+            }
+            _ => walk::statement_operands_mut(&mut stmt.clone(), &mut |h| roots.push(*h)),
+        });
+        let mut seen = HashSet::new();
+        while let Some(h) = roots.pop() {
+            if seen.insert(h) {
+                if let Expression::GlobalVariable(g) = arena[h] {
+                    read.insert(g);
+                }
+                roots.extend(walk::expression_operands(&arena[h]));
+            }
+        }
+    }
+    let mut count = 0;
+    let globals = &module.global_variables;
+    let unread = |arena: &Arena<Expression>, pointer| {
+        stored_private(globals, arena, pointer).is_some_and(|g| !read.contains(&g))
+    };
+    for (_, function) in module.functions.iter_mut() {
+        count += drop_stores(&mut function.body, &function.expressions, &unread);
+    }
+    for ep in module.entry_points.iter_mut() {
+        count += drop_stores(&mut ep.function.body, &ep.function.expressions, &unread);
+    }
+    count
+}
+
+fn drop_stores(
+    block: &mut Block,
+    arena: &Arena<Expression>,
+    gone: &dyn Fn(&Arena<Expression>, Handle<Expression>) -> bool,
+) -> usize {
+    let mut count = 0;
+    let original = std::mem::take(block);
+    for (mut stmt, span) in original.span_into_iter() {
+        if let Statement::Store { pointer, .. } = stmt {
+            if gone(arena, pointer) {
+                count += 1;
+                continue;
+            }
+        }
+        for child in walk::child_blocks_mut(&mut stmt) {
+            count += drop_stores(child, arena, gone);
+        }
+        block.push(stmt, span);
+    }
+    count
+}
