@@ -346,9 +346,7 @@ fn stored_private(
     pointer: Handle<Expression>,
 ) -> Option<Handle<naga::GlobalVariable>> {
     match arena[pointer_root(arena, pointer).0] {
-        Expression::GlobalVariable(g)
-            if module_globals[g].space == naga::AddressSpace::Private =>
-        {
+        Expression::GlobalVariable(g) if module_globals[g].space == naga::AddressSpace::Private => {
             Some(g)
         }
         _ => None,
@@ -371,7 +369,9 @@ pub fn drop_unread_privates(module: &mut naga::Module) -> usize {
         let arena = &function.expressions;
         let mut roots = Vec::new();
         walk::each_statement(&function.body, &mut |stmt| match stmt {
-            Statement::Store { pointer, value } if stored_private(globals, arena, *pointer).is_some() => {
+            Statement::Store { pointer, value }
+                if stored_private(globals, arena, *pointer).is_some() =>
+            {
                 roots.push(*value);
                 roots.extend(pointer_root(arena, *pointer).1);
             }

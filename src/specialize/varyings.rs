@@ -204,7 +204,11 @@ fn drop_outputs(module: &mut Module, ep: usize, locations: &HashSet<u32>) -> boo
                 .iter()
                 .any(|h| composes.contains(h))
     }) || function.local_variables.iter().any(|(_, l)| l.ty == old);
-    if used_elsewhere || returned.iter().any(|v| !v.is_some_and(|v| composes.contains(&v))) {
+    if used_elsewhere
+        || returned
+            .iter()
+            .any(|v| !v.is_some_and(|v| composes.contains(&v)))
+    {
         return false;
     }
     let mut layouter = naga::proc::Layouter::default();

@@ -3,7 +3,7 @@
 //! their values, that bad scene input is located, and that the specialised pair draws the
 //! generic pair's image on lavapipe.
 
-use halfway::specialize::{self, Constant, Specialization};
+use halfway::specialize::{self, stats, Constant, Specialization};
 use halfway::{FrontOptions, Parsed, Source, Target};
 
 use crate::tools;
@@ -134,13 +134,88 @@ fn wrong_names_and_lengths_are_errors() {
     assert!(bad(constant("lightPower", &[f64::NAN])).contains("not a finite number"));
 }
 
+/// A legacy pair whose fragment stage reads the `fog` varying only where `useFog` is 1:
+/// fixing it to 0 removes the varying from both stages and `inputFog`, the attribute only it
+/// carried, from the vertex stage; `color` and `inputPosition` stay. Every stage in SPIR-V
+/// passes spirv-val and in GLSL glslangValidator.
+#[test]
+fn an_unread_varying_and_its_attribute_leave_the_pair() {
+    let vert = Source::new(
+        "fog.vert",
+        b"attribute vec3 inputPosition;\nattribute float inputFog;\nattribute vec3 inputColor;\nvarying float fog;\nvarying vec3 color;\nvoid main() {\n    fog = inputFog * 0.5;\n    color = inputColor;\n    gl_Position = vec4(inputPosition, 1.0);\n}\n".to_vec(),
+    );
+    let frag = Source::new(
+        "fog.frag",
+        b"precision mediump float;\nuniform int useFog;\nuniform vec3 fogColor;\nvarying float fog;\nvarying vec3 color;\nvoid main() {\n    vec3 c = color;\n    if (useFog == 1) {\n        c = mix(c, fogColor, fog);\n    }\n    gl_FragColor = vec4(c, 1.0);\n}\n".to_vec(),
+    );
+    let (vert, frag) = halfway::parse_pair(&vert, &frag, &FrontOptions::default()).unwrap();
+    let names = |p: &Parsed| {
+        let i = &p.interface;
+        (
+            i.varyings
+                .iter()
+                .map(|v| v.name.clone())
+                .collect::<Vec<_>>(),
+            i.attributes
+                .iter()
+                .map(|a| a.name.clone())
+                .collect::<Vec<_>>(),
+        )
+    };
+    assert_eq!(names(&frag).0, ["fog", "color"]);
+    let fixed = |value: f64| Specialization {
+        constants: vec![constant("useFog", &[value])],
+    };
+    // With fog on, the varying is read: nothing leaves.
+    let ((v, rv), (f, _)) =
+        specialize::specialize_pair_reported(&vert, &frag, &fixed(1.0)).unwrap();
+    assert_eq!((names(&v), names(&f).0), (names(&vert), names(&frag).0));
+    assert!(rv.removed_varyings.is_empty() && rv.removed_attributes.is_empty());
+    let ((v, rv), (f, rf)) =
+        specialize::specialize_pair_reported(&vert, &frag, &fixed(0.0)).unwrap();
+    assert_eq!(rv.removed_varyings, ["fog"]);
+    assert_eq!(rf.removed_varyings, ["fog"]);
+    assert_eq!(rv.removed_attributes, ["inputFog"]);
+    assert_eq!(
+        names(&v),
+        (
+            vec!["color".to_owned()],
+            vec!["inputPosition".to_owned(), "inputColor".to_owned()]
+        )
+    );
+    assert_eq!(names(&f).0, ["color"]);
+    // The modules agree with their interface maps: the varying and the attribute are gone
+    // from the code, not only from the maps.
+    let vs = stats::counts(&v).unwrap();
+    let fs = stats::counts(&f).unwrap();
+    assert_eq!(
+        (vs.varyings, vs.attributes, fs.varyings),
+        (1, 2, 1),
+        "{vs:?} {fs:?}"
+    );
+    let vertex_wgsl = text(&v, Target::Wgsl);
+    assert!(
+        !vertex_wgsl.contains("inputFog") && !vertex_wgsl.contains("fog"),
+        "{vertex_wgsl}"
+    );
+    tools::wgsl_roundtrip(&vertex_wgsl);
+    tools::wgsl_roundtrip(&text(&f, Target::Wgsl));
+    for (parsed, stage) in [(&v, halfway::Stage::Vertex), (&f, halfway::Stage::Fragment)] {
+        match halfway::write(parsed, Target::SpirV).unwrap() {
+            halfway::Output::SpirV(words) => tools::spirv_val(&words),
+            halfway::Output::Text(_) => unreachable!(),
+        }
+        let glsl = text(parsed, Target::Glsl(halfway::back::GlslVersion::DEFAULT));
+        tools::glslang_validator(&glsl, stage);
+    }
+}
+
 #[cfg(feature = "render")]
 mod scenes {
     use super::*;
     use halfway::run::specialized;
     use halfway::run::uniforms::ClipDepth;
     use halfway::scene::Scene;
-    use halfway::specialize::stats;
 
     fn scene_error(toml: &str) -> String {
         let scene = Scene::from_toml("s.toml", toml).unwrap();
@@ -197,6 +272,46 @@ mod scenes {
             .is_empty());
         let wgsl = text(&pair.specialized.fragment.parsed, Target::Wgsl);
         assert!(wgsl.contains("var<uniform>"), "{wgsl}");
+    }
+
+    pub(super) fn ambient_only() -> Scene {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/tests/scenes/ambient_only.toml"
+        );
+        Scene::from_toml("ambient_only.toml", &std::fs::read_to_string(path).unwrap()).unwrap()
+    }
+
+    /// `ambient_only.toml` (zero diffuse and specular colours): the colour no longer depends
+    /// on the surface, so both varyings leave both stages, `inputNormal` leaves the vertex
+    /// stage, `inputPosition` (which feeds `gl_Position`) stays, and the interface maps the
+    /// runners feed from say the same as the code.
+    #[test]
+    fn ambient_only_drops_both_varyings_and_the_normal_attribute() {
+        let pair =
+            specialized::program(&ambient_only(), "ambient_only.toml", halfway::Via::Naga).unwrap();
+        let count = |c: &halfway::run::program::CompiledProgram| {
+            let (v, f) = (
+                stats::counts(&c.vertex.parsed).unwrap(),
+                stats::counts(&c.fragment.parsed).unwrap(),
+            );
+            (v.varyings, f.varyings, v.attributes)
+        };
+        assert_eq!(count(&pair.generic), (2, 2, 2));
+        assert_eq!(count(&pair.specialized), (0, 0, 1));
+        let vertex = pair.specialized.vertex.interface();
+        assert!(
+            vertex.varyings.is_empty() && pair.specialized.fragment.interface().varyings.is_empty()
+        );
+        let attributes: Vec<&str> = vertex.attributes.iter().map(|a| a.name.as_str()).collect();
+        assert_eq!(attributes, ["inputPosition"]);
+        let [rv, rf] = &pair.reports;
+        assert_eq!(rv.removed_attributes, ["inputNormal"]);
+        for r in [rv, rf] {
+            let mut gone = r.removed_varyings.clone();
+            gone.sort();
+            assert_eq!(gone, ["normalInterp", "vertPos"]);
+        }
     }
 
     /// The canonical scene, every uniform fixed: the goal of the issue (at most 0.6 of the
@@ -298,22 +413,63 @@ mod matrix {
                 d.max_lsb <= 1 && d.share_identical >= 0.999,
                 "{name}: {d:?}"
             );
-            let measured = accuracy::measure(
-                &mut gpu,
-                &pair.specialized,
-                scene.program,
-                Via::Naga,
-                &scene,
-            )
-            .unwrap();
-            let a = &measured.accuracy;
-            assert!(a.messages.is_empty(), "{name}: {:?}", a.messages);
+            let identical = if pair.specialized.fragment.interface().varyings.is_empty() {
+                // Nothing left to capture (the colour no longer depends on the surface): the
+                // reference is shaded at the generic pair's captured inputs, and the
+                // specialised frame is compared with it.
+                let m =
+                    accuracy::measure(&mut gpu, &pair.generic, scene.program, Via::Naga, &scene)
+                        .unwrap();
+                let a = &m.accuracy;
+                assert!(a.messages.is_empty(), "{name}: {:?}", a.messages);
+                halfway::compare::compare_unorm8(&special.unorm, &m.reference, Some(&m.covered))
+            } else {
+                let measured = accuracy::measure(
+                    &mut gpu,
+                    &pair.specialized,
+                    scene.program,
+                    Via::Naga,
+                    &scene,
+                )
+                .unwrap();
+                let a = &measured.accuracy;
+                assert!(a.messages.is_empty(), "{name}: {:?}", a.messages);
+                measured.accuracy.identical
+            };
             assert!(
-                a.identical.share_within_1_lsb >= 0.999,
-                "{name}: {:?}",
-                a.identical
+                identical.share_within_1_lsb >= 0.999,
+                "{name}: {identical:?}"
             );
         }
+    }
+
+    /// `ambient_only.toml` without its varyings and its normal attribute draws exactly the
+    /// generic pair's image in UNORM8 (the matrix test above allows 1 LSB; here no pixel
+    /// differs: the removed inputs fed only terms multiplied by zero), with no validation
+    /// message.
+    #[test]
+    fn ambient_only_without_varyings_draws_the_generic_image() {
+        let mut scene = super::scenes::ambient_only();
+        scene.width = 64;
+        scene.height = 64;
+        let pair = specialized::program(&scene, "ambient_only.toml", Via::Naga).unwrap();
+        assert!(pair.specialized.vertex.interface().varyings.is_empty());
+        let mut gpu = gpu();
+        let generic = vulkan::render(&mut gpu, &pair.generic, &scene, false).unwrap();
+        let special = vulkan::render(&mut gpu, &pair.specialized, &scene, false).unwrap();
+        assert!(
+            generic.messages.is_empty() && special.messages.is_empty(),
+            "{:?} {:?}",
+            generic.messages,
+            special.messages
+        );
+        let d = specialized::difference(&generic, &special);
+        assert_eq!((d.max_lsb, d.share_identical), (0, 1.0), "{d:?}");
+        // In RGBA32F at most one f32 step apart (measured: 6e-8, around the sphere's 0.35).
+        assert!(d.max_f32 <= 1e-7, "{d:?}");
+        // Not a blank frame: the sphere covers pixels the background does not.
+        let distinct: std::collections::HashSet<_> = special.unorm.pixels.iter().collect();
+        assert!(distinct.len() >= 2, "{distinct:?}");
     }
 
     /// Every specialised stage in every target passes the checkers the generic ones pass:
