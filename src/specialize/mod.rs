@@ -12,10 +12,10 @@
 //! 4. `naga::compact` drops unused expressions, functions, globals, constants and types;
 //! 5. [`uniforms::shrink`]: uniform members nothing reads leave their block, and the
 //!    interface map follows (the host lays out its buffer from it); for a pair,
-//!    [`uniforms::repack`] packs the block both stages share from offset 0;
-//! 5a. for a pair, [`varyings::shrink`]: varyings the fragment stage no longer reads leave
-//!    both stages, attributes that only fed them leave the vertex stage (before the repack,
-//!    so that uniforms only they read leave too);
+//!    [`varyings::shrink`] then removes the varyings the fragment stage no longer reads from
+//!    both stages and the attributes that only fed them from the vertex stage (the uniforms
+//!    only they read leave too), and [`uniforms::repack`] packs the block both stages share
+//!    from offset 0;
 //! 6. the result is validated like every other module before a back end sees it.
 //!
 //! [`specialize`] takes values by name ([`Specialization`]); the scene file's part
