@@ -752,6 +752,19 @@ fn simplify(
             arg1: Some(exponent),
             ..
         } if rebuild.all_components(exponent, 1.0) && same_as(0) => Some(arg),
+        // fma(0, x, c) and fma(x, 0, c) are c, for finite x as `x * 0` above (glslang's
+        // optimiser writes the HLSL program's sums of products as fma).
+        Expression::Math {
+            fun: MathFunction::Fma,
+            arg,
+            arg1: Some(factor),
+            arg2: Some(addend),
+            ..
+        } if (rebuild.all_components(arg, 0.0) || rebuild.all_components(factor, 0.0))
+            && same_as(2) =>
+        {
+            Some(addend)
+        }
         Expression::Select {
             condition,
             accept,

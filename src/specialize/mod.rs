@@ -97,7 +97,8 @@ pub struct Report {
     /// Uniform members that left the block (folded or no longer read).
     pub removed_members: Vec<String>,
     pub removed: prune::Removed,
-    /// Varyings that left the pair (nothing in the fragment stage reads them any more).
+    /// Varyings that left the pair (nothing in the fragment stage reads them any more), by
+    /// this stage's names.
     pub removed_varyings: Vec<String>,
     /// Vertex attributes that left (they only fed removed varyings).
     pub removed_attributes: Vec<String>,
@@ -141,15 +142,16 @@ pub fn specialize_pair_reported(
     let shrunk = guard::isolate(&file, "the specialisation pass", || {
         varyings::shrink(&mut v.0, &mut f.0)
     })?;
-    let narrowed = !shrunk.varyings.is_empty();
+    let narrowed = shrunk.changed;
     if narrowed {
+        v.1.removed_varyings = shrunk.vertex_varyings;
+        v.1.removed_attributes = shrunk.attributes;
+        f.1.removed_varyings = shrunk.fragment_varyings;
         for (parsed, report) in [(&mut v.0, &mut v.1), (&mut f.0, &mut f.1)] {
             naga::compact::compact(&mut parsed.module, KeepUnused::No);
             let members = uniforms::shrink(&mut parsed.module, &mut parsed.interface);
             report.removed_members.extend(members);
-            report.removed_varyings = shrunk.varyings.clone();
         }
-        v.1.removed_attributes = shrunk.attributes;
     }
     // The block both stages share shrinks to what either still reads, packed from 0.
     let moved = uniforms::repack(&mut [

@@ -19,17 +19,21 @@ use naga::{Binding, Expression, Function, Handle, Module, ShaderStage, Statement
 use super::{prune, walk};
 use crate::translate::Parsed;
 
-/// What left the interface, by the interface map's names.
+/// What left the interface, by each stage's interface-map names (the stages of an HLSL pair
+/// name one varying differently).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Shrunk {
-    pub varyings: Vec<String>,
+    pub vertex_varyings: Vec<String>,
+    pub fragment_varyings: Vec<String>,
     pub attributes: Vec<String>,
+    /// Whether either module changed (it then needs compacting and validating again).
+    pub changed: bool,
 }
 
 /// Removes the varyings `frag` no longer reads from both stages and the attributes that only
-/// fed them from `vert`, and updates both interface maps. The modules still need
-/// `naga::compact` and validation afterwards. Returns what went; nothing changes when the
-/// vertex stage's outputs are not in the shape described in the module docs.
+/// fed them from `vert`, and updates both interface maps. Where [`Shrunk::changed`], the
+/// modules need `naga::compact` and validation afterwards. The varyings stay when the vertex
+/// stage's outputs are not in the shape described in the module docs.
 pub fn shrink(vert: &mut Parsed, frag: &mut Parsed) -> Shrunk {
     let (Some(v), Some(f)) = (
         entry(&vert.module, ShaderStage::Vertex),
@@ -37,11 +41,14 @@ pub fn shrink(vert: &mut Parsed, frag: &mut Parsed) -> Shrunk {
     ) else {
         return Shrunk::default();
     };
-    prune_privates(&mut frag.module);
+    let pruned = prune_privates(&mut frag.module);
     let unread = unread_arguments(&frag.module.entry_points[f].function);
     let locations: HashSet<u32> = unread.iter().map(|&(_, l)| l).collect();
     if locations.is_empty() || !drop_outputs(&mut vert.module, v, &locations) {
-        return Shrunk::default();
+        return Shrunk {
+            changed: pruned,
+            ..Shrunk::default()
+        };
     }
     remove_arguments(
         &mut frag.module.entry_points[f].function,
@@ -54,16 +61,23 @@ pub fn shrink(vert: &mut Parsed, frag: &mut Parsed) -> Shrunk {
         &attributes.iter().map(|&(i, _)| i).collect(),
     );
     let attribute_locations: HashSet<u32> = attributes.iter().map(|&(_, l)| l).collect();
-    let mut shrunk = Shrunk::default();
-    for parsed in [&mut *vert, &mut *frag] {
+    let drop = |parsed: &mut Parsed| {
+        let mut gone = Vec::new();
         parsed.interface.varyings.retain(|var| {
-            let gone = locations.contains(&var.location);
-            if gone && !shrunk.varyings.contains(&var.name) {
-                shrunk.varyings.push(var.name.clone());
+            let go = locations.contains(&var.location);
+            if go {
+                gone.push(var.name.clone());
             }
-            !gone
+            !go
         });
-    }
+        gone
+    };
+    let mut shrunk = Shrunk {
+        vertex_varyings: drop(vert),
+        fragment_varyings: drop(frag),
+        attributes: Vec::new(),
+        changed: true,
+    };
     vert.interface.attributes.retain(|a| {
         let gone = attribute_locations.contains(&a.location);
         if gone {
@@ -79,9 +93,11 @@ fn entry(module: &Module, stage: ShaderStage) -> Option<usize> {
 }
 
 /// Drops stores into private globals nobody reads and prunes what they leave, until no more
-/// goes.
-fn prune_privates(module: &mut Module) {
+/// goes. Returns whether any went.
+fn prune_privates(module: &mut Module) -> bool {
+    let mut changed = false;
     while prune::drop_unread_privates(module) > 0 {
+        changed = true;
         for (_, function) in module.functions.iter_mut() {
             prune::prune_function(function);
         }
@@ -89,6 +105,7 @@ fn prune_privates(module: &mut Module) {
             prune::prune_function(&mut ep.function);
         }
     }
+    changed
 }
 
 /// The expressions the statements of `function` reach.

@@ -308,9 +308,7 @@ mod scenes {
         let [rv, rf] = &pair.reports;
         assert_eq!(rv.removed_attributes, ["inputNormal"]);
         for r in [rv, rf] {
-            let mut gone = r.removed_varyings.clone();
-            gone.sort();
-            assert_eq!(gone, ["normalInterp", "vertPos"]);
+            assert_eq!(r.removed_varyings, ["normalInterp", "vertPos"], "{r:?}");
         }
     }
 
@@ -628,4 +626,36 @@ mod cli {
         );
         assert!(!out.exists());
     }
+}
+/// The HLSL program with `hlsl_ambient_only.toml`: glslang's optimiser writes its sums as
+/// `fma`, so `fma(0, x, c) = c` is what makes the colour constant; then both varyings leave
+/// (each stage names them its own way) and `input_normal` leaves the vertex stage.
+#[cfg(all(feature = "render", feature = "glslang"))]
+#[test]
+fn hlsl_ambient_only_drops_both_varyings_and_the_normal_attribute() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/scenes/hlsl_ambient_only.toml"
+    );
+    let scene = halfway::scene::Scene::from_toml("h.toml", &std::fs::read_to_string(path).unwrap())
+        .unwrap();
+    let pair = halfway::run::specialized::program(&scene, "h.toml", halfway::Via::Glslang).unwrap();
+    let count = |c: &halfway::run::program::CompiledProgram| {
+        let (v, f) = (
+            stats::counts(&c.vertex.parsed).unwrap(),
+            stats::counts(&c.fragment.parsed).unwrap(),
+        );
+        (v.varyings, f.varyings, v.attributes)
+    };
+    assert_eq!(count(&pair.generic), (2, 2, 2));
+    assert_eq!(count(&pair.specialized), (0, 0, 1));
+    let [rv, rf] = &pair.reports;
+    assert_eq!(rv.removed_varyings.len(), 2, "{rv:?}");
+    assert_eq!(
+        rf.removed_varyings,
+        ["input_viewPos", "input_normal"],
+        "{rf:?}"
+    );
+    assert_eq!(rv.removed_attributes, ["input_normal"], "{rv:?}");
+    assert!(!text(&pair.specialized.fragment.parsed, Target::Wgsl).contains("fma("));
 }
