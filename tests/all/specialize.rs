@@ -501,11 +501,11 @@ mod matrix {
     }
 }
 
-/// The HLSL program passes its light to `GetPointLight` by pointer: the constants its only
-/// call site stores fold inside the callee, so the `diffusePower > 0` test goes.
+/// The HLSL program tests `light.diffusePower > 0` (glslang's legalisation inlines
+/// `GetPointLight`, so the test reads a loaded struct): fixing the light folds it away.
 #[cfg(all(feature = "render", feature = "glslang"))]
 #[test]
-fn hlsl_light_folds_inside_the_callee() {
+fn hlsl_light_power_test_folds_away() {
     let scene = halfway::scene::Scene {
         program: halfway::scene::Program::Hlsl,
         ..Default::default()
@@ -513,8 +513,8 @@ fn hlsl_light_folds_inside_the_callee() {
     let pair = halfway::run::specialized::program(&scene, "hlsl", halfway::Via::Glslang).unwrap();
     let generic = text(&pair.generic.fragment.parsed, Target::Wgsl);
     let wgsl = text(&pair.specialized.fragment.parsed, Target::Wgsl);
-    assert!(generic.contains("(*light).diffusePower"), "{generic}");
-    assert!(!wgsl.contains("(*light).diffusePower"), "{wgsl}");
+    assert!(generic.contains(".diffusePower > 0f"), "{generic}");
+    assert!(!wgsl.contains("diffusePower"), "{wgsl}");
     tools::wgsl_roundtrip(&wgsl);
 }
 
