@@ -5,11 +5,11 @@
 //! llvmpipe's rasteriser and LLVM code generator, so the difference is what the translation
 //! changed. This is the test of the lowering for shaders the f64 reference has no model of.
 //!
-//! - [`values`]: the `--uniforms` file.
+//! - [`values`]: the `--uniforms` file (shared with `render --vert/--frag` and `smoke`).
 //! - [`quad`]: the vertex shader a lone fragment shader is drawn with.
 
 pub mod quad;
-pub mod values;
+pub use crate::run::values;
 
 use serde::Serialize;
 

@@ -9,6 +9,8 @@
 //! - [`vulkan`]: the ash runner: render, capture of the varyings, probe mode.
 //! - [`wgpu`]: the wgpu runner for the translator's WGSL.
 //! - [`gl`]: the GL runner (Mesa's GL ES through EGL, headless) for shaders as source text.
+//! - [`values`]: the `--uniforms` file: uniform values by source name, checked against the
+//!   program's interface map.
 //! - [`feed`]: what attribute and uniform names mean, for runners fed by name.
 //! - [`accuracy`]: GPU output against the f64 reference, on identical inputs.
 //! - [`report`]: one render as `halfway render` asks for it.
@@ -22,6 +24,7 @@ pub mod program;
 pub mod report;
 pub mod specialized;
 pub mod uniforms;
+pub mod values;
 pub mod vulkan;
 pub mod wgpu;
 

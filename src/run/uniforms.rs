@@ -75,11 +75,15 @@ pub fn projection(scene: &Scene, clip: ClipDepth) -> Mat4 {
     }
 }
 
-/// The scene value a uniform member named `name` stands for (the canonical GLSL names, the
-/// HLSL cbuffer names, and the members the legacy lowering adds). The scene's model matrix is
+/// The scene value a uniform member named `name` stands for: the user's value where the
+/// scene has one ([`Scene::uniforms`]), else the canonical GLSL names, the HLSL cbuffer
+/// names, and the members the legacy lowering adds. The scene's model matrix is
 /// the identity, so `modelview` is the view matrix.
 pub fn value(scene: &Scene, name: &str, clip: ClipDepth) -> Option<Value> {
     let floats = |v: &[f64]| Some(Value::Floats(v.to_vec()));
+    if let Some(given) = scene.uniforms.get(name) {
+        return floats(given);
+    }
     let (light, material) = (&scene.light, &scene.material);
     match name {
         "projection" => Some(Value::Matrix(projection(scene, clip))),
@@ -299,7 +303,7 @@ fn write_element(
 
 /// `float` → ('f', 1), `ivec3` → ('i', 3), `bvec2` → ('b', 2), `uint` → ('u', 1); `None`
 /// for anything else.
-fn vector_shape(ty: &str) -> Option<(char, usize)> {
+pub(crate) fn vector_shape(ty: &str) -> Option<(char, usize)> {
     let (kind, rest) = match ty {
         "float" => return Some(('f', 1)),
         "int" => return Some(('i', 1)),
@@ -314,7 +318,7 @@ fn vector_shape(ty: &str) -> Option<(char, usize)> {
 }
 
 /// `mat4` → (4, 4), `mat3x4` → (3, 4).
-fn matrix_shape(ty: &str) -> Option<(u32, u32)> {
+pub(crate) fn matrix_shape(ty: &str) -> Option<(u32, u32)> {
     let dims = ty.strip_prefix("mat")?;
     let (c, r) = dims.split_once('x').unwrap_or((dims, dims));
     Some((c.parse().ok()?, r.parse().ok()?))
@@ -378,5 +382,18 @@ pub fn vertex_streams(mesh: &Mesh, attributes: &[Attribute]) -> Result<Vec<Verte
                 data,
             })
         })
+        .collect()
+}
+
+/// The members of `blocks` that neither `lookup` nor a GLSL 1.20 initializer gives a value:
+/// those a draw would refuse, for an error that names them all where they are declared.
+pub fn unset<'b>(
+    blocks: &'b [UniformBlock],
+    lookup: &dyn Fn(&str) -> Option<Value>,
+) -> Vec<&'b UniformMember> {
+    blocks
+        .iter()
+        .flat_map(|b| &b.members)
+        .filter(|m| lookup(&m.name).is_none() && initializer(m).is_none())
         .collect()
 }

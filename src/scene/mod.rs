@@ -177,6 +177,12 @@ pub struct Scene {
     pub constants: std::collections::BTreeMap<String, toml::Spanned<toml::Value>>,
     /// The colour attachment's encoding, for the specialised pair (`render --specialize`).
     pub encoding: Encoding,
+    /// A user's values for uniforms by source name (`light.position`, `lamps[1].color`),
+    /// components in order; they win over the scene's own. Never read from a scene file: they
+    /// come from a `--uniforms` file, which is checked against the program it goes with
+    /// (`run::values::UniformsFile::check`) before it lands here.
+    #[serde(skip)]
+    pub uniforms: std::collections::BTreeMap<String, Vec<f64>>,
 }
 
 impl Default for Scene {
@@ -193,6 +199,7 @@ impl Default for Scene {
             dynamic: Vec::new(),
             constants: std::collections::BTreeMap::new(),
             encoding: Encoding::Unorm,
+            uniforms: std::collections::BTreeMap::new(),
         }
     }
 }

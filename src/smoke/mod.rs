@@ -20,8 +20,11 @@
 //!
 //! It sits on top of `translate` and `run`: the program is parsed with [`crate::parse_pair`]
 //! (so a legacy pair is lowered together) and drawn by the ash runner ([`crate::run::vulkan`]);
-//! uniforms and vertex streams come from the interface map and the scene, as in the runners
-//! (a uniform the scene has no value for is an error that names it). The assertions panic
+//! uniforms and vertex streams come from the interface map and the scene, as in the runners.
+//! A user's uniforms take their values from a uniforms file ([`Program::uniforms`], the TOML
+//! that `crosscheck --uniforms` reads): a name the program lacks or a value of the wrong shape
+//! is an error located in that file, and a uniform with no value anywhere is one located
+//! where the shader declares it. The assertions panic
 //! with the reason, as `assert!` does, and return `&Self` so that they chain.
 
 mod golden;
@@ -31,7 +34,9 @@ use std::sync::{Mutex, MutexGuard, OnceLock};
 
 use crate::compare::{self, Stored};
 use crate::image::Image;
-use crate::run::uniforms::ClipDepth;
+use crate::run::gl::draw::locate;
+use crate::run::uniforms::{self, ClipDepth, Value};
+use crate::run::values::UniformsFile;
 use crate::run::vulkan::{self, Frame, Gpu, GpuOptions};
 use crate::run::wgpu::{self as wgpu_runner, WgpuGpu};
 use crate::run::{accuracy, CompiledProgram, Error};
@@ -54,6 +59,7 @@ enum Origin {
 pub struct Program {
     origin: Origin,
     scene: Scene,
+    uniforms: Option<UniformsFile>,
 }
 
 impl Program {
@@ -72,6 +78,7 @@ impl Program {
                 frag: read(frag.as_ref())?,
             },
             scene: Scene::default(),
+            uniforms: None,
         })
     }
 
@@ -84,6 +91,7 @@ impl Program {
                 program,
                 ..Scene::default()
             },
+            uniforms: None,
         }
     }
 
@@ -95,6 +103,62 @@ impl Program {
             Origin::Files { .. } => scene,
         };
         self
+    }
+
+    /// Uniform values by name from a TOML uniforms file (format: [`crate::run::values`]);
+    /// they win over the scene's. The file is read now (an unreadable or malformed one is a
+    /// located error); its names and value shapes are checked against the program's
+    /// interface map when it is drawn.
+    pub fn uniforms(mut self, file: impl AsRef<Path>) -> Result<Program, Error> {
+        let path = file.as_ref();
+        let name = path.to_string_lossy().into_owned();
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            crate::Diagnostic::error(&name, format!("cannot read the uniforms file: {e}"))
+        })?;
+        self.uniforms = Some(UniformsFile::from_toml(&name, &text)?);
+        Ok(self)
+    }
+
+    /// Checks the uniforms file against the compiled program's uniform blocks and puts its
+    /// values in the scene the runners read; for a user's pair, a uniform that neither the
+    /// file, the scene nor an initializer gives a value is an error at its declaration.
+    fn feed_uniforms(&mut self, compiled: &CompiledProgram) -> Result<(), Error> {
+        let blocks = uniforms::program_blocks(&compiled.interfaces())?;
+        if let Some(file) = &self.uniforms {
+            file.check(&blocks)?;
+            self.scene.uniforms = file
+                .values
+                .iter()
+                .filter_map(|(name, value)| match value {
+                    Value::Floats(f) => Some((name.clone(), f.clone())),
+                    _ => None,
+                })
+                .collect();
+        }
+        let Origin::Files { vert, frag } = &self.origin else {
+            return Ok(());
+        };
+        let missing = uniforms::unset(&blocks, &|name| {
+            uniforms::value(&self.scene, name, compiled.clip)
+        });
+        if missing.is_empty() {
+            return Ok(());
+        }
+        Err(Error::Shader(crate::Diagnostics(
+            missing
+                .iter()
+                .map(|m| {
+                    declared(
+                        [vert, frag],
+                        &m.name,
+                        format!(
+                            "uniform `{}` ({}) has no value: give it in a uniforms file (`--uniforms FILE`); the scene knows only the canonical programs' uniforms",
+                            m.name, m.ty
+                        ),
+                    )
+                })
+                .collect(),
+        )))
     }
 
     /// Translates the pair through `via`.
@@ -110,8 +174,9 @@ impl Program {
 
     /// Draws the scene on lavapipe (ash, the translator's SPIR-V, naga's GLSL front end) with
     /// the validation layer on.
-    pub fn render(self) -> Result<Rendered, Error> {
+    pub fn render(mut self) -> Result<Rendered, Error> {
         let compiled = self.compile(Via::Naga)?;
+        self.feed_uniforms(&compiled)?;
         let frame = vulkan::render(&mut *gpu()?, &compiled, &self.scene, false)?;
         Ok(Rendered {
             program: self,
@@ -119,6 +184,22 @@ impl Program {
             frame,
         })
     }
+}
+
+/// An error about uniform `name`, at its declaration in whichever of `sources` declares it
+/// (the first word of `light.position` or `lamps[1].color`); unlocated for SPIR-V input.
+fn declared(sources: [&Source; 2], name: &str, message: String) -> crate::Diagnostic {
+    let base = name.split(['[', '.']).next().unwrap_or(name);
+    sources
+        .iter()
+        .find_map(|s| {
+            let text = s.text().ok()?;
+            let mut d =
+                crate::Diagnostic::error(&s.name, message.clone()).with_span(locate(text, base)?);
+            d.line_col = d.line_col(text);
+            Some(d)
+        })
+        .unwrap_or_else(|| crate::Diagnostic::error(&sources[0].name, message))
 }
 
 /// One instance and device per process, validation on: creating them costs more than a
@@ -285,6 +366,9 @@ impl Rendered {
         let Origin::Canonical(model) = self.program.origin else {
             return Err("the f64 reference needs a canonical program (Program::canonical): a user's shaders have no f64 model; check the paths or a golden PNG instead".into());
         };
+        if !self.program.scene.uniforms.is_empty() {
+            return Err("the f64 reference shades the scene's own values: a uniforms file's values are outside its model".into());
+        }
         let via = if model == scene::Program::Hlsl {
             Via::Glslang
         } else {

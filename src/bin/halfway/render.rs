@@ -57,7 +57,7 @@ pub struct Args {
     #[arg(long)]
     specialize: bool,
     /// Draw your own pair instead of a canonical program: the vertex stage (uniform values
-    /// come from the scene by name; Vulkan with validation on).
+    /// come from --uniforms and the scene by name; Vulkan with validation on).
     #[arg(long, requires = "frag")]
     vert: Option<PathBuf>,
     /// The fragment stage that goes with --vert.
@@ -67,6 +67,9 @@ pub struct Args {
     /// writes it).
     #[arg(long, requires = "vert")]
     golden: Option<PathBuf>,
+    /// With --vert/--frag: uniform values by name (TOML, as `crosscheck --uniforms` reads it).
+    #[arg(long, requires = "vert")]
+    uniforms: Option<PathBuf>,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -209,7 +212,7 @@ fn render_pair(args: &Args, scene: Scene, vert: &Path, frag: &Path) -> i32 {
         eprintln!("error: --vert/--frag draw on Vulkan (ash); `halfway smoke` also checks wgpu");
         return 2;
     }
-    let rendered = match crate::smoke::render(vert, frag, scene) {
+    let rendered = match crate::smoke::render(vert, frag, args.uniforms.as_deref(), scene) {
         Ok(r) => r,
         Err(code) => return code,
     };

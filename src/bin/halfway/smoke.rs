@@ -1,4 +1,4 @@
-//! `halfway smoke a.vert a.frag [--scene FILE] [--golden g.png] [--lsb N]`: a user's pair
+//! `halfway smoke a.vert a.frag [--uniforms u.toml] [--scene FILE] [--golden g.png] [--lsb N]`: a user's pair
 //! drawn on lavapipe with the validation layer on, held to `halfway::smoke`'s checks. Exit 1
 //! with the reason on the first failure.
 
@@ -16,6 +16,10 @@ pub struct Args {
     vert: PathBuf,
     /// The fragment stage.
     frag: PathBuf,
+    /// Uniform values by name (TOML, as `crosscheck --uniforms` reads it); every uniform the
+    /// scene has no value for must be there, and every name must be one of the program's.
+    #[arg(long)]
+    uniforms: Option<PathBuf>,
     /// Scene file (TOML); absent fields keep the canonical defaults.
     #[arg(long)]
     scene: Option<PathBuf>,
@@ -38,7 +42,7 @@ pub fn run(args: Args) -> i32 {
         },
         None => Scene::default(),
     };
-    let rendered = match render(&args.vert, &args.frag, scene) {
+    let rendered = match render(&args.vert, &args.frag, args.uniforms.as_deref(), scene) {
         Ok(r) => r,
         Err(code) => return code,
     };
@@ -73,10 +77,19 @@ pub fn run(args: Args) -> i32 {
     input::print(&report).err().unwrap_or(0)
 }
 
-/// Draws a user's pair; on failure prints the reason (diagnostics with their excerpts) and
-/// gives the exit status.
-pub fn render(vert: &Path, frag: &Path, scene: Scene) -> Result<Rendered, i32> {
-    match Program::from_files(vert, frag).and_then(|p| p.scene(scene).render()) {
+/// Draws a user's pair with the values of an optional uniforms file; on failure prints the
+/// reason (diagnostics with their excerpts) and gives the exit status.
+pub fn render(
+    vert: &Path,
+    frag: &Path,
+    uniforms: Option<&Path>,
+    scene: Scene,
+) -> Result<Rendered, i32> {
+    let program = Program::from_files(vert, frag).and_then(|p| match uniforms {
+        Some(path) => p.uniforms(path),
+        None => Ok(p),
+    });
+    match program.and_then(|p| p.scene(scene).render()) {
         Ok(r) => Ok(r),
         Err(Error::Shader(diagnostics)) => {
             for d in &diagnostics.0 {
