@@ -19,6 +19,8 @@ mod reference;
 mod render;
 #[cfg(feature = "render")]
 mod smoke;
+#[cfg(feature = "render")]
+mod smoke_uniforms;
 mod specialize;
 mod tools;
 mod translate;
