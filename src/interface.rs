@@ -15,19 +15,26 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Precision {
+    /// `lowp`: at least 8 bits of fraction in ESSL 1.00 (about 1/256).
     Lowp,
+    /// `mediump`: at least 10 bits of fraction in ESSL 1.00, like f16.
     Mediump,
+    /// `highp`: f32 in practice; optional in an ESSL 1.00 fragment shader.
     Highp,
 }
 
 /// A vertex input (`attribute` in legacy GLSL).
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Attribute {
+    /// The name in the source: what a host that feeds by name (GL, the runners) goes by.
     pub name: String,
+    /// The `layout(location = N)` the lowering chose (or the input declared): the vertex
+    /// buffer layout's shader location.
     pub location: u32,
     /// GLSL type name: `float`, `vec3`, `mat4`, ...
     #[serde(rename = "type")]
     pub ty: String,
+    /// The precision qualifier the source gave, kept as information (the code drops it).
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub precision: Option<Precision>,
 }
@@ -35,10 +42,15 @@ pub struct Attribute {
 /// A value passed from the vertex to the fragment stage (`varying` in legacy GLSL).
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Varying {
+    /// The name in the source, the same in both stages of a legacy pair.
     pub name: String,
+    /// The location the two stages agree on: the lowering numbers a pair's varyings once, so
+    /// that the vertex output and the fragment input match without a link step.
     pub location: u32,
+    /// GLSL type name: `float`, `vec3`, ...
     #[serde(rename = "type")]
     pub ty: String,
+    /// The precision qualifier the source gave, kept as information (the code drops it).
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub precision: Option<Precision>,
 }
@@ -48,7 +60,9 @@ pub struct Varying {
 pub struct FragmentOutput {
     /// The name in the source: `gl_FragColor`, `gl_FragData[1]`, ...
     pub name: String,
+    /// The colour attachment it writes (`gl_FragData[n]` goes to location n).
     pub location: u32,
+    /// GLSL type name: `vec4` for the legacy built-ins.
     #[serde(rename = "type")]
     pub ty: String,
 }
@@ -62,6 +76,8 @@ pub struct UniformMember {
     pub offset: u32,
     /// Byte size of the member, std140 (an array counts its padded stride times its length).
     pub size: u32,
+    /// GLSL type name of the member (of one element, for an array): `vec3`, `mat4`, `int`,
+    /// ...; what a host's value must have the shape of.
     #[serde(rename = "type")]
     pub ty: String,
     /// Array length, for `uniform vec4 a[4];`.
@@ -70,6 +86,7 @@ pub struct UniformMember {
     /// Array stride in bytes (std140 rounds element sizes up to 16).
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub array_stride: Option<u32>,
+    /// The precision qualifier the source gave, kept as information (the code drops it).
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub precision: Option<Precision>,
     /// The value of a GLSL 1.20 initializer (`uniform float x = 1.0;`), components in order
@@ -87,10 +104,13 @@ pub struct UniformMember {
 pub struct UniformBlock {
     /// Block name in the generated code.
     pub name: String,
+    /// Descriptor set (WGSL `@group`) the host binds the buffer in.
     pub set: u32,
+    /// Binding within the set.
     pub binding: u32,
     /// Total size in bytes, rounded up to 16 as std140 requires.
     pub size: u32,
+    /// The members by source name, each with its offset: all a host needs to fill the buffer.
     pub members: Vec<UniformMember>,
 }
 
@@ -103,21 +123,30 @@ pub struct SamplerBinding {
     /// `sampler2D`, `samplerCube`, ...
     #[serde(rename = "type")]
     pub ty: String,
+    /// Descriptor set of both halves.
     pub set: u32,
+    /// Binding of the sampled image (the texture half).
     pub texture_binding: u32,
+    /// Binding of the sampler half.
     pub sampler_binding: u32,
     /// The names the generated code gives the texture and the sampler.
     pub texture_name: String,
+    /// See [`SamplerBinding::texture_name`].
     pub sampler_name: String,
 }
 
 /// Everything a host needs to bind one shader (or one vertex/fragment pair).
 #[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct InterfaceMap {
+    /// Vertex inputs (empty for other stages).
     pub attributes: Vec<Attribute>,
+    /// Values between the stages: a vertex stage's outputs, a fragment stage's inputs.
     pub varyings: Vec<Varying>,
+    /// Fragment outputs (empty for other stages).
     pub outputs: Vec<FragmentOutput>,
+    /// Uniform buffers with their std140 layout, keyed by (set, binding).
     pub uniform_blocks: Vec<UniformBlock>,
+    /// Combined samplers split into texture and sampler bindings.
     pub samplers: Vec<SamplerBinding>,
     /// The default float precision a `precision` statement set, per stage, if any.
     #[serde(skip_serializing_if = "Option::is_none", default)]
@@ -145,15 +174,20 @@ pub enum MslTable {
 pub struct MslSlot {
     /// The resource's name in the module (`halfway_Uniforms`, `halfway_tex_texture`, ...).
     pub name: String,
+    /// The resource's descriptor set in the SPIR-V/WGSL outputs.
     pub set: u32,
+    /// The resource's binding in that set.
     pub binding: u32,
+    /// Which of Metal's tables the slot is in.
     pub table: MslTable,
+    /// The index in that table (`[[buffer(slot)]]`, ...).
     pub slot: u32,
 }
 
 /// Metal's slots for a module's resources, the same for each of its entry points.
 #[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct MslSlots {
+    /// One slot per bound resource.
     pub resources: Vec<MslSlot>,
     /// The buffer slot of the array of buffer sizes naga's MSL reads for runtime-sized arrays.
     #[serde(skip_serializing_if = "Option::is_none", default)]
@@ -164,6 +198,7 @@ pub struct MslSlots {
 }
 
 impl MslSlots {
+    /// No slot at all: the map of a non-MSL translation leaves the `msl` key out of its JSON.
     pub fn is_empty(&self) -> bool {
         self.resources.is_empty() && self.sizes_buffer.is_none() && self.immediates_buffer.is_none()
     }
@@ -177,6 +212,7 @@ impl InterfaceMap {
             .find_map(|b| b.members.iter().find(|m| m.name == name).map(|m| (b, m)))
     }
 
+    /// The vertex input with this source name.
     pub fn attribute(&self, name: &str) -> Option<&Attribute> {
         self.attributes.iter().find(|a| a.name == name)
     }

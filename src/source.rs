@@ -9,12 +9,16 @@ use crate::diagnostic::Diagnostic;
 )]
 #[serde(rename_all = "lowercase")]
 pub enum Stage {
+    /// Per vertex: attributes in, varyings and the position out.
     Vertex,
+    /// Per pixel: varyings in, colours out.
     Fragment,
+    /// Compute: read by the front ends, not drawn by the runners.
     Compute,
 }
 
 impl Stage {
+    /// naga's name for the stage, for its front ends and entry points.
     pub fn to_naga(self) -> naga::ShaderStage {
         match self {
             Stage::Vertex => naga::ShaderStage::Vertex,
@@ -23,6 +27,8 @@ impl Stage {
         }
     }
 
+    /// halfway's stage for a naga entry point's; `None` for the mesh and task stages, which
+    /// halfway does not handle.
     pub fn from_naga(stage: naga::ShaderStage) -> Option<Self> {
         match stage {
             naga::ShaderStage::Vertex => Some(Stage::Vertex),
@@ -41,6 +47,8 @@ impl Stage {
         }
     }
 
+    /// The stage a GLSL file extension names (`vert`, `frag`, `comp`), as glslang's tools
+    /// read it.
     pub fn from_extension(ext: &str) -> Option<Self> {
         match ext {
             "vert" => Some(Stage::Vertex),
@@ -60,8 +68,11 @@ pub enum Language {
     LegacyGlsl,
     /// GLSL with any other `#version` (naga reads 440–460).
     Glsl,
+    /// HLSL as glslang reads it (naga has no HLSL front end).
     Hlsl,
+    /// WGSL, read by naga.
     Wgsl,
+    /// SPIR-V binary, read by naga.
     SpirV,
 }
 
@@ -70,9 +81,13 @@ pub enum Language {
 /// GLSL's dialect (legacy or modern) still comes from `#version`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum InputLanguage {
+    /// GLSL: legacy or modern by `#version`.
     Glsl,
+    /// HLSL, through glslang.
     Hlsl,
+    /// WGSL.
     Wgsl,
+    /// SPIR-V binary.
     SpirV,
 }
 
@@ -103,10 +118,13 @@ impl InputLanguage {
 pub struct Source {
     /// How diagnostics name the file: a path, `<stdin>`, or `shaders/NAME`.
     pub name: String,
+    /// The file's contents as read: text for the source languages, a binary for SPIR-V, so
+    /// that nothing is decoded before the language is known.
     pub bytes: Vec<u8>,
 }
 
 impl Source {
+    /// A source named `name` (how diagnostics will call it) with these contents.
     pub fn new(name: impl Into<String>, bytes: impl Into<Vec<u8>>) -> Self {
         Source {
             name: name.into(),
@@ -213,6 +231,7 @@ impl Source {
 /// A `#version` directive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct GlslVersion {
+    /// The version number: 100, 110, 120, 300, 450, ...
     pub number: u16,
     /// `es` profile (`#version 300 es`, or 100, which is ES by definition).
     pub es: bool,

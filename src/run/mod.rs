@@ -14,7 +14,7 @@
 //! - [`feed`]: what attribute and uniform names mean, for runners fed by name.
 //! - [`accuracy`]: GPU output against the f64 reference, on identical inputs.
 //! - [`report`]: one render as `halfway render` asks for it.
-//! - [`specialized`]: a program specialised to its scene ([`crate::specialize`]).
+//! - [`specialized`]: a program specialised to its scene ([`crate::specialize`](mod@crate::specialize)).
 
 pub mod accuracy;
 pub mod capture;

@@ -34,12 +34,18 @@ pub enum Backend {
 /// What to render and what to measure.
 #[derive(Clone, Debug)]
 pub struct Request {
+    /// What to draw: size, camera, light, material, and which canonical program.
     pub scene: Scene,
+    /// Where to draw it.
     pub backend: Backend,
+    /// The front end that reads the GLSL (HLSL always goes through glslang).
     pub via: Via,
+    /// The Vulkan device: an index or a substring of its name; `None` is lavapipe, so that
+    /// results do not depend on the machine's GPU.
     pub device: Option<String>,
     /// Measure the error against the reference.
     pub compare: bool,
+    /// Turn on the Vulkan validation layer (its messages fail the render).
     pub validation: bool,
     /// The variant of the scene's program (`crate::variant`).
     pub variant: Variant,
@@ -50,11 +56,18 @@ pub struct Request {
 /// What came out.
 #[derive(Clone, Debug, Serialize)]
 pub struct Report {
+    /// The program's command-line name, with the variant where it is not the canonical one.
     pub program: String,
+    /// Where it was drawn.
     pub backend: Backend,
+    /// What drew it, by the driver's name for it (`llvmpipe ...`, GL's renderer string), or
+    /// the f64 reference for the CPU backend.
     pub device: String,
+    /// Image width in pixels.
     pub width: u32,
+    /// Image height in pixels.
     pub height: u32,
+    /// The RGBA8 picture (what `-o` writes); not in the JSON.
     #[serde(skip)]
     pub image: Image<u8>,
     /// Vulkan with `compare`: identical-inputs and analytic comparisons.
@@ -63,8 +76,11 @@ pub struct Report {
     /// wgpu with `compare`: against the analytic truth (interior of covered pixels).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub analytic: Option<Metrics>,
+    /// Timings of the draw, where the backend measures them.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stats: Option<RenderStats>,
+    /// With `compare`: the per-pixel error as a colour map (what `--heatmap` writes); not in
+    /// the JSON.
     #[serde(skip)]
     pub heatmap: Option<Image<u8>>,
     /// GL: each GL draw against the reference and against lavapipe.

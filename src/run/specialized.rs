@@ -1,6 +1,6 @@
 //! A program specialised to its scene: the scene's values for the uniforms it fixes (every
 //! uniform it sets, less its `dynamic` list, plus its `[constants]` table) through
-//! [`crate::specialize`], and the pair compiled for the runners like any other.
+//! [`crate::specialize`](mod@crate::specialize), and the pair compiled for the runners like any other.
 //!
 //! This lives with the runners because the meaning of a uniform's name (which scene value
 //! `lightPos` stands for) is [`super::uniforms::value`]'s.

@@ -5,10 +5,10 @@
 //! the translation changed: a second oracle for shaders the f64 reference has no model of.
 //!
 //! - [`context`]: libEGL loaded at run time, the surfaceless display, a no-config context.
-//! - [`draw`]: one draw from source: GL's own interface feeds it ([`Feed`]), framebuffer
+//! - [`draw`](mod@draw): one draw from source: GL's own interface feeds it ([`Feed`]), framebuffer
 //!   objects per target, readback top row first.
 //! - [`log`]: GL's compile log as located diagnostics.
-//! - [`render`]: the scene (mesh, camera, light, material) drawn with a pair of sources.
+//! - [`render`](mod@render): the scene (mesh, camera, light, material) drawn with a pair of sources.
 
 pub mod canonical;
 pub mod context;
