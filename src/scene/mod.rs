@@ -178,9 +178,9 @@ pub struct Scene {
     /// The colour attachment's encoding, for the specialised pair (`render --specialize`).
     pub encoding: Encoding,
     /// A user's values for uniforms by source name (`light.position`, `lamps[1].color`),
-    /// components in order; they win over the scene's own. Never read from a scene file: they
-    /// come from a `--uniforms` file, which is checked against the program it goes with
-    /// (`run::values::UniformsFile::check`) before it lands here.
+    /// components in order; they win over the scene's own. Never read from a scene file:
+    /// `halfway::smoke` fills it from a `--uniforms` file after checking the file against the
+    /// program it goes with (`run::values::UniformsFile::check`).
     #[serde(skip)]
     pub uniforms: std::collections::BTreeMap<String, Vec<f64>>,
 }

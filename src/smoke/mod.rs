@@ -24,8 +24,8 @@
 //! A user's uniforms take their values from a uniforms file ([`Program::uniforms`], the TOML
 //! that `crosscheck --uniforms` reads): a name the program lacks or a value of the wrong shape
 //! is an error located in that file, and a uniform with no value anywhere is one located
-//! where the shader declares it. The assertions panic
-//! with the reason, as `assert!` does, and return `&Self` so that they chain.
+//! where the shader declares it. The assertions panic with the reason, as `assert!` does, and
+//! return `&Self` so that they chain.
 
 mod golden;
 

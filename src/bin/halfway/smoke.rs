@@ -1,6 +1,6 @@
-//! `halfway smoke a.vert a.frag [--uniforms u.toml] [--scene FILE] [--golden g.png] [--lsb N]`: a user's pair
-//! drawn on lavapipe with the validation layer on, held to `halfway::smoke`'s checks. Exit 1
-//! with the reason on the first failure.
+//! `halfway smoke a.vert a.frag [--uniforms u.toml] [--scene FILE] [--golden g.png] [--lsb N]`:
+//! a user's pair drawn on lavapipe with the validation layer on, held to `halfway::smoke`'s
+//! checks. Exit 1 with the reason on the first failure.
 
 use std::path::{Path, PathBuf};
 
