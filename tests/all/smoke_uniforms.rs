@@ -304,3 +304,53 @@ fn smoke_uniforms_cli_smoke_and_render_take_the_file() {
         assert!(!png.exists(), "nothing is written on an error");
     }
 }
+
+/// The member shapes the file is held to, from the interface map's types alone (no draw):
+/// a matrix takes columns × rows numbers, a bool 0/1, a uint a whole number from 0.
+#[test]
+fn smoke_uniforms_file_is_checked_by_the_members_type() {
+    use halfway::interface::{UniformBlock, UniformMember};
+    use halfway::run::values::UniformsFile;
+    let member = |name: &str, ty: &str, offset: u32| UniformMember {
+        name: name.into(),
+        offset,
+        size: 48,
+        ty: ty.into(),
+        array_len: None,
+        array_stride: None,
+        precision: None,
+        default: None,
+        note: None,
+    };
+    let blocks = [UniformBlock {
+        name: "U".into(),
+        set: 0,
+        binding: 0,
+        size: 96,
+        members: vec![
+            member("m", "mat3", 0),
+            member("b", "bool", 48),
+            member("u", "uint", 64),
+        ],
+    }];
+    let check = |text: &str| {
+        UniformsFile::from_toml("u.toml", text)
+            .unwrap()
+            .check(&blocks)
+    };
+    let good = "m = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\nb = true\nu = 7\n";
+    check(good).unwrap();
+    let err = check(&good.replace("[0, 0, 1]]", "[0, 0]]")).unwrap_err();
+    assert_eq!(err.line_col, Some((1, 1)), "{err:?}");
+    assert!(
+        err.message.contains("takes 9 number(s), the file gives 8"),
+        "{}",
+        err.message
+    );
+    let err = check(&good.replace("b = true", "b = 2")).unwrap_err();
+    assert_eq!(err.line_col, Some((2, 1)), "{err:?}");
+    assert!(err.message.contains("true or false"), "{}", err.message);
+    let err = check(&good.replace("u = 7", "u = -1")).unwrap_err();
+    assert_eq!(err.line_col, Some((3, 1)), "{err:?}");
+    assert!(err.message.contains("from 0"), "{}", err.message);
+}
