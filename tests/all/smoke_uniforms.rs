@@ -333,24 +333,26 @@ fn smoke_uniforms_file_is_checked_by_the_members_type() {
             member("u", "uint", 64),
         ],
     }];
+    // The error, if any (`Option`: a closure returning the large `Result` upsets clippy).
     let check = |text: &str| {
         UniformsFile::from_toml("u.toml", text)
             .unwrap()
             .check(&blocks)
+            .err()
     };
     let good = "m = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\nb = true\nu = 7\n";
-    check(good).unwrap();
-    let err = check(&good.replace("[0, 0, 1]]", "[0, 0]]")).unwrap_err();
+    assert_eq!(check(good), None);
+    let err = check(&good.replace("[0, 0, 1]]", "[0, 0]]")).expect("an error");
     assert_eq!(err.line_col, Some((1, 1)), "{err:?}");
     assert!(
         err.message.contains("takes 9 number(s), the file gives 8"),
         "{}",
         err.message
     );
-    let err = check(&good.replace("b = true", "b = 2")).unwrap_err();
+    let err = check(&good.replace("b = true", "b = 2")).expect("an error");
     assert_eq!(err.line_col, Some((2, 1)), "{err:?}");
     assert!(err.message.contains("true or false"), "{}", err.message);
-    let err = check(&good.replace("u = 7", "u = -1")).unwrap_err();
+    let err = check(&good.replace("u = 7", "u = -1")).expect("an error");
     assert_eq!(err.line_col, Some((3, 1)), "{err:?}");
     assert!(err.message.contains("from 0"), "{}", err.message);
 }
