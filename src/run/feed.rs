@@ -21,6 +21,7 @@ use super::Error;
 /// Per-vertex data by meaning.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Geometry {
+    /// Positions, normals and triangle indices (none for points).
     pub mesh: Mesh,
     /// Texture coordinates: the position's x and y mapped from [−1, 1] to [0, 1] (a planar
     /// projection: no seam, and the full-screen quad gets the usual 0..1 square).
@@ -28,6 +29,7 @@ pub struct Geometry {
 }
 
 impl Geometry {
+    /// `mesh` with planar texture coordinates made from its positions.
     pub fn new(mesh: Mesh) -> Geometry {
         let uvs = mesh
             .positions
@@ -65,6 +67,7 @@ impl Geometry {
         })
     }
 
+    /// The number of vertices, what a draw without indices draws.
     pub fn vertex_count(&self) -> u32 {
         self.mesh.positions.len() as u32
     }
@@ -118,8 +121,11 @@ impl Geometry {
 /// The scene's values and the caller's, by name.
 #[derive(Clone, Debug)]
 pub struct SceneFeed<'a> {
+    /// Camera, light and material behind the canonical uniform names.
     pub scene: &'a Scene,
+    /// The vertex streams attributes are fed from.
     pub geometry: &'a Geometry,
+    /// The depth range the program's `projection` uniform must map to.
     pub clip: ClipDepth,
     /// The caller's uniform values by source name; they win over the scene's.
     pub values: &'a BTreeMap<String, Value>,

@@ -28,6 +28,7 @@ pub enum ClipDepth {
 pub enum Value {
     /// Float scalar or vector components.
     Floats(Vec<f64>),
+    /// An int scalar (the `mode` switch), written as the member's int, uint or bool.
     Int(i32),
     /// A matrix, column-major; the member's type says how much of it the shader holds.
     Matrix(Mat4),
@@ -36,24 +37,33 @@ pub enum Value {
 /// One uniform buffer, ready to upload.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct UniformBuffer {
+    /// The block's name, as a debug label for the buffer.
     pub name: String,
+    /// Descriptor set (WGSL `@group`) it is bound in.
     pub set: u32,
+    /// Binding within the set.
     pub binding: u32,
+    /// The block's bytes, `size` of them, laid out at the interface map's offsets.
     pub bytes: Vec<u8>,
 }
 
 /// Which mesh stream feeds a vertex attribute.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stream {
+    /// The mesh's positions (w = 1 for a vec4 attribute).
     Position,
+    /// The mesh's normals (w = 0 for a vec4 attribute).
     Normal,
 }
 
 /// One vertex attribute's data: `components` f32 per vertex, tightly packed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct VertexStream {
+    /// The attribute's shader location, from the interface map.
     pub location: u32,
+    /// Floats per vertex: 1 to 4.
     pub components: u32,
+    /// `components` × vertex count floats, vertex after vertex.
     pub data: Vec<f32>,
 }
 
