@@ -9,10 +9,12 @@
 //! - [`vulkan`]: the ash runner: render, capture of the varyings, probe mode.
 //! - [`wgpu`]: the wgpu runner for the translator's WGSL.
 //! - [`gl`]: the GL runner (Mesa's GL ES through EGL, headless) for shaders as source text.
+//! - [`values`]: the `--uniforms` file: uniform values by source name, checked against the
+//!   program's interface map.
 //! - [`feed`]: what attribute and uniform names mean, for runners fed by name.
 //! - [`accuracy`]: GPU output against the f64 reference, on identical inputs.
 //! - [`report`]: one render as `halfway render` asks for it.
-//! - [`specialized`]: a program specialised to its scene ([`crate::specialize`]).
+//! - [`specialized`]: a program specialised to its scene ([`crate::specialize`](mod@crate::specialize)).
 //! - [`texture`]: the generated textures every runner binds to a sampler of the same name.
 
 pub mod accuracy;
@@ -24,6 +26,7 @@ pub mod report;
 pub mod specialized;
 pub mod texture;
 pub mod uniforms;
+pub mod values;
 pub mod vulkan;
 pub mod wgpu;
 

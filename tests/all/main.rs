@@ -23,6 +23,8 @@ mod render;
 mod robustness;
 #[cfg(feature = "render")]
 mod smoke;
+#[cfg(feature = "render")]
+mod smoke_uniforms;
 mod specialize;
 mod tools;
 mod translate;
