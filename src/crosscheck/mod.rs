@@ -31,7 +31,7 @@ use crate::scene::Scene;
 use crate::source::{Source, Stage};
 use crate::translate::{self, FrontOptions, Via};
 
-pub use values::Values;
+pub use values::{UniformsFile, Values};
 
 /// What to cross-check.
 #[derive(Clone, Debug)]
@@ -42,8 +42,10 @@ pub struct Request {
     /// Image size, background, and for a vertex shader the mesh, camera, light and material
     /// behind the canonical uniform names.
     pub scene: Scene,
-    /// Uniform values by name (the `--uniforms` file); they win over the scene's.
-    pub values: Values,
+    /// Uniform values by name (the `--uniforms` file); they win over the scene's. Each name
+    /// is checked against the program's uniforms: a name it does not have is an error at
+    /// the file's key, not a value silently dropped.
+    pub uniforms: UniformsFile,
     /// Draw points (a 4 × 4 grid in clip space, `gl_PointSize` from the vertex shader; the
     /// full-screen quad's shader writes 16) instead of triangles.
     pub points: bool,
@@ -183,7 +185,7 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> 
         scene,
         geometry: &geometry,
         clip: ClipDepth::MinusOneToOne,
-        values: &request.values,
+        values: &request.uniforms.values,
         aliases: Default::default(),
     };
     let frame = gl::render(
@@ -224,6 +226,7 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> 
             .collect();
         let streams = feed.vertex_streams(&program.vertex.interface().attributes)?;
         let blocks = uniforms::program_blocks(&program.interfaces())?;
+        request.uniforms.check(&blocks)?;
         let buffers = uniforms::uniform_buffers_with(&blocks, &|name| feed.value(name))?;
         let out = vk_draw::draw(
             gpu,

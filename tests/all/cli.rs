@@ -473,6 +473,29 @@ mod crosscheck {
     }
 
     #[test]
+    fn mistyped_uniform_name_is_a_located_error_in_the_uniforms_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let frag = dir.path().join("g.frag");
+        let uniforms = dir.path().join("u.toml");
+        std::fs::write(&frag, GRADIENT).unwrap();
+        std::fs::write(&uniforms, "tint = [1.0, 0.5, 0.25]\ntnit = 1.0\n").unwrap();
+        let png = dir.path().join("gl.png");
+        halfway()
+            .arg("crosscheck")
+            .arg(&frag)
+            .arg("--uniforms")
+            .arg(&uniforms)
+            .arg("-o")
+            .arg(&png)
+            .assert()
+            .code(1)
+            .stderr(predicate::str::contains(
+                "u.toml:2:1: error: the program has no uniform `tnit`",
+            ));
+        assert!(!png.exists());
+    }
+
+    #[test]
     fn unfed_attribute_is_a_located_error() {
         let dir = tempfile::tempdir().unwrap();
         let (vert, frag) = (dir.path().join("a.vert"), dir.path().join("a.frag"));

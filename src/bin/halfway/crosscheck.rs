@@ -94,9 +94,9 @@ pub fn run(args: Args) -> i32 {
         },
         None => Scene::default(),
     };
-    let values = match &args.uniforms {
+    let uniforms = match &args.uniforms {
         Some(path) => match read_text(path, "uniforms file") {
-            Ok((name, text)) => match values::from_toml(&name, &text) {
+            Ok((name, text)) => match values::UniformsFile::from_toml(&name, &text) {
                 Ok(v) => {
                     files.push((name, text));
                     v
@@ -118,7 +118,7 @@ pub fn run(args: Args) -> i32 {
         vertex: sources.pop(),
         fragment,
         scene,
-        values,
+        uniforms,
         points: args.points,
         tolerance_lsb: args.tolerance,
         device: args.device.clone(),
