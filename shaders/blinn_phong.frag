@@ -30,6 +30,8 @@
 //   HALFWAY_GAMMA_SQRT         gamma 2.0 as sqrt(c)
 //   HALFWAY_GAMMA_LINEAR       no gamma in the shader: an sRGB attachment encodes
 //   HALFWAY_FLAT               a constant colour: the benchmark's floor
+//   HALFWAY_STABLE             defined everywhere: scaled, zero-safe unit vectors, a guarded
+//                              pow, a falloff clamped at 0.01 units, radiance clamped to 65504
 
 #ifdef GL_ES
 precision mediump float;
@@ -67,10 +69,28 @@ float squarings(float x) {
 #define SPECULAR_POWER(x, s) pow(x, s)
 #endif
 
-#ifdef HALFWAY_NORM_RSQRT
+#if defined(HALFWAY_STABLE)
+// Scaled by the largest component before squaring (no overflow or underflow in the dot
+// product); vectors below the smallest normal float (which a GPU may flush to zero) become
+// the zero vector, and it stays zero: normalize(0) and inversesqrt(0) are undefined.
+vec3 safeUnit(vec3 v) {
+    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    if (m > 1.1754942e-38) { // the largest subnormal: m is a normal float (or, in f16, m > 0)
+        vec3 w = v / m;
+        return w * inversesqrt(dot(w, w));
+    }
+    return vec3(0.0);
+}
+#define UNIT(v) safeUnit(v)
+// pow(x, s) is undefined for x = 0 and s <= 0 (GLSL ES 1.00, 8.2): x^0 is 1, 0^s is 0.
+#define GUARDED_POWER(x, s) ((s) > 0.0 ? ((x) > 0.0 ? SPECULAR_POWER(min(x, 1.0), s) : 0.0) : 1.0)
+#elif defined(HALFWAY_NORM_RSQRT)
 #define UNIT(v) ((v) * inversesqrt(dot(v, v)))
 #else
 #define UNIT(v) normalize(v)
+#endif
+#ifndef HALFWAY_STABLE
+#define GUARDED_POWER(x, s) SPECULAR_POWER(x, s)
 #endif
 
 void main() {
@@ -83,7 +103,15 @@ void main() {
     vec3 normal = UNIT(normalInterp);
 #endif
     vec3 lightDir = lightPos - vertPos;
+#ifdef HALFWAY_STABLE
+    // The falloff without squaring a large distance: lightPower / reach^2 / |d / reach|^2,
+    // with reach (the largest component) at least 0.01 and the power at most 65504.
+    float reach = max(max(max(abs(lightDir.x), abs(lightDir.y)), abs(lightDir.z)), 0.01);
+    vec3 scaled = lightDir / reach;
+    float falloff = min(lightPower, 65504.0) / reach / reach / max(dot(scaled, scaled), 1.0);
+#else
     float distance = dot(lightDir, lightDir);
+#endif
     lightDir = UNIT(lightDir);
 
     float lambertian = max(dot(lightDir, normal), 0.0);
@@ -94,17 +122,26 @@ void main() {
         if (mode == 1) {
             vec3 reflectDir = reflect(-lightDir, normal);
             float specAngle = max(dot(reflectDir, viewDir), 0.0);
-            specular = SPECULAR_POWER(specAngle, shininess / 4.0);
+            specular = GUARDED_POWER(specAngle, shininess / 4.0);
         } else {
             vec3 halfDir = UNIT(lightDir + viewDir);
             float specAngle = max(dot(halfDir, normal), 0.0);
-            specular = SPECULAR_POWER(specAngle, shininess);
+            specular = GUARDED_POWER(specAngle, shininess);
         }
     }
 
+#ifdef HALFWAY_STABLE
+    // Colours at most 65504, the scalar factors first, the sum clamped to [0, 65504].
+    vec3 big = vec3(65504.0);
+    vec3 lightBounded = min(lightColor, big);
+    vec3 colorLinear = clamp(min(ambientColor, big)
+        + min(diffuseColor, big) * lightBounded * (lambertian * falloff)
+        + min(specColor, big) * lightBounded * (specular * falloff), 0.0, 65504.0);
+#else
     vec3 colorLinear = ambientColor
         + diffuseColor * lambertian * lightColor * lightPower / distance
         + specColor * specular * lightColor * lightPower / distance;
+#endif
 #if defined(HALFWAY_GAMMA_SQRT)
     vec3 colorGammaCorrected = sqrt(colorLinear);
 #elif defined(HALFWAY_GAMMA_LINEAR)

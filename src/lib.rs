@@ -33,6 +33,8 @@ pub mod run;
 pub mod scene;
 pub mod shaders;
 pub mod source;
+#[cfg(feature = "render")]
+pub mod stress;
 pub mod translate;
 pub mod valid;
 pub mod variant;

@@ -17,7 +17,7 @@ use super::real::Real;
 use super::vec3::{self, V3};
 use crate::scene::math::Mat4;
 use crate::scene::{Light, Material, Specular};
-use crate::variant::{Forms, Gamma, Normalize, SpecularPower};
+use crate::variant::{Forms, Gamma, Guard, Normalize, SpecularPower};
 use serde::{Deserialize, Serialize};
 
 /// The fragment shader's varyings, in view space (the eye at the origin, looking down −Z):
@@ -85,6 +85,9 @@ impl<R: Real> Uniforms<R> {
 /// the variant's choices among the shaders' `HALFWAY_*` forms (`Forms::default()` is the
 /// canonical code).
 fn glsl_lighting<R: Real>(normal: V3<R>, vert_pos: V3<R>, u: &Uniforms<R>, forms: &Forms) -> Shade {
+    if forms.guard == Guard::Stable {
+        return glsl_lighting_stable(normal, vert_pos, u, forms);
+    }
     let light_dir = vec3::sub(u.light_pos, vert_pos);
     let distance = vec3::dot(light_dir, light_dir);
     let light_dir = unit(light_dir, forms);
@@ -130,10 +133,95 @@ fn glsl_lighting<R: Real>(normal: V3<R>, vert_pos: V3<R>, u: &Uniforms<R>, forms
     }
 }
 
+/// The same body under `HALFWAY_STABLE`: the falloff from the largest component (at least
+/// 0.01) without squaring the distance, the power and colours at most 65504, the scalar
+/// factors multiplied first, the guarded power, the linear colour clamped to [0, 65504].
+fn glsl_lighting_stable<R: Real>(
+    normal: V3<R>,
+    vert_pos: V3<R>,
+    u: &Uniforms<R>,
+    forms: &Forms,
+) -> Shade {
+    let big = R::from_f64(65504.0);
+    let light_dir = vec3::sub(u.light_pos, vert_pos);
+    let reach = max_abs(light_dir).max(R::from_f64(0.01));
+    let scaled = vec3::div(light_dir, reach);
+    let falloff = u.light_power.min(big) / reach / reach / vec3::dot(scaled, scaled).max(R::one());
+    let light_dir = unit(light_dir, forms);
+
+    let lambertian = vec3::dot(light_dir, normal).max(R::zero());
+    let mut specular = R::zero();
+    if lambertian > R::zero() {
+        let view_dir = unit(vec3::neg(vert_pos), forms);
+        let (spec_angle, s) = if u.phong {
+            let reflect_dir = vec3::reflect(vec3::neg(light_dir), normal);
+            let spec_angle = vec3::dot(reflect_dir, view_dir).max(R::zero());
+            (spec_angle, u.shininess / R::from_f64(4.0))
+        } else {
+            let half_dir = unit(vec3::add(light_dir, view_dir), forms);
+            (vec3::dot(half_dir, normal).max(R::zero()), u.shininess)
+        };
+        // GUARDED_POWER(x, s)
+        specular = if s > R::zero() {
+            if spec_angle > R::zero() {
+                specular_power(spec_angle.min(R::one()), s, forms)
+            } else {
+                R::zero()
+            }
+        } else {
+            R::one()
+        };
+    }
+
+    let bound = |c: V3<R>| c.map(|x| x.min(big));
+    let light_color = bound(u.light_color);
+    let term = |color: V3<R>, factor: R| {
+        vec3::scale(vec3::mul(bound(color), light_color), factor * falloff)
+    };
+    let linear = vec3::add(
+        vec3::add(bound(u.ambient), term(u.diffuse, lambertian)),
+        term(u.specular, specular),
+    )
+    .map(|x| x.max(R::zero()).min(big));
+    let color = match forms.gamma {
+        Gamma::Pow => vec3::pow(linear, R::one() / u.screen_gamma),
+        Gamma::Sqrt => linear.map(R::sqrt),
+        Gamma::Srgb => linear,
+    };
+    Shade {
+        lambertian: lambertian.to_f64(),
+        specular: specular.to_f64(),
+        linear: vec3::lower(linear),
+        color: vec3::lower(color),
+    }
+}
+
+/// The largest absolute component.
+fn max_abs<R: Real>(v: V3<R>) -> R {
+    let a = |x: R| x.max(-x);
+    a(v[0]).max(a(v[1])).max(a(v[2]))
+}
+
+/// `HALFWAY_STABLE`'s `safeUnit(v)`: scaled by the largest component; below the smallest
+/// normal f32 (which a GPU may flush to zero) it is the zero vector, and zero stays zero.
+fn safe_unit<R: Real>(v: V3<R>) -> V3<R> {
+    let m = max_abs(v);
+    // `m > 1.1754942e-38`, the largest f32 subnormal (0 in f16: there the test is m > 0).
+    if m > R::from_f64(f64::from(f32::from_bits(0x007f_ffff))) {
+        let w = vec3::div(v, m);
+        vec3::scale(w, vec3::dot(w, w).inverse_sqrt())
+    } else {
+        [R::zero(); 3]
+    }
+}
+
 /// The shaders' `unit(v)`: `normalize(v)`, or `v * inversesqrt(dot(v, v))` with
 /// `HALFWAY_NORM_RSQRT`. (The two agree here: [`vec3::normalize`] already follows the
 /// inverse-square-root form that Mesa lowers `normalize` to.)
 fn unit<R: Real>(v: V3<R>, forms: &Forms) -> V3<R> {
+    if forms.guard == Guard::Stable {
+        return safe_unit(v);
+    }
     match forms.normalize {
         Normalize::InverseSqrt => vec3::scale(v, vec3::dot(v, v).inverse_sqrt()),
         Normalize::Normalize | Normalize::NoRenormalize => vec3::normalize(v),

@@ -102,12 +102,26 @@ impl Tessellation {
     }
 }
 
+/// What the shader does at the points where the canonical code is undefined (GLSL leaves
+/// `normalize(0)`, `inversesqrt(0)` and `pow(0, s <= 0)` undefined; f32 overflows past 1.8e19
+/// squared).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Guard {
+    /// The canonical code, undefined where GLSL says so.
+    #[default]
+    Naive,
+    /// `HALFWAY_STABLE`: defined everywhere (see `shaders/blinn_phong.frag`).
+    Stable,
+}
+
 /// The arithmetic forms a variant changes, which the reference follows.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
 pub struct Forms {
     pub specular_power: SpecularPower,
     pub normalize: Normalize,
     pub gamma: Gamma,
+    pub guard: Guard,
 }
 
 /// One variant: a choice on every axis.
@@ -210,6 +224,13 @@ pub const CHOICES: &[Choice] = &[
         apply: |v| v.tessellation = Tessellation::Fine,
         is_set: |v| v.tessellation == Tessellation::Fine,
     },
+    Choice {
+        name: "stable",
+        axis: "robustness",
+        about: "defined everywhere: zero-safe scaled normalisation, guarded pow, clamped falloff and radiance",
+        apply: |v| v.forms.guard = Guard::Stable,
+        is_set: |v| v.forms.guard == Guard::Stable,
+    },
 ];
 
 /// The name of the variant with every axis at its default.
@@ -290,6 +311,11 @@ impl Variant {
                 "`no_renorm` skips the renormalisation of the interpolated normal, which only the per-fragment program has; `gouraud` normalises per vertex: drop one of them".into(),
             ));
         }
+        if self.forms.guard == Guard::Stable && self.forms.normalize != Normalize::Normalize {
+            return Err(Error(
+                "`stable` brings its own zero-safe normalisation, which `rsqrt` and `no_renorm` would replace: drop one of them".into(),
+            ));
+        }
         Ok(())
     }
 
@@ -330,6 +356,9 @@ impl Variant {
             Gamma::Pow => {}
             Gamma::Sqrt => set("HALFWAY_GAMMA_SQRT", "1".into()),
             Gamma::Srgb => set("HALFWAY_GAMMA_LINEAR", "1".into()),
+        }
+        if self.forms.guard == Guard::Stable {
+            set("HALFWAY_STABLE", "1".into());
         }
         Ok(defines)
     }

@@ -134,6 +134,7 @@ fn forms(spec: SpecularPower, norm: Normalize, gamma: Gamma) -> Forms {
         specular_power: spec,
         normalize: norm,
         gamma,
+        ..Forms::default()
     }
 }
 

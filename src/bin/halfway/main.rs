@@ -8,6 +8,7 @@ mod emit;
 mod input;
 mod render;
 mod shaders;
+mod stress;
 mod translate;
 mod validate;
 mod variants;
@@ -43,6 +44,8 @@ enum Command {
     Variants(variants::Args),
     /// Run time against error for every variant, with the flat-colour floor.
     Bench(bench::Args),
+    /// Where each variant's arithmetic breaks: NaN, Inf and error on a stress domain.
+    Stress(stress::Args),
 }
 
 fn main() -> ExitCode {
@@ -61,6 +64,7 @@ fn main() -> ExitCode {
         Command::Render(args) => render::run(args),
         Command::Variants(args) => variants::run(args),
         Command::Bench(args) => bench::run(args),
+        Command::Stress(args) => stress::run(args),
     });
     match outcome {
         Ok(code) => ExitCode::from(code as u8),
