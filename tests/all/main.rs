@@ -12,5 +12,7 @@ mod legacy;
 mod reference;
 #[cfg(feature = "render")]
 mod render;
+#[cfg(feature = "render")]
+mod stress;
 mod tools;
 mod translate;

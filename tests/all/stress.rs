@@ -1,0 +1,340 @@
+//! `halfway stress` and the stable variant: the detector on lavapipe (validation on), the
+//! stable variant's guarantees as properties of the reference, the CLI's refusals.
+
+use halfway::reference::{shade_fragment_with, ShadingInputs};
+use halfway::run::program::CompiledProgram;
+use halfway::scene::{Light, Material, Scene, Specular};
+use halfway::stress::{self, Domain, Options, Report, VariantReport, MODELS};
+use halfway::variant::{Forms, Guard, Variant};
+use halfway::Via;
+use proptest::prelude::*;
+use proptest::test_runner::{FileFailurePersistence, RngSeed};
+
+/// A small domain: every constructed region with short lists, one random case.
+fn small_domain() -> Domain {
+    Domain {
+        seed: 9,
+        random_cases: 1,
+        random_records: 16,
+        distances: vec![0.0, 1e-20, 1.0, 1e20],
+        shininess: vec![0.0, 16.0, 1e4],
+        half_angles: vec![0.0, 0.5, std::f64::consts::FRAC_PI_2],
+        powers: vec![1.0, 1e30],
+        colours: vec![1.0, 1e30],
+        ulps: vec![-1, 1],
+    }
+}
+
+fn run_small() -> Report {
+    let mut options = Options::new(vec![
+        Variant::canonical(),
+        Variant::parse("stable").unwrap(),
+    ]);
+    options.domain = small_domain();
+    options.validation = true;
+    stress::run(&options).expect("stress runs on lavapipe")
+}
+
+fn model(name: &str) -> usize {
+    MODELS.iter().position(|m| *m == name).unwrap()
+}
+
+fn point<'a>(v: &'a VariantReport, what: &str) -> &'a stress::Point {
+    v.points
+        .iter()
+        .find(|p| p.what == what)
+        .unwrap_or_else(|| panic!("{}: no failing point `{what}`", v.variant))
+}
+
+/// One lavapipe run (validation on) checks both sides of the detector: the canonical shader
+/// fails where the report says it does, and the stable variant fails nowhere.
+#[test]
+fn stress_names_the_naive_failures_and_finds_none_in_stable() {
+    let report = run_small();
+    assert!(
+        report.validation_messages.is_empty(),
+        "{:?}",
+        report.validation_messages
+    );
+    let [naive, stable] = &report.variants[..] else {
+        panic!("two variants expected");
+    };
+    let (gpu, f64_, f32_) = (model("gpu"), model("f64"), model("f32"));
+
+    // Stable: no NaN, no Inf on the GPU nor in the f64 and f32 models, anywhere; and the
+    // GPU within 1 LSB of its own f64 model on every record.
+    for m in [gpu, f64_, f32_] {
+        assert_eq!(stable.total.counts[m].nan, 0, "stable {}", MODELS[m]);
+        assert_eq!(stable.total.counts[m].inf, 0, "stable {}", MODELS[m]);
+    }
+    assert!(stable.total.max_lsb[gpu].unwrap() <= stress::TOLERANCE_LSB);
+    assert!(stable.modes.iter().all(|m| m.model == "f16"));
+
+    // Naive: the undefined points of the canonical code, as the report names them.
+    for what in [
+        "zero normal: normalize(0)",
+        "L = -V: normalize(L + V) of the zero vector",
+        "light at distance 0e0 from the point",
+        "viewer at distance 0e0 from the point",
+    ] {
+        let p = point(naive, what);
+        assert_eq!(p.outcome[f64_], "NaN", "{what}");
+        assert_eq!(p.outcome[f32_], "NaN", "{what}");
+        assert!(p.values[f64_].iter().any(|x| x.is_nan()));
+    }
+    // f32 overflows where the colours are large: the GPU writes Inf.
+    let p = point(naive, "light power 1e0, colours 1e30");
+    assert_eq!(p.outcome[gpu], "Inf");
+    assert!(p.values[gpu].iter().any(|x| x.is_infinite()));
+    assert!(naive.total.counts[gpu].inf > 0);
+    // pow(0, 0) is undefined: lavapipe's is not the 1 of f64.
+    let p = point(
+        naive,
+        "Blinn–Phong shininess 0e0, N at 1.5707963267948966 rad from H",
+    );
+    assert_eq!(p.outcome[gpu], "off");
+    assert!(p.lsb[gpu].unwrap() > stress::TOLERANCE_LSB);
+    // The smallest record of a mode is the least extreme one that shows it.
+    let mode = naive
+        .modes
+        .iter()
+        .find(|m| m.model == "f64" && m.kind == "NaN")
+        .unwrap();
+    let sizes: Vec<f64> = stress::Domain::records(&small_domain())
+        .iter()
+        .filter(|r| {
+            let out = stress::reference(r, &Forms::default());
+            out[0].iter().any(|x| x.is_nan())
+        })
+        .map(|r| r.size())
+        .collect();
+    assert_eq!(sizes.len(), mode.records);
+    assert!(sizes.iter().all(|s| *s >= mode.smallest.size()));
+
+    let text = stress::output::markdown(&report);
+    assert!(text.contains("| zero normal: normalize(0) |"), "{text}");
+    assert!(text.contains("No NaN") || text.contains("f16"), "{text}");
+}
+
+/// The stable variant compiles from the canonical shaders through both front ends, per
+/// fragment and per vertex.
+#[test]
+fn stable_compiles_through_naga_and_glslang() {
+    for name in ["stable", "gouraud+stable", "phong+stable", "schlick+stable"] {
+        let v = Variant::parse(name).unwrap();
+        let scene = v.apply(&Scene::default()).unwrap();
+        let defines = v.defines_for(&scene).unwrap();
+        assert!(defines.iter().any(|(k, _)| k == "HALFWAY_STABLE"));
+        for via in [Via::Naga, Via::Glslang] {
+            CompiledProgram::canonical_with(scene.program, via, &defines)
+                .unwrap_or_else(|e| panic!("{name} via {via:?}: {e}"));
+        }
+    }
+    for bad in ["stable+rsqrt", "stable+no_renorm"] {
+        let e = Variant::parse(bad).unwrap_err();
+        assert!(e.0.contains("stable"), "{e}");
+    }
+}
+
+/// The built-in domain parses and covers every region the issue lists.
+#[test]
+fn builtin_domain_covers_every_region() {
+    let records = Domain::builtin().records();
+    for region in [
+        "light distance",
+        "viewer distance",
+        "geometry",
+        "normals",
+        "shininess",
+        "colours and powers",
+        "random",
+    ] {
+        assert!(records.iter().any(|r| r.region == region), "{region}");
+    }
+    // Reproducible: the same domain gives the same records.
+    assert_eq!(records, Domain::builtin().records());
+    let bad = Domain::from_toml("d.toml", "seed = \"nine\"\n").unwrap_err();
+    assert!(
+        bad.message.contains("invalid stress domain"),
+        "{}",
+        bad.message
+    );
+}
+
+fn stable_forms() -> Forms {
+    Forms {
+        guard: Guard::Stable,
+        ..Forms::default()
+    }
+}
+
+/// Any f32-representable magnitude from 1e-30 to 1e30 (and zero), either sign.
+fn magnitude() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        1 => Just(0.0),
+        8 => (-30.0..30.0f64, any::<bool>()).prop_map(|(e, neg)| {
+            let x = 10f64.powf(e);
+            if neg { -x } else { x }
+        }),
+    ]
+}
+
+fn vector() -> impl Strategy<Value = [f64; 3]> {
+    [magnitude(), magnitude(), magnitude()]
+}
+
+prop_compose! {
+    /// A record anywhere in f32's range: positions, normals, light, colours, shininess.
+    fn anywhere()(normal in vector(), pos in vector(), light in vector(),
+                  power in 0.0..1e30f64, colour in 0.0..1e30f64,
+                  shininess in prop_oneof![Just(0.0), 0.0..1e4f64], phong in any::<bool>())
+                  -> (ShadingInputs, Light, Material) {
+        let light = Light { position: light, power, color: [colour, 1.0, 0.5], ..Light::default() };
+        let material = Material {
+            shininess,
+            specular_model: if phong { Specular::Phong } else { Specular::BlinnPhong },
+            diffuse: [colour, 0.5, 0.0],
+            ..Material::default()
+        };
+        (ShadingInputs { normal_interp: normal, vert_pos: pos }, light, material)
+    }
+}
+
+/// `x^s` over the highlight: for x in [0, 1], larger s never gives more.
+fn specular(inputs: &ShadingInputs, light: &Light, material: &Material, forms: &Forms) -> f64 {
+    shade_fragment_with::<f64>(inputs, light, material, forms).specular
+}
+
+proptest! {
+    // A fixed seed, and failures persisted so that a regression replays on every run.
+    #![proptest_config(ProptestConfig {
+        rng_seed: RngSeed::Fixed(0x0009_57ab),
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct("tests/proptest-regressions/stress.txt"))),
+        ..ProptestConfig::default()
+    })]
+
+    #[test]
+    fn stable_is_finite_everywhere((inputs, light, material) in anywhere()) {
+        let forms = stable_forms();
+        let shades = [
+            shade_fragment_with::<f64>(&inputs, &light, &material, &forms),
+            shade_fragment_with::<f32>(&inputs, &light, &material, &forms),
+        ];
+        for shade in shades {
+            prop_assert!(shade.color.iter().chain(&shade.linear).all(|v| v.is_finite() && *v >= 0.0), "{:?}", shade);
+        }
+    }
+
+    #[test]
+    fn stable_is_bounded_by_the_lights_power((inputs, light, material) in anywhere()) {
+        // lambertian <= 1 and the lobe <= 1, so each channel is at most ambient +
+        // (diffuse + specular) * colour * power / max(reach^2, 0.01^2), where reach is the
+        // largest component of the light vector (the distance is at least that).
+        let shade = shade_fragment_with::<f64>(&inputs, &light, &material, &stable_forms());
+        let d = [0, 1, 2].map(|i| light.position[i] - inputs.vert_pos[i]);
+        let reach = d.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(0.01);
+        let big = 65504.0f64;
+        for c in 0..3 {
+            let bound = material.ambient[c].min(big)
+                + (material.diffuse[c].min(big) + material.specular[c].min(big))
+                    * light.color[c].min(big) * light.power.min(big) / (reach * reach);
+            prop_assert!(shade.linear[c] <= bound.min(big) * (1.0 + 1e-9), "channel {c}: {} > {bound}", shade.linear[c]);
+        }
+    }
+
+    #[test]
+    fn specular_is_monotone_in_shininess((inputs, light, material) in anywhere(), s1 in 0.0..1e4f64, s2 in 0.0..1e4f64) {
+        let (lo, hi) = if s1 <= s2 { (s1, s2) } else { (s2, s1) };
+        for forms in [Forms::default(), stable_forms()] {
+            let at = |s: f64| specular(&inputs, &light, &Material { shininess: s, ..material.clone() }, &forms);
+            let (a, b) = (at(lo), at(hi));
+            // NaN where the naive code is undefined: no order to check there.
+            if a.is_finite() && b.is_finite() {
+                // The naive code does not clamp N·H at 1; a dot product of unit vectors may
+                // exceed it by an ULP, which a large exponent amplifies a little.
+                prop_assert!(a >= b - 1e-9, "{forms:?}: s {lo} -> {a}, s {hi} -> {b}");
+            }
+        }
+    }
+}
+
+#[cfg(feature = "cli")]
+mod cli {
+    use assert_cmd::Command;
+
+    fn halfway() -> Command {
+        let mut cmd = Command::cargo_bin("halfway").unwrap();
+        cmd.env("NO_COLOR", "1")
+            .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+            .timeout(std::time::Duration::from_secs(120));
+        cmd
+    }
+
+    /// Bad variants and bad domains: exit 1, a message naming what is allowed, nothing
+    /// written.
+    #[test]
+    fn stress_refuses_bad_variants_and_domains() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("out");
+        for (args, says) in [
+            (vec!["--variant", "gouraud"], "per-fragment"),
+            (vec!["--variant", "nope"], "unknown variant"),
+            (vec!["--variant", "stable+rsqrt"], "stable"),
+        ] {
+            let o = halfway()
+                .arg("stress")
+                .args(&args)
+                .arg("--out")
+                .arg(&out)
+                .output()
+                .unwrap();
+            assert_eq!(o.status.code(), Some(1), "{args:?}");
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert!(err.contains(says), "{args:?}: {err}");
+            assert!(!out.exists());
+        }
+        let domain = dir.path().join("domain.toml");
+        std::fs::write(&domain, "seed = 1\ndistances = [0.0, \"far\"]\n").unwrap();
+        let o = halfway()
+            .arg("stress")
+            .arg("--domain")
+            .arg(&domain)
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(1));
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains("domain.toml:2:"), "{err}");
+        assert!(!out.exists());
+    }
+
+    /// A run writes both files and its JSON reads back.
+    #[test]
+    fn stress_writes_markdown_and_json() {
+        let dir = tempfile::tempdir().unwrap();
+        let domain = dir.path().join("domain.toml");
+        std::fs::write(
+            &domain,
+            "seed = 3\nrandom_cases = 1\nrandom_records = 4\ndistances = [0.0, 1.0]\nshininess = [16.0]\nhalf_angles = [0.0]\npowers = [1.0]\ncolours = [1.0]\nulps = [1]\n",
+        )
+        .unwrap();
+        let out = dir.path().join("out");
+        let o = halfway()
+            .args(["stress", "--json", "--domain"])
+            .arg(&domain)
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(json["variants"][1]["variant"], "stable");
+        assert!(out.join("stress.md").exists() && out.join("stress.json").exists());
+    }
+}
