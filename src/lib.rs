@@ -19,6 +19,7 @@ pub mod bench;
 pub mod compare;
 pub mod diagnostic;
 pub mod emit;
+pub mod exponent;
 pub mod front;
 pub mod guard;
 #[cfg(feature = "render")]

@@ -24,6 +24,9 @@ pub enum Model {
     BlinnPhong,
     /// (R·V)^(shininess/4).
     Phong,
+    /// (R·V)^α with α fitted so that its lobe best matches (N·H)^shininess
+    /// ([`crate::exponent::phong_for_blinn`]; the host uploads 4α as the shininess).
+    PhongFitted,
 }
 
 /// Where the lighting is evaluated.
@@ -153,6 +156,13 @@ pub const CHOICES: &[Choice] = &[
         about: "Phong's (R·V)^(shininess/4) in place of Blinn–Phong's (N·H)^shininess",
         apply: |v| v.model = Model::Phong,
         is_set: |v| v.model == Model::Phong,
+    },
+    Choice {
+        name: "phong_fitted",
+        axis: "shading",
+        about: "Phong with the exponent fitted to the Blinn–Phong lobe (4α + 1.3137 + 1.0428/α = shininess) in place of shininess/4",
+        apply: |v| v.model = Model::PhongFitted,
+        is_set: |v| v.model == Model::PhongFitted,
     },
     Choice {
         name: "gouraud",
@@ -368,6 +378,9 @@ impl Variant {
         match self.model {
             Model::BlinnPhong => shininess,
             Model::Phong => shininess / 4.0,
+            // The fitted exponent where the fit covers the shininess (else the host refuses
+            // the variant: `Variant::apply`).
+            Model::PhongFitted => crate::exponent::phong_for_blinn(shininess).unwrap_or(f64::NAN),
         }
     }
 }

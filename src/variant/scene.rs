@@ -28,6 +28,13 @@ impl Variant {
         if self.model == Model::Phong {
             scene.material.specular_model = Specular::Phong;
         }
+        if self.model == Model::PhongFitted {
+            // The shaders' Phong mode applies shininess/4: upload 4α for the fitted α.
+            let alpha = crate::exponent::phong_for_blinn(scene.material.shininess)
+                .map_err(|e| Error(format!("`phong_fitted`: {e}")))?;
+            scene.material.specular_model = Specular::Phong;
+            scene.material.shininess = 4.0 * alpha;
+        }
         if let Some((stacks, slices)) = self.tessellation.grid() {
             scene.geometry.sphere_stacks = stacks;
             scene.geometry.sphere_slices = slices;

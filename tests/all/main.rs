@@ -5,6 +5,7 @@
 mod bench;
 #[cfg(feature = "cli")]
 mod cli;
+mod exponent;
 #[cfg(feature = "glslang")]
 mod glslang;
 mod legacy;
