@@ -105,14 +105,18 @@ void main() {
     vec3 lightDir = lightPos - vertPos;
 #ifdef HALFWAY_STABLE
     // The falloff without squaring a large distance: lightPower / reach^2 / |d / reach|^2,
-    // with reach (the largest component) at least 0.01 and the power at most 65504.
+    // with reach (the largest component) at least 0.01 and the power at most 65504; the
+    // scaled vector is also the one normalised (zero below the smallest normal float).
     float reach = max(max(max(abs(lightDir.x), abs(lightDir.y)), abs(lightDir.z)), 0.01);
-    vec3 scaled = lightDir / reach;
-    float falloff = min(lightPower, 65504.0) / reach / reach / max(dot(scaled, scaled), 1.0);
+    float inverseReach = 1.0 / reach;
+    vec3 scaled = lightDir * inverseReach;
+    float scaled2 = dot(scaled, scaled);
+    float falloff = min(lightPower, 65504.0) * inverseReach * inverseReach / max(scaled2, 1.0);
+    lightDir = scaled2 > 1.1754942e-38 ? scaled * inversesqrt(scaled2) : vec3(0.0);
 #else
     float distance = dot(lightDir, lightDir);
-#endif
     lightDir = UNIT(lightDir);
+#endif
 
     float lambertian = max(dot(lightDir, normal), 0.0);
     float specular = 0.0;

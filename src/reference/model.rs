@@ -134,7 +134,7 @@ fn glsl_lighting<R: Real>(normal: V3<R>, vert_pos: V3<R>, u: &Uniforms<R>, forms
 }
 
 /// The same body under `HALFWAY_STABLE`: the falloff from the largest component (at least
-/// 0.01) without squaring the distance, the power and colours at most 65504, the scalar
+/// 0.01) without squaring the distance, the light vector normalised from its scaled form, the power and colours at most 65504, the scalar
 /// factors multiplied first, the guarded power, the linear colour clamped to [0, 65504].
 fn glsl_lighting_stable<R: Real>(
     normal: V3<R>,
@@ -145,9 +145,15 @@ fn glsl_lighting_stable<R: Real>(
     let big = R::from_f64(65504.0);
     let light_dir = vec3::sub(u.light_pos, vert_pos);
     let reach = max_abs(light_dir).max(R::from_f64(0.01));
-    let scaled = vec3::div(light_dir, reach);
-    let falloff = u.light_power.min(big) / reach / reach / vec3::dot(scaled, scaled).max(R::one());
-    let light_dir = unit(light_dir, forms);
+    let inverse_reach = R::one() / reach;
+    let scaled = vec3::scale(light_dir, inverse_reach);
+    let scaled2 = vec3::dot(scaled, scaled);
+    let falloff = u.light_power.min(big) * inverse_reach * inverse_reach / scaled2.max(R::one());
+    let light_dir = if scaled2 > largest_subnormal() {
+        vec3::scale(scaled, scaled2.inverse_sqrt())
+    } else {
+        [R::zero(); 3]
+    };
 
     let lambertian = vec3::dot(light_dir, normal).max(R::zero());
     let mut specular = R::zero();
@@ -196,6 +202,12 @@ fn glsl_lighting_stable<R: Real>(
     }
 }
 
+/// The shaders' `1.1754942e-38`, the largest f32 subnormal: `x >` it means x is a normal f32
+/// (in f16 it rounds to 0, and the test is x > 0).
+fn largest_subnormal<R: Real>() -> R {
+    R::from_f64(f64::from(f32::from_bits(0x007f_ffff)))
+}
+
 /// The largest absolute component.
 fn max_abs<R: Real>(v: V3<R>) -> R {
     let a = |x: R| x.max(-x);
@@ -206,8 +218,7 @@ fn max_abs<R: Real>(v: V3<R>) -> R {
 /// normal f32 (which a GPU may flush to zero) it is the zero vector, and zero stays zero.
 fn safe_unit<R: Real>(v: V3<R>) -> V3<R> {
     let m = max_abs(v);
-    // `m > 1.1754942e-38`, the largest f32 subnormal (0 in f16: there the test is m > 0).
-    if m > R::from_f64(f64::from(f32::from_bits(0x007f_ffff))) {
+    if m > largest_subnormal() {
         let w = vec3::div(v, m);
         vec3::scale(w, vec3::dot(w, w).inverse_sqrt())
     } else {

@@ -158,7 +158,7 @@ pub const CHOICES: &[Choice] = &[
         is_set: |v| v.model == Model::Phong,
     },
     Choice {
-        name: "phong_fitted",
+        name: "phong_fit",
         axis: "shading",
         about: "Phong with the exponent fitted to the Blinn–Phong lobe (4α + 1.3137 + 1.0428/α = shininess) in place of shininess/4",
         apply: |v| v.model = Model::PhongFitted,

@@ -31,7 +31,7 @@ impl Variant {
         if self.model == Model::PhongFitted {
             // The shaders' Phong mode applies shininess/4: upload 4α for the fitted α.
             let alpha = crate::exponent::phong_for_blinn(scene.material.shininess)
-                .map_err(|e| Error(format!("`phong_fitted`: {e}")))?;
+                .map_err(|e| Error(format!("`phong_fit`: {e}")))?;
             scene.material.specular_model = Specular::Phong;
             scene.material.shininess = 4.0 * alpha;
         }

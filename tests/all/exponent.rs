@@ -47,11 +47,11 @@ fn phong_for_blinn_inverts_the_fit() {
     assert!(phong_for_blinn(1e5).is_err());
 }
 
-/// Through the reference: `phong_fitted`'s highlight is closer to the Blinn–Phong one than
+/// Through the reference: `phong_fit`'s highlight is closer to the Blinn–Phong one than
 /// `phong`'s (shininess/4), the view direction over the hemisphere at normal incidence.
 #[cfg(feature = "render")]
 #[test]
-fn phong_fitted_is_closer_to_blinn_phong_than_a_quarter() {
+fn phong_fit_is_closer_to_blinn_phong_than_a_quarter() {
     use halfway::reference::{shade_fragment_with, ShadingInputs};
     use halfway::scene::{Light, Scene};
     use halfway::variant::Variant;
@@ -87,7 +87,7 @@ fn phong_fitted_is_closer_to_blinn_phong_than_a_quarter() {
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0, f64::max)
         };
-        let (quarter, fit) = (diff(&lobe("phong")), diff(&lobe("phong_fitted")));
+        let (quarter, fit) = (diff(&lobe("phong")), diff(&lobe("phong_fit")));
         assert!(
             fit < quarter,
             "shininess {shininess}: fitted {fit}, quarter {quarter}"
