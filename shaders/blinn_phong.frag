@@ -70,13 +70,14 @@ float squarings(float x) {
 #endif
 
 #if defined(HALFWAY_STABLE)
-// Scaled by the largest component before squaring (no overflow or underflow in the dot
-// product); vectors below the smallest normal float (which a GPU may flush to zero) become
-// the zero vector, and it stays zero: normalize(0) and inversesqrt(0) are undefined.
+// Scaled by 4 / (the largest component) before squaring (no overflow or underflow in the
+// dot product; 4/m is a normal float for every m in [2^-125, 2^128), one division in place of
+// three); smaller vectors (which a GPU may flush to zero) become the zero vector, and it
+// stays zero: normalize(0) and inversesqrt(0) are undefined.
 vec3 safeUnit(vec3 v) {
     float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
-    if (m > 1.1754942e-38) { // the largest subnormal: m is a normal float (or, in f16, m > 0)
-        vec3 w = v / m;
+    if (m > 2.3509887e-38) { // 2^-125 (in f16 it is 0: there the test is m > 0)
+        vec3 w = v * (4.0 / m);
         return w * inversesqrt(dot(w, w));
     }
     return vec3(0.0);

@@ -214,12 +214,13 @@ fn max_abs<R: Real>(v: V3<R>) -> R {
     a(v[0]).max(a(v[1])).max(a(v[2]))
 }
 
-/// `HALFWAY_STABLE`'s `safeUnit(v)`: scaled by the largest component; below the smallest
-/// normal f32 (which a GPU may flush to zero) it is the zero vector, and zero stays zero.
+/// `HALFWAY_STABLE`'s `safeUnit(v)`: scaled by 4 / the largest component; below 2^-125
+/// (which a GPU may flush to zero) it is the zero vector, and zero stays zero.
 fn safe_unit<R: Real>(v: V3<R>) -> V3<R> {
     let m = max_abs(v);
-    if m > largest_subnormal() {
-        let w = vec3::div(v, m);
+    // `m > 2.3509887e-38`: 2^-125, where 4/m is still a normal f32.
+    if m > R::from_f64(2f64.powi(-125)) {
+        let w = vec3::scale(v, R::from_f64(4.0) / m);
         vec3::scale(w, vec3::dot(w, w).inverse_sqrt())
     } else {
         [R::zero(); 3]

@@ -22,6 +22,7 @@ use crate::reference::{shade_fragment_with, Precision, ShadingInputs};
 use crate::run::program::CompiledProgram;
 use crate::run::vulkan::probe::{as_uploaded, probe};
 use crate::run::vulkan::{Gpu, GpuOptions};
+use crate::run::Error;
 use crate::scene::{Light, Material, Scene};
 use crate::translate::Via;
 use crate::variant::{Forms, Rate, Variant};
@@ -53,15 +54,6 @@ impl Options {
             validation: false,
         }
     }
-}
-
-/// Why a stress run could not be made.
-#[derive(Debug, thiserror::Error)]
-pub enum Error {
-    #[error("{0}")]
-    Variant(String),
-    #[error(transparent)]
-    Run(#[from] crate::run::Error),
 }
 
 /// The models every record is evaluated in.
@@ -152,7 +144,7 @@ pub fn run(options: &Options) -> Result<Report, Error> {
     let mut messages = Vec::new();
     for variant in &options.variants {
         if variant.rate == Rate::Gouraud {
-            return Err(Error::Variant(format!(
+            return Err(Error::Request(format!(
                 "variant `{variant}` lights per vertex; stress probes the fragment stage, so it takes per-fragment variants only"
             )));
         }
@@ -226,12 +218,8 @@ fn evaluate(
             material: first.material.clone(),
             ..Scene::default()
         };
-        let scene = variant
-            .apply(&scene)
-            .map_err(|e| Error::Variant(e.0.clone()))?;
-        let defines = variant
-            .defines_for(&scene)
-            .map_err(|e| Error::Variant(e.0.clone()))?;
+        let scene = variant.apply(&scene)?;
+        let defines = variant.defines_for(&scene)?;
         let index = match programs.iter().position(|(d, _)| *d == defines) {
             Some(i) => i,
             None => {
