@@ -63,6 +63,8 @@ vec3 safeUnit(vec3 v) {
     return vec3(0.0);
 }
 #define UNIT(v) safeUnit(v)
+// L + V of two unit (or zero) vectors is at most 2 long: only its zero needs a guard.
+#define HALF_UNIT(v) ((v) * inversesqrt(max(dot(v, v), 1e-30)))
 // pow(x, s) is undefined for x = 0 and s <= 0 (GLSL ES 1.00, 8.2): x^0 is 1, 0^s is 0.
 #define GUARDED_POWER(x, s) ((s) > 0.0 ? ((x) > 0.0 ? SPECULAR_POWER(min(x, 1.0), s) : 0.0) : 1.0)
 #elif defined(HALFWAY_NORM_RSQRT)
@@ -72,6 +74,7 @@ vec3 safeUnit(vec3 v) {
 #endif
 #ifndef HALFWAY_STABLE
 #define GUARDED_POWER(x, s) SPECULAR_POWER(x, s)
+#define HALF_UNIT(v) UNIT(v)
 #endif
 
 void main() {
@@ -106,7 +109,7 @@ void main() {
             float specAngle = max(dot(reflectDir, viewDir), 0.0);
             specular = GUARDED_POWER(specAngle, shininess / 4.0);
         } else {
-            vec3 halfDir = UNIT(lightDir + viewDir);
+            vec3 halfDir = HALF_UNIT(lightDir + viewDir);
             float specAngle = max(dot(halfDir, normal), 0.0);
             specular = GUARDED_POWER(specAngle, shininess);
         }

@@ -164,7 +164,9 @@ fn glsl_lighting_stable<R: Real>(
             let spec_angle = vec3::dot(reflect_dir, view_dir).max(R::zero());
             (spec_angle, u.shininess / R::from_f64(4.0))
         } else {
-            let half_dir = unit(vec3::add(light_dir, view_dir), forms);
+            // HALF_UNIT: L + V is at most 2 long, only its zero is guarded.
+            let h = vec3::add(light_dir, view_dir);
+            let half_dir = vec3::scale(h, vec3::dot(h, h).max(R::from_f64(1e-30)).inverse_sqrt());
             (vec3::dot(half_dir, normal).max(R::zero()), u.shininess)
         };
         // GUARDED_POWER(x, s)
