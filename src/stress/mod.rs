@@ -10,9 +10,11 @@
 //! failing point it keeps the smallest record that shows it, ready to paste into a test.
 //!
 //! - [`domain`]: the domain as data and its records.
+//! - [`maps`]: error maps as PNG (light distance × angle, shininess × N·H; GPU and f16).
 //! - [`output`]: the tables, `stress.md` and `stress.json`.
 
 pub mod domain;
+pub mod maps;
 pub mod output;
 
 use serde::Serialize;
@@ -40,6 +42,8 @@ pub struct Options {
     pub via: Via,
     pub device: Option<String>,
     pub validation: bool,
+    /// Also draw the error maps ([`maps`]).
+    pub maps: bool,
 }
 
 impl Options {
@@ -52,6 +56,7 @@ impl Options {
             via: Via::Naga,
             device: None,
             validation: false,
+            maps: false,
         }
     }
 }
@@ -128,6 +133,9 @@ pub struct Report {
     pub variants: Vec<VariantReport>,
     /// The validation layer's messages (with `validation` on).
     pub validation_messages: Vec<String>,
+    /// The error maps (with `maps` on); written as PNG, not part of the JSON.
+    #[serde(skip)]
+    pub maps: Vec<maps::Map>,
 }
 
 /// The four models' RGB for one record.
@@ -142,6 +150,7 @@ pub fn run(options: &Options) -> Result<Report, Error> {
     })?;
     let mut variants = Vec::new();
     let mut messages = Vec::new();
+    let mut pictures = Vec::new();
     for variant in &options.variants {
         if variant.rate == Rate::Gouraud {
             return Err(Error::Request(format!(
@@ -150,6 +159,9 @@ pub fn run(options: &Options) -> Result<Report, Error> {
         }
         let outputs = evaluate(&mut gpu, variant, &records, options.via, &mut messages)?;
         variants.push(summarise(variant, &records, &outputs));
+        if options.maps {
+            pictures.extend(maps::maps(&mut gpu, variant, options.via)?);
+        }
     }
     messages.extend(gpu.take_messages());
     Ok(Report {
@@ -158,6 +170,7 @@ pub fn run(options: &Options) -> Result<Report, Error> {
         records: records.len(),
         variants,
         validation_messages: messages,
+        maps: pictures,
     })
 }
 
@@ -203,7 +216,7 @@ fn evaluate(
     via: Via,
     messages: &mut Vec<String>,
 ) -> Result<Vec<Outputs>, Error> {
-    let mut programs: Vec<(Vec<(String, String)>, CompiledProgram)> = Vec::new();
+    let mut programs = Programs::new();
     let mut outputs = Vec::with_capacity(records.len());
     let mut start = 0;
     while start < records.len() {
@@ -220,16 +233,9 @@ fn evaluate(
         };
         let scene = variant.apply(&scene)?;
         let defines = variant.defines_for(&scene)?;
-        let index = match programs.iter().position(|(d, _)| *d == defines) {
-            Some(i) => i,
-            None => {
-                let program = CompiledProgram::canonical_with(scene.program, via, &defines)?;
-                programs.push((defines, program));
-                programs.len() - 1
-            }
-        };
+        let program = compiled(&mut programs, &scene, via, defines)?;
         let inputs: Vec<ShadingInputs> = records[start..end].iter().map(|r| r.inputs).collect();
-        let probed = probe(gpu, &programs[index].1, &inputs, &scene)?;
+        let probed = probe(gpu, program, &inputs, &scene)?;
         messages.extend(probed.messages);
         for (record, color) in records[start..end].iter().zip(&probed.colors) {
             // The reference follows the applied scene (a `phong` variant sets the model).
@@ -244,6 +250,27 @@ fn evaluate(
         start = end;
     }
     Ok(outputs)
+}
+
+/// The compiled programs of one variant, by their defines.
+type Programs = Vec<(Vec<(String, String)>, CompiledProgram)>;
+
+/// The program for `defines`, compiled once.
+fn compiled<'a>(
+    programs: &'a mut Programs,
+    scene: &Scene,
+    via: Via,
+    defines: Vec<(String, String)>,
+) -> Result<&'a CompiledProgram, Error> {
+    let index = match programs.iter().position(|(d, _)| *d == defines) {
+        Some(i) => i,
+        None => {
+            let program = CompiledProgram::canonical_with(scene.program, via, &defines)?;
+            programs.push((defines, program));
+            programs.len() - 1
+        }
+    };
+    Ok(&programs[index].1)
 }
 
 /// `NaN`, `Inf` or `finite`.

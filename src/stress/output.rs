@@ -115,10 +115,15 @@ pub fn json(report: &Report) -> Result<String, String> {
         .map_err(|e| format!("cannot write JSON: {e}"))
 }
 
-/// `stress.md` and `stress.json`, for `crate::bench::output::write_all`.
-pub fn files(report: &Report) -> Result<Vec<(&'static str, Vec<u8>)>, String> {
-    Ok(vec![
-        ("stress.md", markdown(report).into_bytes()),
-        ("stress.json", json(report)?.into_bytes()),
-    ])
+/// `stress.md`, `stress.json` and the error maps' PNGs, for
+/// `crate::bench::output::write_all`.
+pub fn files(report: &Report) -> Result<Vec<(String, Vec<u8>)>, String> {
+    let mut files = vec![
+        ("stress.md".to_owned(), markdown(report).into_bytes()),
+        ("stress.json".to_owned(), json(report)?.into_bytes()),
+    ];
+    for map in &report.maps {
+        files.push((map.name.clone(), super::maps::png(map)?));
+    }
+    Ok(files)
 }

@@ -116,6 +116,48 @@ fn stress_names_the_naive_failures_and_finds_none_in_stable() {
     assert!(text.contains("No NaN") || text.contains("f16"), "{text}");
 }
 
+/// The error maps: four per variant; the stable variant's GPU maps show no NaN or Inf
+/// (magenta), the canonical f16 light map does (the light's position leaves f16's range).
+#[test]
+fn error_maps_show_where_f16_breaks_and_stable_does_not() {
+    use halfway::compare::heatmap::NON_FINITE;
+    use halfway::stress::maps::{self, SIZE};
+    let mut options = Options::new(vec![
+        Variant::canonical(),
+        Variant::parse("stable").unwrap(),
+    ]);
+    options.domain = Domain {
+        random_cases: 0,
+        ..small_domain()
+    };
+    options.maps = true;
+    let report = stress::run(&options).unwrap();
+    let names: Vec<&str> = report.maps.iter().map(|m| m.name.as_str()).collect();
+    assert_eq!(names.len(), 8, "{names:?}");
+    let map = |name: &str| {
+        &report
+            .maps
+            .iter()
+            .find(|m| m.name == name)
+            .unwrap_or_else(|| panic!("{name}"))
+            .image
+    };
+    let non_finite = |name: &str| {
+        map(name)
+            .pixels
+            .iter()
+            .filter(|p| **p == NON_FINITE)
+            .count()
+    };
+    for name in ["stable.light.gpu.png", "stable.shininess.gpu.png"] {
+        assert_eq!(map(name).width, SIZE);
+        assert_eq!(non_finite(name), 0, "{name}");
+    }
+    assert!(non_finite("canonical.light.f16.png") > 0);
+    let png = maps::png(&report.maps[0]).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+}
+
 /// The stable variant compiles from the canonical shaders through both front ends, per
 /// fragment and per vertex.
 #[test]
@@ -336,5 +378,6 @@ mod cli {
         let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
         assert_eq!(json["variants"][1]["variant"], "stable");
         assert!(out.join("stress.md").exists() && out.join("stress.json").exists());
+        assert!(out.join("stable.light.gpu.png").exists());
     }
 }

@@ -29,7 +29,7 @@ pub struct Args {
     /// A stress domain (TOML, the form of the built-in src/stress/domain.toml).
     #[arg(long)]
     domain: Option<PathBuf>,
-    /// Folder for stress.md and stress.json (created if missing).
+    /// Folder for stress.md, stress.json and the error maps (PNG; created if missing).
     #[arg(long)]
     out: Option<PathBuf>,
     /// Print the report as JSON on stdout.
@@ -77,6 +77,7 @@ fn options(args: &Args) -> Result<Options, String> {
     };
     options.device = args.device.clone();
     options.validation = args.validation;
+    options.maps = args.out.is_some();
     Ok(options)
 }
 
@@ -96,7 +97,11 @@ pub fn run(args: Args) -> i32 {
         }
     };
     if let Some(dir) = &args.out {
-        let written = output::files(&report).and_then(|files| write_all(dir, &files));
+        let written = output::files(&report).and_then(|files| {
+            let named: Vec<(&str, Vec<u8>)> =
+                files.iter().map(|(n, b)| (n.as_str(), b.clone())).collect();
+            write_all(dir, &named)
+        });
         if let Err(message) = written {
             eprintln!("error: {message}");
             return 1;
