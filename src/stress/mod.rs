@@ -231,8 +231,12 @@ fn evaluate(
             material: first.material.clone(),
             ..Scene::default()
         };
-        let scene = variant.apply(&scene)?;
-        let defines = variant.defines_for(&scene)?;
+        // A variant that does not fit a record (`squaring` and shininess 0, say) names it.
+        let on_record = |e: crate::variant::Error| {
+            Error::Request(format!("{} (stress record: {})", e.0, first.what))
+        };
+        let scene = variant.apply(&scene).map_err(on_record)?;
+        let defines = variant.defines_for(&scene).map_err(on_record)?;
         let program = compiled(&mut programs, &scene, via, defines)?;
         let inputs: Vec<ShadingInputs> = records[start..end].iter().map(|r| r.inputs).collect();
         let probed = probe(gpu, program, &inputs, &scene)?;
