@@ -1,6 +1,7 @@
 //! `halfway stress` and the stable variant: the detector on lavapipe (validation on), the
 //! stable variant's guarantees as properties of the reference, the CLI's refusals.
 
+use halfway::compare::unorm8;
 use halfway::reference::{shade_fragment_with, ShadingInputs};
 use halfway::run::program::CompiledProgram;
 use halfway::scene::{Light, Material, Scene, Specular};
@@ -379,5 +380,80 @@ mod cli {
         assert_eq!(json["variants"][1]["variant"], "stable");
         assert!(out.join("stress.md").exists() && out.join("stress.json").exists());
         assert!(out.join("stable.light.gpu.png").exists());
+    }
+}
+
+/// The largest 8-bit code difference between the f16 and the f64 model on the canonical
+/// scene's pixels, in the given forms.
+fn f16_codes_on_canonical_scene(forms: &Forms) -> u32 {
+    let scene = Scene::default();
+    let mut worst = 0;
+    for y in 0..scene.height {
+        for x in 0..scene.width {
+            let Some((_, inputs)) = halfway::reference::trace_pixel(&scene, x, y) else {
+                continue;
+            };
+            let shade = |f16: bool| {
+                if f16 {
+                    shade_fragment_with::<half::f16>(&inputs, &scene.light, &scene.material, forms)
+                } else {
+                    shade_fragment_with::<f64>(&inputs, &scene.light, &scene.material, forms)
+                }
+                .color
+            };
+            let (a, b) = (shade(false), shade(true));
+            for c in 0..3 {
+                worst = worst.max(u32::from(unorm8(a[c]).abs_diff(unorm8(b[c]))));
+            }
+        }
+    }
+    worst
+}
+
+/// In the f16 model on the canonical scene the stable variant is within 2 8-bit codes of
+/// f64, the canonical code 3 (`cargo test --test all f16_on_the_canonical_scene --
+/// --nocapture` prints both).
+#[test]
+fn f16_on_the_canonical_scene() {
+    let naive = f16_codes_on_canonical_scene(&Forms::default());
+    let stable = f16_codes_on_canonical_scene(&stable_forms());
+    println!("f16 against f64 on the canonical scene: canonical {naive} LSB, stable {stable} LSB");
+    assert_eq!(naive, 3);
+    assert!(stable <= 2, "stable: {stable} LSB");
+}
+
+/// In f16, distance² overflows 65504 past 256 units: the canonical code loses the light
+/// there (its falloff becomes 0), the stable variant's scaled falloff keeps it to 1e4 units.
+#[test]
+fn f16_falloff_survives_to_ten_thousand_units_in_stable() {
+    let material = Material {
+        ambient: [0.0; 3],
+        ..Material::default()
+    };
+    for d in [300.0, 1e3, 5e3, 1e4] {
+        let light = Light {
+            position: [0.0, 0.0, -2.0 + d],
+            power: 6e4,
+            ..Light::default()
+        };
+        let inputs = ShadingInputs {
+            normal_interp: [0.0, 0.0, 1.0],
+            vert_pos: [0.0, 0.0, -2.0],
+        };
+        let linear = |forms: &Forms| {
+            shade_fragment_with::<half::f16>(&inputs, &light, &material, forms).linear[0]
+        };
+        let truth =
+            shade_fragment_with::<f64>(&inputs, &light, &material, &Forms::default()).linear[0];
+        assert_eq!(
+            linear(&Forms::default()),
+            0.0,
+            "canonical at {d}: the light is lost"
+        );
+        let stable = linear(&stable_forms());
+        assert!(
+            stable.is_finite() && (stable - truth).abs() <= 0.02 * truth,
+            "stable at {d}: {stable} against {truth}"
+        );
     }
 }
