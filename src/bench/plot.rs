@@ -20,7 +20,7 @@ const FONT_PATHS: &[&str] = &[
 
 const FONT: &str = "sans-serif";
 
-fn register_font() -> Result<(), String> {
+pub(crate) fn register_font() -> Result<(), String> {
     static REGISTERED: OnceLock<Result<(), String>> = OnceLock::new();
     REGISTERED
         .get_or_init(|| {

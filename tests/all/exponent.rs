@@ -94,3 +94,12 @@ fn phong_fit_is_closer_to_blinn_phong_than_a_quarter() {
         );
     }
 }
+
+/// The README's plot is drawn (a PNG of the plot's size).
+#[cfg(feature = "render")]
+#[test]
+fn exponent_plot_is_a_png() {
+    let png = halfway::exponent::plot::png().unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+    assert!(png.len() > 10_000);
+}
