@@ -9,11 +9,14 @@ const WIDTH: u32 = 900;
 const HEIGHT: u32 = 600;
 const FONT: &str = "sans-serif";
 
+/// A line: its legend, its colour, its points.
+type Series = (&'static str, RGBColor, Vec<(f64, f64)>);
+
 /// Max lobe difference against α (log–log) for 4α, the fit and the optimum, PNG-encoded.
 pub fn png() -> Result<Vec<u8>, String> {
     crate::bench::plot::register_font()?;
     let alphas = log_spaced(31);
-    let series: [(&str, RGBColor, Vec<(f64, f64)>); 3] = [
+    let series: [Series; 3] = [
         (
             "4α (the seed's rule)",
             BLUE,
