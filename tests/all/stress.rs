@@ -114,7 +114,14 @@ fn stress_names_the_naive_failures_and_finds_none_in_stable() {
 
     let text = stress::output::markdown(&report);
     assert!(text.contains("| zero normal: normalize(0) |"), "{text}");
-    assert!(text.contains("No NaN") || text.contains("f16"), "{text}");
+    assert!(text.contains("| f32 NaN/Inf |") && !text.contains("| f16 NaN/Inf |"));
+    // --precision f16 shows the f16 model beside the GPU and f64.
+    let f16 = Report {
+        precision: halfway::reference::Precision::F16,
+        ..report.clone()
+    };
+    let text = stress::output::markdown(&f16);
+    assert!(text.contains("| f16 NaN/Inf |") && !text.contains("| f32 NaN/Inf |"));
 }
 
 /// The error maps: four per variant; the stable variant's GPU maps show no NaN or Inf
