@@ -49,10 +49,32 @@ float squarings(float x) {
 #define SPECULAR_POWER(x, s) pow(x, s)
 #endif
 
-#ifdef HALFWAY_NORM_RSQRT
+#if defined(HALFWAY_STABLE)
+// Scaled by 4 / (the largest component) before squaring (no overflow or underflow in the
+// dot product; 4/m is a normal float for every m in [2^-125, 2^128), one division in place of
+// three); smaller vectors (which a GPU may flush to zero) become the zero vector, and it
+// stays zero: normalize(0) and inversesqrt(0) are undefined.
+vec3 safeUnit(vec3 v) {
+    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    if (m > 2.3509887e-38) { // 2^-125 (in f16 it is 0: there the test is m > 0)
+        vec3 w = v * (4.0 / m);
+        return w * inversesqrt(dot(w, w));
+    }
+    return vec3(0.0);
+}
+#define UNIT(v) safeUnit(v)
+// L + V of two unit (or zero) vectors is at most 2 long: only its zero needs a guard.
+#define HALF_UNIT(v) ((v) * inversesqrt(max(dot(v, v), 1e-30)))
+// pow(x, s) is undefined for x = 0 and s <= 0 (GLSL ES 1.00, 8.2): x^0 is 1, 0^s is 0.
+#define GUARDED_POWER(x, s) ((s) > 0.0 ? ((x) > 0.0 ? SPECULAR_POWER(min(x, 1.0), s) : 0.0) : 1.0)
+#elif defined(HALFWAY_NORM_RSQRT)
 #define UNIT(v) ((v) * inversesqrt(dot(v, v)))
 #else
 #define UNIT(v) normalize(v)
+#endif
+#ifndef HALFWAY_STABLE
+#define GUARDED_POWER(x, s) SPECULAR_POWER(x, s)
+#define HALF_UNIT(v) UNIT(v)
 #endif
 
 void main() {
@@ -62,8 +84,20 @@ void main() {
     gl_Position = projection * vertPos4;
 
     vec3 lightDir = lightPos - vertPos;
+#ifdef HALFWAY_STABLE
+    // The falloff without squaring a large distance: lightPower / reach^2 / |d / reach|^2,
+    // with reach (the largest component) at least 0.01 and the power at most 65504; the
+    // scaled vector is also the one normalised (zero below the smallest normal float).
+    float reach = max(max(max(abs(lightDir.x), abs(lightDir.y)), abs(lightDir.z)), 0.01);
+    float inverseReach = 1.0 / reach;
+    vec3 scaled = lightDir * inverseReach;
+    float scaled2 = dot(scaled, scaled);
+    float falloff = min(lightPower, 65504.0) * inverseReach * inverseReach / max(scaled2, 1.0);
+    lightDir = scaled2 > 1.1754942e-38 ? scaled * inversesqrt(scaled2) : vec3(0.0);
+#else
     float distance = dot(lightDir, lightDir);
     lightDir = UNIT(lightDir);
+#endif
 
     float lambertian = max(dot(lightDir, normal), 0.0);
     float specular = 0.0;
@@ -73,17 +107,26 @@ void main() {
         if (mode == 1) {
             vec3 reflectDir = reflect(-lightDir, normal);
             float specAngle = max(dot(reflectDir, viewDir), 0.0);
-            specular = SPECULAR_POWER(specAngle, shininess / 4.0);
+            specular = GUARDED_POWER(specAngle, shininess / 4.0);
         } else {
-            vec3 halfDir = UNIT(lightDir + viewDir);
+            vec3 halfDir = HALF_UNIT(lightDir + viewDir);
             float specAngle = max(dot(halfDir, normal), 0.0);
-            specular = SPECULAR_POWER(specAngle, shininess);
+            specular = GUARDED_POWER(specAngle, shininess);
         }
     }
 
+#ifdef HALFWAY_STABLE
+    // Colours at most 65504, the scalar factors first, the sum clamped to [0, 65504].
+    vec3 big = vec3(65504.0);
+    vec3 lightBounded = min(lightColor, big);
+    vec3 colorLinear = clamp(min(ambientColor, big)
+        + min(diffuseColor, big) * lightBounded * (lambertian * falloff)
+        + min(specColor, big) * lightBounded * (specular * falloff), 0.0, 65504.0);
+#else
     vec3 colorLinear = ambientColor
         + diffuseColor * lambertian * lightColor * lightPower / distance
         + specColor * specular * lightColor * lightPower / distance;
+#endif
 #if defined(HALFWAY_GAMMA_SQRT)
     color = sqrt(colorLinear);
 #elif defined(HALFWAY_GAMMA_LINEAR)

@@ -51,6 +51,7 @@ pub mod compare;
 pub mod crosscheck;
 pub mod diagnostic;
 pub mod emit;
+pub mod exponent;
 pub mod front;
 pub mod guard;
 #[cfg(feature = "render")]
@@ -68,6 +69,8 @@ pub mod shaders;
 pub mod smoke;
 pub mod source;
 pub mod specialize;
+#[cfg(feature = "render")]
+pub mod stress;
 pub mod translate;
 pub mod valid;
 pub mod variant;

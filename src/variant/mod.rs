@@ -24,6 +24,9 @@ pub enum Model {
     BlinnPhong,
     /// (R·V)^(shininess/4).
     Phong,
+    /// (R·V)^α with α fitted so that its lobe best matches (N·H)^shininess
+    /// ([`crate::exponent::phong_for_blinn`]; the host uploads 4α as the shininess).
+    PhongFitted,
 }
 
 /// Where the lighting is evaluated.
@@ -102,12 +105,26 @@ impl Tessellation {
     }
 }
 
+/// What the shader does at the points where the canonical code is undefined (GLSL leaves
+/// `normalize(0)`, `inversesqrt(0)` and `pow(0, s <= 0)` undefined; f32 overflows past 1.8e19
+/// squared).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Guard {
+    /// The canonical code, undefined where GLSL says so.
+    #[default]
+    Naive,
+    /// `HALFWAY_STABLE`: defined everywhere (see `shaders/blinn_phong.frag`).
+    Stable,
+}
+
 /// The arithmetic forms a variant changes, which the reference follows.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
 pub struct Forms {
     pub specular_power: SpecularPower,
     pub normalize: Normalize,
     pub gamma: Gamma,
+    pub guard: Guard,
 }
 
 /// One variant: a choice on every axis.
@@ -139,6 +156,13 @@ pub const CHOICES: &[Choice] = &[
         about: "Phong's (R·V)^(shininess/4) in place of Blinn–Phong's (N·H)^shininess",
         apply: |v| v.model = Model::Phong,
         is_set: |v| v.model == Model::Phong,
+    },
+    Choice {
+        name: "phong_fit",
+        axis: "shading",
+        about: "Phong with the exponent fitted to the Blinn–Phong lobe (4α + 1.3137 + 1.0428/α = shininess) in place of shininess/4",
+        apply: |v| v.model = Model::PhongFitted,
+        is_set: |v| v.model == Model::PhongFitted,
     },
     Choice {
         name: "gouraud",
@@ -209,6 +233,13 @@ pub const CHOICES: &[Choice] = &[
         about: "sphere of 64 x 128 in place of the scene's (32 x 64)",
         apply: |v| v.tessellation = Tessellation::Fine,
         is_set: |v| v.tessellation == Tessellation::Fine,
+    },
+    Choice {
+        name: "stable",
+        axis: "robustness",
+        about: "defined everywhere: zero-safe scaled normalisation, guarded pow, clamped falloff and radiance",
+        apply: |v| v.forms.guard = Guard::Stable,
+        is_set: |v| v.forms.guard == Guard::Stable,
     },
 ];
 
@@ -290,6 +321,11 @@ impl Variant {
                 "`no_renorm` skips the renormalisation of the interpolated normal, which only the per-fragment program has; `gouraud` normalises per vertex: drop one of them".into(),
             ));
         }
+        if self.forms.guard == Guard::Stable && self.forms.normalize != Normalize::Normalize {
+            return Err(Error(
+                "`stable` brings its own zero-safe normalisation, which `rsqrt` and `no_renorm` would replace: drop one of them".into(),
+            ));
+        }
         Ok(())
     }
 
@@ -331,6 +367,9 @@ impl Variant {
             Gamma::Sqrt => set("HALFWAY_GAMMA_SQRT", "1".into()),
             Gamma::Srgb => set("HALFWAY_GAMMA_LINEAR", "1".into()),
         }
+        if self.forms.guard == Guard::Stable {
+            set("HALFWAY_STABLE", "1".into());
+        }
         Ok(defines)
     }
 
@@ -339,6 +378,9 @@ impl Variant {
         match self.model {
             Model::BlinnPhong => shininess,
             Model::Phong => shininess / 4.0,
+            // The fitted exponent where the fit covers the shininess (else the host refuses
+            // the variant: `Variant::apply`).
+            Model::PhongFitted => crate::exponent::phong_for_blinn(shininess).unwrap_or(f64::NAN),
         }
     }
 }

@@ -6,6 +6,7 @@ mod bench;
 mod build;
 #[cfg(feature = "cli")]
 mod cli;
+mod exponent;
 #[cfg(all(feature = "cli", feature = "glslang"))]
 mod fuzz;
 #[cfg(feature = "render")]
@@ -26,5 +27,7 @@ mod smoke;
 #[cfg(feature = "render")]
 mod smoke_uniforms;
 mod specialize;
+#[cfg(feature = "render")]
+mod stress;
 mod tools;
 mod translate;

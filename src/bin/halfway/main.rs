@@ -11,6 +11,7 @@ mod render;
 mod shaders;
 mod smoke;
 mod specialize;
+mod stress;
 mod translate;
 mod validate;
 mod variants;
@@ -54,6 +55,8 @@ enum Command {
     /// Draw a vertex/fragment pair on lavapipe with validation on and check it (validation
     /// messages, finite output, the compile and draw paths agree, a golden PNG).
     Smoke(smoke::Args),
+    /// Where each variant's arithmetic breaks: NaN, Inf and error on a stress domain.
+    Stress(stress::Args),
 }
 
 fn main() -> ExitCode {
@@ -75,6 +78,7 @@ fn main() -> ExitCode {
         Command::Bench(args) => bench::run(args),
         Command::Specialize(args) => specialize::run(args),
         Command::Smoke(args) => smoke::run(args),
+        Command::Stress(args) => stress::run(args),
     });
     match outcome {
         Ok(code) => ExitCode::from(code as u8),
