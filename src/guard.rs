@@ -101,7 +101,7 @@ fn quiet_guard_panics() {
 /// Rejects nesting deeper than [`MAX_NESTING`] levels, and expressions chaining more than
 /// [`MAX_CHAIN`] binary operators, pointing at the token that crossed the limit. The depth is the real one the parsers recurse on: brackets, but also braceless
 /// statement chains (`if (c) if (c) ...`), `else if` chains, conditionals and prefix-operator
-/// runs (see [`depth`]). Comments and preprocessor lines are skipped.
+/// runs (counted by the private `guard::depth` scanner). Comments and preprocessor lines are skipped.
 pub fn check_nesting(file: &str, text: &str) -> Result<(), Diagnostic> {
     match depth::first_excess(text, MAX_NESTING, MAX_CHAIN) {
         None => Ok(()),

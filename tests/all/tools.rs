@@ -151,6 +151,7 @@ pub fn glslang_validator_hlsl(
 
 /// Checks HLSL text with glslang's HLSL front end (`glslangValidator -D -V`) as a `stage`
 /// shader starting at `entry`; panics with its report.
+#[cfg(all(feature = "cli", feature = "glslang"))]
 pub fn hlsl_validator(text: &str, stage: Stage, entry: &str) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("shader.hlsl");
