@@ -268,6 +268,12 @@ impl Rendered {
         self.or_panic(self.check_matches_reference(lsb))
     }
 
+    /// Panics unless Mesa's GL draws the original sources within `lsb` codes of lavapipe's
+    /// drawings of halfway's translation ([`Rendered::check_matches_gl`]).
+    pub fn assert_matches_gl(&self, lsb: u32) -> &Self {
+        self.or_panic(self.check_matches_gl(lsb))
+    }
+
     fn or_panic(&self, result: Result<(), String>) -> &Self {
         if let Err(why) = result {
             panic!("{}: {why}", self.name());
@@ -386,6 +392,35 @@ impl Rendered {
             ));
         }
         Ok(())
+    }
+
+    /// For a user's legacy GLSL pair, the check of shaders that have no f64 model: GL
+    /// (Mesa's GL ES on llvmpipe) compiles the original sources and draws the scene, lavapipe
+    /// draws halfway's translation through each front end, and the images must agree within
+    /// `lsb` codes ([`crate::crosscheck`], what `halfway crosscheck` runs), with the same
+    /// scene and uniforms file.
+    pub fn check_matches_gl(&self, lsb: u32) -> Result<(), String> {
+        let Origin::Files { vert, frag } = &self.program.origin else {
+            return Err("the GL check draws a user's own legacy files (Program::from_files); a canonical program has the f64 reference (check_matches_reference)".into());
+        };
+        let request = crate::crosscheck::Request {
+            vertex: Some(vert.clone()),
+            fragment: frag.clone(),
+            scene: self.program.scene.clone(),
+            uniforms: self.program.uniforms.clone().unwrap_or_default(),
+            points: false,
+            tolerance_lsb: lsb,
+            device: None,
+            validation: true,
+        };
+        let report = gpu()
+            .and_then(|mut gpu| crate::crosscheck::crosscheck_on(&mut gpu, &request))
+            .map_err(|e| e.to_string())?;
+        if report.passed {
+            Ok(())
+        } else {
+            Err(report.summary())
+        }
     }
 
     /// The program's name in messages: its files, or the canonical program's name.

@@ -270,3 +270,32 @@ fn render_cli_draws_a_users_pair_and_holds_it_to_a_golden() {
         "{stderr}"
     );
 }
+
+/// The GL check of a user's pair: GL draws the original, lavapipe the translation. The pair
+/// written `highp` agrees within 1 LSB; its `mediump` original does not at 0 LSB, since Mesa's
+/// GL ES honours `mediump` and halfway computes in f32 (README, "The GL oracle").
+#[test]
+fn smoke_user_pair_matches_gl() {
+    let (dir, vert, frag) = user_pair();
+    let text = std::fs::read_to_string(&frag).unwrap();
+    let highp = dir.path().join("wrap_highp.frag");
+    std::fs::write(&highp, text.replace("mediump", "highp")).unwrap();
+    let rendered = Program::from_files(&vert, &highp)
+        .unwrap()
+        .scene(scene(64))
+        .render()
+        .unwrap();
+    rendered.assert_matches_gl(1);
+    let mediump = Program::from_files(&vert, &frag)
+        .unwrap()
+        .scene(scene(64))
+        .render()
+        .unwrap();
+    let why = mediump.check_matches_gl(0).unwrap_err();
+    assert!(why.contains("MISMATCH"), "{why}");
+    let canonical = Program::canonical(Canonical::BlinnPhong)
+        .scene(scene(32))
+        .render()
+        .unwrap();
+    assert!(canonical.check_matches_gl(1).is_err());
+}
