@@ -144,21 +144,23 @@ pub fn files(report: &Report) -> Result<Vec<(&'static str, Vec<u8>)>, String> {
 
 /// Writes `files` into `dir` (created if missing): each into a temporary name first, then
 /// all renamed, so that an error leaves no half-written report behind.
-pub fn write_all(dir: &Path, files: &[(&str, Vec<u8>)]) -> Result<(), String> {
+pub fn write_all<N: AsRef<str>>(dir: &Path, files: &[(N, Vec<u8>)]) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create: {e}", dir.display()))?;
     let temp = |name: &str| dir.join(format!(".{name}.partial"));
     let cleanup = || {
         for (name, _) in files {
-            let _ = std::fs::remove_file(temp(name));
+            let _ = std::fs::remove_file(temp(name.as_ref()));
         }
     };
     for (name, bytes) in files {
+        let name = name.as_ref();
         if let Err(e) = std::fs::write(temp(name), bytes) {
             cleanup();
             return Err(format!("{}: cannot write: {e}", dir.join(name).display()));
         }
     }
     for (name, _) in files {
+        let name = name.as_ref();
         if let Err(e) = std::fs::rename(temp(name), dir.join(name)) {
             cleanup();
             return Err(format!("{}: cannot write: {e}", dir.join(name).display()));

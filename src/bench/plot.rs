@@ -130,7 +130,12 @@ pub fn png(report: &Report) -> Result<Vec<u8>, String> {
             .map_err(e)?;
         root.present().map_err(e)?;
     }
-    let image = image::RgbImage::from_raw(WIDTH, HEIGHT, rgb)
+    rgb_png(WIDTH, HEIGHT, rgb)
+}
+
+/// The RGB buffer a plotters bitmap backend drew into, as PNG bytes (every plot here).
+pub(crate) fn rgb_png(width: u32, height: u32, rgb: Vec<u8>) -> Result<Vec<u8>, String> {
+    let image = image::RgbImage::from_raw(width, height, rgb)
         .ok_or_else(|| "plot: wrong buffer size".to_string())?;
     let mut png = Vec::new();
     image

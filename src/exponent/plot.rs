@@ -83,11 +83,5 @@ pub fn png() -> Result<Vec<u8>, String> {
             .map_err(e)?;
         root.present().map_err(e)?;
     }
-    let image = image::RgbImage::from_raw(WIDTH, HEIGHT, rgb)
-        .ok_or_else(|| "plot: wrong buffer size".to_string())?;
-    let mut png = Vec::new();
-    image
-        .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
-        .map_err(|e| format!("plot: cannot encode PNG: {e}"))?;
-    Ok(png)
+    crate::bench::plot::rgb_png(WIDTH, HEIGHT, rgb)
 }

@@ -124,23 +124,10 @@ pub fn run(args: Args) -> i32 {
             return 1;
         }
     };
-    if let Some(dir) = &args.out {
-        let written = output::files(&report).and_then(|files| output::write_all(dir, &files));
-        if let Err(message) = written {
-            eprintln!("error: {message}");
-            return 1;
-        }
-    }
     let text = if args.json {
-        match output::json(&report) {
-            Ok(t) => t,
-            Err(message) => {
-                eprintln!("error: {message}");
-                return 1;
-            }
-        }
+        output::json(&report)
     } else {
-        output::markdown(&report)
+        Ok(output::markdown(&report))
     };
-    input::print(&text).err().unwrap_or(0)
+    input::finish_report(args.out.as_deref(), || output::files(&report), text)
 }

@@ -163,3 +163,25 @@ pub fn scene_file(path: &Path) -> Result<halfway::scene::Scene, String> {
     let name = path.display().to_string();
     halfway::scene::Scene::from_toml(&name, &text).map_err(|d| d.render(&text, false))
 }
+
+/// The end of an instrument's run (`bench`, `stress`): its files into `--out`, all or none,
+/// then its JSON (`--json`) or Markdown on stdout.
+pub fn finish_report<N: AsRef<str>>(
+    out: Option<&Path>,
+    files: impl FnOnce() -> Result<Vec<(N, Vec<u8>)>, String>,
+    text: Result<String, String>,
+) -> i32 {
+    if let Some(dir) = out {
+        if let Err(message) = files().and_then(|f| halfway::bench::output::write_all(dir, &f)) {
+            eprintln!("error: {message}");
+            return 1;
+        }
+    }
+    match text {
+        Ok(text) => print(&text).err().unwrap_or(0),
+        Err(message) => {
+            eprintln!("error: {message}");
+            1
+        }
+    }
+}
