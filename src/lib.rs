@@ -74,6 +74,7 @@ pub mod stress;
 pub mod translate;
 pub mod valid;
 pub mod variant;
+pub(crate) mod walk;
 
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use interface::InterfaceMap;

@@ -123,13 +123,20 @@ pub struct Parsed {
     /// Whether the module's spans are byte ranges of the text naga parsed; not for modules
     /// read from glslang's SPIR-V (HLSL, `--via glslang`), whose spans are SPIR-V offsets.
     pub spans_in_text: bool,
+    /// For modules read from glslang's SPIR-V: the source lines its `OpLine`s gave, which
+    /// take those offsets back to the text glslang compiled.
+    pub spirv_lines: Option<front::spirv::lines::Lines>,
 }
 
 impl Parsed {
     /// A span of the module (in the text naga parsed) as a span in the user's file.
     pub fn original_span(&self, span: std::ops::Range<usize>) -> Option<std::ops::Range<usize>> {
+        let span = match &self.spirv_lines {
+            _ if self.spans_in_text => span,
+            Some(lines) => lines.text_span(span)?,
+            None => return None,
+        };
         match &self.source_map {
-            _ if !self.spans_in_text => None,
             Some(map) => map.original_span(span),
             None => Some(span),
         }
@@ -190,32 +197,46 @@ fn parse_unguarded(source: &Source, options: &FrontOptions) -> Result<Parsed, Di
             let text = source.text()?;
             let stage = stage_of(source, options)?;
             reference_check(source, stage, options)?;
-            let module = match options.via {
-                Via::Naga => front::glsl::parse(
-                    &source.name,
-                    text,
-                    stage,
-                    &options.defines,
-                    &front::same_span,
-                )
-                .map_err(|d| with_version_hint(d, text))?,
-                Via::Glslang => glslang_glsl(source, text, stage, options)?,
+            let (module, lines) = match options.via {
+                Via::Naga => (
+                    front::glsl::parse(
+                        &source.name,
+                        text,
+                        stage,
+                        &options.defines,
+                        &front::same_span,
+                    )
+                    .map_err(|d| with_version_hint(d, text))?,
+                    None,
+                ),
+                Via::Glslang => {
+                    let (module, lines) = glslang_glsl(source, text, stage, options)?;
+                    (module, Some(lines))
+                }
             };
-            finish(source, language, Some(stage), module, options, None)
+            finish(source, language, Some(stage), module, options, None, lines)
         }
         Language::Hlsl => {
             let stage = stage_of(source, options)?;
-            let module = hlsl(source, stage, options)?;
-            finish(source, language, Some(stage), module, options, None)
+            let (module, lines) = hlsl(source, stage, options)?;
+            finish(
+                source,
+                language,
+                Some(stage),
+                module,
+                options,
+                None,
+                Some(lines),
+            )
         }
         Language::Wgsl => {
             let module = front::wgsl::parse(&source.name, source.text()?)?;
-            finish(source, language, options.stage, module, options, None)
+            finish(source, language, options.stage, module, options, None, None)
         }
         Language::SpirV => {
             let module =
                 front::spirv::parse(&source.name, &source.bytes, front::spirv::ClipSpace::Vulkan)?;
-            finish(source, language, options.stage, module, options, None)
+            finish(source, language, options.stage, module, options, None, None)
         }
     }
 }
@@ -337,9 +358,15 @@ fn from_lowered(
     options: &FrontOptions,
 ) -> Result<Parsed, Diagnostics> {
     let map = |span: std::ops::Range<usize>| lowered.source_map.original_span(span);
-    let module = match options.via {
-        Via::Naga => front::glsl::parse(&source.name, &lowered.glsl, lowered.stage, &[], &map)?,
-        Via::Glslang => glslang_glsl(source, &lowered.glsl, lowered.stage, options)?,
+    let (module, lines) = match options.via {
+        Via::Naga => (
+            front::glsl::parse(&source.name, &lowered.glsl, lowered.stage, &[], &map)?,
+            None,
+        ),
+        Via::Glslang => {
+            let (module, lines) = glslang_glsl(source, &lowered.glsl, lowered.stage, options)?;
+            (module, Some(lines))
+        }
     };
     let stage = lowered.stage;
     finish(
@@ -349,11 +376,15 @@ fn from_lowered(
         module,
         options,
         Some(lowered),
+        lines,
     )
 }
 
 /// Validates `module` and gathers what the host needs. For legacy GLSL, `lowered` maps the
-/// validator's spans back to the user's file and brings the lowering's interface map.
+/// validator's spans back to the user's file and brings the lowering's interface map. For a
+/// module read from glslang's SPIR-V, `lines` takes its spans (SPIR-V offsets) to the lines of
+/// the text glslang compiled.
+#[allow(clippy::too_many_arguments)]
 fn finish(
     source: &Source,
     language: Language,
@@ -361,13 +392,20 @@ fn finish(
     module: naga::Module,
     options: &FrontOptions,
     lowered: Option<legacy::Lowered>,
+    lines: Option<front::spirv::lines::Lines>,
 ) -> Result<Parsed, Diagnostics> {
     // glslang's SPIR-V gives spans in the SPIR-V, not in the user's text.
     let spans_in_text = language != Language::Hlsl && options.via != Via::Glslang;
+    let in_compiled_text = |span: std::ops::Range<usize>| match &lines {
+        Some(lines) if !spans_in_text => lines.text_span(span),
+        _ => Some(span),
+    };
     let info = match &lowered {
-        _ if !spans_in_text => valid::validate(&source.name, &module, &|_| None),
         Some(l) => valid::validate(&source.name, &module, &|span| {
-            l.source_map.original_span(span)
+            in_compiled_text(span).and_then(|s| l.source_map.original_span(s))
+        }),
+        None if !spans_in_text => valid::validate(&source.name, &module, &|span| {
+            lines.as_ref().and_then(|l| l.text_span(span))
         }),
         None => valid::validate(&source.name, &module, &front::same_span),
     }
@@ -401,6 +439,7 @@ fn finish(
         lowered,
         source_map,
         spans_in_text,
+        spirv_lines: lines.filter(|_| !spans_in_text),
     })
 }
 
@@ -460,10 +499,11 @@ fn glslang_glsl(
     text: &str,
     stage: Stage,
     options: &FrontOptions,
-) -> Result<naga::Module, Diagnostics> {
-    let mut module = glslang_module(source, text, stage, front::glslang::Input::Glsl, options)?;
+) -> Result<(naga::Module, front::spirv::lines::Lines), Diagnostics> {
+    let (mut module, lines) =
+        glslang_module(source, text, stage, front::glslang::Input::Glsl, options)?;
     front::glslang::hlsl::unname_empty_globals(&mut module);
-    Ok(module)
+    Ok((module, lines))
 }
 
 #[cfg(feature = "glslang")]
@@ -471,20 +511,21 @@ fn hlsl(
     source: &Source,
     stage: Stage,
     options: &FrontOptions,
-) -> Result<naga::Module, Diagnostics> {
+) -> Result<(naga::Module, front::spirv::lines::Lines), Diagnostics> {
     let entry = options.entry.as_deref().ok_or_else(|| {
         Diagnostic::error(&source.name, "HLSL needs an entry point")
             .with_note("pass --entry NAME, e.g. --entry PSMain")
     })?;
     let input = front::glslang::Input::Hlsl { entry };
-    let mut module = glslang_module(source, source.text()?, stage, input, options)?;
+    let (mut module, lines) = glslang_module(source, source.text()?, stage, input, options)?;
     // glslang names HLSL functions and entry-point IO after HLSL's overload mangling.
     front::glslang::hlsl::readable_names(&mut module);
-    Ok(module)
+    Ok((module, lines))
 }
 
 /// glslang → SPIR-V → naga. The SPIR-V is read in naga's clip space (no y flip): halfway's
-/// GLSL already is in it (both GLSL paths must agree), and so is D3D's, for HLSL.
+/// GLSL already is in it (both GLSL paths must agree), and so is D3D's, for HLSL. glslang
+/// writes `OpLine`s, which become the module's lines in `text`.
 #[cfg(feature = "glslang")]
 fn glslang_module(
     source: &Source,
@@ -492,7 +533,7 @@ fn glslang_module(
     stage: Stage,
     input: front::glslang::Input<'_>,
     options: &FrontOptions,
-) -> Result<naga::Module, Diagnostics> {
+) -> Result<(naga::Module, front::spirv::lines::Lines), Diagnostics> {
     let words = front::glslang::compile(
         &source.name,
         text,
@@ -501,11 +542,12 @@ fn glslang_module(
         &options.defines,
         &options.glslang_isolation,
     )?;
-    front::spirv::parse(
+    let (module, lines) = front::spirv::parse_with_lines(
         &source.name,
         &front::spirv::words_to_bytes(&words),
         front::spirv::ClipSpace::Naga,
-    )
+    )?;
+    Ok((module, lines.in_text(text)))
 }
 
 #[cfg(not(feature = "glslang"))]
@@ -514,12 +556,16 @@ fn glslang_glsl(
     _: &str,
     _: Stage,
     _: &FrontOptions,
-) -> Result<naga::Module, Diagnostics> {
+) -> Result<(naga::Module, front::spirv::lines::Lines), Diagnostics> {
     Err(no_glslang(source, "--via glslang").into())
 }
 
 #[cfg(not(feature = "glslang"))]
-fn hlsl(source: &Source, _: Stage, _: &FrontOptions) -> Result<naga::Module, Diagnostics> {
+fn hlsl(
+    source: &Source,
+    _: Stage,
+    _: &FrontOptions,
+) -> Result<(naga::Module, front::spirv::lines::Lines), Diagnostics> {
     Err(no_glslang(source, "HLSL input").into())
 }
 

@@ -7,7 +7,6 @@ pub mod msl;
 pub mod spv;
 pub mod support;
 pub mod wgsl;
-pub mod wgsl_gaps;
 
 use crate::diagnostic::Diagnostic;
 use crate::source::Stage;

@@ -9,7 +9,11 @@
 //!   specification's limit, which naga's WGSL parser enforces), array types nested deeper
 //!   than [`WGSL_TYPE_NESTING`] and expressions deeper than [`WGSL_EXPRESSION_NESTING`]
 //!   (naga's parser stops there); an `override` initialised by an operation (the writer
-//!   panics).
+//!   panics); 1D-array and 1D depth textures (`texture_1d_array`, `texture_storage_1d_array`,
+//!   `texture_depth_1d`), which HLSL (`Texture1DArray`, `RWTexture1DArray`, a `Texture1D`
+//!   read with `SampleCmp`) and SPIR-V have and WGSL does not, though naga writes the names.
+//!   What slips past this list is caught after writing: [`super::wgsl`] parses and validates
+//!   its own text again, so a gap not named here is still never a file.
 //! - SPIR-V: `SampleMask` built-ins (naga declares a scalar `u32`; Vulkan requires an array of
 //!   32-bit integers), and a loop whose body holds two `switch` statements that `continue`
 //!   (naga writes an invalid case construct).
@@ -23,7 +27,10 @@
 
 use std::ops::Range;
 
-use naga::{Block, Expression, Handle, MathFunction, Module, Statement, TypeInner};
+use naga::{
+    Block, Expression, Handle, ImageClass, ImageDimension, MathFunction, Module, Statement,
+    TypeInner,
+};
 
 use crate::back::{GlslVersion, Target};
 use crate::diagnostic::Diagnostic;
@@ -58,6 +65,22 @@ pub fn check(
     };
     match target {
         Target::Wgsl => {
+            if let Some((global, name, missing)) = one_d_texture(module) {
+                // The declaration, or where a module read from SPIR-V (whose declarations
+                // have no source line) first uses it.
+                let span = module
+                    .global_variables
+                    .get_span(global)
+                    .to_range()
+                    .into_iter()
+                    .chain(functions(module).flat_map(|f| uses(f, global)))
+                    .find(|span| map_span(span.clone()).is_some());
+                return Err(at(
+                    span,
+                    format!("WGSL has no {missing}: `{name}` cannot be written as WGSL"),
+                    "use a 2D texture of height 1 (or a 2D array) in the source, or another target",
+                ));
+            }
             if let Some(span) = functions(module).find_map(|f| too_deep(&f.body, 1)) {
                 return Err(at(
                     span,
@@ -149,6 +172,54 @@ pub fn check(
         Target::Hlsl(_) => {}
     }
     Ok(())
+}
+
+/// The first global whose texture type WGSL lacks: its handle, its name and what it is.
+fn one_d_texture(module: &Module) -> Option<(Handle<naga::GlobalVariable>, &str, &'static str)> {
+    module.global_variables.iter().find_map(|(h, var)| {
+        let inner = match module.types[var.ty].inner {
+            TypeInner::BindingArray { base, .. } => &module.types[base].inner,
+            ref other => other,
+        };
+        let TypeInner::Image {
+            dim: ImageDimension::D1,
+            arrayed,
+            class,
+        } = *inner
+        else {
+            return None;
+        };
+        let missing = match (arrayed, class) {
+            (_, ImageClass::Depth { .. }) => "1D depth texture (`texture_depth_1d`)",
+            (true, ImageClass::Storage { .. }) => {
+                "1D-array storage texture (`texture_storage_1d_array`)"
+            }
+            (true, _) => "1D-array texture (`texture_1d_array`)",
+            (false, _) => return None,
+        };
+        Some((h, var.name.as_deref().unwrap_or("(unnamed)"), missing))
+    })
+}
+
+/// The spans of `f`'s expressions that name `global` or read one that does (naga's SPIR-V
+/// reader gives the global's own expression no span; the image sample that reads it has one).
+fn uses(f: &naga::Function, global: Handle<naga::GlobalVariable>) -> Vec<Range<usize>> {
+    let named: Vec<_> = f
+        .expressions
+        .iter()
+        .filter(|(_, e)| matches!(e, Expression::GlobalVariable(g) if *g == global))
+        .map(|(h, _)| h)
+        .collect();
+    f.expressions
+        .iter()
+        .filter(|(h, e)| {
+            named.contains(h)
+                || crate::walk::expression_operands(e)
+                    .iter()
+                    .any(|o| named.contains(o))
+        })
+        .filter_map(|(h, _)| f.expressions.get_span(h).to_range())
+        .collect()
 }
 
 fn functions(module: &Module) -> impl Iterator<Item = &naga::Function> {
@@ -262,7 +333,11 @@ fn deep_expression(
                     0
                 }
             };
-            let d = 1 + operands(e).iter().map(inline).max().unwrap_or(0);
+            let d = 1 + crate::walk::expression_operands(e)
+                .iter()
+                .map(inline)
+                .max()
+                .unwrap_or(0);
             if d > WGSL_EXPRESSION_NESTING {
                 return Some(expression_span(f, h));
             }
@@ -270,40 +345,6 @@ fn deep_expression(
         }
     }
     None
-}
-
-/// The operands the WGSL writer writes inside an expression.
-fn operands(e: &Expression) -> Vec<Handle<Expression>> {
-    match *e {
-        Expression::Access { base, index } => vec![base, index],
-        Expression::AccessIndex { base, .. } => vec![base],
-        Expression::Splat { value, .. } => vec![value],
-        Expression::Swizzle { vector, .. } => vec![vector],
-        Expression::Compose { ref components, .. } => components.clone(),
-        Expression::Load { pointer } => vec![pointer],
-        Expression::Unary { expr, .. }
-        | Expression::Derivative { expr, .. }
-        | Expression::As { expr, .. } => vec![expr],
-        Expression::Binary { left, right, .. } => vec![left, right],
-        Expression::Select {
-            condition,
-            accept,
-            reject,
-        } => vec![condition, accept, reject],
-        Expression::Relational { argument, .. } => vec![argument],
-        Expression::Math {
-            arg,
-            arg1,
-            arg2,
-            arg3,
-            ..
-        } => [Some(arg), arg1, arg2, arg3]
-            .into_iter()
-            .flatten()
-            .collect(),
-        Expression::ArrayLength(e) => vec![e],
-        _ => Vec::new(),
-    }
 }
 
 /// A type nested deeper than [`WGSL_TYPE_NESTING`] as WGSL writes it (`array<array<...>>`;
@@ -478,12 +519,25 @@ fn f64_use(module: &Module, info: &naga::valid::ModuleInfo) -> Option<Option<Ran
             Some(h) => &info[h],
             None => info.get_entry_point(index - module.functions.len()),
         };
-        for (h, _) in f.expressions.iter() {
-            if is_f64(fun_info[h].ty.inner_with(&module.types)) {
-                if let Some(span) = f.expressions.get_span(h).to_range() {
-                    return Some(Some(span));
-                }
-            }
+        // An operation rather than a constant it reads: a constant read from SPIR-V has the
+        // span of its module-level declaration, which has no source line.
+        let constant = |e: &Expression| {
+            matches!(
+                e,
+                Expression::Constant(_) | Expression::Literal(_) | Expression::ZeroValue(_)
+            )
+        };
+        let mut uses: Vec<_> = f
+            .expressions
+            .iter()
+            .filter(|(h, _)| is_f64(fun_info[*h].ty.inner_with(&module.types)))
+            .collect();
+        uses.sort_by_key(|(_, e)| constant(e));
+        if let Some(span) = uses
+            .iter()
+            .find_map(|(h, _)| f.expressions.get_span(*h).to_range())
+        {
+            return Some(Some(span));
         }
     }
     module

@@ -19,7 +19,7 @@ use naga::{
     MathFunction, Module, Scalar, ScalarKind, Span, Statement, Type, TypeInner,
 };
 
-use super::walk;
+use crate::walk;
 
 /// What a fixed value hangs from: a uniform global, or (inside one function) a pointer
 /// argument whose only caller passes a local holding constants.

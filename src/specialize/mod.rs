@@ -27,7 +27,6 @@ pub mod prune;
 pub mod stats;
 pub mod uniforms;
 pub mod varyings;
-mod walk;
 
 use std::ops::Range;
 
@@ -374,6 +373,7 @@ fn specialize_unguarded(
             // the user's file.
             source_map: parsed.source_map.clone(),
             spans_in_text: parsed.spans_in_text,
+            spirv_lines: parsed.spirv_lines.clone(),
         },
         report,
     ))

@@ -10,7 +10,7 @@ use naga::{
     Arena, Block, Expression, Function, Handle, LocalVariable, Span, Statement, SwitchValue,
 };
 
-use super::walk;
+use crate::walk;
 
 /// Pushes Emit statements for `handles` (in order), leaving out the expressions naga wants
 /// un-emitted (literals, constants, variables, arguments).

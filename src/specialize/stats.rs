@@ -53,7 +53,7 @@ pub fn counts(parsed: &Parsed) -> Result<Counts, Diagnostics> {
     let (mut expressions, mut statements) = (0, 0);
     for f in functions {
         expressions += f.expressions.len();
-        super::walk::each_statement(&f.body, &mut |_| statements += 1);
+        crate::walk::each_statement(&f.body, &mut |_| statements += 1);
     }
     let reflected = crate::reflect::interface(module);
     let vertex = module

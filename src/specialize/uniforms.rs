@@ -101,7 +101,7 @@ pub fn shrink(module: &mut Module, interface: &mut InterfaceMap) -> Vec<String> 
             if let Expression::GlobalVariable(g) = *expr {
                 let other_use = arena.iter().any(|(_, e)| {
                     !matches!(e, Expression::AccessIndex { .. })
-                        && super::walk::expression_operands(e).contains(&h)
+                        && crate::walk::expression_operands(e).contains(&h)
                 });
                 if other_use || !member_bases.contains(&h) && references(function, h) {
                     used.insert(g, None);
@@ -218,8 +218,8 @@ pub fn shrink(module: &mut Module, interface: &mut InterfaceMap) -> Vec<String> 
 /// Whether a statement of `function` refers to `h` directly.
 fn references(function: &naga::Function, h: Handle<Expression>) -> bool {
     let mut found = false;
-    super::walk::each_statement(&function.body, &mut |stmt| {
-        super::walk::statement_operands_mut(&mut stmt.clone(), &mut |e| found |= *e == h);
+    crate::walk::each_statement(&function.body, &mut |stmt| {
+        crate::walk::statement_operands_mut(&mut stmt.clone(), &mut |e| found |= *e == h);
     });
     found
 }

@@ -16,8 +16,9 @@ use std::collections::HashSet;
 
 use naga::{Binding, Expression, Function, Handle, Module, ShaderStage, Statement, TypeInner};
 
-use super::{prune, walk};
+use super::prune;
 use crate::translate::Parsed;
+use crate::walk;
 
 /// What left the interface, by each stage's interface-map names (the stages of an HLSL pair
 /// name one varying differently).

@@ -197,11 +197,13 @@ fn a_texture_wgsl_lacks_is_refused_by_name() {
     let path = "tests/hlsl/legalise/texture_1d_ps.hlsl";
     let source = Source::new(path, std::fs::read(path).unwrap());
     let parsed = halfway::parse(&source, &options(Stage::Fragment, "PSMain")).unwrap();
-    let error = halfway::write(&parsed, Target::Wgsl)
-        .unwrap_err()
-        .to_string();
+    let error = halfway::write(&parsed, Target::Wgsl).unwrap_err();
+    let text = error.to_string();
     assert!(
-        error.contains("1D depth texture") && error.contains("`shadow`"),
-        "{error}"
+        text.contains("1D depth texture") && text.contains("`shadow`"),
+        "{text}"
     );
+    // Declarations read from SPIR-V have no line; the first use of the texture has one.
+    let source = std::fs::read_to_string(path).unwrap();
+    assert_eq!(error.0[0].line_col(&source), Some((11, 5)), "{text}");
 }

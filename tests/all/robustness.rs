@@ -584,3 +584,65 @@ fn glslang_grammar_errors_keep_their_column() {
     assert_eq!(at, (2, 41), "{message}");
     assert_eq!(message, "HLSL parsing failed");
 }
+
+/// Errors found in a module that glslang compiled from HLSL name the HLSL line: glslang's
+/// `OpLine`s map the module's spans (SPIR-V offsets) back to the source. Each back end's
+/// refusal is checked at the line of the statement that holds the construct.
+#[test]
+fn errors_in_modules_compiled_from_hlsl_name_the_hlsl_line() {
+    let hlsl = "cbuffer Params { uint mask; float scale; };\n\
+                \n\
+                float4 PSMain(float4 pos : SV_Position) : SV_Target\n\
+                {\n\
+                \x20   uint n = countbits(mask);\n\
+                \x20   double d = (double)scale * 2.0;\n\
+                \x20   return float4(n, (float)d, 0, 1);\n\
+                }\n";
+    let options = FrontOptions::new()
+        .stage(Stage::Fragment)
+        .entry("PSMain")
+        .language(halfway::InputLanguage::Hlsl);
+    for (target, line, message) in [
+        (ES300, 5, "GLSL ES 3.00 has no `bitCount`"),
+        (MSL, 6, "Metal has no 64-bit floating point (`double`)"),
+    ] {
+        let error = translate("p.hlsl", hlsl.as_bytes(), target, &options).unwrap_err();
+        let ((at_line, at_column), got) = located("p.hlsl", hlsl.as_bytes(), &error);
+        assert_eq!(got, message);
+        assert_eq!((at_line, at_column), (line, 5), "{target:?}: {error}");
+    }
+}
+
+/// Debug SPIR-V, as `glslangValidator -g` writes it, has `OpLine` before each `OpFunction`,
+/// which naga's reader refuses; halfway reads it (and writes the same shader as without -g).
+#[test]
+fn spirv_with_debug_lines_is_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let frag = dir.path().join("s.frag");
+    std::fs::write(
+        &frag,
+        "#version 450\nlayout(location = 0) in vec3 n;\nlayout(location = 0) out vec4 o;\nvoid main() {\n    o = vec4(normalize(n), 1.0);\n}\n",
+    )
+    .unwrap();
+    let compile = |debug: bool| {
+        let out = dir.path().join(if debug { "g.spv" } else { "plain.spv" });
+        let mut cmd = std::process::Command::new("glslangValidator");
+        cmd.arg("-V").arg(&frag).arg("-o").arg(&out);
+        if debug {
+            cmd.arg("-g");
+        }
+        let status = cmd
+            .output()
+            .expect("glslangValidator (scripts/setup.sh installs it)");
+        assert!(status.status.success(), "{status:?}");
+        std::fs::read(&out).unwrap()
+    };
+    let (debug, plain) = (compile(true), compile(false));
+    let wgsl = |bytes: &[u8]| match translate("s.spv", bytes, Target::Wgsl, &FrontOptions::new()) {
+        Ok(Output::Text(text)) => text,
+        other => panic!("{other:?}"),
+    };
+    let from_debug = wgsl(&debug);
+    assert_eq!(from_debug, wgsl(&plain));
+    tools::wgsl_roundtrip(&from_debug);
+}

@@ -386,7 +386,7 @@ impl<'s> Program<'s> {
     fn spirv(&self, stage: sys::glslang_stage_t, log: &mut String) -> Vec<u32> {
         let raw = self.raw.as_ptr();
         let mut options = sys::glslang_spv_options_t {
-            generate_debug_info: false,
+            generate_debug_info: true,
             strip_debug_info: false,
             disable_optimizer: false,
             optimize_size: false,

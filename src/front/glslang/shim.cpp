@@ -79,6 +79,8 @@ void* halfway_glslang_program_spirv(void* program, int stage)
         }
         glslang::SpvOptions options;
         options.disableOptimizer = false;
+        // `OpLine`s, so that errors found in the module can name the source line.
+        options.generateDebugInfo = true;
         options.validate = true;
         spv::SpvBuildLogger logger;
         Spirv* result = new Spirv;

@@ -1,4 +1,6 @@
-//! naga's SPIR-V front end.
+//! naga's SPIR-V front end, with the debug lines taken out first ([`lines`]).
+
+pub mod lines;
 
 use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::guard;
@@ -15,6 +17,15 @@ pub enum ClipSpace {
 }
 
 pub fn parse(file: &str, bytes: &[u8], clip_space: ClipSpace) -> Result<naga::Module, Diagnostics> {
+    parse_with_lines(file, bytes, clip_space).map(|(module, _)| module)
+}
+
+/// [`parse`], also giving the source lines the module's spans (SPIR-V offsets) came from.
+pub fn parse_with_lines(
+    file: &str,
+    bytes: &[u8],
+    clip_space: ClipSpace,
+) -> Result<(naga::Module, lines::Lines), Diagnostics> {
     if bytes.len() < 20 || bytes.len() % 4 != 0 {
         return Err(Diagnostic::error(
             file,
@@ -30,8 +41,13 @@ pub fn parse(file: &str, bytes: &[u8], clip_space: ClipSpace) -> Result<naga::Mo
         strict_capabilities: false,
         block_ctx_dump_prefix: None,
     };
+    let words: Vec<u32> = bytes
+        .chunks_exact(4)
+        .map(|w| u32::from_le_bytes([w[0], w[1], w[2], w[3]]))
+        .collect();
+    let (words, lines) = lines::strip(&words);
     let result = guard::isolate(file, "naga's SPIR-V front end", || {
-        naga::front::spv::parse_u8_slice(bytes, &options)
+        naga::front::spv::Frontend::new(words.iter().copied(), &options).parse()
     })?;
     let module = result.map_err(|error| {
         Diagnostic::error(file, format!("invalid SPIR-V: {}", full_message(&error)))
@@ -43,7 +59,7 @@ pub fn parse(file: &str, bytes: &[u8], clip_space: ClipSpace) -> Result<naga::Mo
             Diagnostic::error(file, "the SPIR-V module has no entry point (OpEntryPoint)").into(),
         );
     }
-    Ok(module)
+    Ok((module, lines))
 }
 
 /// SPIR-V words as little-endian bytes, the form `.spv` files hold.

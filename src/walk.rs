@@ -1,9 +1,10 @@
 //! The expression handles inside naga's expressions and statements, visited in one place.
 //!
 //! naga keeps its own handle walkers private (`back::pipeline_constants::adjust_expr`,
-//! `compact`'s tracers), so the specialisation pass carries this one, written after
-//! naga 30's `adjust_expr` / `adjust_stmt`: the fold remaps handles with it and the liveness
-//! analysis reads operands with it. Emit ranges are not operands: they are handled where
+//! `compact`'s tracers), so halfway carries this one, written after naga 30's `adjust_expr` /
+//! `adjust_stmt`, for everything that reads or rewrites a validated module: the
+//! specialisation pass remaps handles with it and reads operands for its liveness analysis;
+//! the back ends' support checks measure expression depth and find a global's uses with it. Emit ranges are not operands: they are handled where
 //! statements are rebuilt.
 
 use naga::{Block, Expression, Handle, Statement};
