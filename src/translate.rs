@@ -293,6 +293,9 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
             single().map(Some)
         }
     };
+    if module.entry_points.is_empty() && target != Target::Wgsl {
+        return Err(no_entry_point(parsed, target).into());
+    }
     back::support::check(file, module, info, target, &|span| {
         parsed.original_span(span)
     })?;
@@ -321,6 +324,45 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
 }
 
 /// naga reads GLSL 440–460 only; a user with another `#version` should hear what does read it.
+/// A module without an entry point (a WGSL library file, say) is valid WGSL but no shader
+/// for the other targets. The error points at the file's first declaration: the fact is
+/// about the whole file, and that is where a reader starts looking.
+fn no_entry_point(parsed: &Parsed, target: Target) -> Diagnostic {
+    let module = &parsed.module;
+    let first = module
+        .overrides
+        .iter()
+        .map(|(h, _)| module.overrides.get_span(h))
+        .chain(module.constants.iter().map(|(h, _)| module.constants.get_span(h)))
+        .chain(
+            module
+                .global_variables
+                .iter()
+                .map(|(h, _)| module.global_variables.get_span(h)),
+        )
+        .chain(module.functions.iter().map(|(h, _)| module.functions.get_span(h)))
+        .filter_map(|span| parsed.original_span(span.to_range()?))
+        .min_by_key(|span| span.start);
+    let diag = Diagnostic::error(
+        &parsed.file,
+        format!(
+            "the file declares no entry point, and {} output needs one",
+            match target {
+                Target::SpirV => "SPIR-V",
+                Target::Msl(_) => "MSL",
+                Target::Glsl(_) => "GLSL",
+                Target::Hlsl(_) => "HLSL",
+                Target::Wgsl => "WGSL",
+            }
+        ),
+    )
+    .with_note("mark the shader's function `@vertex`, `@fragment` or `@compute` (WGSL output can hold a module without one)");
+    match first {
+        Some(span) => diag.with_span(span),
+        None => diag,
+    }
+}
+
 fn with_version_hint(mut diagnostics: Diagnostics, text: &str) -> Diagnostics {
     let Some(version) = crate::source::glsl_version(text) else {
         return diagnostics;

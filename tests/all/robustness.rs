@@ -95,6 +95,7 @@ fn each_stored_input_is_a_located_error_or_a_valid_file() {
         ("contained_naga_index_oob.frag", WGSL, Some(((4, 24), "naga's GLSL front end cannot read the code here"))),
         ("contained_naga_layout_unwrap.frag", WGSL, Some(((1, 25), "naga's GLSL front end cannot read the code here"))),
         ("contained_wgsl_unreachable.wgsl", WGSL, Some(((2, 11), "cannot write this `override`'s initializer"))),
+        ("contained_wgsl_unreachable.wgsl", SPV, Some(((1, 11), "the file declares no entry point, and SPIR-V output needs one"))),
         ("glsl_out_bitcount.frag", ES300, Some(((5, 9), "GLSL ES 3.00 has no `bitCount`"))),
         ("invalid_spv_case_construct_min.wgsl", SPV, Some(((12, 17), "two `switch` statements that `continue`"))),
         ("invalid_spv_samplemask_min.wgsl", SPV, Some(((2, 31), "`sample_mask` built-in"))),
