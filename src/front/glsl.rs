@@ -71,7 +71,9 @@ pub fn parse(
 /// (`#define X while (false)` used 5,000 times): a text with one is checked again after
 /// expansion by pp-rs, the preprocessor naga uses. The error points at the token's origin
 /// (for an expanded token, the macro's body). Preprocessor errors are left to naga to report.
-fn check_expanded_nesting(
+/// glslang's inputs (HLSL, `--via glslang`) are checked with it too: HLSL's preprocessor
+/// expands the same C-like macros, and glslang writes SPIR-V as deep as the expansion.
+pub(crate) fn check_expanded_nesting(
     file: &str,
     text: &str,
     defines: &[(String, String)],

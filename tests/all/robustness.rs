@@ -647,3 +647,28 @@ fn spirv_with_debug_lines_is_read() {
     assert_eq!(from_debug, wgsl(&plain));
     tools::wgsl_roundtrip(&from_debug);
 }
+
+/// A macro can hide depth from the text check in HLSL as in GLSL; glslang expands it and
+/// writes SPIR-V nested as deep (5,000 `if`s: spirv-val's control-flow limit is 1,023), so
+/// HLSL is counted after expansion too, and the error points into the macro's body.
+#[test]
+fn macro_hidden_depth_in_hlsl_is_counted_after_expansion() {
+    let deep = |n: usize| {
+        format!(
+            "#define W if (c.x < 2.0)\nfloat4 PSMain(float4 p : SV_Position) : SV_Target {{\n    float4 c = p;\n    {}c = 1;\n    return c;\n}}\n",
+            "W ".repeat(n)
+        )
+    };
+    let options = FrontOptions::new()
+        .stage(Stage::Fragment)
+        .entry("PSMain")
+        .language(halfway::InputLanguage::Hlsl);
+    let text = deep(5000);
+    let error = translate("m.hlsl", text.as_bytes(), SPV, &options).unwrap_err();
+    let ((line, _), message) = located("m.hlsl", text.as_bytes(), &error);
+    assert_eq!(line, 1, "{error}");
+    assert!(message.starts_with("nesting deeper than 256 levels"), "{message}");
+    let shallow = deep(100);
+    let output = translate("m.hlsl", shallow.as_bytes(), SPV, &options).unwrap();
+    check_output(&output, SPV, Stage::Fragment);
+}

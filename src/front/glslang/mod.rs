@@ -96,6 +96,7 @@ pub fn validate(
         appendix_a: essl_100,
         spirv: false,
     };
+    crate::front::glsl::check_expanded_nesting(file, text, defines)?;
     execute(file, &job, isolation).map(drop)
 }
 
@@ -126,6 +127,7 @@ pub fn compile(
         appendix_a: false,
         spirv: true,
     };
+    crate::front::glsl::check_expanded_nesting(file, text, defines)?;
     execute(file, &job, isolation).map(|outcome| outcome.words)
 }
 
