@@ -333,14 +333,24 @@ fn no_entry_point(parsed: &Parsed, target: Target) -> Diagnostic {
         .overrides
         .iter()
         .map(|(h, _)| module.overrides.get_span(h))
-        .chain(module.constants.iter().map(|(h, _)| module.constants.get_span(h)))
+        .chain(
+            module
+                .constants
+                .iter()
+                .map(|(h, _)| module.constants.get_span(h)),
+        )
         .chain(
             module
                 .global_variables
                 .iter()
                 .map(|(h, _)| module.global_variables.get_span(h)),
         )
-        .chain(module.functions.iter().map(|(h, _)| module.functions.get_span(h)))
+        .chain(
+            module
+                .functions
+                .iter()
+                .map(|(h, _)| module.functions.get_span(h)),
+        )
         .filter_map(|span| parsed.original_span(span.to_range()?))
         .min_by_key(|span| span.start);
     let diag = Diagnostic::error(

@@ -37,7 +37,6 @@ pub fn write(
         GlslVersion::Desktop330 => glsl::Version::Desktop(330),
         GlslVersion::Desktop450 => glsl::Version::Desktop(450),
     };
-    refuse_sampler_arrays(file, module)?;
     let binding_map = gl_bindings(module);
     let options = glsl::Options {
         version,
@@ -127,20 +126,4 @@ fn gl_bindings(module: &naga::Module) -> glsl::BindingMap {
             (binding.group == 0).then_some((binding, unit))
         })
         .collect()
-}
-
-/// naga's GLSL writer panics on an array of textures or samplers (GLSL combines them into one
-/// `sampler2D` per pair, which an array of each does not give); refused by name instead.
-fn refuse_sampler_arrays(file: &str, module: &naga::Module) -> Result<(), Diagnostic> {
-    for (_, var) in module.global_variables.iter() {
-        if let naga::TypeInner::BindingArray { .. } = module.types[var.ty].inner {
-            let name = var.name.as_deref().unwrap_or("(unnamed)");
-            return Err(Diagnostic::error(
-                file,
-                format!("GLSL back end: the array of resources `{name}` cannot be written as GLSL"),
-            )
-            .with_note("naga's GLSL writer does not combine arrays of textures and samplers"));
-        }
-    }
-    Ok(())
 }

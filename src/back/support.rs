@@ -19,8 +19,9 @@
 //!   (naga writes an invalid case construct).
 //! - GLSL ES 3.00: the integer bit functions and 4x8 packing, which ES 3.10 added.
 //! - GLSL ES, GLSL 3.30 and MSL: 64-bit floats (none of them has `double`).
-//! - GLSL: the sample mask (naga writes a scalar where GLSL has an `int` array), and a
+//! - GLSL: arrays of textures or samplers (the writer panics), the sample mask (naga writes a scalar where GLSL has an `int` array), and a
 //!   function with a result that ends in `discard` (naga writes no `return` after it).
+//! - HLSL: a store to a `RWTexture1DArray` (naga writes an `int3` index from two values).
 //!
 //! Spans in the module point into the text naga parsed; `map_span` takes them to the user's
 //! file (the legacy lowering's source map).
@@ -66,17 +67,8 @@ pub fn check(
     match target {
         Target::Wgsl => {
             if let Some((global, name, missing)) = one_d_texture(module) {
-                // The declaration, or where a module read from SPIR-V (whose declarations
-                // have no source line) first uses it.
-                let span = module
-                    .global_variables
-                    .get_span(global)
-                    .to_range()
-                    .into_iter()
-                    .chain(functions(module).flat_map(|f| uses(f, global)))
-                    .find(|span| map_span(span.clone()).is_some());
                 return Err(at(
-                    span,
+                    declaration_or_use(module, global, map_span),
                     format!("WGSL has no {missing}: `{name}` cannot be written as WGSL"),
                     "use a 2D texture of height 1 (or a 2D array) in the source, or another target",
                 ));
@@ -127,6 +119,16 @@ pub fn check(
             }
         }
         Target::Glsl(version) => {
+            if let Some((global, var)) = module.global_variables.iter().find(|(_, var)| {
+                matches!(module.types[var.ty].inner, TypeInner::BindingArray { .. })
+            }) {
+                let name = var.name.as_deref().unwrap_or("(unnamed)");
+                return Err(at(
+                    declaration_or_use(module, global, map_span),
+                    format!("GLSL output cannot hold the array of resources `{name}`"),
+                    "naga's GLSL writer combines each texture with its sampler into one `sampler2D` and cannot for arrays of them (it would panic); SPIR-V, WGSL, MSL and HLSL output can hold it",
+                ));
+            }
             if version == GlslVersion::Es300 {
                 if let Some((span, name)) = es310_function(module) {
                     return Err(at(
@@ -169,7 +171,20 @@ pub fn check(
                 ));
             }
         }
-        Target::Hlsl(_) => {}
+        Target::Hlsl(_) => {
+            if let Some(span) = functions(module).find_map(|f| {
+                statement_where(&f.body, &|statement| match *statement {
+                    Statement::ImageStore { image, .. } => is_1d_array_storage(module, f, image),
+                    _ => false,
+                })
+            }) {
+                return Err(at(
+                    span,
+                    "HLSL output cannot hold a store to a 1D-array storage texture (`RWTexture1DArray`) yet".to_owned(),
+                    "naga's HLSL writer indexes it with a 3-component `int3` built from two values, which no HLSL compiler reads (glslang: \"not enough data provided for construction\"); loads are fine; SPIR-V, MSL and GLSL output can hold it",
+                ));
+            }
+        }
     }
     Ok(())
 }
@@ -201,6 +216,22 @@ fn one_d_texture(module: &Module) -> Option<(Handle<naga::GlobalVariable>, &str,
     })
 }
 
+/// Where to point at `global`: its declaration, or, in a module read from SPIR-V (whose
+/// declarations have no source line), the first use that has one.
+fn declaration_or_use(
+    module: &Module,
+    global: Handle<naga::GlobalVariable>,
+    map_span: SpanMap<'_>,
+) -> Option<Range<usize>> {
+    module
+        .global_variables
+        .get_span(global)
+        .to_range()
+        .into_iter()
+        .chain(functions(module).flat_map(|f| uses(f, global)))
+        .find(|span| map_span(span.clone()).is_some())
+}
+
 /// The spans of `f`'s expressions that name `global` or read one that does (naga's SPIR-V
 /// reader gives the global's own expression no span; the image sample that reads it has one).
 fn uses(f: &naga::Function, global: Handle<naga::GlobalVariable>) -> Vec<Range<usize>> {
@@ -220,6 +251,46 @@ fn uses(f: &naga::Function, global: Handle<naga::GlobalVariable>) -> Vec<Range<u
         })
         .filter_map(|(h, _)| f.expressions.get_span(h).to_range())
         .collect()
+}
+
+/// The span of the first statement in `block` (nested blocks included) that `wanted` picks.
+fn statement_where(
+    block: &Block,
+    wanted: &dyn Fn(&Statement) -> bool,
+) -> Option<Option<Range<usize>>> {
+    block.span_iter().find_map(|(statement, span)| {
+        if wanted(statement) {
+            return Some(span.to_range());
+        }
+        match statement {
+            Statement::Block(inner) => statement_where(inner, wanted),
+            Statement::If { accept, reject, .. } => {
+                statement_where(accept, wanted).or_else(|| statement_where(reject, wanted))
+            }
+            Statement::Loop {
+                body, continuing, ..
+            } => statement_where(body, wanted).or_else(|| statement_where(continuing, wanted)),
+            Statement::Switch { cases, .. } => cases
+                .iter()
+                .find_map(|case| statement_where(&case.body, wanted)),
+            _ => None,
+        }
+    })
+}
+
+/// Whether `image` (an expression of `f`) is a 1D-array storage texture global.
+fn is_1d_array_storage(module: &Module, f: &naga::Function, image: Handle<Expression>) -> bool {
+    let Expression::GlobalVariable(global) = f.expressions[image] else {
+        return false;
+    };
+    matches!(
+        module.types[module.global_variables[global].ty].inner,
+        TypeInner::Image {
+            dim: ImageDimension::D1,
+            arrayed: true,
+            class: ImageClass::Storage { .. },
+        }
+    )
 }
 
 fn functions(module: &Module) -> impl Iterator<Item = &naga::Function> {

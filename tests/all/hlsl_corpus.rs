@@ -42,22 +42,19 @@ fn options(stage: Stage, entry: &str) -> FrontOptions {
 
 /// HLSL naga writes that glslang's HLSL front end does not read, listed in the README.
 /// Checked to still fail, so that this list stays true.
-const HLSL_GLSLANG_CANNOT_READ: [&str; 3] = [
+const HLSL_GLSLANG_CANNOT_READ: [&str; 2] = [
     // A local array zero-initialised as `(float[4])0`, which DXC accepts.
     "tests/hlsl/loops_ps.hlsl",
     // A nested array initialised from arrays (`float ret[2][3] = { arg0, arg1 };`, which
     // DXC accepts).
     "tests/hlsl/legalise/multidim_array_ps.hlsl",
-    // A store to a `RWTexture1DArray` indexed with an `int3` (naga's HLSL writer; it takes
-    // an `int2`).
-    "tests/hlsl/legalise/texture_1d_ps.hlsl",
 ];
 
 /// GLSL 4.50 naga writes that glslangValidator rejects, with its reason: naga's GLSL writer
 /// gaps and GL limits, listed in the README. Checked to still fail, so that the list stays true.
 const GLSL_GLSLANG_REJECTS: [&str; 1] = [
     // "sampler binding not less than gl_MaxCombinedTextureImageUnits" for its
-    // `sampler1DShadow` at unit 33 (halfway's HLSL `t` registers start at binding 32).
+    // `image1DArray` at unit 160 (halfway's HLSL `u` registers start at binding 160).
     "tests/hlsl/legalise/texture_1d_ps.hlsl",
 ];
 
@@ -206,4 +203,23 @@ fn a_texture_wgsl_lacks_is_refused_by_name() {
     // Declarations read from SPIR-V have no line; the first use of the texture has one.
     let source = std::fs::read_to_string(path).unwrap();
     assert_eq!(error.0[0].line_col(&source), Some((11, 5)), "{text}");
+}
+
+/// naga's HLSL writer indexes a `RWTexture1DArray` store with `int3(x, layer)`, two values for
+/// three components, which glslang (and any HLSL compiler) rejects: refused at the store for
+/// HLSL output, while the other targets write it and the loads stay.
+#[test]
+fn a_store_to_a_1d_array_storage_texture_is_refused_for_hlsl_only() {
+    let path = "tests/hlsl/legalise/texture_1d_ps.hlsl";
+    let source = Source::new(path, std::fs::read(path).unwrap());
+    let parsed = halfway::parse(&source, &options(Stage::Fragment, "PSMain")).unwrap();
+    let error = halfway::write(&parsed, Target::Hlsl(ShaderModel::DEFAULT)).unwrap_err();
+    let text = std::fs::read_to_string(path).unwrap();
+    assert!(
+        error.first_message().contains("`RWTexture1DArray`"),
+        "{error}"
+    );
+    assert_eq!(error.0[0].line_col(&text), Some((13, 5)), "{error}");
+    let output = halfway::write(&parsed, Target::SpirV).unwrap();
+    check(path, Target::SpirV, &output, Stage::Fragment, "PSMain");
 }

@@ -667,8 +667,33 @@ fn macro_hidden_depth_in_hlsl_is_counted_after_expansion() {
     let error = translate("m.hlsl", text.as_bytes(), SPV, &options).unwrap_err();
     let ((line, _), message) = located("m.hlsl", text.as_bytes(), &error);
     assert_eq!(line, 1, "{error}");
-    assert!(message.starts_with("nesting deeper than 256 levels"), "{message}");
+    assert!(
+        message.starts_with("nesting deeper than 256 levels"),
+        "{message}"
+    );
     let shallow = deep(100);
     let output = translate("m.hlsl", shallow.as_bytes(), SPV, &options).unwrap();
     check_output(&output, SPV, Stage::Fragment);
+}
+
+/// naga's GLSL writer panics on an array of textures (GLSL combines each texture with its
+/// sampler); GLSL output refuses it at the declaration, SPIR-V and WGSL hold it.
+#[test]
+fn an_array_of_textures_is_refused_for_glsl_at_its_declaration() {
+    let text = "enable wgpu_binding_array;\n\
+                @group(0) @binding(0) var textures: binding_array<texture_2d<f32>, 2>;\n\
+                @group(0) @binding(1) var smp: sampler;\n\
+                @fragment fn main(@location(0) uv: vec2<f32>) -> @location(0) vec4<f32> {\n\
+                \x20   return textureSample(textures[1], smp, uv);\n\
+                }\n";
+    let glsl = Target::Glsl(GlslVersion::Desktop450);
+    let error = translate("a.wgsl", text.as_bytes(), glsl, &FrontOptions::default()).unwrap_err();
+    let (at, message) = located("a.wgsl", text.as_bytes(), &error);
+    assert_eq!(at.0, 2, "{error}");
+    assert_eq!(
+        message,
+        "GLSL output cannot hold the array of resources `textures`"
+    );
+    let output = translate("a.wgsl", text.as_bytes(), WGSL, &FrontOptions::default()).unwrap();
+    check_output(&output, WGSL, Stage::Fragment);
 }
