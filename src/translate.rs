@@ -314,7 +314,15 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
             )?)
         }
         Target::Glsl(version) => {
-            Output::Text(back::glsl::write(file, module, info, version, single()?)?)
+            let from_hlsl = parsed.language == Language::Hlsl;
+            Output::Text(back::glsl::write(
+                file,
+                module,
+                info,
+                version,
+                single()?,
+                from_hlsl,
+            )?)
         }
         Target::Hlsl(model) => {
             Output::Text(back::hlsl::write(file, module, info, model, chosen()?)?)

@@ -17,6 +17,13 @@
 //! unit): the two stages of a program then agree, as a linked GL program needs, and GL keeps
 //! buffer binding points and texture units apart, so Vulkan's one number space maps onto both.
 //! Other sets have no GL equivalent and stay unbound, to be bound by name.
+//!
+//! A module compiled from HLSL has its register classes at fixed binding offsets (`tN` at
+//! 32 + N, `uN` at 160 + N: `interface::hlsl_bindings`), past GL's unit limits
+//! (glslang takes at most 80 texture units and 8 image units). GL has a unit space per class
+//! as D3D has a register file per class, so there the offset comes off again: `register(t1)`
+//! is texture unit 1 and `register(u0)` image unit 0, as a port from D3D expects. Blocks keep
+//! their binding (`bN` is N already, and GL links a block's binding across stages).
 
 use naga::back::glsl;
 
@@ -30,6 +37,7 @@ pub fn write(
     info: &naga::valid::ModuleInfo,
     version: GlslVersion,
     entry: &naga::EntryPoint,
+    from_hlsl: bool,
 ) -> Result<String, Diagnostic> {
     let version = match version {
         GlslVersion::Es300 => glsl::Version::new_gles(300),
@@ -37,7 +45,7 @@ pub fn write(
         GlslVersion::Desktop330 => glsl::Version::Desktop(330),
         GlslVersion::Desktop450 => glsl::Version::Desktop(450),
     };
-    let binding_map = gl_bindings(module);
+    let binding_map = gl_bindings(module, from_hlsl);
     let options = glsl::Options {
         version,
         writer_flags: glsl::WriterFlags::empty(),
@@ -116,13 +124,23 @@ fn rename_identifier(text: &str, from: &str, to: &str) -> String {
 }
 
 /// GL binding numbers by the rule in the module docs.
-fn gl_bindings(module: &naga::Module) -> glsl::BindingMap {
+fn gl_bindings(module: &naga::Module, from_hlsl: bool) -> glsl::BindingMap {
+    use crate::interface::hlsl_bindings as hlsl;
     module
         .global_variables
         .iter()
         .filter_map(|(_, var)| {
             let binding = var.binding?;
-            let unit = u8::try_from(binding.binding).ok()?;
+            let register_base = match module.types[var.ty].inner {
+                _ if !from_hlsl => 0,
+                naga::TypeInner::Image {
+                    class: naga::ImageClass::Storage { .. },
+                    ..
+                } if binding.binding >= hlsl::UAV => hlsl::UAV,
+                naga::TypeInner::Image { .. } if binding.binding >= hlsl::TEXTURE => hlsl::TEXTURE,
+                _ => 0,
+            };
+            let unit = u8::try_from(binding.binding - register_base).ok()?;
             (binding.group == 0).then_some((binding, unit))
         })
         .collect()

@@ -21,6 +21,7 @@
 //! - GLSL ES, GLSL 3.30 and MSL: 64-bit floats (none of them has `double`).
 //! - GLSL: arrays of textures or samplers (the writer panics), the sample mask (naga writes a scalar where GLSL has an `int` array), and a
 //!   function with a result that ends in `discard` (naga writes no `return` after it).
+//! - GLSL: a depth comparison on a 1D texture (naga passes a `vec2` where GLSL takes a `vec3`).
 //! - HLSL: a store to a `RWTexture1DArray` (naga writes an `int3` index from two values).
 //!
 //! Spans in the module point into the text naga parsed; `map_span` takes them to the user's
@@ -137,6 +138,24 @@ pub fn check(
                         "ES 3.10 added it: pass --glsl-version 310es (or 330/450)",
                     ));
                 }
+            }
+            if let Some(span) = functions(module).find_map(|f| {
+                f.expressions.iter().find_map(|(h, e)| match *e {
+                    Expression::ImageSample {
+                        image,
+                        depth_ref: Some(_),
+                        ..
+                    } if image_dim(module, f, image) == Some(ImageDimension::D1) => {
+                        Some(expression_span(f, h))
+                    }
+                    _ => None,
+                })
+            }) {
+                return Err(at(
+                    span,
+                    "GLSL output cannot hold a depth comparison on a 1D texture yet".to_owned(),
+                    "naga's GLSL writer passes the coordinate and reference as a `vec2` where GLSL's `sampler1DShadow` functions take a `vec3` (glslangValidator finds no matching overload); SPIR-V, MSL and HLSL output can hold it",
+                ));
             }
             if let Some(span) = ends_in_discard(module) {
                 return Err(at(
@@ -276,6 +295,21 @@ fn statement_where(
             _ => None,
         }
     })
+}
+
+/// The dimension of `image` (an expression of `f` naming a texture global).
+fn image_dim(
+    module: &Module,
+    f: &naga::Function,
+    image: Handle<Expression>,
+) -> Option<ImageDimension> {
+    let Expression::GlobalVariable(global) = f.expressions[image] else {
+        return None;
+    };
+    match module.types[module.global_variables[global].ty].inner {
+        TypeInner::Image { dim, .. } => Some(dim),
+        _ => None,
+    }
 }
 
 /// Whether `image` (an expression of `f`) is a 1D-array storage texture global.

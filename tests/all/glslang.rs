@@ -194,7 +194,7 @@ fn hlsl_test_shaders_translate_to_wgsl_msl_and_spirv() {
 
 #[test]
 fn hlsl_register_classes_get_their_own_binding_ranges() {
-    // t0 and s0 would both be binding 0; b → +0, s → +16, t → +32 (job::hlsl_bindings).
+    // t0 and s0 would both be binding 0; b → +0, s → +16, t → +32 (interface::hlsl_bindings).
     let bindings = |file: &str| {
         let parsed = halfway::parse(
             &Source::new(file, std::fs::read(file).unwrap()),

@@ -50,29 +50,13 @@ const HLSL_GLSLANG_CANNOT_READ: [&str; 2] = [
     "tests/hlsl/legalise/multidim_array_ps.hlsl",
 ];
 
-/// GLSL 4.50 naga writes that glslangValidator rejects, with its reason: naga's GLSL writer
-/// gaps and GL limits, listed in the README. Checked to still fail, so that the list stays true.
-const GLSL_GLSLANG_REJECTS: [&str; 1] = [
-    // "sampler binding not less than gl_MaxCombinedTextureImageUnits" for its
-    // `image1DArray` at unit 160 (halfway's HLSL `u` registers start at binding 160).
-    "tests/hlsl/legalise/texture_1d_ps.hlsl",
-];
-
 /// Checks one output with its independent reader; panics with the reader's report.
 fn check(name: &str, target: Target, output: &Output, stage: Stage, entry: &str) {
     match (target, output) {
         (Target::SpirV, Output::SpirV(words)) => tools::spirv_val(words),
         (Target::Wgsl, Output::Text(text)) => tools::wgsl_roundtrip(text),
         (Target::Glsl(_), Output::Text(text)) => {
-            let accepted = tools::glslang_validator_accepts(text, stage);
-            if GLSL_GLSLANG_REJECTS.contains(&name) {
-                assert!(
-                    accepted.is_err(),
-                    "{name}: glslang reads it now; update the list"
-                );
-            } else {
-                accepted.unwrap_or_else(|r| panic!("{name}: {r}"));
-            }
+            tools::glslang_validator_accepts(text, stage).unwrap_or_else(|r| panic!("{name}: {r}"))
         }
         (Target::Msl(_), Output::Text(text)) => tools::assert_no_placeholder_bindings(name, text),
         (Target::Hlsl(_), Output::Text(text)) => {
@@ -206,10 +190,10 @@ fn a_texture_wgsl_lacks_is_refused_by_name() {
 }
 
 /// naga's HLSL writer indexes a `RWTexture1DArray` store with `int3(x, layer)`, two values for
-/// three components, which glslang (and any HLSL compiler) rejects: refused at the store for
-/// HLSL output, while the other targets write it and the loads stay.
+/// three components, which glslang (and any HLSL compiler) rejects, and its GLSL writer gives
+/// `sampler1DShadow` a `vec2`: each refused at its statement for that target only.
 #[test]
-fn a_store_to_a_1d_array_storage_texture_is_refused_for_hlsl_only() {
+fn what_naga_writes_wrongly_for_1d_textures_is_refused_where_it_is_wrong() {
     let path = "tests/hlsl/legalise/texture_1d_ps.hlsl";
     let source = Source::new(path, std::fs::read(path).unwrap());
     let parsed = halfway::parse(&source, &options(Stage::Fragment, "PSMain")).unwrap();
@@ -220,6 +204,51 @@ fn a_store_to_a_1d_array_storage_texture_is_refused_for_hlsl_only() {
         "{error}"
     );
     assert_eq!(error.0[0].line_col(&text), Some((13, 5)), "{error}");
+    // The same file's 1D depth comparison: naga's GLSL passes a `vec2` to `sampler1DShadow`.
+    let glsl = halfway::write(&parsed, Target::Glsl(GlslVersion::Desktop450)).unwrap_err();
+    assert_eq!(
+        glsl.first_message(),
+        "GLSL output cannot hold a depth comparison on a 1D texture yet"
+    );
+    assert_eq!(glsl.0[0].line_col(&text), Some((11, 5)), "{glsl}");
     let output = halfway::write(&parsed, Target::SpirV).unwrap();
     check(path, Target::SpirV, &output, Stage::Fragment, "PSMain");
+}
+
+/// GL has a unit space per resource class, as D3D has a register file per class: in GLSL
+/// output of HLSL, `register(tN)` is texture unit N and `register(uN)` image unit N (not
+/// the Vulkan bindings 32 + N and 160 + N, past GL's limits), and glslangValidator takes it.
+#[test]
+fn hlsl_registers_become_gl_units_of_their_class() {
+    let hlsl = "Texture2D ramp : register(t3);\n\
+                SamplerState smp : register(s0);\n\
+                RWTexture2D<float4> history : register(u1);\n\
+                float4 PSMain(float4 pos : SV_Position) : SV_Target\n\
+                {\n\
+                \x20   float4 c = ramp.Sample(smp, pos.xy);\n\
+                \x20   history[uint2(pos.xy)] = c;\n\
+                \x20   return c;\n\
+                }\n";
+    let source = Source::new("units.hlsl", hlsl.as_bytes().to_vec());
+    let parsed = halfway::parse(
+        &source,
+        &options(Stage::Fragment, "PSMain").language(InputLanguage::Hlsl),
+    )
+    .unwrap_or_else(|d| panic!("{d}"));
+    let Output::Text(glsl) =
+        halfway::write(&parsed, Target::Glsl(GlslVersion::Desktop450)).unwrap()
+    else {
+        panic!("GLSL as binary");
+    };
+    let binding_of = |kind: &str| {
+        glsl.lines()
+            .find(|l| l.contains(kind))
+            .and_then(|l| l.split("binding = ").nth(1))
+            .and_then(|rest| rest.split([',', ')']).next())
+            .unwrap_or_else(|| panic!("no {kind} binding in\n{glsl}"))
+            .to_owned()
+    };
+    assert_eq!(binding_of("uniform sampler2D"), "3", "{glsl}");
+    assert_eq!(binding_of("uniform image2D"), "1", "{glsl}");
+    tools::glslang_validator_accepts(&glsl, Stage::Fragment).unwrap_or_else(|r| panic!("{r}"));
 }

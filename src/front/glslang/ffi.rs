@@ -262,9 +262,9 @@ impl<'a> Shader<'a> {
     }
 
     /// Shifts each HLSL register class to its own binding range
-    /// ([`hlsl_bindings`](super::job::hlsl_bindings)); applied by `map_io` after linking.
+    /// ([`hlsl_bindings`](crate::interface::hlsl_bindings)); applied by `map_io` after linking.
     fn shift_hlsl_bindings(&mut self) {
-        use super::job::hlsl_bindings;
+        use crate::interface::hlsl_bindings;
         use sys::glslang_resource_type_t as R;
         for (class, base) in [
             (R::UBO, hlsl_bindings::CBUFFER),

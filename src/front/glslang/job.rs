@@ -58,18 +58,3 @@ pub struct Outcome {
     /// The SPIR-V, when asked for and `ok`.
     pub words: Vec<u32>,
 }
-
-/// Where HLSL registers land in Vulkan bindings (descriptor set = the register's `space`).
-///
-/// D3D has a separate register file per class (`b` constant buffers, `t` textures and
-/// structured buffers, `s` samplers, `u` unordered access views); Vulkan has one binding
-/// number space per set. glslang maps `register(t1)` and `register(s1)` both to binding 1,
-/// which naga then rejects as a conflict. So each class is shifted to its own range:
-/// `bN` → N, `sN` → 16 + N (D3D has 16 sampler slots), `tN` → 32 + N (128 slots),
-/// `uN` → 160 + N. The host binds its resources at these numbers.
-pub mod hlsl_bindings {
-    pub const CBUFFER: u32 = 0;
-    pub const SAMPLER: u32 = 16;
-    pub const TEXTURE: u32 = 32;
-    pub const UAV: u32 = 160;
-}
