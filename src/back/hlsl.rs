@@ -6,6 +6,12 @@
 //! (`s0, space0`; comparison samplers `s0, space1`) indexed by one `StructuredBuffer<uint>` per
 //! set, which takes the `t` register after the set's highest binding, in the set's space
 //! (naga's own placeholder is `space255`, which no D3D root signature or glslang maps).
+//!
+//! naga writes a local array declared without an initialiser as `float a[4] = (float[4])0;`.
+//! FXC and DXC take that cast; glslang's HLSL front end, the independent reader that proves
+//! halfway's HLSL output, does not. Such locals get an explicit zero initialiser in the module
+//! before writing (`float a[4] = Constructarray4_float_(0.0, ...)`), which every reader takes
+//! and which means the same (HLSL zero-initialises the cast form too).
 
 use naga::back::hlsl;
 
@@ -44,6 +50,16 @@ pub fn write(
     };
     let pipeline = hlsl::PipelineOptions {
         entry_point: entry.map(|ep| (ep.stage, ep.name.clone())),
+    };
+    let initialised = with_array_locals_initialised(module)
+        .map(|m| {
+            let info = crate::valid::validate(file, &m, &|_| None)?;
+            Ok::<_, Diagnostic>((m, info))
+        })
+        .transpose()?;
+    let (module, info) = match &initialised {
+        Some((m, i)) => (m, i),
+        None => (module, info),
     };
     let mut text = String::new();
     hlsl::Writer::new(&mut text, &options, &pipeline)
@@ -100,4 +116,62 @@ fn sampler_index_buffers(module: &naga::Module) -> hlsl::SamplerIndexBufferBindi
             )
         })
         .collect()
+}
+
+/// `module` with every local array of non-array elements that has no initialiser given one
+/// (element-wise zeros), or `None` when it has none. See the module docs. Private globals
+/// keep naga's cast: glslang runs a global's initialiser call inside the entry point and then
+/// reports the constructor as recursive, so there the cast is the lesser gap.
+fn with_array_locals_initialised(module: &naga::Module) -> Option<naga::Module> {
+    use naga::{Expression, Span, TypeInner};
+    let zero_array = |ty: naga::Handle<naga::Type>| match module.types[ty].inner {
+        TypeInner::Array {
+            base,
+            size: naga::ArraySize::Constant(n),
+            ..
+        } if !matches!(module.types[base].inner, TypeInner::Array { .. }) => Some((base, n.get())),
+        _ => None,
+    };
+    let needs = |f: &naga::Function| {
+        f.local_variables
+            .iter()
+            .any(|(_, local)| local.init.is_none() && zero_array(local.ty).is_some())
+    };
+    let any = module.functions.iter().any(|(_, f)| needs(f))
+        || module.entry_points.iter().any(|ep| needs(&ep.function));
+    if !any {
+        return None;
+    }
+    let mut initialised = module.clone();
+    let initialise = |f: &mut naga::Function| {
+        for (_, local) in f.local_variables.iter_mut() {
+            let Some((base, n)) = local.init.is_none().then(|| zero_array(local.ty)).flatten()
+            else {
+                continue;
+            };
+            // A literal where the element is a scalar: `0.0`, not a `ZeroValuefloat()` helper.
+            let zero = match module.types[base].inner {
+                TypeInner::Scalar(scalar) => naga::Literal::zero(scalar).map(Expression::Literal),
+                _ => None,
+            };
+            let element = f
+                .expressions
+                .append(zero.unwrap_or(Expression::ZeroValue(base)), Span::UNDEFINED);
+            let components = vec![element; n as usize];
+            local.init = Some(f.expressions.append(
+                Expression::Compose {
+                    ty: local.ty,
+                    components,
+                },
+                Span::UNDEFINED,
+            ));
+        }
+    };
+    for (_, f) in initialised.functions.iter_mut() {
+        initialise(f);
+    }
+    for ep in initialised.entry_points.iter_mut() {
+        initialise(&mut ep.function);
+    }
+    Some(initialised)
 }

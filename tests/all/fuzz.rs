@@ -10,9 +10,11 @@
 //! inputs of `tests/robustness/`, and the WGSL halfway writes for the canonical shaders.
 //!
 //! Each mutant is translated to every target; it must end as valid outputs (spirv-val, naga's
-//! WGSL parser, glslangValidator for GLSL) or as diagnostics that are not caught panics. HLSL
-//! and MSL outputs are not checked here: no Metal compiler runs on Linux, and glslang's HLSL
-//! front end is no judge of naga's HLSL (it rejects `(float[4])0`, which FXC and DXC take). A process abort fails the test binary. The seed and the budget are fixed for CI
+//! WGSL parser, glslangValidator for GLSL, glslang's HLSL front end for HLSL) or as diagnostics
+//! that are not caught panics. HLSL that holds one of the idioms glslang does not read but
+//! FXC and DXC take (`tools::hlsl_idiom_glslang_cannot_read`, the README's known gaps) is not
+//! checked; MSL is not checked: no Metal compiler runs on Linux. A process abort fails the
+//! test binary. The seed and the budget are fixed for CI
 //! (`FUZZ_CASES` below); for a longer run:
 //!
 //! ```sh
@@ -368,6 +370,11 @@ fn run_case(seed: &Seed, text: &str, worker: &Path) -> Result<(), String> {
                     (Output::Text(t), Target::Wgsl, _) => tools::wgsl_roundtrip(t),
                     (Output::Text(t), Target::Glsl(_), Some((stage, _))) => {
                         tools::glslang_validator(t, *stage)
+                    }
+                    (Output::Text(t), Target::Hlsl(_), Some((stage, entry)))
+                        if tools::hlsl_idiom_glslang_cannot_read(t).is_none() =>
+                    {
+                        tools::hlsl_validator(t, *stage, entry)
                     }
                     _ => {}
                 });

@@ -40,16 +40,6 @@ fn options(stage: Stage, entry: &str) -> FrontOptions {
     FrontOptions::new().stage(stage).entry(entry)
 }
 
-/// HLSL naga writes that glslang's HLSL front end does not read, listed in the README.
-/// Checked to still fail, so that this list stays true.
-const HLSL_GLSLANG_CANNOT_READ: [&str; 2] = [
-    // A local array zero-initialised as `(float[4])0`, which DXC accepts.
-    "tests/hlsl/loops_ps.hlsl",
-    // A nested array initialised from arrays (`float ret[2][3] = { arg0, arg1 };`, which
-    // DXC accepts).
-    "tests/hlsl/legalise/multidim_array_ps.hlsl",
-];
-
 /// Checks one output with its independent reader; panics with the reader's report.
 fn check(name: &str, target: Target, output: &Output, stage: Stage, entry: &str) {
     match (target, output) {
@@ -65,10 +55,11 @@ fn check(name: &str, target: Target, output: &Output, stage: Stage, entry: &str)
             let out = dir.path().join("out.hlsl");
             std::fs::write(&out, text).unwrap();
             let read = tools::glslang_validator_hlsl(out.to_str().unwrap(), stage, entry, true);
-            if HLSL_GLSLANG_CANNOT_READ.contains(&name) {
+            // The known idioms (README) are checked to still fail, so that the list stays true.
+            if let Some(idiom) = tools::hlsl_idiom_glslang_cannot_read(text) {
                 assert!(
                     read.is_err(),
-                    "{name}: glslang reads it now; update the list"
+                    "{name}: glslang reads {idiom} now; update the README and the list"
                 );
             } else {
                 read.unwrap_or_else(|r| {

@@ -178,3 +178,24 @@ pub fn hlsl_validator(text: &str, stage: Stage, entry: &str) {
         "glslangValidator rejected the HLSL:\n{report}\n--- source ---\n{text}"
     );
 }
+
+/// The naga HLSL idiom in `text` that FXC and DXC take and glslang's HLSL front end does not
+/// (the README's known gaps), if any: a private array zero-initialised by a cast
+/// (`static float g[4] = (float[4])0;`) or an array built from arrays
+/// (`Constructarray2_array3_float__`).
+#[cfg(all(feature = "cli", feature = "glslang"))]
+pub fn hlsl_idiom_glslang_cannot_read(text: &str) -> Option<&'static str> {
+    let cast_array = text.lines().any(|line| {
+        let line = line.trim();
+        line.starts_with("static ") && line.contains("[") && line.ends_with("])0;")
+    });
+    if cast_array {
+        return Some("a private array zero-initialised by a cast");
+    }
+    let nested = text.match_indices("Constructarray").any(|(at, name)| {
+        let rest = &text[at + name.len()..];
+        rest.trim_start_matches(|c: char| c.is_ascii_digit())
+            .starts_with("_array")
+    });
+    nested.then_some("an array built from arrays")
+}
