@@ -58,6 +58,8 @@ pub mod guard;
 pub mod image;
 pub mod interface;
 #[cfg(feature = "render")]
+pub mod precision;
+#[cfg(feature = "render")]
 pub mod reference;
 pub mod reflect;
 #[cfg(feature = "render")]

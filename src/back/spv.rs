@@ -21,6 +21,10 @@ pub fn write(
         flags: WriterFlags::ADJUST_COORDINATE_SPACE
             | WriterFlags::LABEL_VARYINGS
             | WriterFlags::CLAMP_FRAG_DEPTH,
+        // naga declares `StorageInputOutput16` for every module with an f16 type when this is
+        // on; halfway's f16 modules keep their interface in f32 (`crate::precision`), and
+        // lavapipe has no `storageInputOutput16`.
+        use_storage_input_output_16: false,
         ..spv::Options::default()
     };
     let pipeline = entry.map(|ep| spv::PipelineOptions {

@@ -204,11 +204,10 @@ struct Candidate {
 
 fn compile(variant: &Variant, options: &Options) -> Result<Candidate, Error> {
     let scene = variant.apply(&options.scene)?;
-    let defines = variant.defines_for(&scene)?;
     Ok(Candidate {
         name: variant.name(),
         variant: Some(*variant),
-        program: CompiledProgram::canonical_with(scene.program, options.via, &defines)?,
+        program: crate::run::variant::program(variant, &scene, options.via)?,
         scene,
     })
 }

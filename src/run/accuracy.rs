@@ -215,6 +215,17 @@ pub fn shade_capture_with(
     model: Program,
     forms: &Forms,
 ) -> Result<(Image<f64>, Vec<bool>), Error> {
+    shade_capture_in::<f64>(cap, scene, model, forms)
+}
+
+/// [`shade_capture_with`] with the model evaluated in `R` (`f32`, `half::f16`): what a GPU
+/// computing in that precision in source order gives, to tell which one a driver computes in.
+pub fn shade_capture_in<R: reference::Real>(
+    cap: &Capture,
+    scene: &Scene,
+    model: Program,
+    forms: &Forms,
+) -> Result<(Image<f64>, Vec<bool>), Error> {
     let normals = cap
         .stream(Stream::Normal)
         .ok_or_else(|| Error::Interface("the fragment shader reads no normal".into()))?;
@@ -232,9 +243,9 @@ pub fn shade_capture_with(
             vert_pos: widen(positions.pixels[i]),
         };
         let rgb = match model {
-            Program::Hlsl => reference::shade_hlsl::<f64>(&inputs, &scene.light, &scene.material),
+            Program::Hlsl => reference::shade_hlsl::<R>(&inputs, &scene.light, &scene.material),
             _ => {
-                reference::shade_fragment_with::<f64>(&inputs, &scene.light, &scene.material, forms)
+                reference::shade_fragment_with::<R>(&inputs, &scene.light, &scene.material, forms)
                     .color
             }
         };

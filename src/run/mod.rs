@@ -27,6 +27,7 @@ pub mod specialized;
 pub mod texture;
 pub mod uniforms;
 pub mod values;
+pub mod variant;
 pub mod vulkan;
 pub mod wgpu;
 

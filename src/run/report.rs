@@ -110,12 +110,16 @@ pub fn render(request: &Request) -> Result<Report, Error> {
     let variant = &request.variant;
     let scene = &variant.apply(&request.scene)?;
     scene.check("scene")?;
-    let defines = variant.defines_for(scene)?;
     let srgb = variant.forms.gamma == Gamma::Srgb;
     let canonical = *variant == Variant::canonical();
     if !canonical && request.backend == Backend::Cpu {
         return Err(Error::Request(format!(
             "the cpu backend renders the canonical model only; variant `{variant}` needs --backend vulkan"
+        )));
+    }
+    if variant.precision != crate::variant::Precision::Highp && request.backend == Backend::Wgpu {
+        return Err(Error::Request(format!(
+            "variant `{variant}` computes in f16, which the wgpu runner does not enable (wgpu's SHADER_F16): it needs --backend vulkan"
         )));
     }
     if srgb && request.backend == Backend::Wgpu {
@@ -151,7 +155,7 @@ pub fn render(request: &Request) -> Result<Report, Error> {
                 device: request.device.clone(),
                 validation: request.validation,
             })?;
-            let program = program_for(request, scene, &defines)?;
+            let program = program_for(request, variant, scene)?;
             if request.compare {
                 let measured = accuracy::measure_with(
                     &mut gpu,
@@ -223,7 +227,7 @@ pub fn render(request: &Request) -> Result<Report, Error> {
         }
         Backend::Wgpu => {
             let gpu = WgpuGpu::new(request.device.as_deref())?;
-            let program = program_for(request, scene, &defines)?;
+            let program = program_for(request, variant, scene)?;
             let (image, stats) = wgpu_runner::render(&gpu, &program, scene)?;
             let mut report = base(gpu.name.clone(), image);
             report.stats = Some(stats);
@@ -247,18 +251,18 @@ pub fn render(request: &Request) -> Result<Report, Error> {
     }
 }
 
-/// The variant's program (`defines`, on the scene the variant made), generic or specialised
-/// to that scene.
+/// The variant's program on the scene the variant made, specialised to that scene where the
+/// variant or `--specialize` asks.
 fn program_for(
     request: &Request,
+    variant: &Variant,
     scene: &Scene,
-    defines: &[(String, String)],
 ) -> Result<CompiledProgram, Error> {
-    if request.specialize {
-        Ok(super::specialized::program_with(scene, "scene", request.via, defines)?.specialized)
-    } else {
-        CompiledProgram::canonical_with(scene.program, request.via, defines)
-    }
+    let variant = Variant {
+        specialized: variant.specialized || request.specialize,
+        ..*variant
+    };
+    super::variant::program(&variant, scene, request.via)
 }
 
 fn metrics_line(label: &str, m: &Metrics) -> String {

@@ -27,7 +27,7 @@ pub mod prune;
 pub mod stats;
 pub mod uniforms;
 pub mod varyings;
-mod walk;
+pub(crate) mod walk;
 
 use std::ops::Range;
 

@@ -152,6 +152,7 @@ pub fn run(options: &Options) -> Result<Report, Error> {
     let mut messages = Vec::new();
     let mut pictures = Vec::new();
     for variant in &options.variants {
+        variant.defines_only("`stress` and its probes")?;
         if variant.rate == Rate::Gouraud {
             return Err(Error::Request(format!(
                 "variant `{variant}` lights per vertex; stress probes the fragment stage, so it takes per-fragment variants only"

@@ -1,11 +1,22 @@
 //! Variants: named, combinable, reproducible choices that change a program's speed or error.
 //!
-//! One mechanism builds every variant: **source defines** in the canonical shaders. Each
-//! choice off the canonical one sets a `HALFWAY_*` macro that `shaders/blinn_phong.frag` and
-//! `shaders/blinn_phong_gouraud.vert` test with `#if` (the list is in their headers), or
-//! changes the scene the host feeds the same shaders (the `mode` uniform, the program, the
-//! tessellation, the attachment format). Nothing copies a shader file, and the f64 reference
-//! follows each form's arithmetic through [`Forms`] (`crate::reference::shade_fragment_with`).
+//! One mechanism builds every variant, in two kinds of step, and nothing copies a shader
+//! file:
+//!
+//! - **source defines** in the canonical shaders: each such choice off the canonical one sets
+//!   a `HALFWAY_*` macro that `shaders/blinn_phong.frag` and
+//!   `shaders/blinn_phong_gouraud.vert` test with `#if` (the list is in their headers), or
+//!   changes the scene the host feeds the same shaders (the `mode` uniform, the program, the
+//!   tessellation, the attachment format);
+//! - **module transforms** on the validated module the defines gave, for what a macro cannot
+//!   say: the scene specialisation (`specialized`, [`crate::specialize`]) and explicit `f16`
+//!   arithmetic (`f16`, `crate::precision::f16`), in that order. `crate::run::variant`
+//!   applies both kinds; the transforms compose with any define.
+//!
+//! The f64 reference follows each form's arithmetic through [`Forms`]
+//! (`crate::reference::shade_fragment_with`); a transform keeps the model (the specialised
+//! program computes the same lighting, the `f16` one the same in fewer bits), so its own
+//! reference is that of its forms.
 //!
 //! A variant is written as its choices joined by `+`, one per axis at most, in any order:
 //! `phong+exp2+gamma_sqrt`. [`Variant::name`] spells it in axis order, so a name read back
@@ -118,6 +129,18 @@ pub enum Guard {
     Stable,
 }
 
+/// The float width of the fragment stage's arithmetic.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Precision {
+    /// 32-bit floats (`highp`), as naga writes every float.
+    #[default]
+    Highp,
+    /// Explicit 16-bit arithmetic: the module transform `crate::precision::f16`; the device
+    /// needs `shaderFloat16`.
+    F16,
+}
+
 /// The arithmetic forms a variant changes, which the reference follows.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
 pub struct Forms {
@@ -134,6 +157,11 @@ pub struct Variant {
     pub rate: Rate,
     pub forms: Forms,
     pub tessellation: Tessellation,
+    /// A module transform: the fragment stage's float width.
+    pub precision: Precision,
+    /// A module transform: the program specialised to the scene it draws
+    /// (`crate::run::specialized`: every uniform the scene sets, less its `dynamic` list).
+    pub specialized: bool,
 }
 
 /// One choice a variant name may contain.
@@ -241,6 +269,20 @@ pub const CHOICES: &[Choice] = &[
         apply: |v| v.forms.guard = Guard::Stable,
         is_set: |v| v.forms.guard == Guard::Stable,
     },
+    Choice {
+        name: "f16",
+        axis: "precision",
+        about: "the fragment stage's arithmetic in explicit 16-bit floats (a module transform; the device needs shaderFloat16)",
+        apply: |v| v.precision = Precision::F16,
+        is_set: |v| v.precision == Precision::F16,
+    },
+    Choice {
+        name: "specialized",
+        axis: "specialisation",
+        about: "the program specialised to the scene: its uniforms folded into constants, dead code and unread inputs gone (a module transform)",
+        apply: |v| v.specialized = true,
+        is_set: |v| v.specialized,
+    },
 ];
 
 /// The name of the variant with every axis at its default.
@@ -265,6 +307,8 @@ pub const ALL: &[&str] = &[
     "squaring+no_renorm+gamma_sqrt",
     "schlick+no_renorm+gamma_sqrt",
     "gouraud+squaring+gamma_sqrt",
+    "f16",
+    "specialized",
 ];
 
 /// Why a variant name was refused; the message names what is allowed.
@@ -325,6 +369,33 @@ impl Variant {
             return Err(Error(
                 "`stable` brings its own zero-safe normalisation, which `rsqrt` and `no_renorm` would replace: drop one of them".into(),
             ));
+        }
+        if self.rate == Rate::Gouraud && self.precision == Precision::F16 {
+            return Err(Error(
+                "`f16` computes the fragment stage's lighting in 16 bits; `gouraud` lights per vertex and its fragment stage only passes the colour on: drop one of them".into(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Whether the variant needs a module transform after its defines.
+    pub fn transforms(&self) -> bool {
+        self.precision != Precision::Highp || self.specialized
+    }
+
+    /// Refuses a variant with module transforms where only its source defines are applied
+    /// (`what`: the command, which gets one shader's text, not the whole pipeline).
+    pub fn defines_only(&self, what: &str) -> Result<(), Error> {
+        if self.transforms() {
+            let names: Vec<&str> = CHOICES
+                .iter()
+                .filter(|c| matches!(c.axis, "precision" | "specialisation") && (c.is_set)(self))
+                .map(|c| c.name)
+                .collect();
+            return Err(Error(format!(
+                "`{}` is a module transform: {what} take the source-define variants only (`halfway render --variant` and `halfway bench` apply every variant)",
+                names.join("+")
+            )));
         }
         Ok(())
     }

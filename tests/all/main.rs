@@ -17,6 +17,7 @@ mod glslang;
 mod hlsl_corpus;
 mod legacy;
 #[cfg(feature = "render")]
+mod precision;
 mod reference;
 #[cfg(feature = "render")]
 mod render;

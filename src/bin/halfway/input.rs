@@ -148,6 +148,7 @@ pub fn print(text: &str) -> Result<(), i32> {
 pub fn variant_defines(name: &str) -> Result<Vec<(String, String)>, i32> {
     let shininess = halfway::scene::Material::default().shininess;
     halfway::variant::Variant::parse(name)
+        .and_then(|v| v.defines_only("`translate` and `emit`").map(|()| v))
         .and_then(|v| v.defines(v.exponent(shininess)))
         .map_err(|e| {
             eprintln!("error: {e}");

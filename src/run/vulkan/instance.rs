@@ -43,6 +43,9 @@ pub struct Gpu {
     pub(crate) timestamp_period_ns: Option<f64>,
     /// Whether `geometryShader` is on, which the capture pass's `gl_PrimitiveID` needs.
     pub(crate) primitive_id: bool,
+    /// Whether `shaderFloat16` and 16-bit uniform/storage access are on (the `f16` variant's
+    /// SPIR-V needs them).
+    pub float16: bool,
     /// The largest square colour target the device draws: the least of
     /// `maxFramebufferWidth`, `maxFramebufferHeight` and `maxImageDimension2D`.
     pub max_framebuffer: u32,
@@ -220,7 +223,7 @@ impl Gpu {
             }
         };
         match open_device(&instance, picked) {
-            Ok((device, queue, queue_family, primitive_id)) => {
+            Ok((device, queue, queue_family, primitive_id, float16)) => {
                 // SAFETY: `picked` is a handle enumerated from this instance.
                 let (props, memory) = unsafe {
                     (
@@ -245,6 +248,7 @@ impl Gpu {
                     memory,
                     timestamp_period_ns: ticks.then_some(props.limits.timestamp_period as f64),
                     primitive_id,
+                    float16,
                     max_framebuffer: props
                         .limits
                         .max_framebuffer_width
@@ -353,7 +357,7 @@ fn select_device(
 fn open_device(
     instance: &ash::Instance,
     physical: vk::PhysicalDevice,
-) -> Result<(ash::Device, vk::Queue, u32, bool), Error> {
+) -> Result<(ash::Device, vk::Queue, u32, bool, bool), Error> {
     // SAFETY: `physical` was enumerated from `instance`.
     let families = unsafe { instance.get_physical_device_queue_family_properties(physical) };
     let family = families
@@ -365,13 +369,27 @@ fn open_device(
     let supported = unsafe { instance.get_physical_device_features(physical) };
     let primitive_id = supported.geometry_shader != 0;
     let features = vk::PhysicalDeviceFeatures::default().geometry_shader(primitive_id);
+    let float16 = float16_support(instance, physical)?;
     let priorities = [1.0f32];
     let queues = [vk::DeviceQueueCreateInfo::default()
         .queue_family_index(family)
         .queue_priorities(&priorities)];
-    let info = vk::DeviceCreateInfo::default()
+    // What the `f16` variant's SPIR-V declares (naga writes `Float16` with the two 16-bit
+    // storage capabilities for every f16 type), on where the device has all of it.
+    let mut half = vk::PhysicalDeviceShaderFloat16Int8Features::default().shader_float16(true);
+    let mut storage = vk::PhysicalDevice16BitStorageFeatures::default()
+        .storage_buffer16_bit_access(true)
+        .uniform_and_storage_buffer16_bit_access(true);
+    let extensions = [ash::khr::shader_float16_int8::NAME.as_ptr()];
+    let mut info = vk::DeviceCreateInfo::default()
         .queue_create_infos(&queues)
         .enabled_features(&features);
+    if float16 {
+        info = info
+            .enabled_extension_names(&extensions)
+            .push_next(&mut half)
+            .push_next(&mut storage);
+    }
     // SAFETY: the family index exists, features are a subset of the supported ones, and the
     // infos outlive the call.
     let device = vk_check("vkCreateDevice", unsafe {
@@ -379,5 +397,30 @@ fn open_device(
     })?;
     // SAFETY: queue 0 of `family` was requested above.
     let queue = unsafe { device.get_device_queue(family, 0) };
-    Ok((device, queue, family, primitive_id))
+    Ok((device, queue, family, primitive_id, float16))
+}
+
+/// Whether the device has `VK_KHR_shader_float16_int8` with `shaderFloat16`, and
+/// `storageBuffer16BitAccess` and `uniformAndStorageBuffer16BitAccess`.
+fn float16_support(instance: &ash::Instance, physical: vk::PhysicalDevice) -> Result<bool, Error> {
+    // SAFETY: `physical` was enumerated from `instance`.
+    let extensions = vk_check("vkEnumerateDeviceExtensionProperties", unsafe {
+        instance.enumerate_device_extension_properties(physical)
+    })?;
+    if !extensions
+        .iter()
+        .any(|e| e.extension_name_as_c_str() == Ok(ash::khr::shader_float16_int8::NAME))
+    {
+        return Ok(false);
+    }
+    let mut half = vk::PhysicalDeviceShaderFloat16Int8Features::default();
+    let mut storage = vk::PhysicalDevice16BitStorageFeatures::default();
+    let mut features = vk::PhysicalDeviceFeatures2::default()
+        .push_next(&mut half)
+        .push_next(&mut storage);
+    // SAFETY: as above; the chained structures outlive the call (Vulkan 1.1 instance).
+    unsafe { instance.get_physical_device_features2(physical, &mut features) };
+    Ok(half.shader_float16 != 0
+        && storage.storage_buffer16_bit_access != 0
+        && storage.uniform_and_storage_buffer16_bit_access != 0)
 }

@@ -1,0 +1,28 @@
+//! A variant's program (`crate::variant`), built by the one mechanism in its two kinds of
+//! step: the variant's defines in the canonical shaders, then its module transforms on the
+//! validated modules (the scene specialisation of both stages, then the fragment stage in
+//! `f16`), then the pair compiled for the runners like any other.
+
+use super::program::{canonical_pair, program_name, CompiledProgram};
+use super::{specialized, Error};
+use crate::scene::Scene;
+use crate::translate::Via;
+use crate::variant::{Precision, Variant};
+
+/// `variant`'s program for `scene`, which the variant was applied to
+/// ([`Variant::apply`]: its program, shininess and tessellation are the variant's).
+pub fn program(variant: &Variant, scene: &Scene, via: Via) -> Result<CompiledProgram, Error> {
+    let defines = variant.defines_for(scene)?;
+    let (vert, frag, clip) = canonical_pair(scene.program, via, &defines)?;
+    let (vert, frag) = if variant.specialized {
+        let spec = specialized::specialization(scene, "scene", &[&vert, &frag], clip)?;
+        crate::specialize::specialize_pair(&vert, &frag, &spec)?
+    } else {
+        (vert, frag)
+    };
+    let frag = match variant.precision {
+        Precision::Highp => frag,
+        Precision::F16 => crate::precision::f16::transform(&frag)?,
+    };
+    CompiledProgram::new(program_name(scene.program), vert, frag, clip)
+}
