@@ -4,4 +4,9 @@
 //!
 //! - [`f16`]: explicit 16-bit arithmetic, a module transform on the validated module (between
 //!   `valid` and `back`): the fragment stage's arithmetic in `f16`, its interface in `f32`.
+//! - [`relaxed`]: `mediump`, a SPIR-V post-pass after `back::spv`: the fragment stage's float
+//!   results decorated `RelaxedPrecision`, as glslang writes `mediump` code.
+//!
+//! `crate::run::variant` applies them to a variant's program.
 pub mod f16;
+pub mod relaxed;

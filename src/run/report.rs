@@ -119,7 +119,7 @@ pub fn render(request: &Request) -> Result<Report, Error> {
     }
     if variant.precision != crate::variant::Precision::Highp && request.backend == Backend::Wgpu {
         return Err(Error::Request(format!(
-            "variant `{variant}` computes in f16, which the wgpu runner does not enable (wgpu's SHADER_F16): it needs --backend vulkan"
+            "variant `{variant}` changes the precision of the SPIR-V (f16 arithmetic or RelaxedPrecision), which the wgpu runner does not draw: it needs --backend vulkan"
         )));
     }
     if srgb && request.backend == Backend::Wgpu {

@@ -1,7 +1,8 @@
 //! A variant's program (`crate::variant`), built by the one mechanism in its two kinds of
 //! step: the variant's defines in the canonical shaders, then its module transforms on the
 //! validated modules (the scene specialisation of both stages, then the fragment stage in
-//! `f16`), then the pair compiled for the runners like any other.
+//! `f16`), then the pair compiled for the runners like any other, and for `mediump` the
+//! fragment SPIR-V decorated `RelaxedPrecision`.
 
 use super::program::{canonical_pair, program_name, CompiledProgram};
 use super::{specialized, Error};
@@ -21,8 +22,14 @@ pub fn program(variant: &Variant, scene: &Scene, via: Via) -> Result<CompiledPro
         (vert, frag)
     };
     let frag = match variant.precision {
-        Precision::Highp => frag,
         Precision::F16 => crate::precision::f16::transform(&frag)?,
+        Precision::Highp | Precision::Mediump => frag,
     };
-    CompiledProgram::new(program_name(scene.program), vert, frag, clip)
+    let mut program = CompiledProgram::new(program_name(scene.program), vert, frag, clip)?;
+    if variant.precision == Precision::Mediump {
+        let (words, _) = crate::precision::relaxed::decorate(&program.fragment.spirv)
+            .map_err(|e| Error::Interface(e.to_string()))?;
+        program.fragment.spirv = words;
+    }
+    Ok(program)
 }

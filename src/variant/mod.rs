@@ -10,8 +10,9 @@
 //!   tessellation, the attachment format);
 //! - **module transforms** on the validated module the defines gave, for what a macro cannot
 //!   say: the scene specialisation (`specialized`, [`crate::specialize`]) and explicit `f16`
-//!   arithmetic (`f16`, `crate::precision::f16`), in that order. `crate::run::variant`
-//!   applies both kinds; the transforms compose with any define.
+//!   arithmetic (`f16`, `crate::precision::f16`), in that order; and one pass on the SPIR-V
+//!   the writer gives (`mediump`: `RelaxedPrecision`, `crate::precision::relaxed`).
+//!   `crate::run::variant` applies every kind; the transforms compose with any define.
 //!
 //! The f64 reference follows each form's arithmetic through [`Forms`]
 //! (`crate::reference::shade_fragment_with`); a transform keeps the model (the specialised
@@ -136,6 +137,9 @@ pub enum Precision {
     /// 32-bit floats (`highp`), as naga writes every float.
     #[default]
     Highp,
+    /// `mediump`: the fragment stage's float results decorated `RelaxedPrecision` in the
+    /// SPIR-V (`crate::precision::relaxed`), which a driver may honour or ignore.
+    Mediump,
     /// Explicit 16-bit arithmetic: the module transform `crate::precision::f16`; the device
     /// needs `shaderFloat16`.
     F16,
@@ -270,6 +274,13 @@ pub const CHOICES: &[Choice] = &[
         is_set: |v| v.forms.guard == Guard::Stable,
     },
     Choice {
+        name: "mediump",
+        axis: "precision",
+        about: "the fragment stage's float results decorated RelaxedPrecision in the SPIR-V, as glslang writes mediump (a pass after the SPIR-V writer)",
+        apply: |v| v.precision = Precision::Mediump,
+        is_set: |v| v.precision == Precision::Mediump,
+    },
+    Choice {
         name: "f16",
         axis: "precision",
         about: "the fragment stage's arithmetic in explicit 16-bit floats (a module transform; the device needs shaderFloat16)",
@@ -307,6 +318,7 @@ pub const ALL: &[&str] = &[
     "squaring+no_renorm+gamma_sqrt",
     "schlick+no_renorm+gamma_sqrt",
     "gouraud+squaring+gamma_sqrt",
+    "mediump",
     "f16",
     "specialized",
 ];
@@ -370,12 +382,21 @@ impl Variant {
                 "`stable` brings its own zero-safe normalisation, which `rsqrt` and `no_renorm` would replace: drop one of them".into(),
             ));
         }
-        if self.rate == Rate::Gouraud && self.precision == Precision::F16 {
-            return Err(Error(
-                "`f16` computes the fragment stage's lighting in 16 bits; `gouraud` lights per vertex and its fragment stage only passes the colour on: drop one of them".into(),
-            ));
+        if self.rate == Rate::Gouraud && self.precision != Precision::Highp {
+            return Err(Error(format!(
+                "`{}` lowers the precision of the fragment stage's lighting; `gouraud` lights per vertex and its fragment stage only passes the colour on: drop one of them",
+                self.precision_name()
+            )));
         }
         Ok(())
+    }
+
+    fn precision_name(&self) -> &'static str {
+        match self.precision {
+            Precision::Highp => "highp",
+            Precision::Mediump => "mediump",
+            Precision::F16 => "f16",
+        }
     }
 
     /// Whether the variant needs a module transform after its defines.

@@ -215,3 +215,72 @@ fn f16_render_on_lavapipe_stays_within_the_f16_models_bound() {
 /// The largest difference measured between lavapipe's f16 render and the reference's f16
 /// model on identical inputs (README, "The precision axis").
 const F16_BOUND_LSB: u32 = 3;
+
+/// `mediump`: the fragment SPIR-V stays valid (spirv-val), and every 32-bit float result of
+/// its functions carries `RelaxedPrecision`: at least one per float operation of the module.
+#[test]
+fn mediump_decorates_every_float_result_and_stays_valid() {
+    let scene = Scene::default();
+    let v = Variant::parse("mediump").unwrap();
+    let program = halfway::run::variant::program(&v, &v.apply(&scene).unwrap(), Via::Naga).unwrap();
+    crate::tools::spirv_val(&program.fragment.spirv);
+    let dis = crate::tools::spirv_dis(&program.fragment.spirv);
+    let decorated = dis
+        .lines()
+        .filter(|l| l.contains("OpDecorate") && l.contains("RelaxedPrecision"))
+        .count();
+    let (_, frag, _) = canonical_pair(Program::BlinnPhong, Via::Naga, &[]).unwrap();
+    let operations = arithmetic_widths(&frag).len();
+    assert!(
+        decorated >= operations,
+        "{decorated} decorations, {operations} operations"
+    );
+    let canonical = CompiledProgram::canonical(Program::BlinnPhong, Via::Naga).unwrap();
+    let (_, count) = halfway::precision::relaxed::decorate(&canonical.fragment.spirv).unwrap();
+    assert_eq!(decorated, count);
+    assert_eq!(
+        program.fragment.spirv.len(),
+        canonical.fragment.spirv.len() + 3 * count,
+        "nothing but the decorations is added"
+    );
+    assert!(!crate::tools::spirv_dis(&program.vertex.spirv).contains("RelaxedPrecision"));
+    assert!(halfway::precision::relaxed::decorate(&[1, 2, 3]).is_err());
+}
+
+/// lavapipe ignores `RelaxedPrecision`: the `mediump` render is the `highp` one, float for
+/// float (measured; the README's bench rows agree).
+#[test]
+fn mediump_render_on_lavapipe_equals_the_highp_render() {
+    let scene = Scene {
+        width: 96,
+        height: 96,
+        ..Scene::default()
+    };
+    let v = Variant::parse("mediump").unwrap();
+    let mediump = halfway::run::variant::program(&v, &scene, Via::Naga).unwrap();
+    let highp = CompiledProgram::canonical(Program::BlinnPhong, Via::Naga).unwrap();
+    let mut gpu = gpu();
+    let a = vulkan::render(&mut gpu, &mediump, &scene, false).unwrap();
+    let b = vulkan::render(&mut gpu, &highp, &scene, false).unwrap();
+    assert!(gpu.take_messages().is_empty(), "validation messages");
+    assert_eq!(a.float.pixels, b.float.pixels);
+}
+
+/// The precision axis's refusals name what is allowed.
+#[test]
+fn precision_choices_refuse_what_makes_no_sense() {
+    let e = Variant::parse("f16+mediump").unwrap_err().0;
+    assert!(e.contains("precision axis"), "{e}");
+    for bad in ["gouraud+f16", "gouraud+mediump"] {
+        let e = Variant::parse(bad).unwrap_err().0;
+        assert!(e.contains("gouraud") && e.contains("drop one"), "{e}");
+    }
+    let v = Variant::parse("f16+specialized+squaring").unwrap();
+    assert_eq!(v.name(), "squaring+f16+specialized");
+    let e = v.defines_only("`translate`").unwrap_err().0;
+    assert!(e.contains("`f16+specialized` is a module transform"), "{e}");
+    assert!(Variant::parse("squaring+stable")
+        .unwrap()
+        .defines_only("x")
+        .is_ok());
+}
