@@ -385,37 +385,35 @@ impl Variant {
         if self.rate == Rate::Gouraud && self.precision != Precision::Highp {
             return Err(Error(format!(
                 "`{}` lowers the precision of the fragment stage's lighting; `gouraud` lights per vertex and its fragment stage only passes the colour on: drop one of them",
-                self.precision_name()
+                self.passes().join("+")
             )));
         }
         Ok(())
     }
 
-    fn precision_name(&self) -> &'static str {
-        match self.precision {
-            Precision::Highp => "highp",
-            Precision::Mediump => "mediump",
-            Precision::F16 => "f16",
+    /// The choices of this variant that are passes on the compiled program rather than
+    /// source defines (module transforms, the SPIR-V pass), in the order they run.
+    pub fn passes(&self) -> Vec<&'static str> {
+        let mut passes = Vec::new();
+        if self.specialized {
+            passes.push("specialized");
         }
+        match self.precision {
+            Precision::Highp => {}
+            Precision::Mediump => passes.push("mediump"),
+            Precision::F16 => passes.push("f16"),
+        }
+        passes
     }
 
-    /// Whether the variant needs a module transform after its defines.
-    pub fn transforms(&self) -> bool {
-        self.precision != Precision::Highp || self.specialized
-    }
-
-    /// Refuses a variant with module transforms where only its source defines are applied
-    /// (`what`: the command, which gets one shader's text, not the whole pipeline).
+    /// Refuses a variant with passes where only its source defines are applied (`what`: the
+    /// command, which gets one shader's text, not the whole pipeline).
     pub fn defines_only(&self, what: &str) -> Result<(), Error> {
-        if self.transforms() {
-            let names: Vec<&str> = CHOICES
-                .iter()
-                .filter(|c| matches!(c.axis, "precision" | "specialisation") && (c.is_set)(self))
-                .map(|c| c.name)
-                .collect();
+        let passes = self.passes();
+        if !passes.is_empty() {
             return Err(Error(format!(
-                "`{}` is a module transform: {what} take the source-define variants only (`halfway render --variant` and `halfway bench` apply every variant)",
-                names.join("+")
+                "`{}` is a pass on the compiled program, not a source define: {what} take the source-define variants only (`halfway render --variant` and `halfway bench` apply every variant)",
+                passes.join("+")
             )));
         }
         Ok(())

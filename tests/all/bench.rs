@@ -9,7 +9,6 @@ use halfway::bench::pareto::{self, Point};
 use halfway::reference::{self, ShadingInputs};
 use halfway::run::accuracy;
 use halfway::run::vulkan::Gpu;
-use halfway::run::CompiledProgram;
 use halfway::scene::{Light, Material, Scene};
 use halfway::variant::{self, Forms, Gamma, Normalize, SpecularPower, Variant};
 use halfway::Via;
@@ -113,8 +112,7 @@ fn variants_change_the_scene_only_where_they_say() {
 fn every_variant_compiles_from_the_canonical_shaders() {
     for v in variant::parse_list("all").unwrap() {
         let scene = v.apply(&Scene::default()).unwrap();
-        let defines = v.defines_for(&scene).unwrap();
-        CompiledProgram::canonical_with(scene.program, Via::Naga, &defines)
+        halfway::run::variant::program(&v, &scene, Via::Naga)
             .unwrap_or_else(|e| panic!("{v}: {e}"));
     }
 }
@@ -210,6 +208,9 @@ fn every_variant_matches_its_own_reference_on_lavapipe() {
         "srgb",
         "coarse",
         "gouraud+schlick+gamma_sqrt",
+        "mediump",
+        "specialized",
+        "squaring+specialized",
     ];
     let mut gpu = gpu();
     for name in names {
@@ -220,8 +221,7 @@ fn every_variant_matches_its_own_reference_on_lavapipe() {
             ..Scene::default()
         };
         let scene = v.apply(&base).unwrap();
-        let defines = v.defines_for(&scene).unwrap();
-        let program = CompiledProgram::canonical_with(scene.program, Via::Naga, &defines).unwrap();
+        let program = halfway::run::variant::program(&v, &scene, Via::Naga).unwrap();
         let m = accuracy::measure_with(
             &mut gpu,
             &program,
@@ -292,7 +292,8 @@ mod cli {
         cmd
     }
 
-    const VARIANTS: &str = "canonical,schlick,squaring+gamma_sqrt,gouraud,srgb,coarse";
+    const VARIANTS: &str =
+        "canonical,schlick,squaring+gamma_sqrt,gouraud,srgb,coarse,mediump,f16,specialized";
 
     /// `halfway bench --quick`: the files, the table's rows, the floor, the front and the
     /// recommendations agree with each other and with the variants asked for.
@@ -350,8 +351,14 @@ mod cli {
             let front = halfway::bench::pareto::front(&points);
             for (r, on) in at.iter().zip(front) {
                 assert_eq!(r["pareto"].as_bool().unwrap(), on, "{r}");
-                // Every variant matches its own reference within 1 LSB on lavapipe.
-                assert_eq!(r["own"]["share_within_1_lsb"].as_f64(), Some(1.0), "{r}");
+                // Every 32-bit variant matches its own reference within 1 LSB on lavapipe;
+                // `f16` its f64 model within what 16-bit arithmetic costs (measured: 2 LSB).
+                if r["variant"] == "f16" {
+                    assert!(r["own"]["max_lsb"].as_u64().unwrap() <= 3, "{r}");
+                    assert!(r["own"]["share_exact"].as_f64().unwrap() < 0.99, "{r}");
+                } else {
+                    assert_eq!(r["own"]["share_within_1_lsb"].as_f64(), Some(1.0), "{r}");
+                }
                 assert!(r["timing"]["median_ms"].as_f64().unwrap() > 0.0);
                 assert_eq!(r["timing"]["frames"].as_u64(), Some(3));
                 let line = format!("| {} |", r["variant"].as_str().unwrap());
@@ -407,6 +414,8 @@ mod cli {
         );
         refused(&["--variants", "gouraud+no_renorm"], "per-fragment");
         refused(&["--variants", "exp2+schlick"], "choose one");
+        refused(&["--variants", "canonical,gouraud+f16"], "drop one of them");
+        refused(&["--variants", "f16+mediump"], "precision axis");
         refused(
             &["--variants", "schlick", "--sizes", "0"],
             "size 0 is outside",

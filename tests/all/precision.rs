@@ -278,7 +278,7 @@ fn precision_choices_refuse_what_makes_no_sense() {
     let v = Variant::parse("f16+specialized+squaring").unwrap();
     assert_eq!(v.name(), "squaring+f16+specialized");
     let e = v.defines_only("`translate`").unwrap_err().0;
-    assert!(e.contains("`f16+specialized` is a module transform"), "{e}");
+    assert!(e.contains("`specialized+f16` is a pass"), "{e}");
     assert!(Variant::parse("squaring+stable")
         .unwrap()
         .defines_only("x")

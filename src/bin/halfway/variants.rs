@@ -16,7 +16,7 @@ pub fn run(args: Args) -> i32 {
     if let Some(name) = args.name {
         let shininess = halfway::scene::Material::default().shininess;
         let defines = match Variant::parse(&name)
-            .and_then(|v| v.defines(v.exponent(shininess)).map(|d| (v.name(), d)))
+            .and_then(|v| v.defines(v.exponent(shininess)).map(|d| (v, d)))
         {
             Ok(d) => d,
             Err(e) => {
@@ -24,9 +24,12 @@ pub fn run(args: Args) -> i32 {
                 return 1;
             }
         };
-        s += &format!("{}\n", defines.0);
+        s += &format!("{}\n", defines.0.name());
         for (k, v) in defines.1 {
             s += &format!("  -D {k}={v}\n");
+        }
+        for pass in defines.0.passes() {
+            s += &format!("  then the pass `{pass}`\n");
         }
         return input::print(&s).err().unwrap_or(0);
     }
