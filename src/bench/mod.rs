@@ -219,6 +219,16 @@ pub fn run(options: &Options, progress: &mut dyn FnMut(Step)) -> Result<Report, 
         validation: options.validation,
     })?;
     check(options, gpu.max_framebuffer)?;
+    if let Some(v) = options
+        .variants
+        .iter()
+        .find(|v| v.precision == variant::Precision::F16 && !gpu.float16)
+    {
+        return Err(Error::NoDevice(format!(
+            "{} lacks shaderFloat16 (or 16-bit uniform and storage access), which variant `{v}` computes with: choose another device with --device, or drop `f16`",
+            gpu.name
+        )));
+    }
     if gpu.timestamp_period_ns.is_none() {
         return Err(Error::NoDevice(format!(
             "{} has no timestamp queries on its graphics queue: the benchmark times with them",

@@ -205,9 +205,11 @@ fn retype_expression(e: &mut Expression, twin: &HashMap<Handle<Type>, Handle<Typ
 /// 32-bit places.
 struct Rebuild<'a> {
     module: &'a Module,
+    /// Types the new expressions against the re-typed module (callees' signatures
+    /// included) and this function's re-typed locals and arguments.
     ctx: ResolveContext<'a>,
+    /// The float width of the function's result (32 for the entry point's interface).
     result_width: Option<u8>,
-    /// The callees' argument widths are read from `module`.
     arena: Arena<Expression>,
     typifier: Typifier,
     /// Per old expression: the handle its users take (its conversion, if it has one).

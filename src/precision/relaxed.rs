@@ -30,42 +30,33 @@ pub struct Error(pub String);
 /// `words` with every 32-bit float result inside a function decorated `RelaxedPrecision`;
 /// the second value is how many results were decorated.
 pub fn decorate(words: &[u32]) -> Result<(Vec<u32>, usize), Error> {
-    if words.len() < 5 || words[0] != 0x0723_0203 {
-        return Err(Error("not a SPIR-V module (no magic number)".into()));
-    }
     let mut floats = HashSet::new();
     let mut relaxed = Vec::new();
     let mut first_type = None;
     let mut in_function = false;
-    let mut at = 5;
-    while at < words.len() {
-        let count = (words[at] >> 16) as usize;
-        let opcode = words[at] & 0xffff;
-        if count == 0 || at + count > words.len() {
-            return Err(Error(format!("instruction at word {at} has a bad length")));
+    for i in super::spirv::instructions(words).map_err(Error)? {
+        let operand = |n: usize| i.words.get(n).copied();
+        if TYPES.contains(&i.opcode) && first_type.is_none() {
+            first_type = Some(i.at);
         }
-        let operand = |i: usize| words.get(at + i).copied();
-        if TYPES.contains(&opcode) && first_type.is_none() {
-            first_type = Some(at);
-        }
-        match opcode {
-            OP_TYPE_FLOAT if operand(2) == Some(32) => {
-                floats.extend(operand(1));
-            }
+        match i.opcode {
+            OP_TYPE_FLOAT if operand(2) == Some(32) => floats.extend(operand(1)),
             OP_TYPE_VECTOR | OP_TYPE_MATRIX if operand(2).is_some_and(|c| floats.contains(&c)) => {
-                floats.extend(operand(1));
+                floats.extend(operand(1))
             }
             OP_FUNCTION => in_function = true,
             OP_FUNCTION_END => in_function = false,
             // An instruction with a result type has it as its first operand and its result
             // id as the second; in a function body no other instruction's first operand is a
             // type.
-            _ if in_function && count >= 3 && operand(1).is_some_and(|t| floats.contains(&t)) => {
-                relaxed.extend(operand(2));
+            _ if in_function
+                && i.words.len() >= 3
+                && operand(1).is_some_and(|t| floats.contains(&t)) =>
+            {
+                relaxed.extend(operand(2))
             }
             _ => {}
         }
-        at += count;
     }
     let insert = first_type.ok_or_else(|| Error("the module declares no types".into()))?;
     let mut out = Vec::with_capacity(words.len() + 3 * relaxed.len());

@@ -117,17 +117,6 @@ fn f16_transform_covers_the_glslang_path() {
     );
 }
 
-fn capability(words: &[u32], cap: u32) -> bool {
-    let mut at = 5;
-    while let Some(&first) = words.get(at) {
-        if first & 0xffff == 17 && words.get(at + 1) == Some(&cap) {
-            return true;
-        }
-        at += ((first >> 16) as usize).max(1);
-    }
-    false
-}
-
 /// The f16 program's fragment SPIR-V passes spirv-val and declares `Float16` without
 /// `StorageInputOutput16` (which lavapipe lacks: the interface stays 32-bit).
 #[test]
@@ -136,15 +125,21 @@ fn f16_spirv_is_valid_and_needs_no_16_bit_interface() {
     let v = Variant::parse("f16").unwrap();
     let program = halfway::run::variant::program(&v, &v.apply(&scene).unwrap(), Via::Naga).unwrap();
     crate::tools::spirv_val(&program.fragment.spirv);
-    assert!(capability(&program.fragment.spirv, 9), "Float16");
+    let frag = crate::tools::spirv_dis(&program.fragment.spirv);
+    let vert = crate::tools::spirv_dis(&program.vertex.spirv);
+    assert!(frag.contains("OpCapability Float16"), "{frag}");
     assert!(
-        !capability(&program.fragment.spirv, 4436),
-        "StorageInputOutput16"
+        !frag.contains("OpCapability StorageInputOutput16"),
+        "{frag}"
     );
     assert!(
-        !capability(&program.vertex.spirv, 9),
+        !vert.contains("OpCapability Float16"),
         "the vertex stage stays f32"
     );
+    // What the Vulkan runner checks before it asks the device for shaderFloat16.
+    use halfway::precision::spirv::{declares, FLOAT16};
+    assert!(declares(&program.fragment.spirv, FLOAT16));
+    assert!(!declares(&program.vertex.spirv, FLOAT16));
 }
 
 /// What lavapipe computes for the f16 program, on the inputs its fragment stage received,

@@ -176,28 +176,15 @@ impl Batch<'_> {
     }
 }
 
-/// Whether SPIR-V `words` declare `OpCapability Float16`.
-fn declares_float16(words: &[u32]) -> bool {
-    const OP_CAPABILITY: u32 = 17;
-    const FLOAT16: u32 = 9;
-    let mut at = 5;
-    while let Some(&first) = words.get(at) {
-        let count = (first >> 16) as usize;
-        if first & 0xffff == OP_CAPABILITY && words.get(at + 1) == Some(&FLOAT16) {
-            return true;
-        }
-        at += count.max(1);
-    }
-    false
-}
-
 fn prepare_one<'g>(gpu: &'g Gpu, d: &Draw<'_>) -> Result<Prepared<'g>, Error> {
     let mut r = Resources::new(gpu);
     let device = &gpu.device;
 
     // Shaders.
     for shader in [d.vertex, d.fragment] {
-        if !gpu.float16 && declares_float16(shader.spirv) {
+        if !gpu.float16
+            && crate::precision::spirv::declares(shader.spirv, crate::precision::spirv::FLOAT16)
+        {
             return Err(Error::NoDevice(format!(
                 "{} lacks shaderFloat16 (VK_KHR_shader_float16_int8) or 16-bit uniform and storage access, which this shader's f16 arithmetic (SPIR-V capability Float16) needs: choose another device with --device, or a variant without `f16`",
                 gpu.name
