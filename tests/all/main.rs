@@ -18,6 +18,7 @@ mod hlsl_corpus;
 mod legacy;
 #[cfg(feature = "render")]
 mod precision;
+#[cfg(feature = "render")]
 mod reference;
 #[cfg(feature = "render")]
 mod render;
