@@ -2,7 +2,7 @@
 //! no `precision` qualifier (its GLSL front end drops `mediump`), so the canonical shaders
 //! cannot choose their float width with a macro.
 //!
-//! - [`f16`]: explicit 16-bit arithmetic, a module transform on the validated module (between
+//! - [`f16`](mod@f16): explicit 16-bit arithmetic, a module transform on the validated module (between
 //!   `valid` and `back`): the fragment stage's arithmetic in `f16`, its interface in `f32`.
 //! - [`relaxed`]: `mediump`, a SPIR-V post-pass after `back::spv`: the fragment stage's float
 //!   results decorated `RelaxedPrecision`, as glslang writes `mediump` code.

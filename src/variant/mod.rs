@@ -9,7 +9,7 @@
 //!   changes the scene the host feeds the same shaders (the `mode` uniform, the program, the
 //!   tessellation, the attachment format);
 //! - **module transforms** on the validated module the defines gave, for what a macro cannot
-//!   say: the scene specialisation (`specialized`, [`crate::specialize`]) and explicit `f16`
+//!   say: the scene specialisation (`specialized`, [`mod@crate::specialize`]) and explicit `f16`
 //!   arithmetic (`f16`, `crate::precision::f16`), in that order; and one pass on the SPIR-V
 //!   the writer gives (`mediump`: `RelaxedPrecision`, `crate::precision::relaxed`).
 //!   `crate::run::variant` applies every kind; the transforms compose with any define.
