@@ -279,3 +279,47 @@ fn precision_choices_refuse_what_makes_no_sense() {
         .defines_only("x")
         .is_ok());
 }
+
+/// Where a pass cannot go, the command says so and exits 1, writing nothing.
+#[cfg(feature = "cli")]
+#[test]
+fn commands_that_cannot_apply_a_pass_refuse_it() {
+    use assert_cmd::Command;
+    let dir = tempfile::tempdir().unwrap();
+    let run = |args: &[&str], message: &str| {
+        let out = Command::cargo_bin("halfway")
+            .unwrap()
+            .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+            .current_dir(dir.path())
+            .args(args)
+            .assert()
+            .code(1)
+            .get_output()
+            .stderr
+            .clone();
+        let err = String::from_utf8(out).unwrap();
+        assert!(err.contains(message), "{args:?}: {err}");
+    };
+    let frag = concat!(env!("CARGO_MANIFEST_DIR"), "/shaders/blinn_phong.frag");
+    run(
+        &["translate", frag, "--variant", "f16", "-o", "out.spv"],
+        "`f16` is a pass on the compiled program",
+    );
+    run(
+        &[
+            "render",
+            "--variant",
+            "mediump",
+            "--backend",
+            "wgpu",
+            "-o",
+            "out.png",
+        ],
+        "needs --backend vulkan",
+    );
+    run(
+        &["render", "--variant", "gouraud+f16", "-o", "out.png"],
+        "drop one of them",
+    );
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+}
