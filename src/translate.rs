@@ -129,6 +129,24 @@ pub struct Parsed {
 }
 
 impl Parsed {
+    /// The same input with `module` (and its `info`) in place of this one's: what a pass on the
+    /// validated module returns. Spans the pass kept still point into the user's file.
+    pub fn with_module(&self, module: naga::Module, info: naga::valid::ModuleInfo) -> Parsed {
+        Parsed {
+            file: self.file.clone(),
+            language: self.language,
+            stage: self.stage,
+            entry: self.entry.clone(),
+            module,
+            info,
+            interface: self.interface.clone(),
+            lowered: self.lowered.clone(),
+            source_map: self.source_map.clone(),
+            spans_in_text: self.spans_in_text,
+            spirv_lines: self.spirv_lines.clone(),
+        }
+    }
+
     /// A span of the module (in the text naga parsed) as a span in the user's file.
     pub fn original_span(&self, span: std::ops::Range<usize>) -> Option<std::ops::Range<usize>> {
         let span = match &self.spirv_lines {

@@ -360,20 +360,12 @@ fn specialize_unguarded(
     let info = valid::validate(&parsed.file, &module, &front::same_span)
         .map_err(|d| bug("validation", d.message))?;
     Ok((
+        // Kept statements keep their spans, so errors a back end finds still point into the
+        // user's file; the lowered text no longer matches the module.
         Parsed {
-            file: parsed.file.clone(),
-            language: parsed.language,
-            stage: parsed.stage,
-            entry: parsed.entry.clone(),
-            module,
-            info,
             interface,
             lowered: None,
-            // Kept statements keep their spans, so errors a back end finds still point into
-            // the user's file.
-            source_map: parsed.source_map.clone(),
-            spans_in_text: parsed.spans_in_text,
-            spirv_lines: parsed.spirv_lines.clone(),
+            ..parsed.with_module(module, info)
         },
         report,
     ))

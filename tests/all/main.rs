@@ -17,6 +17,8 @@ mod glslang;
 mod hlsl_corpus;
 mod legacy;
 #[cfg(feature = "render")]
+mod precision;
+#[cfg(feature = "render")]
 mod reference;
 #[cfg(feature = "render")]
 mod render;

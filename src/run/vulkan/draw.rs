@@ -182,6 +182,14 @@ fn prepare_one<'g>(gpu: &'g Gpu, d: &Draw<'_>) -> Result<Prepared<'g>, Error> {
 
     // Shaders.
     for shader in [d.vertex, d.fragment] {
+        if !gpu.float16
+            && crate::precision::spirv::declares(shader.spirv, crate::precision::spirv::FLOAT16)
+        {
+            return Err(Error::NoDevice(format!(
+                "{} lacks shaderFloat16 (VK_KHR_shader_float16_int8) or 16-bit uniform and storage access, which this shader's f16 arithmetic (SPIR-V capability Float16) needs: choose another device with --device, or a variant without `f16`",
+                gpu.name
+            )));
+        }
         let info = vk::ShaderModuleCreateInfo::default().code(shader.spirv);
         // SAFETY: the code is whole SPIR-V words from halfway's SPIR-V writer.
         let module = vk_check("vkCreateShaderModule", unsafe {
