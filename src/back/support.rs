@@ -368,28 +368,11 @@ fn too_deep(block: &Block, level: usize) -> Option<Option<Range<usize>>> {
 /// An expression's span; for one the front end gave none (a call naga's GLSL reader turned
 /// into a built-in), the span of the statement that evaluates it.
 fn expression_span(f: &naga::Function, h: Handle<Expression>) -> Option<Range<usize>> {
-    fn emitted_in(block: &Block, h: Handle<Expression>) -> Option<Option<Range<usize>>> {
-        block
-            .span_iter()
-            .find_map(|(statement, span)| match statement {
-                Statement::Emit(range) if range.clone().any(|e| e == h) => Some(span.to_range()),
-                Statement::Block(inner) => emitted_in(inner, h),
-                Statement::If { accept, reject, .. } => {
-                    emitted_in(accept, h).or_else(|| emitted_in(reject, h))
-                }
-                Statement::Loop {
-                    body, continuing, ..
-                } => emitted_in(body, h).or_else(|| emitted_in(continuing, h)),
-                Statement::Switch { cases, .. } => {
-                    cases.iter().find_map(|c| emitted_in(&c.body, h))
-                }
-                _ => None,
-            })
-    }
-    f.expressions
-        .get_span(h)
-        .to_range()
-        .or_else(|| emitted_in(&f.body, h).flatten())
+    f.expressions.get_span(h).to_range().or_else(|| {
+        let emits_h =
+            |s: &Statement| matches!(s, Statement::Emit(range) if range.clone().any(|e| e == h));
+        statement_where(&f.body, &emits_h).flatten()
+    })
 }
 
 /// The first `override` whose initializer naga's WGSL writer cannot write: anything but
