@@ -707,3 +707,35 @@ fn uniforms_file_names_and_errors() {
     assert_eq!(d.line_col(bad), Some((2, 1)), "{}", d.message);
     assert!(d.message.contains("`name`"), "{}", d.message);
 }
+
+/// ESSL 1.00 §5.4.1: a `bool` or `bvecN` converted by a vector constructor gives 1.0 / 1 per
+/// true component and 0 per false one; §5.4.2: a scalar is splatted, and a vector longer
+/// than the constructor loses its last components. naga's reader gets the one-argument
+/// `bool` forms wrong, so the lowering calls stand-ins there (`legacy.rs` checks the text).
+#[test]
+fn bool_arguments_of_vector_constructors_convert_per_component() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nvoid main() {\n\
+        bvec3 b = bvec3(uv.x > 0.5, uv.y > 0.5, uv.x > uv.y);\n\
+        vec3 c = vec3(b);\n\
+        ivec2 i = ivec2(b);\n\
+        vec4 s = vec4(b.z);\n\
+        gl_FragColor = vec4(c.x * 0.2 + float(i.y) * 0.4, c.z, s.w * 0.6, 1.0);\n}\n";
+    let report = check(None, frag, "", small_scene(32, 32));
+    assert_match(&report);
+    let has = |c: [u8; 4]| report.gl_image.pixels.contains(&c);
+    // x > 0.5, y < 0.5, x > y: c = (1, 0, 1), i.y = 0, s = 1.
+    assert!(has([51, 255, 153, 255]), "{}", report.summary());
+}
+
+/// ESSL 1.00 §6.1: a function may be declared by a prototype, called, and defined later, in
+/// any order, overloads included.
+#[test]
+fn functions_called_before_their_definitions_through_prototypes() {
+    let frag = "precision highp float;\nvarying vec2 uv;\n\
+        float shade(vec2 p);\nfloat shade(float p);\nvec3 tint(float v);\n\
+        void main() { gl_FragColor = vec4(tint(shade(uv)), 1.0); }\n\
+        vec3 tint(float v) { return vec3(v, 1.0 - v, shade(v)); }\n\
+        float shade(float p) { return p * 0.5; }\n\
+        float shade(vec2 p) { return fract(p.x * 2.0 + p.y); }\n";
+    assert_match(&check(None, frag, "", small_scene(32, 32)));
+}

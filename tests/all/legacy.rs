@@ -1032,3 +1032,77 @@ fn depth_range_members_become_uniforms_the_host_sets() {
     );
     assert_eq!(at, (2, 66));
 }
+
+#[test]
+fn one_argument_vector_constructors_of_bools_get_stand_ins() {
+    // ESSL 1.00 §5.4.1/§5.4.2: `vecN(bool)` splats 1.0 or 0.0, `vecN(bvecM)` (M >= N) converts
+    // each of the first N components; naga's reader neither splats nor narrows a bool
+    // argument, so the shader is lowered with `halfway_vecN` overloads. Constructors with
+    // several arguments keep their plain form. `gl.rs` draws the values against GL.
+    let text = "precision mediump float;\n\
+        uniform bool b;\n\
+        uniform bvec4 bv;\n\
+        void main() {\n\
+            vec3 c = vec3(b);\n\
+            ivec2 i = ivec2(bv);\n\
+            vec2 k = vec2(bvec3(b, true, false));\n\
+            gl_FragColor = vec4(c, float(i.x) + k.y);\n\
+        }\n";
+    let parsed = check("bool_ctor.frag", text);
+    let lowered = glsl(&parsed);
+    for overload in [
+        "vec3 halfway_vec3(bool x) { return vec3(float(x)); }",
+        "ivec2 halfway_ivec2(bvec4 x) { return ivec2(int(x.x), int(x.y)); }",
+        "vec2 halfway_vec2(bvec3 x) { return vec2(float(x.x), float(x.y)); }",
+    ] {
+        assert!(lowered.contains(overload), "{overload}\n{lowered}");
+    }
+    // `vec4(c, ...)` has two arguments: no stand-in is declared or called for it.
+    assert!(!lowered.contains("halfway_vec4"), "{lowered}");
+    assert!(lowered.contains("vec4(c, "), "{lowered}");
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+}
+
+#[test]
+fn prototypes_are_dropped_and_definitions_follow_their_callees() {
+    // ESSL 1.00 §6.1: prototypes let a function be called before its definition; naga needs
+    // every callee defined before its caller. Overloads are ordered one by one.
+    let text = "precision mediump float;\n\
+        float f(float x);\n\
+        float f(vec2 x);\n\
+        vec3 g(float v);\n\
+        void main() { gl_FragColor = vec4(g(f(vec2(0.5))), 1.0); }\n\
+        vec3 g(float v) { return vec3(f(v)); }\n\
+        float f(float x) { return x * 0.5; }\n\
+        float f(vec2 x) { return x.x + x.y; }\n";
+    let parsed = check("protos.frag", text);
+    let lowered = glsl(&parsed);
+    let at = |needle: &str| {
+        lowered
+            .find(needle)
+            .unwrap_or_else(|| panic!("{needle} missing:\n{lowered}"))
+    };
+    assert!(!lowered.contains("float f(float x);"), "{lowered}");
+    assert!(!lowered.contains("vec3 g(float v);"), "{lowered}");
+    assert!(
+        at("float f(float x) {") < at("vec3 g(float v) {"),
+        "{lowered}"
+    );
+    assert!(at("float f(vec2 x) {") < at("void main()"), "{lowered}");
+    assert!(at("vec3 g(float v) {") < at("void main()"), "{lowered}");
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+    // Without prototypes, the source order stays (the canonical snapshots pin the rest).
+    let plain = check(
+        "plain.frag",
+        "precision mediump float;\nfloat h(float x) { return x; }\nvoid main() { gl_FragColor = vec4(h(1.0)); }\n",
+    );
+    assert!(glsl(&plain).find("float h(").unwrap() < glsl(&plain).find("void main").unwrap());
+}

@@ -9,6 +9,12 @@
 //! call to `halfway_NAME`, declared for every argument type the specification lists (the
 //! `float` one from the specification's formula, the vector ones calling the built-in), and
 //! naga's overload resolution picks. Only the names the shader calls are declared.
+//!
+//! The vector constructors `vecN` and `ivecN` with a single argument get stand-ins too: naga
+//! converts a `bool` or `bvecN` argument without splatting or narrowing it (`vec3(true)` is
+//! not a `vec3` there), where ESSL 1.00 §5.4.1 converts each component (true → 1, false → 0)
+//! and §5.4.2 splats a scalar and drops the components a vector has beyond the constructor's
+//! size. Calls with several arguments stay as written.
 
 use pp_rs::token::Punct;
 
@@ -29,12 +35,41 @@ const STAND_INS: [(&str, Declare); 6] = [
 
 const VECTORS: [&str; 3] = ["vec2", "vec3", "vec4"];
 
-/// The name a call of `word` is written with, if `word` has a stand-in.
-pub fn replacement(word: &str) -> Option<String> {
-    STAND_INS
-        .iter()
-        .any(|(name, _)| *name == word)
-        .then(|| format!("halfway_{word}"))
+/// The constructors with a stand-in for their one-argument form: (name, component type, size).
+const CONSTRUCTORS: [(&str, &str, usize); 6] = [
+    ("vec2", "float", 2),
+    ("vec3", "float", 3),
+    ("vec4", "float", 4),
+    ("ivec2", "int", 2),
+    ("ivec3", "int", 3),
+    ("ivec4", "int", 4),
+];
+
+/// The name the call at `toks[i]` is written with, if it has a stand-in.
+pub fn replacement(toks: &[Tok], i: usize) -> Option<String> {
+    let word = toks[i].text.as_str();
+    let stand_in = STAND_INS.iter().any(|(name, _)| *name == word)
+        || CONSTRUCTORS.iter().any(|(name, ..)| *name == word) && one_argument(toks, i + 1);
+    stand_in.then(|| format!("halfway_{word}"))
+}
+
+/// Whether the parenthesis at `toks[open]` holds exactly one argument.
+fn one_argument(toks: &[Tok], open: usize) -> bool {
+    let mut depth = 0usize;
+    for (k, t) in toks.iter().enumerate().skip(open) {
+        match t.kind {
+            Kind::Punct(Punct::LeftParen | Punct::LeftBracket | Punct::LeftBrace) => depth += 1,
+            Kind::Punct(Punct::RightParen | Punct::RightBracket | Punct::RightBrace) => {
+                depth = depth.saturating_sub(1);
+                if depth == 0 {
+                    return k > open + 1;
+                }
+            }
+            Kind::Punct(Punct::Comma) if depth == 1 => return false,
+            _ => {}
+        }
+    }
+    false
 }
 
 /// Whether `toks[i]` is a call of `name` (not a member access).
@@ -47,11 +82,40 @@ fn is_call(toks: &[Tok], i: usize, name: &str) -> bool {
 
 /// The declarations of the stand-ins the shader calls.
 pub fn declarations(toks: &[Tok]) -> String {
-    STAND_INS
+    let functions = STAND_INS
         .iter()
         .filter(|(name, _)| (0..toks.len()).any(|i| is_call(toks, i, name)))
-        .map(|(_, declare)| declare())
-        .collect()
+        .map(|(_, declare)| declare());
+    let constructors = CONSTRUCTORS
+        .iter()
+        .filter(|(name, ..)| {
+            (0..toks.len()).any(|i| is_call(toks, i, name) && one_argument(toks, i + 1))
+        })
+        .map(|&(name, scalar, size)| constructor(name, scalar, size));
+    functions.chain(constructors).collect()
+}
+
+/// The one-argument overloads of constructor `name` (of `size` components of `scalar`): every
+/// scalar, and every vector of at least `size` components (§5.4.2 allows no fewer).
+fn constructor(name: &str, scalar: &str, size: usize) -> String {
+    let f =
+        |arg: &str, body: String| format!("{name} halfway_{name}({arg} x) {{ return {body}; }}\n");
+    let mut text = f("float", format!("{name}(x)"));
+    text.push_str(&f("int", format!("{name}(x)")));
+    text.push_str(&f("bool", format!("{name}({scalar}(x))")));
+    for m in size..=4 {
+        text.push_str(&f(&format!("vec{m}"), format!("{name}(x)")));
+        text.push_str(&f(&format!("ivec{m}"), format!("{name}(x)")));
+        let components: Vec<String> = ["x", "y", "z", "w"][..size]
+            .iter()
+            .map(|c| format!("{scalar}(x.{c})"))
+            .collect();
+        text.push_str(&f(
+            &format!("bvec{m}"),
+            format!("{name}({})", components.join(", ")),
+        ));
+    }
+    text
 }
 
 fn with_vectors(scalar: &str, vector: impl Fn(&str) -> String) -> String {

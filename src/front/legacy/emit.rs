@@ -130,6 +130,13 @@ impl<'a> Out<'a> {
         }
     }
 
+    /// Ends the line and forgets the last original line, for tokens written out of source
+    /// order (the next one starts a line of its own).
+    pub fn restart_lines(&mut self) {
+        self.newline();
+        self.last_line = None;
+    }
+
     /// Ends the line before generated lines (the next token then starts a line of its own,
     /// after a blank one where the original had one).
     pub fn break_line(&mut self) {

@@ -14,6 +14,7 @@
 //! - `layout`: std140 offsets and interface locations.
 //! - `names`: renames of identifiers that GLSL 450 reserves.
 //! - `stage`: one stage written: outputs, block, items, the generated `main`.
+//! - `functions`: prototypes dropped, definitions after their callees (naga's order).
 //! - `io`: attribute/varying/sampler declarations with locations and bindings.
 //! - `rewrite`: function bodies and other globals, token by token.
 //! - `builtins`: stand-ins for built-in functions naga lacks on some argument types.
@@ -28,6 +29,7 @@ mod builtins;
 mod checks;
 mod decl;
 mod emit;
+mod functions;
 mod io;
 mod layout;
 mod names;

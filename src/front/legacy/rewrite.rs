@@ -340,7 +340,7 @@ impl<'a> Rewriter<'a> {
         if let Some(&wrap) = self.wraps.get(word).filter(|_| !self.shadowed(word)) {
             return self.wrapped(i, end, wrap, out);
         }
-        if let Some(stand_in) = super::builtins::replacement(word)
+        if let Some(stand_in) = super::builtins::replacement(self.toks, i)
             .filter(|_| self.stand_ins && next(1).is_some_and(|t| t.is(Punct::LeftParen)))
         {
             out.token(tok, &stand_in);

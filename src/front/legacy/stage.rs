@@ -11,7 +11,7 @@ use super::io::{declare, parts, Copies};
 use super::program::Program;
 use super::rewrite::{Rewriter, Wrap};
 use super::tokens::Dialect;
-use super::{builtins, emit, layout, Lowered, SourceMap, BLOCK_NAME};
+use super::{builtins, emit, functions, layout, Lowered, SourceMap, BLOCK_NAME};
 
 pub(super) fn dialect_name(d: Dialect) -> &'static str {
     match d {
@@ -118,7 +118,14 @@ pub(super) fn emit_stage(
     rw.stand_ins = stand_ins;
     let mut copies = Copies::default();
     let mut attribute_location = 0;
-    for (index, item) in items.iter().enumerate() {
+    let order = functions::order(toks, items);
+    let moved = order.windows(2).position(|w| w[1] < w[0]);
+    for (k, &index) in order.iter().enumerate() {
+        let item = &items[index];
+        if moved.is_some_and(|m| k > m) {
+            // A definition written after its callees, out of source order.
+            out.restart_lines();
+        }
         match &item.kind {
             ItemKind::Precision => {}
             ItemKind::Invariant(names) => {
