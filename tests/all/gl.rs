@@ -739,3 +739,29 @@ fn functions_called_before_their_definitions_through_prototypes() {
         float shade(vec2 p) { return fract(p.x * 2.0 + p.y); }\n";
     assert_match(&check(None, frag, "", small_scene(32, 32)));
 }
+
+/// ESSL 1.00 §5.7: `==` on structs is true when every member (nested structs included) is
+/// equal, `!=` is its negation. naga refuses struct operands, so the lowering compares member
+/// by member through a generated function.
+#[test]
+fn struct_equality_compares_every_member() {
+    let frag = "precision highp float;\nvarying vec2 uv;\n\
+        struct Inner { bool on; vec2 p; };\n\
+        struct Outer { float w; Inner inner; };\n\
+        void main() {\n\
+          Outer a = Outer(1.0, Inner(uv.x > 0.5, vec2(0.25, floor(uv.y * 2.0))));\n\
+          Outer b = Outer(1.0, Inner(true, vec2(0.25, 1.0)));\n\
+          float same = a == b ? 1.0 : 0.0;\n\
+          float differ = (a != Outer(1.0, Inner(false, vec2(0.25, 0.0)))) ? 1.0 : 0.0;\n\
+          gl_FragColor = vec4(same, differ, 0.0, 1.0);\n}\n";
+    let report = check(None, frag, "", small_scene(32, 32));
+    assert_match(&report);
+    let has = |c: [u8; 4]| report.gl_image.pixels.contains(&c);
+    // uv.x > 0.5 and uv.y >= 0.5: equal to b (and not to the other); uv.x <= 0.5 and
+    // uv.y < 0.5: equal to the other (and not to b).
+    assert!(
+        has([255, 255, 0, 255]) && has([0, 0, 0, 255]),
+        "{}",
+        report.summary()
+    );
+}

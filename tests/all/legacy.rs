@@ -1106,3 +1106,38 @@ fn prototypes_are_dropped_and_definitions_follow_their_callees() {
     );
     assert!(glsl(&plain).find("float h(").unwrap() < glsl(&plain).find("void main").unwrap());
 }
+
+#[test]
+fn struct_comparisons_become_member_by_member_functions() {
+    // ESSL 1.00 §5.7: structs compare equal when all their members do; naga's reader has no
+    // struct `==`, so the lowering declares one function per struct and calls it. `gl.rs`
+    // draws the result against GL.
+    let text = "precision mediump float;\n\
+        struct Inner { bool on; vec2 p; };\n\
+        struct Outer { float w; Inner inner; mat3 m; };\n\
+        uniform float k;\n\
+        void main() {\n\
+            Outer a = Outer(k, Inner(true, vec2(k)), mat3(k));\n\
+            Outer b = a;\n\
+            bool same = a == b;\n\
+            bool differ = a != Outer(1.0, Inner(false, vec2(0.0)), mat3(1.0));\n\
+            gl_FragColor = vec4(float(same), float(differ), float(a.w == k), 1.0);\n\
+        }\n";
+    let parsed = check("struct_eq.frag", text);
+    let lowered = glsl(&parsed);
+    for needle in [
+        "bool halfway_equal(Inner a, Inner b) { return a.on == b.on && a.p == b.p; }",
+        "bool halfway_equal(Outer a, Outer b) { return a.w == b.w && halfway_equal(a.inner, b.inner) && a.m == b.m; }",
+        "bool same = halfway_equal(a, b);",
+        "bool differ = !halfway_equal(a, Outer(",
+    ] {
+        assert!(lowered.contains(needle), "{needle}\n{lowered}");
+    }
+    // A comparison of members that are not structs stays as written.
+    assert!(lowered.contains("float(a.w == k)"), "{lowered}");
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+}

@@ -73,6 +73,13 @@ impl<'a> Out<'a> {
         }
     }
 
+    /// Writes generated text that the next token follows as the original's spacing says
+    /// nothing about (an opening `f(` glues to what comes next).
+    pub fn gen_prefix(&mut self, text: &str, origin: Option<Range<usize>>) {
+        self.gen(text, origin);
+        self.last_end = None;
+    }
+
     /// Ends the current line (if anything is on it).
     pub fn newline(&mut self) {
         if !self.text.is_empty() && !self.text.ends_with('\n') {

@@ -18,6 +18,7 @@
 //! - `io`: attribute/varying/sampler declarations with locations and bindings.
 //! - `rewrite`: function bodies and other globals, token by token.
 //! - `builtins`: stand-ins for built-in functions naga lacks on some argument types.
+//! - `equality`: struct `==` / `!=` as calls of per-struct stand-ins.
 //! - `emit`: the output text and its source map.
 //!
 //! One `Program` holds every choice that must agree between the stages of a pair (varying
@@ -29,6 +30,7 @@ mod builtins;
 mod checks;
 mod decl;
 mod emit;
+mod equality;
 mod functions;
 mod io;
 mod layout;

@@ -60,6 +60,8 @@ pub struct Rewriter<'a> {
     pub wrap_main: bool,
     /// Calls of built-ins naga lacks on some argument types go to stand-ins (`builtins.rs`).
     pub stand_ins: bool,
+    /// Struct comparisons written as `halfway_equal` calls (`equality.rs`), with stand-ins.
+    pub splices: super::equality::Splices,
 }
 
 /// Legacy lookup → (GLSL 450 function, sampler dimension it takes).
@@ -192,6 +194,7 @@ impl<'a> Rewriter<'a> {
             params: BTreeSet::new(),
             wrap_main: stage == Stage::Vertex,
             stand_ins: false,
+            splices: super::equality::Splices::default(),
         }
     }
 
@@ -230,12 +233,25 @@ impl<'a> Rewriter<'a> {
                 Kind::Punct(Punct::Semicolon) if self.scopes.is_empty() => self.params.clear(),
                 _ => {}
             }
-            if tok.kind != Kind::Ident {
+            if let Some(call) = self.splices.before.get(&i) {
+                out.place(tok, call);
+                out.gen_prefix(call, Some(tok.span.clone()));
+            }
+            let from = i;
+            if self.splices.operators.contains(&i) {
+                out.gen(",", Some(tok.span.clone()));
+                i += 1;
+            } else if tok.kind != Kind::Ident {
                 out.token(tok, &tok.text);
                 i += 1;
-                continue;
+            } else {
+                i = self.ident(i, range.end, out)?;
             }
-            i = self.ident(i, range.end, out)?;
+            for k in from..i {
+                if self.splices.after.contains(&k) {
+                    out.gen(")", Some(toks[k].span.clone()));
+                }
+            }
         }
         Ok(())
     }

@@ -11,7 +11,7 @@ use super::io::{declare, parts, Copies};
 use super::program::Program;
 use super::rewrite::{Rewriter, Wrap};
 use super::tokens::Dialect;
-use super::{builtins, emit, functions, layout, Lowered, SourceMap, BLOCK_NAME};
+use super::{builtins, emit, equality, functions, layout, Lowered, SourceMap, BLOCK_NAME};
 
 pub(super) fn dialect_name(d: Dialect) -> &'static str {
     match d {
@@ -116,6 +116,10 @@ pub(super) fn emit_stage(
     });
     rw.wrap_main = a.stage == Stage::Vertex || split_io;
     rw.stand_ins = stand_ins;
+    if stand_ins {
+        rw.splices = equality::comparisons(toks, &p.structs);
+    }
+    let compares = !rw.splices.is_empty();
     let mut copies = Copies::default();
     let mut attribute_location = 0;
     let order = functions::order(toks, items);
@@ -148,7 +152,20 @@ pub(super) fn emit_stage(
                     &mut copies,
                 );
             }
-            ItemKind::Other { .. } => rw.rewrite(item.tokens.clone(), &mut out)?,
+            ItemKind::Other { defines_struct } => {
+                rw.rewrite(item.tokens.clone(), &mut out)?;
+                // The struct's `==` stand-in, where its comparisons are rewritten.
+                if let Some(def) = defines_struct
+                    .as_ref()
+                    .filter(|_| compares)
+                    .and_then(|name| p.structs.get(name))
+                {
+                    if let Some(text) = equality::declaration(def, &p.namer) {
+                        out.break_line();
+                        out.gen(&text, None);
+                    }
+                }
+            }
         }
         if has_block && block_at == Some(index) {
             emit_block(a, si, p, &mut out);
