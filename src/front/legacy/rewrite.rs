@@ -247,9 +247,9 @@ impl<'a> Rewriter<'a> {
             } else {
                 i = self.ident(i, range.end, out)?;
             }
-            for k in from..i {
+            for (k, t) in toks.iter().enumerate().take(i).skip(from) {
                 if self.splices.after.contains(&k) {
-                    out.gen(")", Some(toks[k].span.clone()));
+                    out.gen(")", Some(t.span.clone()));
                 }
             }
         }
