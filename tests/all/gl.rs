@@ -286,8 +286,9 @@ fn loose_uniform_struct() {
     assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
 }
 
+/// ESSL 1.00 §4.1.8/§5.4.1: a `bool` member of a uniform struct; the block stores it as an
+/// `int` (std140 gives both 4 bytes), read back as `bool(x)`.
 #[test]
-#[ignore = "the lowering refuses a bool member in a uniform struct (issue 11: bool/struct uniforms)"]
 fn loose_uniform_bool_in_struct() {
     let frag = "precision highp float;\nvarying vec2 uv;\nstruct Lamp { vec3 color; bool on; };\nuniform Lamp lamp;\nvoid main() {\n  gl_FragColor = lamp.on ? vec4(lamp.color * uv.x, 1.0) : vec4(1.0);\n}\n";
     let uniforms = "[lamp]\ncolor = [1.0, 0.5, 0.25]\non = true\n";

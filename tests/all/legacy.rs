@@ -1141,3 +1141,57 @@ fn struct_comparisons_become_member_by_member_functions() {
     };
     crate::tools::spirv_val(&words);
 }
+
+#[test]
+fn bool_members_of_uniform_structs_keep_std140_offsets_and_read_back_as_bool() {
+    // std140 gives a `bool` (and `bvecN`) the size and alignment of an `int` (`ivecN`); the
+    // block stores the struct as a copy with `int` members, at the offsets the interface map
+    // lists for the declared members, and every read converts back (§5.4.1: non-zero is true).
+    let text = "precision mediump float;\n\
+        struct Flags { bool on; bvec2 mask; };\n\
+        struct Lamp { Flags flags; vec3 color; bool on; float power; };\n\
+        uniform float exposure;\n\
+        uniform Lamp lamp;\n\
+        void main() {\n\
+            Lamp copy = lamp;\n\
+            bool lit = lamp.on && lamp.flags.mask.y && copy.flags.on;\n\
+            gl_FragColor = vec4(lit ? lamp.color * lamp.power * exposure : vec3(0.0), 1.0);\n\
+        }\n";
+    let parsed = check("bool_struct.frag", text);
+    let lowered = glsl(&parsed);
+    for needle in [
+        "struct halfway_std140_Flags { int on; ivec2 mask; };",
+        "Flags halfway_load_Flags(halfway_std140_Flags s) { return Flags(bool(s.on), bvec2(s.mask)); }",
+        "struct halfway_std140_Lamp { halfway_std140_Flags flags; vec3 color; int on; float power; };",
+        "halfway_std140_Lamp lamp[1];",
+        "Lamp copy = halfway_load_Lamp(lamp[0]);",
+    ] {
+        assert!(lowered.contains(needle), "{needle}\n{lowered}");
+    }
+    let i = &parsed.interface;
+    let member = |n: &str| {
+        let (_, m) = i
+            .uniform(n)
+            .unwrap_or_else(|| panic!("{n} in {:?}", i.uniform_blocks));
+        (m.ty.clone(), m.offset)
+    };
+    assert_eq!(member("lamp.flags.on"), ("bool".into(), 16));
+    assert_eq!(member("lamp.flags.mask"), ("bvec2".into(), 24));
+    assert_eq!(member("lamp.color"), ("vec3".into(), 32));
+    assert_eq!(member("lamp.on"), ("bool".into(), 44));
+    assert_eq!(member("lamp.power"), ("float".into(), 48));
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+    let wgsl = halfway::write(&parsed, halfway::Target::Wgsl).unwrap();
+    crate::tools::wgsl_roundtrip(wgsl.as_text().unwrap());
+    // An array of such structs stays a located refusal.
+    let (e, at) = error(
+        "bool_struct_array.frag",
+        "precision mediump float;\nstruct Flags { bool on; };\nuniform Flags f[2];\nvoid main() { gl_FragColor = vec4(float(f[1].on)); }\n",
+    );
+    assert_eq!(at, (3, 9), "{e}");
+    assert!(e.to_string().contains("arrays of `Flags` uniforms"), "{e}");
+}

@@ -14,7 +14,7 @@ use super::layout::{self, BlockEntry};
 use super::names::Namer;
 use super::rewrite::{SplitSampler, Wrap};
 use super::tokens::{Dialect, Tok};
-use super::uniforms::{check_block_type, collect_structs, uniform_default};
+use super::uniforms::{check_block_type, collect_structs, stored, uniform_default};
 use super::{DEPTH_RANGE, VIEWPORT_HEIGHT};
 
 /// A varying's slot, shared by both stages.
@@ -240,9 +240,28 @@ impl Program {
             };
             // naga aligns a struct only to its largest member; as an array element it aligns
             // it to 16, as std140 does.
-            let wrap = wrap
-                .or((plain_structs.contains_key(&e.ty) && e.array.is_none())
-                    .then_some(Wrap::Index0));
+            let wrap = wrap.or(
+                (plain_structs.contains_key(&e.ty) && e.array.is_none()).then(|| {
+                    if stored(&e.ty, &plain_structs, 0) {
+                        Wrap::Load
+                    } else {
+                        Wrap::Index0
+                    }
+                }),
+            );
+            if e.array.is_some() && stored(&e.ty, &plain_structs, 0) {
+                let message = format!(
+                    "arrays of `{}` uniforms (a struct with `bool` members) are not supported by halfway's lowering",
+                    e.ty
+                );
+                return Err(match origin {
+                    Some((si, ty_tok, _)) => {
+                        stage_err(stages[*si], *ty_tok, message, "not supported in a uniform")
+                    }
+                    None => Diagnostic::error(stages[0].file, message),
+                }
+                .into());
+            }
             if let Some(wrap) = wrap {
                 if e.array.is_some() && matches!(wrap, Wrap::Mat2Rows(_)) {
                     let message = format!(

@@ -27,6 +27,9 @@ pub enum Wrap {
     Mat2Rows(u32),
     /// A struct stored as a one-element array (for its std140 alignment): read as `x[0]`.
     Index0,
+    /// A struct with `bool` members, stored as a one-element array of its storage struct
+    /// (`uniforms::stored`): read as `halfway_load_S(x[0])`.
+    Load,
     /// An array of a scalar or two-component vector (`float`, `int`, `bool`, `vec2`, `ivec2`,
     /// `bvec2`; `kind` `f`, `i` or `b`, `rows` 1 or 2): std140 gives each element 16 bytes,
     /// which WGSL cannot say of such an array, so it is stored as `vec4`/`ivec4 x[N]` (the
@@ -62,6 +65,8 @@ pub struct Rewriter<'a> {
     pub stand_ins: bool,
     /// Struct comparisons written as `halfway_equal` calls (`equality.rs`), with stand-ins.
     pub splices: super::equality::Splices,
+    /// Uniforms read through a load function ([`Wrap::Load`]) → their struct's (new) name.
+    pub loads: BTreeMap<String, String>,
 }
 
 /// Legacy lookup → (GLSL 450 function, sampler dimension it takes).
@@ -195,6 +200,7 @@ impl<'a> Rewriter<'a> {
             wrap_main: stage == Stage::Vertex,
             stand_ins: false,
             splices: super::equality::Splices::default(),
+            loads: BTreeMap::new(),
         }
     }
 
@@ -438,6 +444,12 @@ impl<'a> Rewriter<'a> {
             Wrap::Index0 => {
                 out.place(tok, &name);
                 out.gen_after(tok, &format!("{name}[0]"));
+                Ok(i + 1)
+            }
+            Wrap::Load => {
+                let ty = self.loads.get(&tok.text).map_or("", String::as_str);
+                out.place(tok, &name);
+                out.gen_after(tok, &format!("halfway_load_{ty}({name}[0])"));
                 Ok(i + 1)
             }
             Wrap::Bool | Wrap::BVec(_) => {

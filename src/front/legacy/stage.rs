@@ -11,6 +11,7 @@ use super::io::{declare, parts, Copies};
 use super::program::Program;
 use super::rewrite::{Rewriter, Wrap};
 use super::tokens::Dialect;
+use super::uniforms::{storage, stored};
 use super::{builtins, emit, equality, functions, layout, Lowered, SourceMap, BLOCK_NAME};
 
 pub(super) fn dialect_name(d: Dialect) -> &'static str {
@@ -116,6 +117,12 @@ pub(super) fn emit_stage(
     });
     rw.wrap_main = a.stage == Stage::Vertex || split_io;
     rw.stand_ins = stand_ins;
+    rw.loads = p
+        .entries
+        .iter()
+        .filter(|(e, _)| p.wraps.get(&e.name) == Some(&Wrap::Load))
+        .map(|(e, _)| (e.name.clone(), p.namer.get(&e.ty).to_owned()))
+        .collect();
     if stand_ins {
         rw.splices = equality::comparisons(toks, &p.structs);
     }
@@ -244,6 +251,12 @@ pub(super) fn emit_block(a: &Analysis<'_>, si: usize, p: &Program, out: &mut emi
             out.gen(&text, None);
         }
     }
+    // Storage structs and load functions of the structs with `bool` members, callees first.
+    for (name, _) in &p.block_structs {
+        if let Some(def) = p.structs.get(name).filter(|_| stored(name, &p.structs, 0)) {
+            out.gen(&storage(def, &p.structs, &p.namer), None);
+        }
+    }
     let anchor = |tok: usize| Some(a.pre.tokens[tok].span.clone());
     out.gen(
         &format!("layout(std140, set = 0, binding = 0) uniform {BLOCK_NAME} {{\n"),
@@ -262,6 +275,7 @@ pub(super) fn emit_block(a: &Analysis<'_>, si: usize, p: &Program, out: &mut emi
             Some(Wrap::Padded { kind: 'f', .. }) => ("vec4".to_owned(), e.array),
             Some(Wrap::Padded { .. }) => ("ivec4".to_owned(), e.array),
             Some(Wrap::Index0) => (p.namer.get(&e.ty).to_owned(), Some(1)),
+            Some(Wrap::Load) => (format!("halfway_std140_{}", p.namer.get(&e.ty)), Some(1)),
             None => (p.namer.get(&e.ty).to_owned(), e.array),
         };
         out.gen("    ", None);

@@ -11,6 +11,7 @@ use crate::diagnostic::Diagnostic;
 use super::analysis::Analysis;
 use super::decl::{InterfaceDecl, StructDef};
 use super::layout;
+use super::names::Namer;
 use super::tokens::{Dialect, Kind};
 
 /// Struct members the block cannot hold as declared (its bool and mat2 rewrites work on
@@ -26,7 +27,10 @@ pub(super) fn check_block_type(
         }
         for m in &def.members {
             if let Some(b) = layout::builtin(&m.ty) {
-                if b.kind == 'b' || (b.columns > 1 && b.rows == 2) {
+                // A `bool`/`bvecN` member is stored as `int`/`ivecN` (see `stored`); an array
+                // of them would need std140's 16-byte stride, and naga lays out no two-row
+                // matrix in any struct.
+                if (b.kind == 'b' && m.array.is_some()) || (b.columns > 1 && b.rows == 2) {
                     return Err(format!(
                         "a `{}` member (`{}.{}`) in a uniform struct is not supported by halfway's lowering",
                         m.ty, ty, m.name
@@ -35,6 +39,9 @@ pub(super) fn check_block_type(
             } else if layout::sampler(&m.ty).is_some() {
                 return Err(format!("a sampler member (`{ty}.{}`) in a uniform struct is not supported by halfway's lowering", m.name));
             } else {
+                if m.array.is_some() && stored(&m.ty, structs, depth + 1) {
+                    return Err(format!("an array of `{}` (`{ty}.{}`, a struct with `bool` members) in a uniform struct is not supported by halfway's lowering", m.ty, m.name));
+                }
                 check_block_type(&m.ty, structs, depth + 1)?;
             }
         }
@@ -152,4 +159,59 @@ pub(super) fn uniform_default(
         return Err(bad());
     }
     Ok(values)
+}
+
+/// Whether struct `ty` has `bool` or `bvecN` members (directly or in a nested struct): in a
+/// uniform block it is stored as `halfway_std140_S`, with `int`/`ivecN` in their place (std140
+/// gives a `bool` the 4 bytes of an `int`, so every offset stays), and read through
+/// `halfway_load_S`, which converts back (ESSL 1.00 §5.4.1: non-zero is true).
+pub(super) fn stored(ty: &str, structs: &BTreeMap<String, StructDef>, depth: u32) -> bool {
+    let Some(def) = structs.get(ty) else {
+        return false;
+    };
+    depth <= 16
+        && def.members.iter().any(|m| {
+            layout::builtin(&m.ty).is_some_and(|b| b.kind == 'b')
+                || stored(&m.ty, structs, depth + 1)
+        })
+}
+
+/// The storage struct and the load function of a struct [`stored`] says needs them (its
+/// nested stored structs written before it).
+pub(super) fn storage(
+    def: &StructDef,
+    structs: &BTreeMap<String, StructDef>,
+    namer: &Namer,
+) -> String {
+    let name = namer.get(&def.name);
+    let mut fields = String::new();
+    let mut values = Vec::new();
+    for m in &def.members {
+        let member = namer.get(&m.name);
+        let array = m.array.map(|n| format!("[{n}]")).unwrap_or_default();
+        match layout::builtin(&m.ty) {
+            Some(b) if b.kind == 'b' => {
+                let int = if b.rows == 1 {
+                    "int".to_owned()
+                } else {
+                    format!("ivec{}", b.rows)
+                };
+                fields.push_str(&format!(" {int} {member};"));
+                values.push(format!("{}(s.{member})", m.ty));
+            }
+            _ if stored(&m.ty, structs, 0) => {
+                let inner = namer.get(&m.ty);
+                fields.push_str(&format!(" halfway_std140_{inner} {member};"));
+                values.push(format!("halfway_load_{inner}(s.{member})"));
+            }
+            _ => {
+                fields.push_str(&format!(" {} {member}{array};", namer.get(&m.ty)));
+                values.push(format!("s.{member}"));
+            }
+        }
+    }
+    format!(
+        "struct halfway_std140_{name} {{{fields} }};\n{name} halfway_load_{name}(halfway_std140_{name} s) {{ return {name}({}); }}\n",
+        values.join(", ")
+    )
 }
