@@ -1195,3 +1195,37 @@ fn bool_members_of_uniform_structs_keep_std140_offsets_and_read_back_as_bool() {
     assert_eq!(at, (3, 9), "{e}");
     assert!(e.to_string().contains("arrays of `Flags` uniforms"), "{e}");
 }
+
+#[test]
+fn local_const_ints_size_local_arrays() {
+    // ESSL 1.00 §4.1.9: an array size is an integral constant expression, which may name a
+    // `const int` declared in the function (§4.3.2). naga's reader sizes arrays with global
+    // constants only, so the lowering writes a local constant's value into the size; scopes
+    // are respected (the inner `n` is 2 only inside its block).
+    let text = "precision mediump float;\n\
+        void main() {\n\
+            const int n = 3;\n\
+            vec3 v[n + n];\n\
+            v[5] = vec3(1.0);\n\
+            float s = 0.0;\n\
+            {\n\
+                const int n = 2;\n\
+                float w[n];\n\
+                w[1] = 0.5;\n\
+                s = w[1];\n\
+            }\n\
+            float u[n];\n\
+            u[2] = s;\n\
+            gl_FragColor = vec4(v[5] * u[2], float(n));\n\
+        }\n";
+    let parsed = check("local_const.frag", text);
+    let lowered = glsl(&parsed);
+    for needle in ["vec3 v[3 + 3];", "float w[2];", "float u[3];", "float(n)"] {
+        assert!(lowered.contains(needle), "{needle}\n{lowered}");
+    }
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+}

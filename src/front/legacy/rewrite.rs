@@ -67,6 +67,10 @@ pub struct Rewriter<'a> {
     pub splices: super::equality::Splices,
     /// Uniforms read through a load function ([`Wrap::Load`]) → their struct's (new) name.
     pub loads: BTreeMap<String, String>,
+    /// `const int` locals with a literal value in the function being written: naga's reader
+    /// cannot size a local array with them (`vec3 v[n + n]`), so sizes get the value.
+    /// (name, value, scope depth), innermost last.
+    local_consts: Vec<(String, String, usize)>,
 }
 
 /// Legacy lookup → (GLSL 450 function, sampler dimension it takes).
@@ -177,6 +181,30 @@ fn is_type_word(word: &str) -> bool {
     super::layout::builtin(word).is_some() || word == "void"
 }
 
+/// Whether `toks[i]` is inside the size of an array declaration (`T name[ .. ]`).
+fn in_array_size(toks: &[Tok], i: usize) -> bool {
+    let mut depth = 0i32;
+    for k in (0..i).rev() {
+        let t = &toks[k];
+        match t.kind {
+            Kind::Punct(Punct::RightBracket | Punct::RightParen) => depth += 1,
+            Kind::Punct(Punct::LeftParen) => depth -= 1,
+            Kind::Punct(Punct::LeftBracket) if depth == 0 => {
+                return k >= 2
+                    && toks[k - 1].kind == Kind::Ident
+                    && toks[k - 2].ident().is_some_and(is_type_word);
+            }
+            Kind::Punct(Punct::LeftBracket) => depth -= 1,
+            Kind::Punct(Punct::Semicolon | Punct::LeftBrace | Punct::RightBrace) => return false,
+            _ => {}
+        }
+        if depth < 0 {
+            return false;
+        }
+    }
+    false
+}
+
 impl<'a> Rewriter<'a> {
     pub fn new(
         file: &'a str,
@@ -201,6 +229,7 @@ impl<'a> Rewriter<'a> {
             stand_ins: false,
             splices: super::equality::Splices::default(),
             loads: BTreeMap::new(),
+            local_consts: Vec::new(),
         }
     }
 
@@ -235,6 +264,8 @@ impl<'a> Rewriter<'a> {
                 }
                 Kind::Punct(Punct::RightBrace) => {
                     self.scopes.pop();
+                    let depth = self.scopes.len();
+                    self.local_consts.retain(|(_, _, d)| *d <= depth);
                 }
                 Kind::Punct(Punct::Semicolon) if self.scopes.is_empty() => self.params.clear(),
                 _ => {}
@@ -272,6 +303,25 @@ impl<'a> Rewriter<'a> {
         if prev_is_dot {
             // A member or swizzle: only renames apply.
             out.token(tok, self.namer.get(word));
+            return Ok(i + 1);
+        }
+        // `const int n = 3;` in a body; `n` in an array size of a local declaration.
+        if !self.scopes.is_empty()
+            && i > 1
+            && toks[i - 1].is_ident("int")
+            && toks[i - 2].is_ident("const")
+        {
+            if let (Some(eq), Some(value), Some(semi)) = (next(1), next(2), next(3)) {
+                if eq.is(Punct::Equal) && value.kind == Kind::Int && semi.is(Punct::Semicolon) {
+                    let depth = self.scopes.len();
+                    self.local_consts
+                        .push((word.to_owned(), value.text.clone(), depth));
+                }
+            }
+        }
+        let local_const = self.local_consts.iter().rev().find(|(n, ..)| n == word);
+        if let Some((_, value, _)) = local_const.filter(|_| in_array_size(toks, i)) {
+            out.token(tok, value);
             return Ok(i + 1);
         }
         // Declarations shadow uniforms that get special treatment.
