@@ -286,8 +286,9 @@ fn loose_uniform_struct() {
     assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
 }
 
+/// ESSL 1.00 §4.1.8/§5.4.1: a `bool` member of a uniform struct; the block stores it as an
+/// `int` (std140 gives both 4 bytes), read back as `bool(x)`.
 #[test]
-#[ignore = "the lowering refuses a bool member in a uniform struct (issue 11: bool/struct uniforms)"]
 fn loose_uniform_bool_in_struct() {
     let frag = "precision highp float;\nvarying vec2 uv;\nstruct Lamp { vec3 color; bool on; };\nuniform Lamp lamp;\nvoid main() {\n  gl_FragColor = lamp.on ? vec4(lamp.color * uv.x, 1.0) : vec4(1.0);\n}\n";
     let uniforms = "[lamp]\ncolor = [1.0, 0.5, 0.25]\non = true\n";
@@ -706,4 +707,62 @@ fn uniforms_file_names_and_errors() {
     let d = values::from_toml("u.toml", bad).unwrap_err();
     assert_eq!(d.line_col(bad), Some((2, 1)), "{}", d.message);
     assert!(d.message.contains("`name`"), "{}", d.message);
+}
+
+/// ESSL 1.00 §5.4.1: a `bool` or `bvecN` converted by a vector constructor gives 1.0 / 1 per
+/// true component and 0 per false one; §5.4.2: a scalar is splatted, and a vector longer
+/// than the constructor loses its last components. naga's reader gets the one-argument
+/// `bool` forms wrong, so the lowering calls stand-ins there (`legacy.rs` checks the text).
+#[test]
+fn bool_arguments_of_vector_constructors_convert_per_component() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nvoid main() {\n\
+        bvec3 b = bvec3(uv.x > 0.5, uv.y > 0.5, uv.x > uv.y);\n\
+        vec3 c = vec3(b);\n\
+        ivec2 i = ivec2(b);\n\
+        vec4 s = vec4(b.z);\n\
+        gl_FragColor = vec4(c.x * 0.2 + float(i.y) * 0.4, c.z, s.w * 0.6, 1.0);\n}\n";
+    let report = check(None, frag, "", small_scene(32, 32));
+    assert_match(&report);
+    let has = |c: [u8; 4]| report.gl_image.pixels.contains(&c);
+    // x > 0.5, y < 0.5, x > y: c = (1, 0, 1), i.y = 0, s = 1.
+    assert!(has([51, 255, 153, 255]), "{}", report.summary());
+}
+
+/// ESSL 1.00 §6.1: a function may be declared by a prototype, called, and defined later, in
+/// any order, overloads included.
+#[test]
+fn functions_called_before_their_definitions_through_prototypes() {
+    let frag = "precision highp float;\nvarying vec2 uv;\n\
+        float shade(vec2 p);\nfloat shade(float p);\nvec3 tint(float v);\n\
+        void main() { gl_FragColor = vec4(tint(shade(uv)), 1.0); }\n\
+        vec3 tint(float v) { return vec3(v, 1.0 - v, shade(v)); }\n\
+        float shade(float p) { return p * 0.5; }\n\
+        float shade(vec2 p) { return fract(p.x * 2.0 + p.y); }\n";
+    assert_match(&check(None, frag, "", small_scene(32, 32)));
+}
+
+/// ESSL 1.00 §5.7: `==` on structs is true when every member (nested structs included) is
+/// equal, `!=` is its negation. naga refuses struct operands, so the lowering compares member
+/// by member through a generated function.
+#[test]
+fn struct_equality_compares_every_member() {
+    let frag = "precision highp float;\nvarying vec2 uv;\n\
+        struct Inner { bool on; vec2 p; };\n\
+        struct Outer { float w; Inner inner; };\n\
+        void main() {\n\
+          Outer a = Outer(1.0, Inner(uv.x > 0.5, vec2(0.25, floor(uv.y * 2.0))));\n\
+          Outer b = Outer(1.0, Inner(true, vec2(0.25, 1.0)));\n\
+          float same = a == b ? 1.0 : 0.0;\n\
+          float differ = (a != Outer(1.0, Inner(false, vec2(0.25, 0.0)))) ? 1.0 : 0.0;\n\
+          gl_FragColor = vec4(same, differ, 0.0, 1.0);\n}\n";
+    let report = check(None, frag, "", small_scene(32, 32));
+    assert_match(&report);
+    let has = |c: [u8; 4]| report.gl_image.pixels.contains(&c);
+    // uv.x > 0.5 and uv.y >= 0.5: equal to b (and not to the other); uv.x <= 0.5 and
+    // uv.y < 0.5: equal to the other (and not to b).
+    assert!(
+        has([255, 255, 0, 255]) && has([0, 0, 0, 255]),
+        "{}",
+        report.summary()
+    );
 }

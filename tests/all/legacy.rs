@@ -1032,3 +1032,200 @@ fn depth_range_members_become_uniforms_the_host_sets() {
     );
     assert_eq!(at, (2, 66));
 }
+
+#[test]
+fn one_argument_vector_constructors_of_bools_get_stand_ins() {
+    // ESSL 1.00 §5.4.1/§5.4.2: `vecN(bool)` splats 1.0 or 0.0, `vecN(bvecM)` (M >= N) converts
+    // each of the first N components; naga's reader neither splats nor narrows a bool
+    // argument, so the shader is lowered with `halfway_vecN` overloads. Constructors with
+    // several arguments keep their plain form. `gl.rs` draws the values against GL.
+    let text = "precision mediump float;\n\
+        uniform bool b;\n\
+        uniform bvec4 bv;\n\
+        void main() {\n\
+            vec3 c = vec3(b);\n\
+            ivec2 i = ivec2(bv);\n\
+            vec2 k = vec2(bvec3(b, true, false));\n\
+            gl_FragColor = vec4(c, float(i.x) + k.y);\n\
+        }\n";
+    let parsed = check("bool_ctor.frag", text);
+    let lowered = glsl(&parsed);
+    for overload in [
+        "vec3 halfway_vec3(bool x) { return vec3(float(x)); }",
+        "ivec2 halfway_ivec2(bvec4 x) { return ivec2(int(x.x), int(x.y)); }",
+        "vec2 halfway_vec2(bvec3 x) { return vec2(float(x.x), float(x.y)); }",
+    ] {
+        assert!(lowered.contains(overload), "{overload}\n{lowered}");
+    }
+    // `vec4(c, ...)` has two arguments: no stand-in is declared or called for it.
+    assert!(!lowered.contains("halfway_vec4"), "{lowered}");
+    assert!(lowered.contains("vec4(c, "), "{lowered}");
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+}
+
+#[test]
+fn prototypes_are_dropped_and_definitions_follow_their_callees() {
+    // ESSL 1.00 §6.1: prototypes let a function be called before its definition; naga needs
+    // every callee defined before its caller. Overloads are ordered one by one.
+    let text = "precision mediump float;\n\
+        float f(float x);\n\
+        float f(vec2 x);\n\
+        vec3 g(float v);\n\
+        void main() { gl_FragColor = vec4(g(f(vec2(0.5))), 1.0); }\n\
+        vec3 g(float v) { return vec3(f(v)); }\n\
+        float f(float x) { return x * 0.5; }\n\
+        float f(vec2 x) { return x.x + x.y; }\n";
+    let parsed = check("protos.frag", text);
+    let lowered = glsl(&parsed);
+    let at = |needle: &str| {
+        lowered
+            .find(needle)
+            .unwrap_or_else(|| panic!("{needle} missing:\n{lowered}"))
+    };
+    assert!(!lowered.contains("float f(float x);"), "{lowered}");
+    assert!(!lowered.contains("vec3 g(float v);"), "{lowered}");
+    assert!(
+        at("float f(float x) {") < at("vec3 g(float v) {"),
+        "{lowered}"
+    );
+    assert!(at("float f(vec2 x) {") < at("void main()"), "{lowered}");
+    assert!(at("vec3 g(float v) {") < at("void main()"), "{lowered}");
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+    // Without prototypes, the source order stays (the canonical snapshots pin the rest).
+    let plain = check(
+        "plain.frag",
+        "precision mediump float;\nfloat h(float x) { return x; }\nvoid main() { gl_FragColor = vec4(h(1.0)); }\n",
+    );
+    assert!(glsl(&plain).find("float h(").unwrap() < glsl(&plain).find("void main").unwrap());
+}
+
+#[test]
+fn struct_comparisons_become_member_by_member_functions() {
+    // ESSL 1.00 §5.7: structs compare equal when all their members do; naga's reader has no
+    // struct `==`, so the lowering declares one function per struct and calls it. `gl.rs`
+    // draws the result against GL.
+    let text = "precision mediump float;\n\
+        struct Inner { bool on; vec2 p; };\n\
+        struct Outer { float w; Inner inner; mat3 m; };\n\
+        uniform float k;\n\
+        void main() {\n\
+            Outer a = Outer(k, Inner(true, vec2(k)), mat3(k));\n\
+            Outer b = a;\n\
+            bool same = a == b;\n\
+            bool differ = a != Outer(1.0, Inner(false, vec2(0.0)), mat3(1.0));\n\
+            gl_FragColor = vec4(float(same), float(differ), float(a.w == k), 1.0);\n\
+        }\n";
+    let parsed = check("struct_eq.frag", text);
+    let lowered = glsl(&parsed);
+    for needle in [
+        "bool halfway_equal(Inner a, Inner b) { return a.on == b.on && a.p == b.p; }",
+        "bool halfway_equal(Outer a, Outer b) { return a.w == b.w && halfway_equal(a.inner, b.inner) && a.m == b.m; }",
+        "bool same = halfway_equal(a, b);",
+        "bool differ = !halfway_equal(a, Outer(",
+    ] {
+        assert!(lowered.contains(needle), "{needle}\n{lowered}");
+    }
+    // A comparison of members that are not structs stays as written.
+    assert!(lowered.contains("float(a.w == k)"), "{lowered}");
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+}
+
+#[test]
+fn bool_members_of_uniform_structs_keep_std140_offsets_and_read_back_as_bool() {
+    // std140 gives a `bool` (and `bvecN`) the size and alignment of an `int` (`ivecN`); the
+    // block stores the struct as a copy with `int` members, at the offsets the interface map
+    // lists for the declared members, and every read converts back (§5.4.1: non-zero is true).
+    let text = "precision mediump float;\n\
+        struct Flags { bool on; bvec2 mask; };\n\
+        struct Lamp { Flags flags; vec3 color; bool on; float power; };\n\
+        uniform float exposure;\n\
+        uniform Lamp lamp;\n\
+        void main() {\n\
+            Lamp copy = lamp;\n\
+            bool lit = lamp.on && lamp.flags.mask.y && copy.flags.on;\n\
+            gl_FragColor = vec4(lit ? lamp.color * lamp.power * exposure : vec3(0.0), 1.0);\n\
+        }\n";
+    let parsed = check("bool_struct.frag", text);
+    let lowered = glsl(&parsed);
+    for needle in [
+        "struct halfway_std140_Flags { int on; ivec2 mask; };",
+        "Flags halfway_load_Flags(halfway_std140_Flags s) { return Flags(bool(s.on), bvec2(s.mask)); }",
+        "struct halfway_std140_Lamp { halfway_std140_Flags flags; vec3 color; int on; float power; };",
+        "halfway_std140_Lamp lamp[1];",
+        "Lamp copy = halfway_load_Lamp(lamp[0]);",
+    ] {
+        assert!(lowered.contains(needle), "{needle}\n{lowered}");
+    }
+    let i = &parsed.interface;
+    let member = |n: &str| {
+        let (_, m) = i
+            .uniform(n)
+            .unwrap_or_else(|| panic!("{n} in {:?}", i.uniform_blocks));
+        (m.ty.clone(), m.offset)
+    };
+    assert_eq!(member("lamp.flags.on"), ("bool".into(), 16));
+    assert_eq!(member("lamp.flags.mask"), ("bvec2".into(), 24));
+    assert_eq!(member("lamp.color"), ("vec3".into(), 32));
+    assert_eq!(member("lamp.on"), ("bool".into(), 44));
+    assert_eq!(member("lamp.power"), ("float".into(), 48));
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+    let wgsl = halfway::write(&parsed, halfway::Target::Wgsl).unwrap();
+    crate::tools::wgsl_roundtrip(wgsl.as_text().unwrap());
+    // An array of such structs stays a located refusal.
+    let (e, at) = error(
+        "bool_struct_array.frag",
+        "precision mediump float;\nstruct Flags { bool on; };\nuniform Flags f[2];\nvoid main() { gl_FragColor = vec4(float(f[1].on)); }\n",
+    );
+    assert_eq!(at, (3, 9), "{e}");
+    assert!(e.to_string().contains("arrays of `Flags` uniforms"), "{e}");
+}
+
+#[test]
+fn local_const_ints_size_local_arrays() {
+    // ESSL 1.00 §4.1.9: an array size is an integral constant expression, which may name a
+    // `const int` declared in the function (§4.3.2). naga's reader sizes arrays with global
+    // constants only, so the lowering writes a local constant's value into the size; scopes
+    // are respected (the inner `n` is 2 only inside its block).
+    let text = "precision mediump float;\n\
+        void main() {\n\
+            const int n = 3;\n\
+            vec3 v[n + n];\n\
+            v[5] = vec3(1.0);\n\
+            float s = 0.0;\n\
+            {\n\
+                const int n = 2;\n\
+                float w[n];\n\
+                w[1] = 0.5;\n\
+                s = w[1];\n\
+            }\n\
+            float u[n];\n\
+            u[2] = s;\n\
+            gl_FragColor = vec4(v[5] * u[2], float(n));\n\
+        }\n";
+    let parsed = check("local_const.frag", text);
+    let lowered = glsl(&parsed);
+    for needle in ["vec3 v[3 + 3];", "float w[2];", "float u[3];", "float(n)"] {
+        assert!(lowered.contains(needle), "{needle}\n{lowered}");
+    }
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+}

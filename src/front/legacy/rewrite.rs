@@ -27,6 +27,9 @@ pub enum Wrap {
     Mat2Rows(u32),
     /// A struct stored as a one-element array (for its std140 alignment): read as `x[0]`.
     Index0,
+    /// A struct with `bool` members, stored as a one-element array of its storage struct
+    /// (`uniforms::stored`): read as `halfway_load_S(x[0])`.
+    Load,
     /// An array of a scalar or two-component vector (`float`, `int`, `bool`, `vec2`, `ivec2`,
     /// `bvec2`; `kind` `f`, `i` or `b`, `rows` 1 or 2): std140 gives each element 16 bytes,
     /// which WGSL cannot say of such an array, so it is stored as `vec4`/`ivec4 x[N]` (the
@@ -60,6 +63,14 @@ pub struct Rewriter<'a> {
     pub wrap_main: bool,
     /// Calls of built-ins naga lacks on some argument types go to stand-ins (`builtins.rs`).
     pub stand_ins: bool,
+    /// Struct comparisons written as `halfway_equal` calls (`equality.rs`), with stand-ins.
+    pub splices: super::equality::Splices,
+    /// Uniforms read through a load function ([`Wrap::Load`]) → their struct's (new) name.
+    pub loads: BTreeMap<String, String>,
+    /// `const int` locals with a literal value in the function being written: naga's reader
+    /// cannot size a local array with them (`vec3 v[n + n]`), so sizes get the value.
+    /// (name, value, scope depth), innermost last.
+    local_consts: Vec<(String, String, usize)>,
 }
 
 /// Legacy lookup → (GLSL 450 function, sampler dimension it takes).
@@ -170,6 +181,30 @@ fn is_type_word(word: &str) -> bool {
     super::layout::builtin(word).is_some() || word == "void"
 }
 
+/// Whether `toks[i]` is inside the size of an array declaration (`T name[ .. ]`).
+fn in_array_size(toks: &[Tok], i: usize) -> bool {
+    let mut depth = 0i32;
+    for k in (0..i).rev() {
+        let t = &toks[k];
+        match t.kind {
+            Kind::Punct(Punct::RightBracket | Punct::RightParen) => depth += 1,
+            Kind::Punct(Punct::LeftParen) => depth -= 1,
+            Kind::Punct(Punct::LeftBracket) if depth == 0 => {
+                return k >= 2
+                    && toks[k - 1].kind == Kind::Ident
+                    && toks[k - 2].ident().is_some_and(is_type_word);
+            }
+            Kind::Punct(Punct::LeftBracket) => depth -= 1,
+            Kind::Punct(Punct::Semicolon | Punct::LeftBrace | Punct::RightBrace) => return false,
+            _ => {}
+        }
+        if depth < 0 {
+            return false;
+        }
+    }
+    false
+}
+
 impl<'a> Rewriter<'a> {
     pub fn new(
         file: &'a str,
@@ -192,6 +227,9 @@ impl<'a> Rewriter<'a> {
             params: BTreeSet::new(),
             wrap_main: stage == Stage::Vertex,
             stand_ins: false,
+            splices: super::equality::Splices::default(),
+            loads: BTreeMap::new(),
+            local_consts: Vec::new(),
         }
     }
 
@@ -226,16 +264,31 @@ impl<'a> Rewriter<'a> {
                 }
                 Kind::Punct(Punct::RightBrace) => {
                     self.scopes.pop();
+                    let depth = self.scopes.len();
+                    self.local_consts.retain(|(_, _, d)| *d <= depth);
                 }
                 Kind::Punct(Punct::Semicolon) if self.scopes.is_empty() => self.params.clear(),
                 _ => {}
             }
-            if tok.kind != Kind::Ident {
+            if let Some(call) = self.splices.before.get(&i) {
+                out.place(tok, call);
+                out.gen_prefix(call, Some(tok.span.clone()));
+            }
+            let from = i;
+            if self.splices.operators.contains(&i) {
+                out.gen(",", Some(tok.span.clone()));
+                i += 1;
+            } else if tok.kind != Kind::Ident {
                 out.token(tok, &tok.text);
                 i += 1;
-                continue;
+            } else {
+                i = self.ident(i, range.end, out)?;
             }
-            i = self.ident(i, range.end, out)?;
+            for (k, t) in toks.iter().enumerate().take(i).skip(from) {
+                if self.splices.after.contains(&k) {
+                    out.gen(")", Some(t.span.clone()));
+                }
+            }
         }
         Ok(())
     }
@@ -250,6 +303,25 @@ impl<'a> Rewriter<'a> {
         if prev_is_dot {
             // A member or swizzle: only renames apply.
             out.token(tok, self.namer.get(word));
+            return Ok(i + 1);
+        }
+        // `const int n = 3;` in a body; `n` in an array size of a local declaration.
+        if !self.scopes.is_empty()
+            && i > 1
+            && toks[i - 1].is_ident("int")
+            && toks[i - 2].is_ident("const")
+        {
+            if let (Some(eq), Some(value), Some(semi)) = (next(1), next(2), next(3)) {
+                if eq.is(Punct::Equal) && value.kind == Kind::Int && semi.is(Punct::Semicolon) {
+                    let depth = self.scopes.len();
+                    self.local_consts
+                        .push((word.to_owned(), value.text.clone(), depth));
+                }
+            }
+        }
+        let local_const = self.local_consts.iter().rev().find(|(n, ..)| n == word);
+        if let Some((_, value, _)) = local_const.filter(|_| in_array_size(toks, i)) {
+            out.token(tok, value);
             return Ok(i + 1);
         }
         // Declarations shadow uniforms that get special treatment.
@@ -340,7 +412,7 @@ impl<'a> Rewriter<'a> {
         if let Some(&wrap) = self.wraps.get(word).filter(|_| !self.shadowed(word)) {
             return self.wrapped(i, end, wrap, out);
         }
-        if let Some(stand_in) = super::builtins::replacement(word)
+        if let Some(stand_in) = super::builtins::replacement(self.toks, i)
             .filter(|_| self.stand_ins && next(1).is_some_and(|t| t.is(Punct::LeftParen)))
         {
             out.token(tok, &stand_in);
@@ -422,6 +494,12 @@ impl<'a> Rewriter<'a> {
             Wrap::Index0 => {
                 out.place(tok, &name);
                 out.gen_after(tok, &format!("{name}[0]"));
+                Ok(i + 1)
+            }
+            Wrap::Load => {
+                let ty = self.loads.get(&tok.text).map_or("", String::as_str);
+                out.place(tok, &name);
+                out.gen_after(tok, &format!("halfway_load_{ty}({name}[0])"));
                 Ok(i + 1)
             }
             Wrap::Bool | Wrap::BVec(_) => {
