@@ -85,7 +85,7 @@ impl<R: Real> Uniforms<R> {
 /// the variant's choices among the shaders' `HALFWAY_*` forms (`Forms::default()` is the
 /// canonical code).
 fn glsl_lighting<R: Real>(normal: V3<R>, vert_pos: V3<R>, u: &Uniforms<R>, forms: &Forms) -> Shade {
-    if forms.guard == Guard::Stable {
+    if forms.guard.is_stable() {
         return glsl_lighting_stable(normal, vert_pos, u, forms);
     }
     let light_dir = vec3::sub(u.light_pos, vert_pos);
@@ -133,22 +133,72 @@ fn glsl_lighting<R: Real>(normal: V3<R>, vert_pos: V3<R>, u: &Uniforms<R>, forms
     }
 }
 
+/// The shaders' `SAFE_*` floors and bounds (`HALFWAY_STABLE`, sized for f16 with
+/// `HALFWAY_FP16_SAFE`).
+struct Safe<R> {
+    tiny: R,
+    half_floor: R,
+    color: R,
+    /// `SAFE_CLAMP`, `SAFE_PAIR`, `SAFE_FACTOR`: `None` where the f32 code leaves the value.
+    clamp: Option<R>,
+    pair: Option<R>,
+    factor: Option<R>,
+}
+
+impl<R: Real> Safe<R> {
+    fn new(guard: Guard) -> Safe<R> {
+        let r = R::from_f64;
+        if guard == Guard::Fp16Safe {
+            let tiny = r(2f64.powi(-14));
+            Safe {
+                tiny,
+                half_floor: tiny,
+                color: r(255.0),
+                clamp: Some(r(65504.0)),
+                pair: Some(r(255.0)),
+                factor: Some(r(85.0)),
+            }
+        } else {
+            Safe {
+                // `2.3509887e-38`, 2^-125, as the shader's literal rounds.
+                tiny: r(f64::from(2.350_988_7e-38_f32)),
+                half_floor: r(f64::from(1e-30_f32)),
+                color: r(65504.0),
+                clamp: None,
+                pair: None,
+                factor: None,
+            }
+        }
+    }
+}
+
+/// `min(x, bound)` where the shader clamps, `x` where it does not.
+fn bounded<R: Real>(x: R, bound: Option<R>) -> R {
+    bound.map_or(x, |b| x.min(b))
+}
+
 /// The same body under `HALFWAY_STABLE`: the falloff from the largest component (at least
-/// 0.01) without squaring the distance, the light vector normalised from its scaled form, the power and colours at most 65504, the scalar
-/// factors multiplied first, the guarded power, the linear colour clamped to [0, 65504].
+/// 0.01) without squaring the distance, the light vector normalised from its scaled form, the
+/// power at most 65504 and the colours at most `SAFE_COLOR`, the scalar factors multiplied
+/// first, the guarded power, the linear colour clamped to [0, 65504]; with
+/// `HALFWAY_FP16_SAFE` the f16-sized bounds and the highlight from |N × H|² / (1 + N·H).
 fn glsl_lighting_stable<R: Real>(
     normal: V3<R>,
     vert_pos: V3<R>,
     u: &Uniforms<R>,
     forms: &Forms,
 ) -> Shade {
+    let safe = Safe::<R>::new(forms.guard);
     let big = R::from_f64(65504.0);
     let light_dir = vec3::sub(u.light_pos, vert_pos);
     let reach = max_abs(light_dir).max(R::from_f64(0.01));
     let inverse_reach = R::one() / reach;
     let scaled = vec3::scale(light_dir, inverse_reach);
     let scaled2 = vec3::dot(scaled, scaled);
-    let falloff = u.light_power.min(big) * inverse_reach * inverse_reach / scaled2.max(R::one());
+    let falloff = bounded(
+        bounded(u.light_power.min(big) * inverse_reach, safe.clamp) * inverse_reach,
+        safe.clamp,
+    ) / scaled2.max(R::one());
     let light_dir = if scaled2 > largest_subnormal() {
         vec3::scale(scaled, scaled2.inverse_sqrt())
     } else {
@@ -159,32 +209,34 @@ fn glsl_lighting_stable<R: Real>(
     let mut specular = R::zero();
     if lambertian > R::zero() {
         let view_dir = unit(vec3::neg(vert_pos), forms);
-        let (spec_angle, s) = if u.phong {
+        specular = if u.phong {
             let reflect_dir = vec3::reflect(vec3::neg(light_dir), normal);
             let spec_angle = vec3::dot(reflect_dir, view_dir).max(R::zero());
-            (spec_angle, u.shininess / R::from_f64(4.0))
+            guarded_power(spec_angle, u.shininess / R::from_f64(4.0), forms)
+        } else if forms.guard == Guard::Fp16Safe {
+            // halfUnit: no half vector at or below the floor.
+            let h = vec3::add(light_dir, view_dir);
+            let h2 = vec3::dot(h, h);
+            let half_dir = if h2 > safe.half_floor {
+                vec3::scale(h, h2.inverse_sqrt())
+            } else {
+                [R::zero(); 3]
+            };
+            half_lobe(normal, half_dir, u.shininess, forms)
         } else {
             // HALF_UNIT: L + V is at most 2 long, only its zero is guarded.
             let h = vec3::add(light_dir, view_dir);
-            let half_dir = vec3::scale(h, vec3::dot(h, h).max(R::from_f64(1e-30)).inverse_sqrt());
-            (vec3::dot(half_dir, normal).max(R::zero()), u.shininess)
-        };
-        // GUARDED_POWER(x, s)
-        specular = if s > R::zero() {
-            if spec_angle > R::zero() {
-                specular_power(spec_angle.min(R::one()), s, forms)
-            } else {
-                R::zero()
-            }
-        } else {
-            R::one()
+            let half_dir = vec3::scale(h, vec3::dot(h, h).max(safe.half_floor).inverse_sqrt());
+            let spec_angle = vec3::dot(half_dir, normal).max(R::zero());
+            guarded_power(spec_angle, u.shininess, forms)
         };
     }
 
-    let bound = |c: V3<R>| c.map(|x| x.min(big));
+    let bound = |c: V3<R>| c.map(|x| x.min(safe.color));
     let light_color = bound(u.light_color);
     let term = |color: V3<R>, factor: R| {
-        vec3::scale(vec3::mul(bound(color), light_color), factor * falloff)
+        let pair = vec3::mul(bound(color), light_color).map(|x| bounded(x, safe.pair));
+        vec3::scale(pair, bounded(factor * falloff, safe.factor))
     };
     let linear = vec3::add(
         vec3::add(bound(u.ambient), term(u.diffuse, lambertian)),
@@ -204,6 +256,56 @@ fn glsl_lighting_stable<R: Real>(
     }
 }
 
+/// The shaders' `GUARDED_POWER(x, s)`: x^0 is 1, 0^s is 0, the base at most 1.
+fn guarded_power<R: Real>(x: R, s: R, forms: &Forms) -> R {
+    if s > R::zero() {
+        if x > R::zero() {
+            specular_power(x.min(R::one()), s, forms)
+        } else {
+            R::zero()
+        }
+    } else {
+        R::one()
+    }
+}
+
+/// `HALFWAY_FP16_SAFE`'s `halfLobe(n, h, s)`: (N·H)^s from t = 1 − N·H = |N × H|² / (1 + N·H)
+/// (Filament's half-precision lobe), never forming N·H again; in the variant's specular form.
+fn half_lobe<R: Real>(n: V3<R>, h: V3<R>, s: R, forms: &Forms) -> R {
+    // `!(s > 0.0)`, `!(nh > 0.0)`: a NaN takes the guarded value, as in GUARDED_POWER.
+    if !(s > R::zero()) {
+        return R::one();
+    }
+    let nh = vec3::dot(n, h);
+    if !(nh > R::zero()) {
+        return R::zero();
+    }
+    let c = vec3::cross(n, h);
+    let t = (vec3::dot(c, c) / (R::one() + nh)).min(R::one());
+    let r = R::from_f64;
+    match forms.specular_power {
+        SpecularPower::Schlick => (R::one() - t) / (s * t + (R::one() - t)),
+        SpecularPower::Squaring => {
+            let k = s.to_f64().log2().round().max(0.0) as u32;
+            R::one() - (0..k).fold(t, |u, _| u * (r(2.0) - u))
+        }
+        SpecularPower::Pow | SpecularPower::Exp2 => {
+            if t < r(0.5) {
+                // log(1 − t) = −2 atanh(u), u = t / (2 − t), by four terms of its series.
+                let u = t / (r(2.0) - t);
+                let u2 = u * u;
+                let series = R::one()
+                    + u2 * (r(f64::from(0.333_333_34_f32))
+                        + u2 * (r(0.2) + u2 * r(f64::from(0.142_857_15_f32))));
+                let lnx = r(-2.0) * u * series;
+                (s * (lnx * r(f64::from(1.442_695_f32)))).exp2()
+            } else {
+                specular_power(R::one() - t, s, forms)
+            }
+        }
+    }
+}
+
 /// The shaders' `1.1754942e-38`, the largest f32 subnormal: `x >` it means x is a normal f32
 /// (in f16 it rounds to 0, and the test is x > 0).
 fn largest_subnormal<R: Real>() -> R {
@@ -216,12 +318,12 @@ fn max_abs<R: Real>(v: V3<R>) -> R {
     a(v[0]).max(a(v[1])).max(a(v[2]))
 }
 
-/// `HALFWAY_STABLE`'s `safeUnit(v)`: scaled by 4 / the largest component; below 2^-125
-/// (which a GPU may flush to zero) it is the zero vector, and zero stays zero.
-fn safe_unit<R: Real>(v: V3<R>) -> V3<R> {
+/// `HALFWAY_STABLE`'s `safeUnit(v)`: scaled by 4 / the largest component; at or below
+/// `SAFE_TINY` (2^-125, or f16's 2^-14 with `HALFWAY_FP16_SAFE`) it is the zero vector, and
+/// zero stays zero.
+fn safe_unit<R: Real>(v: V3<R>, guard: Guard) -> V3<R> {
     let m = max_abs(v);
-    // `m > 2.3509887e-38`: 2^-125, where 4/m is still a normal f32.
-    if m > R::from_f64(2f64.powi(-125)) {
+    if m > Safe::<R>::new(guard).tiny {
         let w = vec3::scale(v, R::from_f64(4.0) / m);
         vec3::scale(w, vec3::dot(w, w).inverse_sqrt())
     } else {
@@ -233,8 +335,8 @@ fn safe_unit<R: Real>(v: V3<R>) -> V3<R> {
 /// `HALFWAY_NORM_RSQRT`. (The two agree here: [`vec3::normalize`] already follows the
 /// inverse-square-root form that Mesa lowers `normalize` to.)
 fn unit<R: Real>(v: V3<R>, forms: &Forms) -> V3<R> {
-    if forms.guard == Guard::Stable {
-        return safe_unit(v);
+    if forms.guard.is_stable() {
+        return safe_unit(v, forms.guard);
     }
     match forms.normalize {
         Normalize::InverseSqrt => vec3::scale(v, vec3::dot(v, v).inverse_sqrt()),

@@ -47,6 +47,15 @@ pub(crate) fn dot<R: Real>(a: V3<R>, b: V3<R>) -> R {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
+/// `cross(a, b)` = (a.y·b.z − a.z·b.y, a.z·b.x − a.x·b.z, a.x·b.y − a.y·b.x).
+pub(crate) fn cross<R: Real>(a: V3<R>, b: V3<R>) -> V3<R> {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
 /// `normalize(v)` = v · inversesqrt(dot(v, v)): the form GPU compilers lower it to (Mesa's
 /// NIR, which lavapipe runs, emits exactly `fmul(v, frsq(fdot(v, v)))`), rather than v / |v|.
 pub(crate) fn normalize<R: Real>(v: V3<R>) -> V3<R> {

@@ -14,6 +14,7 @@
 //! - [`output`]: the tables, `stress.md` and `stress.json`.
 
 pub mod domain;
+pub mod fp16;
 pub mod maps;
 pub mod output;
 

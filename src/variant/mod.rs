@@ -116,6 +116,18 @@ pub enum Guard {
     Naive,
     /// `HALFWAY_STABLE`: defined everywhere (see `shaders/blinn_phong.frag`).
     Stable,
+    /// `HALFWAY_STABLE` with `HALFWAY_FP16_SAFE`: the stable code with floors and bounds
+    /// sized for 16-bit floats (no intermediate past 65504, none flushed below 2^-14) and
+    /// the highlight from 1 − N·H = |N × H|² / (1 + N·H), so that computing in f16 neither
+    /// overflows nor amplifies the cancellation near the highlight by the shininess.
+    Fp16Safe,
+}
+
+impl Guard {
+    /// Whether the `HALFWAY_STABLE` code runs (both guarded forms share it).
+    pub fn is_stable(self) -> bool {
+        self != Guard::Naive
+    }
 }
 
 /// The arithmetic forms a variant changes, which the reference follows.
@@ -241,6 +253,13 @@ pub const CHOICES: &[Choice] = &[
         apply: |v| v.forms.guard = Guard::Stable,
         is_set: |v| v.forms.guard == Guard::Stable,
     },
+    Choice {
+        name: "fp16_safe",
+        axis: "robustness",
+        about: "stable, sized for 16-bit floats: nothing past 65504 or below 2^-14, the highlight from |N x H|^2 / (1 + N·H)",
+        apply: |v| v.forms.guard = Guard::Fp16Safe,
+        is_set: |v| v.forms.guard == Guard::Fp16Safe,
+    },
 ];
 
 /// The name of the variant with every axis at its default.
@@ -321,10 +340,11 @@ impl Variant {
                 "`no_renorm` skips the renormalisation of the interpolated normal, which only the per-fragment program has; `gouraud` normalises per vertex: drop one of them".into(),
             ));
         }
-        if self.forms.guard == Guard::Stable && self.forms.normalize != Normalize::Normalize {
-            return Err(Error(
-                "`stable` brings its own zero-safe normalisation, which `rsqrt` and `no_renorm` would replace: drop one of them".into(),
-            ));
+        if self.forms.guard.is_stable() && self.forms.normalize != Normalize::Normalize {
+            return Err(Error(format!(
+                "`{}` brings its own zero-safe normalisation, which `rsqrt` and `no_renorm` would replace: drop one of them",
+                if self.forms.guard == Guard::Stable { "stable" } else { "fp16_safe" }
+            )));
         }
         Ok(())
     }
@@ -367,8 +387,11 @@ impl Variant {
             Gamma::Sqrt => set("HALFWAY_GAMMA_SQRT", "1".into()),
             Gamma::Srgb => set("HALFWAY_GAMMA_LINEAR", "1".into()),
         }
-        if self.forms.guard == Guard::Stable {
+        if self.forms.guard.is_stable() {
             set("HALFWAY_STABLE", "1".into());
+        }
+        if self.forms.guard == Guard::Fp16Safe {
+            set("HALFWAY_FP16_SAFE", "1".into());
         }
         Ok(defines)
     }

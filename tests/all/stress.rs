@@ -1,7 +1,6 @@
 //! `halfway stress` and the stable variant: the detector on lavapipe (validation on), the
 //! stable variant's guarantees as properties of the reference, the CLI's refusals.
 
-use halfway::compare::unorm8;
 use halfway::reference::{shade_fragment_with, ShadingInputs};
 use halfway::run::program::CompiledProgram;
 use halfway::scene::{Light, Material, Scene, Specular};
@@ -30,6 +29,7 @@ fn run_small() -> Report {
     let mut options = Options::new(vec![
         Variant::canonical(),
         Variant::parse("stable").unwrap(),
+        Variant::parse("fp16_safe").unwrap(),
     ]);
     options.domain = small_domain();
     options.validation = true;
@@ -48,7 +48,8 @@ fn point<'a>(v: &'a VariantReport, what: &str) -> &'a stress::Point {
 }
 
 /// One lavapipe run (validation on) checks both sides of the detector: the canonical shader
-/// fails where the report says it does, and the stable variant fails nowhere.
+/// fails where the report says it does, and the stable variants (`stable`, `fp16_safe`) fail
+/// nowhere.
 #[test]
 fn stress_names_the_naive_failures_and_finds_none_in_stable() {
     let report = run_small();
@@ -57,19 +58,21 @@ fn stress_names_the_naive_failures_and_finds_none_in_stable() {
         "{:?}",
         report.validation_messages
     );
-    let [naive, stable] = &report.variants[..] else {
-        panic!("two variants expected");
+    let [naive, stable, fp16_safe] = &report.variants[..] else {
+        panic!("three variants expected");
     };
     let (gpu, f64_, f32_) = (model("gpu"), model("f64"), model("f32"));
 
     // Stable: no NaN, no Inf on the GPU nor in the f64 and f32 models, anywhere; and the
     // GPU within 1 LSB of its own f64 model on every record.
-    for m in [gpu, f64_, f32_] {
-        assert_eq!(stable.total.counts[m].nan, 0, "stable {}", MODELS[m]);
-        assert_eq!(stable.total.counts[m].inf, 0, "stable {}", MODELS[m]);
+    for v in [stable, fp16_safe] {
+        for m in [gpu, f64_, f32_] {
+            assert_eq!(v.total.counts[m].nan, 0, "{} {}", v.variant, MODELS[m]);
+            assert_eq!(v.total.counts[m].inf, 0, "{} {}", v.variant, MODELS[m]);
+        }
+        assert!(v.total.max_lsb[gpu].unwrap() <= stress::TOLERANCE_LSB);
+        assert!(v.modes.iter().all(|m| m.model == "f16"), "{:?}", v.modes);
     }
-    assert!(stable.total.max_lsb[gpu].unwrap() <= stress::TOLERANCE_LSB);
-    assert!(stable.modes.iter().all(|m| m.model == "f16"));
 
     // Naive: the undefined points of the canonical code, as the report names them.
     for what in [
@@ -170,7 +173,18 @@ fn error_maps_show_where_f16_breaks_and_stable_does_not() {
 /// fragment and per vertex.
 #[test]
 fn stable_compiles_through_naga_and_glslang() {
-    for name in ["stable", "gouraud+stable", "phong+stable", "schlick+stable"] {
+    for name in [
+        "stable",
+        "gouraud+stable",
+        "phong+stable",
+        "schlick+stable",
+        "fp16_safe",
+        "gouraud+fp16_safe",
+        "phong+fp16_safe",
+        "exp2+fp16_safe",
+        "schlick+fp16_safe",
+        "squaring+fp16_safe",
+    ] {
         let v = Variant::parse(name).unwrap();
         let scene = v.apply(&Scene::default()).unwrap();
         let defines = v.defines_for(&scene).unwrap();
@@ -180,10 +194,12 @@ fn stable_compiles_through_naga_and_glslang() {
                 .unwrap_or_else(|e| panic!("{name} via {via:?}: {e}"));
         }
     }
-    for bad in ["stable+rsqrt", "stable+no_renorm"] {
+    for bad in ["stable+rsqrt", "stable+no_renorm", "fp16_safe+rsqrt"] {
         let e = Variant::parse(bad).unwrap_err();
-        assert!(e.0.contains("stable"), "{e}");
+        assert!(e.0.contains(bad.split('+').next().unwrap()), "{e}");
     }
+    let e = Variant::parse("stable+fp16_safe").unwrap_err();
+    assert!(e.0.contains("robustness axis"), "{e}");
 }
 
 /// The built-in domain parses and covers every region the issue lists.
@@ -265,13 +281,14 @@ proptest! {
 
     #[test]
     fn stable_is_finite_everywhere((inputs, light, material) in anywhere()) {
-        let forms = stable_forms();
-        let shades = [
-            shade_fragment_with::<f64>(&inputs, &light, &material, &forms),
-            shade_fragment_with::<f32>(&inputs, &light, &material, &forms),
-        ];
-        for shade in shades {
-            prop_assert!(shade.color.iter().chain(&shade.linear).all(|v| v.is_finite() && *v >= 0.0), "{:?}", shade);
+        for forms in [stable_forms(), forms("fp16_safe")] {
+            let shades = [
+                shade_fragment_with::<f64>(&inputs, &light, &material, &forms),
+                shade_fragment_with::<f32>(&inputs, &light, &material, &forms),
+            ];
+            for shade in shades {
+                prop_assert!(shade.color.iter().chain(&shade.linear).all(|v| v.is_finite() && *v >= 0.0), "{forms:?}: {:?}", shade);
+            }
         }
     }
 
@@ -280,22 +297,25 @@ proptest! {
         // lambertian <= 1 and the lobe <= 1, so each channel is at most ambient +
         // (diffuse + specular) * colour * power / max(reach^2, 0.01^2), where reach is the
         // largest component of the light vector (the distance is at least that).
-        let shade = shade_fragment_with::<f64>(&inputs, &light, &material, &stable_forms());
+        // fp16_safe's bounds are tighter still: the same bound holds.
         let d = [0, 1, 2].map(|i| light.position[i] - inputs.vert_pos[i]);
         let reach = d.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(0.01);
         let big = 65504.0f64;
-        for c in 0..3 {
-            let bound = material.ambient[c].min(big)
-                + (material.diffuse[c].min(big) + material.specular[c].min(big))
-                    * light.color[c].min(big) * light.power.min(big) / (reach * reach);
-            prop_assert!(shade.linear[c] <= bound.min(big) * (1.0 + 1e-9), "channel {c}: {} > {bound}", shade.linear[c]);
+        for forms in [stable_forms(), forms("fp16_safe")] {
+            let shade = shade_fragment_with::<f64>(&inputs, &light, &material, &forms);
+            for c in 0..3 {
+                let bound = material.ambient[c].min(big)
+                    + (material.diffuse[c].min(big) + material.specular[c].min(big))
+                        * light.color[c].min(big) * light.power.min(big) / (reach * reach);
+                prop_assert!(shade.linear[c] <= bound.min(big) * (1.0 + 1e-9), "{forms:?} channel {c}: {} > {bound}", shade.linear[c]);
+            }
         }
     }
 
     #[test]
     fn specular_is_monotone_in_shininess((inputs, light, material) in anywhere(), s1 in 0.0..1e4f64, s2 in 0.0..1e4f64) {
         let (lo, hi) = if s1 <= s2 { (s1, s2) } else { (s2, s1) };
-        for forms in [Forms::default(), stable_forms()] {
+        for forms in [Forms::default(), stable_forms(), forms("fp16_safe")] {
             let at = |s: f64| specular(&inputs, &light, &Material { shininess: s, ..material.clone() }, &forms);
             let (a, b) = (at(lo), at(hi));
             // NaN where the naive code is undefined: no order to check there.
@@ -390,43 +410,74 @@ mod cli {
     }
 }
 
-/// The largest 8-bit code difference between the f16 and the f64 model on the canonical
-/// scene's pixels, in the given forms.
-fn f16_codes_on_canonical_scene(forms: &Forms) -> u32 {
-    let scene = Scene::default();
-    let mut worst = 0;
-    for y in 0..scene.height {
-        for x in 0..scene.width {
-            let Some((_, inputs)) = halfway::reference::trace_pixel(&scene, x, y) else {
-                continue;
-            };
-            let shade = |f16: bool| {
-                if f16 {
-                    shade_fragment_with::<half::f16>(&inputs, &scene.light, &scene.material, forms)
-                } else {
-                    shade_fragment_with::<f64>(&inputs, &scene.light, &scene.material, forms)
-                }
-                .color
-            };
-            let (a, b) = (shade(false), shade(true));
-            for c in 0..3 {
-                worst = worst.max(u32::from(unorm8(a[c]).abs_diff(unorm8(b[c]))));
-            }
-        }
-    }
-    worst
+fn forms(name: &str) -> Forms {
+    Variant::parse(name).unwrap().forms
 }
 
-/// In the f16 model on the canonical scene the stable variant is within 2 8-bit codes of
-/// f64, the canonical code 3 (`cargo test --test all f16_on_the_canonical_scene --
-/// --nocapture` prints both).
+/// In the f16 model on the canonical scene the canonical code is 3 8-bit codes from f64,
+/// `stable` at most 2 and `fp16_safe` within the issue's goal of 2 (`cargo test --test all
+/// f16_ -- --nocapture` prints the figures).
 #[test]
 fn f16_on_the_canonical_scene() {
-    let naive = f16_codes_on_canonical_scene(&Forms::default());
-    let stable = f16_codes_on_canonical_scene(&stable_forms());
-    println!("f16 against f64 on the canonical scene: canonical {naive} LSB, stable {stable} LSB");
+    use halfway::stress::fp16::scene_codes;
+    let scene = Scene::default();
+    let naive = scene_codes(&scene, &Forms::default());
+    let stable = scene_codes(&scene, &stable_forms());
+    let safe = scene_codes(&scene, &forms("fp16_safe"));
+    println!("f16 against f64 on the canonical scene: canonical {naive} LSB, stable {stable} LSB, fp16_safe {safe} LSB");
     assert_eq!(naive, 3);
     assert!(stable <= 2, "stable: {stable} LSB");
+    assert!(safe <= 2, "fp16_safe: {safe} LSB");
+}
+
+/// The light-distance sweep in f16: the canonical code fails just past 256 units (distance²
+/// passes 65504) and, at the canonical power, below 0.025 units (the falloff passes 65504);
+/// `fp16_safe` never overflows to 6e4 units (at f16's largest power, where the light still
+/// shows there), and near the point it holds until the light's offset drops below f16's
+/// resolution at the point (2^-10 of 2 units).
+#[test]
+fn f16_sweep_finds_where_each_variant_first_fails() {
+    use halfway::stress::fp16::sweep;
+    let (naive, stable, safe) = (Forms::default(), stable_forms(), forms("fp16_safe"));
+    for (name, f) in [
+        ("canonical", &naive),
+        ("stable", &stable),
+        ("fp16_safe", &safe),
+    ] {
+        for power in [40.0, 65504.0] {
+            println!("f16 sweep, {name}, power {power}: {:?}", sweep(f, power));
+        }
+    }
+    let far = sweep(&naive, 65504.0).first_far_failure.unwrap();
+    assert!(far > 256.0 && far < 300.0, "canonical fails from {far}");
+    assert!(sweep(&naive, 40.0).first_near_failure.unwrap() > 0.02);
+    let safe_far = sweep(&safe, 65504.0);
+    assert_eq!(safe_far.first_far_failure, None, "{safe_far:?}");
+    assert!(sweep(&safe, 40.0).first_near_failure.unwrap() < 1e-3);
+    // stable's f32-sized floor overflows f16 at f16's largest power.
+    assert!(sweep(&stable, 65504.0).first_far_failure.unwrap() < 2.0);
+}
+
+/// Near the highlight N·H lies within an f16 rounding of 1 and the shininess multiplies that
+/// error; 1 − N·H from the cross product does not, so `fp16_safe`'s lobe error is at least
+/// five times smaller than `stable`'s (which takes N·H as the canonical code does), and more
+/// so the sharper the highlight.
+#[test]
+fn f16_highlight_from_the_cross_product_is_not_amplified_by_the_shininess() {
+    use halfway::stress::fp16::lobe_error;
+    for s in [16.0, 128.0, 1024.0] {
+        let (naive, stable, safe) = (
+            lobe_error(&Forms::default(), s),
+            lobe_error(&stable_forms(), s),
+            lobe_error(&forms("fp16_safe"), s),
+        );
+        println!("f16 highlight error, shininess {s}: canonical {naive:.2e}, stable {stable:.2e}, fp16_safe {safe:.2e}");
+        assert!(
+            safe * 5.0 <= stable,
+            "shininess {s}: {safe} against {stable}"
+        );
+        assert!(safe <= 0.02, "shininess {s}: {safe}");
+    }
 }
 
 /// In f16, distance² overflows 65504 past 256 units: the canonical code loses the light
