@@ -63,6 +63,31 @@ struct VSOutput
     float3 normal   : TEXCOORD1;
 };
 
+#if defined(HALFWAY_STABLE)
+// Scaled by 4 / (the largest component) before squaring (no overflow or underflow in the
+// dot product); smaller vectors (which a GPU may flush to zero) become the zero vector, and
+// it stays zero: normalize(0) is undefined.
+float3 SafeUnit(float3 v)
+{
+    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    if (m > 2.3509887e-38) // 2^-125: 4/m is still a normal float
+    {
+        float3 w = v * (4.0 / m);
+        return w * rsqrt(dot(w, w));
+    }
+    return float3(0.0, 0.0, 0.0);
+}
+#define UNIT(v) SafeUnit(v)
+// L + V of two unit (or zero) vectors is at most 2 long: only its zero needs a guard.
+#define HALF_UNIT(v) ((v) * rsqrt(max(dot(v, v), 1e-30)))
+// pow(x, s) is undefined for x = 0 and s <= 0: x^0 is 1, 0^s is 0.
+#define GUARDED_POWER(x, s) ((s) > 0.0 ? ((x) > 0.0 ? pow(min(x, 1.0), s) : 0.0) : 1.0)
+#else
+#define UNIT(v) normalize(v)
+#define HALF_UNIT(v) normalize(v)
+#define GUARDED_POWER(x, s) pow(x, s)
+#endif
+
 Lighting GetPointLight(PointLight light, float3 pos3D, float3 viewDir, float3 normal)
 {
     Lighting OUT;
@@ -71,13 +96,31 @@ Lighting GetPointLight(PointLight light, float3 pos3D, float3 viewDir, float3 no
     if (light.diffusePower > 0.0)
     {
         float3 lightDir = light.position - pos3D; // from the surface to the light
+#if defined(HALFWAY_STABLE)
+        // The inverse square without squaring a large distance: 1 / reach^2 / |d / reach|^2,
+        // with reach (the largest component) at least 0.01; the scaled vector is also the one
+        // normalised (zero below the smallest normal float).
+        float reach = max(max(max(abs(lightDir.x), abs(lightDir.y)), abs(lightDir.z)), 0.01);
+        float inverseReach = 1.0 / reach;
+        float3 scaled = lightDir * inverseReach;
+        float scaled2 = dot(scaled, scaled);
+        float falloff = inverseReach * inverseReach / max(scaled2, 1.0);
+        lightDir = scaled2 > 1.1754942e-38 ? scaled * rsqrt(scaled2) : float3(0.0, 0.0, 0.0);
+#else
         float distance = length(lightDir);
         lightDir = lightDir / distance;           // = normalize(lightDir)
         distance = distance * distance;           // inverse-square falloff
+#endif
 
         float NdotL = dot(normal, lightDir);
         float diffuseIntensity = saturate(NdotL);
+#if defined(HALFWAY_STABLE)
+        // Colours and powers at most 65504, the scalar factors first.
+        OUT.Diffuse = min(light.diffuseColor, 65504.0)
+            * (diffuseIntensity * (min(light.diffusePower, 65504.0) * falloff));
+#else
         OUT.Diffuse = diffuseIntensity * light.diffuseColor * light.diffusePower / distance;
+#endif
 
         if (NdotL > 0.0)
         {
@@ -85,14 +128,19 @@ Lighting GetPointLight(PointLight light, float3 pos3D, float3 viewDir, float3 no
             if (mode == 1)
             {
                 float3 R = reflect(-lightDir, normal);
-                specularIntensity = pow(saturate(dot(R, viewDir)), specularHardness / 4.0);
+                specularIntensity = GUARDED_POWER(saturate(dot(R, viewDir)), specularHardness / 4.0);
             }
             else
             {
-                float3 H = normalize(lightDir + viewDir); // the halfway vector
-                specularIntensity = pow(saturate(dot(normal, H)), specularHardness);
+                float3 H = HALF_UNIT(lightDir + viewDir); // the halfway vector
+                specularIntensity = GUARDED_POWER(saturate(dot(normal, H)), specularHardness);
             }
+#if defined(HALFWAY_STABLE)
+            OUT.Specular = min(light.specularColor, 65504.0)
+                * (specularIntensity * (min(light.specularPower, 65504.0) * falloff));
+#else
             OUT.Specular = specularIntensity * light.specularColor * light.specularPower / distance;
+#endif
         }
     }
     return OUT;
@@ -110,12 +158,19 @@ VSOutput VSMain(VSInput input)
 
 float4 PSMain(VSOutput input) : SV_Target
 {
-    float3 normal = normalize(input.normal);
-    float3 viewDir = normalize(-input.viewPos);
+    float3 normal = UNIT(input.normal);
+    float3 viewDir = UNIT(-input.viewPos);
     Lighting lit = GetPointLight(light, input.viewPos, viewDir, normal);
+#if defined(HALFWAY_STABLE)
+    // Colours at most 65504, the sum clamped to [0, 65504].
+    float3 colorLinear = clamp(min(ambientColor, 65504.0)
+        + min(diffuseMaterial, 65504.0) * lit.Diffuse
+        + min(specularMaterial, 65504.0) * lit.Specular, 0.0, 65504.0);
+#else
     float3 colorLinear = ambientColor
         + diffuseMaterial * lit.Diffuse
         + specularMaterial * lit.Specular;
+#endif
     float3 colorGammaCorrected = pow(colorLinear, 1.0 / screenGamma);
     return float4(colorGammaCorrected, 1.0);
 }

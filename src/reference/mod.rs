@@ -21,7 +21,7 @@ mod vec3;
 pub use analytic::{render_analytic, render_analytic_with, trace_pixel, AnalyticRender, Surface};
 pub use model::{
     shade_fragment, shade_fragment_detail, shade_fragment_linear, shade_fragment_with, shade_hlsl,
-    shade_hlsl_detail, shade_records, shade_records_hlsl, shade_vertex_gouraud,
+    shade_hlsl_detail, shade_hlsl_with, shade_records, shade_records_hlsl, shade_vertex_gouraud,
     shade_vertex_gouraud_with, vertex_stage, Precision, Shade, ShadingInputs,
 };
 pub use real::Real;

@@ -486,6 +486,21 @@ pub fn shade_hlsl_detail<R: Real>(
     light: &Light,
     material: &Material,
 ) -> Shade {
+    shade_hlsl_with::<R>(inputs, light, material, &Forms::default())
+}
+
+/// `blinn_phong.hlsl`'s `PSMain` as a variant's defines make it, in `R`. The HLSL shader
+/// takes one form off the canonical code, `HALFWAY_STABLE` (`Guard::Stable`); the host
+/// refuses every other variant for it (`Variant::apply`), so the other forms are not read.
+pub fn shade_hlsl_with<R: Real>(
+    inputs: &ShadingInputs,
+    light: &Light,
+    material: &Material,
+    forms: &Forms,
+) -> Shade {
+    if forms.guard.is_stable() {
+        return shade_hlsl_stable::<R>(inputs, light, material, forms);
+    }
     let u = Uniforms::<R>::new(light, material);
     let pos: V3<R> = vec3::lift(inputs.vert_pos);
     let normal = vec3::normalize(vec3::lift::<R>(inputs.normal_interp));
@@ -531,6 +546,81 @@ pub fn shade_hlsl_detail<R: Real>(
         vec3::add(u.ambient, vec3::mul(u.diffuse, diffuse)),
         vec3::mul(u.specular, specular),
     );
+    let color = vec3::pow(linear, R::one() / u.screen_gamma);
+    Shade {
+        lambertian: diffuse_intensity.to_f64(),
+        specular: specular_intensity.to_f64(),
+        linear: vec3::lower(linear),
+        color: vec3::lower(color),
+    }
+}
+
+/// `blinn_phong.hlsl` under `HALFWAY_STABLE`: `SafeUnit` for the normal and the view, the
+/// falloff 1 / reach² / |d / reach|² (reach at least 0.01) with the light vector normalised
+/// from its scaled form, `GUARDED_POWER`, the powers and colours at most 65504 with the scalar
+/// factors first, the linear colour clamped to [0, 65504].
+fn shade_hlsl_stable<R: Real>(
+    inputs: &ShadingInputs,
+    light: &Light,
+    material: &Material,
+    forms: &Forms,
+) -> Shade {
+    let u = Uniforms::<R>::new(light, material);
+    let big = R::from_f64(65504.0);
+    let bound = |c: V3<R>| c.map(|x| x.min(big));
+    let pos: V3<R> = vec3::lift(inputs.vert_pos);
+    let normal = safe_unit(vec3::lift::<R>(inputs.normal_interp), Guard::Stable);
+    let view_dir = safe_unit(vec3::neg(pos), Guard::Stable);
+
+    let mut diffuse = [R::zero(); 3];
+    let mut specular = [R::zero(); 3];
+    let mut diffuse_intensity = R::zero();
+    let mut specular_intensity = R::zero();
+    if u.light_power > R::zero() {
+        let light_dir = vec3::sub(u.light_pos, pos);
+        let reach = max_abs(light_dir).max(R::from_f64(0.01));
+        let inverse_reach = R::one() / reach;
+        let scaled = vec3::scale(light_dir, inverse_reach);
+        let scaled2 = vec3::dot(scaled, scaled);
+        let falloff = inverse_reach * inverse_reach / scaled2.max(R::one());
+        let light_dir = if scaled2 > largest_subnormal() {
+            vec3::scale(scaled, scaled2.inverse_sqrt())
+        } else {
+            [R::zero(); 3]
+        };
+
+        let n_dot_l = vec3::dot(normal, light_dir);
+        diffuse_intensity = saturate(n_dot_l);
+        diffuse = vec3::scale(
+            bound(u.light_color),
+            diffuse_intensity * (u.light_power.min(big) * falloff),
+        );
+        if n_dot_l > R::zero() {
+            specular_intensity = if u.phong {
+                let r = vec3::reflect(vec3::neg(light_dir), normal);
+                guarded_power(
+                    saturate(vec3::dot(r, view_dir)),
+                    u.shininess / R::from_f64(4.0),
+                    forms,
+                )
+            } else {
+                let h = vec3::add(light_dir, view_dir);
+                let floor = R::from_f64(f64::from(1e-30_f32));
+                let h = vec3::scale(h, vec3::dot(h, h).max(floor).inverse_sqrt());
+                guarded_power(saturate(vec3::dot(normal, h)), u.shininess, forms)
+            };
+            specular = vec3::scale(
+                bound(u.light_color),
+                specular_intensity * (u.specular_power.min(big) * falloff),
+            );
+        }
+    }
+
+    let linear = vec3::add(
+        vec3::add(bound(u.ambient), vec3::mul(bound(u.diffuse), diffuse)),
+        vec3::mul(bound(u.specular), specular),
+    )
+    .map(|x| x.max(R::zero()).min(big));
     let color = vec3::pow(linear, R::one() / u.screen_gamma);
     Shade {
         lambertian: diffuse_intensity.to_f64(),

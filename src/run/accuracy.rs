@@ -207,8 +207,8 @@ pub fn shade_capture(
     shade_capture_with(cap, scene, model, &Forms::default())
 }
 
-/// [`shade_capture`] with a variant's arithmetic forms (GLSL programs only: the HLSL
-/// program has no variants).
+/// [`shade_capture`] with a variant's arithmetic forms (the HLSL program takes only the
+/// stable one).
 pub fn shade_capture_with(
     cap: &Capture,
     scene: &Scene,
@@ -232,7 +232,10 @@ pub fn shade_capture_with(
             vert_pos: widen(positions.pixels[i]),
         };
         let rgb = match model {
-            Program::Hlsl => reference::shade_hlsl::<f64>(&inputs, &scene.light, &scene.material),
+            Program::Hlsl => {
+                reference::shade_hlsl_with::<f64>(&inputs, &scene.light, &scene.material, forms)
+                    .color
+            }
             _ => {
                 reference::shade_fragment_with::<f64>(&inputs, &scene.light, &scene.material, forms)
                     .color

@@ -55,7 +55,7 @@ impl Record {
             .position
             .iter()
             .chain(&l.color)
-            .chain([&l.power, &m.shininess])
+            .chain([&l.power, &l.specular_power, &m.shininess])
             .chain(&m.ambient)
             .chain(&m.diffuse)
             .chain(&m.specular)
@@ -100,6 +100,7 @@ impl Domain {
         normals(&mut out);
         self.shininess(&mut out);
         self.colours(&mut out);
+        self.hlsl_powers(&mut out);
         self.random(&mut out);
         out
     }
@@ -201,6 +202,33 @@ impl Domain {
                         what: format!("light power {p:e}, colours {c:e}"),
                         light: light.clone(),
                         material: material.clone(),
+                        inputs: ShadingInputs {
+                            normal_interp: normal,
+                            vert_pos: POINT,
+                        },
+                    });
+                }
+            }
+        }
+    }
+
+    /// The HLSL shader's separate diffuse and specular power (`PointLight.diffusePower`,
+    /// `.specularPower`), every pair of different values of `powers`; the GLSL shaders have
+    /// one power and read only the diffuse one.
+    fn hlsl_powers(&self, out: &mut Vec<Record>) {
+        for &p in &self.powers {
+            for &q in self.powers.iter().filter(|q| **q != p) {
+                let light = Light {
+                    power: p,
+                    specular_power: q,
+                    ..Light::default()
+                };
+                for normal in [FACING, [0.19245, 0.19245, 0.96225]] {
+                    out.push(Record {
+                        region: "HLSL powers",
+                        what: format!("diffuse power {p:e}, specular power {q:e}"),
+                        light: light.clone(),
+                        material: Material::default(),
                         inputs: ShadingInputs {
                             normal_interp: normal,
                             vert_pos: POINT,

@@ -17,7 +17,7 @@ use crate::reference::ShadingInputs;
 use crate::run::vulkan::probe::probe;
 use crate::run::vulkan::Gpu;
 use crate::run::Error;
-use crate::scene::{Light, Material, Scene};
+use crate::scene::{Light, Material, Program, Scene};
 use crate::translate::Via;
 use crate::variant::Variant;
 
@@ -94,7 +94,12 @@ fn plane(name: &str) -> Vec<Vec<Record>> {
 }
 
 /// The four maps of one variant (light and shininess planes, GPU and f16).
-pub fn maps(gpu: &mut Gpu, variant: &Variant, via: Via) -> Result<Vec<Map>, Error> {
+pub fn maps(
+    gpu: &mut Gpu,
+    variant: &Variant,
+    program: Program,
+    via: Via,
+) -> Result<Vec<Map>, Error> {
     let mut out = Vec::new();
     let mut programs = super::Programs::new();
     for name in ["light", "shininess"] {
@@ -105,6 +110,7 @@ pub fn maps(gpu: &mut Gpu, variant: &Variant, via: Via) -> Result<Vec<Map>, Erro
             let scene = variant.apply(&Scene {
                 light: column[0].light.clone(),
                 material: column[0].material.clone(),
+                program,
                 ..Scene::default()
             })?;
             let defines = variant.defines_for(&scene)?;
@@ -116,7 +122,7 @@ pub fn maps(gpu: &mut Gpu, variant: &Variant, via: Via) -> Result<Vec<Map>, Erro
                     material: scene.material.clone(),
                     ..record.clone()
                 };
-                let [f64_, _, f16_] = super::reference(&applied, &variant.forms);
+                let [f64_, _, f16_] = super::reference(&applied, scene.program, &variant.forms);
                 let (x, y) = (i as u32, j as u32);
                 gpu_image.set(x, y, [color[0], color[1], color[2], 1.0]);
                 f16_image.set(x, y, [f16_[0] as f32, f16_[1] as f32, f16_[2] as f32, 1.0]);

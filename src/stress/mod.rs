@@ -21,12 +21,12 @@ pub mod output;
 use serde::Serialize;
 
 use crate::compare::unorm8;
-use crate::reference::{shade_fragment_with, Precision, ShadingInputs};
+use crate::reference::{shade_fragment_with, shade_hlsl_with, Precision, ShadingInputs};
 use crate::run::program::CompiledProgram;
 use crate::run::vulkan::probe::{as_uploaded, probe};
 use crate::run::vulkan::{Gpu, GpuOptions};
 use crate::run::Error;
-use crate::scene::{Light, Material, Scene};
+use crate::scene::{Light, Material, Program, Scene};
 use crate::translate::Via;
 use crate::variant::{Forms, Rate, Variant};
 
@@ -36,6 +36,9 @@ pub use domain::{Domain, Record};
 #[derive(Clone, Debug)]
 pub struct Options {
     pub variants: Vec<Variant>,
+    /// The program whose fragment stage is probed: `blinn_phong` (the default) or `hlsl`
+    /// (which takes `canonical` and `stable`).
+    pub program: Program,
     pub domain: Domain,
     /// The reduced-precision reference model the tables show beside the GPU (f32 or f16);
     /// the JSON has all of them.
@@ -52,6 +55,7 @@ impl Options {
     pub fn new(variants: Vec<Variant>) -> Options {
         Options {
             variants,
+            program: Program::BlinnPhong,
             domain: Domain::builtin(),
             precision: Precision::F32,
             via: Via::Naga,
@@ -158,10 +162,22 @@ pub fn run(options: &Options) -> Result<Report, Error> {
                 "variant `{variant}` lights per vertex; stress probes the fragment stage, so it takes per-fragment variants only"
             )));
         }
-        let outputs = evaluate(&mut gpu, variant, &records, options.via, &mut messages)?;
+        if options.program == Program::BlinnPhongGouraud {
+            return Err(Error::Request(
+                "blinn_phong_gouraud lights per vertex; stress probes the fragment stage of blinn_phong or hlsl".into(),
+            ));
+        }
+        let outputs = evaluate(
+            &mut gpu,
+            variant,
+            options.program,
+            &records,
+            options.via,
+            &mut messages,
+        )?;
         variants.push(summarise(variant, &records, &outputs));
         if options.maps {
-            pictures.extend(maps::maps(&mut gpu, variant, options.via)?);
+            pictures.extend(maps::maps(&mut gpu, variant, options.program, options.via)?);
         }
     }
     messages.extend(gpu.take_messages());
@@ -197,10 +213,18 @@ fn uploaded(light: &Light, material: &Material) -> (Light, Material) {
     )
 }
 
-/// The reference for one record in the variant's forms, in each precision.
-pub fn reference(record: &Record, forms: &Forms) -> [[f64; 3]; 3] {
+/// The reference for one record of `program`'s fragment stage (`blinn_phong.frag` or
+/// `blinn_phong.hlsl`'s `PSMain`) in the variant's forms, in each precision.
+pub fn reference(record: &Record, program: Program, forms: &Forms) -> [[f64; 3]; 3] {
     let inputs: ShadingInputs = as_uploaded(&record.inputs);
     let (light, material) = uploaded(&record.light, &record.material);
+    if program == Program::Hlsl {
+        return [
+            shade_hlsl_with::<f64>(&inputs, &light, &material, forms).color,
+            shade_hlsl_with::<f32>(&inputs, &light, &material, forms).color,
+            shade_hlsl_with::<half::f16>(&inputs, &light, &material, forms).color,
+        ];
+    }
     [
         shade_fragment_with::<f64>(&inputs, &light, &material, forms).color,
         shade_fragment_with::<f32>(&inputs, &light, &material, forms).color,
@@ -213,6 +237,7 @@ pub fn reference(record: &Record, forms: &Forms) -> [[f64; 3]; 3] {
 fn evaluate(
     gpu: &mut Gpu,
     variant: &Variant,
+    program: Program,
     records: &[Record],
     via: Via,
     messages: &mut Vec<String>,
@@ -230,6 +255,7 @@ fn evaluate(
         let scene = Scene {
             light: first.light.clone(),
             material: first.material.clone(),
+            program,
             ..Scene::default()
         };
         // A variant that does not fit a record (`squaring` and shininess 0, say) names it.
@@ -248,7 +274,7 @@ fn evaluate(
                 material: scene.material.clone(),
                 ..record.clone()
             };
-            let [f64_, f32_, f16_] = reference(&applied, &variant.forms);
+            let [f64_, f32_, f16_] = reference(&applied, scene.program, &variant.forms);
             let gpu_rgb = [color[0], color[1], color[2]].map(f64::from);
             outputs.push([gpu_rgb, f64_, f32_, f16_]);
         }

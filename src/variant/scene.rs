@@ -1,16 +1,24 @@
 //! What a variant changes in the scene the host feeds the shaders, and the defines it
 //! needs for that scene.
 
-use super::{Error, Model, Normalize, Rate, Variant};
+use super::{Error, Forms, Guard, Model, Normalize, Rate, Variant};
 use crate::scene::{Program, Scene, Specular};
 
 impl Variant {
     /// `scene` as this variant draws it: the program (`gouraud` picks the per-vertex one;
-    /// otherwise the scene's stays), the `mode` uniform, the tessellation. The HLSL program has no variants but the canonical one.
+    /// otherwise the scene's stays), the `mode` uniform, the tessellation. The HLSL program
+    /// takes `canonical` and `stable` (its one `HALFWAY_*` form).
     pub fn apply(&self, scene: &Scene) -> Result<Scene, Error> {
-        if scene.program == Program::Hlsl && *self != Variant::canonical() {
+        let hlsl_stable = Variant {
+            forms: Forms {
+                guard: Guard::Stable,
+                ..Forms::default()
+            },
+            ..Variant::canonical()
+        };
+        if scene.program == Program::Hlsl && *self != Variant::canonical() && *self != hlsl_stable {
             return Err(Error(format!(
-                "variant `{self}` applies to the GLSL programs (blinn_phong, blinn_phong_gouraud); the HLSL program has only `canonical`"
+                "variant `{self}` applies to the GLSL programs (blinn_phong, blinn_phong_gouraud); the HLSL program has `canonical` and `stable`"
             )));
         }
         let mut scene = scene.clone();

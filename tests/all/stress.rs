@@ -3,7 +3,7 @@
 
 use halfway::reference::{shade_fragment_with, ShadingInputs};
 use halfway::run::program::CompiledProgram;
-use halfway::scene::{Light, Material, Scene, Specular};
+use halfway::scene::{Light, Material, Program, Scene, Specular};
 use halfway::stress::{self, Domain, Options, Report, VariantReport, MODELS};
 use halfway::variant::{Forms, Guard, Variant};
 use halfway::Via;
@@ -107,7 +107,7 @@ fn stress_names_the_naive_failures_and_finds_none_in_stable() {
     let sizes: Vec<f64> = stress::Domain::records(&small_domain())
         .iter()
         .filter(|r| {
-            let out = stress::reference(r, &Forms::default());
+            let out = stress::reference(r, Program::BlinnPhong, &Forms::default());
             out[0].iter().any(|x| x.is_nan())
         })
         .map(|r| r.size())
@@ -202,6 +202,97 @@ fn stable_compiles_through_naga_and_glslang() {
     assert!(e.0.contains("robustness axis"), "{e}");
 }
 
+/// The stable HLSL variant (`HALFWAY_STABLE` in `blinn_phong.hlsl`, through glslang's HLSL
+/// preprocessor) on the small domain, on lavapipe with validation on: no NaN, no Inf on the
+/// GPU nor in the f64 and f32 models of `PSMain`, the GPU within 1 LSB of its own f64 model
+/// everywhere, the HLSL powers (diffuse 0 with specular 1, ...) included; the canonical HLSL
+/// shows the naive failures, so the detector sees the HLSL program.
+#[test]
+fn stress_finds_no_nan_or_inf_in_the_stable_hlsl_variant() {
+    let mut options = Options::new(vec![
+        Variant::canonical(),
+        Variant::parse("stable").unwrap(),
+    ]);
+    options.program = Program::Hlsl;
+    options.domain = small_domain();
+    options.validation = true;
+    let report = stress::run(&options).expect("stress runs the HLSL program on lavapipe");
+    assert!(
+        report.validation_messages.is_empty(),
+        "{:?}",
+        report.validation_messages
+    );
+    let [naive, stable] = &report.variants[..] else {
+        panic!("two variants expected");
+    };
+    let (gpu, f64_, f32_) = (model("gpu"), model("f64"), model("f32"));
+    for m in [gpu, f64_, f32_] {
+        assert_eq!(stable.total.counts[m].nan, 0, "stable hlsl {}", MODELS[m]);
+        assert_eq!(stable.total.counts[m].inf, 0, "stable hlsl {}", MODELS[m]);
+    }
+    assert!(stable.total.max_lsb[gpu].unwrap() <= stress::TOLERANCE_LSB);
+    let powers = stable
+        .regions
+        .iter()
+        .find(|r| r.region == "HLSL powers")
+        .unwrap();
+    assert!(powers.records > 0);
+    assert_eq!(powers.max_lsb[gpu], Some(0), "{powers:?}");
+    // The naive HLSL: normalize(0) is NaN in the reference, the colours of 1e30 overflow.
+    let p = point(naive, "zero normal: normalize(0)");
+    assert_eq!(p.outcome[f64_], "NaN");
+    assert!(naive.total.counts[gpu].inf > 0, "{:?}", naive.total);
+    // The HLSL reference is not the GLSL one: the separate specular power shows.
+    let record = stress::Domain::records(&small_domain())
+        .into_iter()
+        .find(|r| r.what == "diffuse power 1e0, specular power 1e30")
+        .unwrap();
+    let glsl = stress::reference(&record, Program::BlinnPhong, &stable_forms())[0];
+    let hlsl = stress::reference(&record, Program::Hlsl, &stable_forms())[0];
+    assert_ne!(glsl, hlsl);
+}
+
+/// The stable HLSL variant on the canonical scene, on lavapipe: within 1 LSB of its own f64
+/// reference on identical inputs (100% within 1 LSB, at least 99% exact), and `fp16_safe`
+/// (GLSL only) refused for the HLSL program by name.
+#[test]
+fn stable_hlsl_keeps_the_canonical_accuracy() {
+    use halfway::run::accuracy;
+    let v = Variant::parse("stable").unwrap();
+    let base = Scene {
+        width: 96,
+        height: 96,
+        program: Program::Hlsl,
+        ..Scene::default()
+    };
+    let scene = v.apply(&base).unwrap();
+    let defines = v.defines_for(&scene).unwrap();
+    let program = CompiledProgram::canonical_with(Program::Hlsl, Via::Glslang, &defines).unwrap();
+    let mut gpu = halfway::run::vulkan::Gpu::new(&halfway::run::vulkan::GpuOptions {
+        device: None,
+        validation: true,
+    })
+    .expect("lavapipe");
+    let m = accuracy::measure_with(
+        &mut gpu,
+        &program,
+        Program::Hlsl,
+        &v.forms,
+        Via::Glslang,
+        &scene,
+    )
+    .unwrap();
+    let a = &m.accuracy;
+    assert!(a.covered_pixels > 1000, "{}", a.covered_pixels);
+    assert_eq!(a.identical.share_within_1_lsb, 1.0, "{:?}", a.identical);
+    assert!(a.identical.share_exact >= 0.99, "{:?}", a.identical);
+    assert!(a.messages.is_empty(), "{:?}", a.messages);
+    for bad in ["fp16_safe", "phong+stable", "gouraud"] {
+        let e = Variant::parse(bad).unwrap().apply(&base).unwrap_err();
+        assert!(e.0.contains("`canonical` and `stable`"), "{bad}: {e}");
+    }
+}
+
 /// The built-in domain parses and covers every region the issue lists.
 #[test]
 fn builtin_domain_covers_every_region() {
@@ -213,6 +304,7 @@ fn builtin_domain_covers_every_region() {
         "normals",
         "shininess",
         "colours and powers",
+        "HLSL powers",
         "random",
     ] {
         assert!(records.iter().any(|r| r.region == region), "{region}");

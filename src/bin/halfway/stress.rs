@@ -1,4 +1,4 @@
-//! `halfway stress [--variant V]... [--precision f32|f16] [--domain FILE] [--out DIR] [--json]`:
+//! `halfway stress [--variant V]... [--program P] [--precision f32|f16] [--domain FILE] [--out DIR] [--json]`:
 //! parses arguments, runs `halfway::stress` and prints its tables.
 
 use std::path::PathBuf;
@@ -22,6 +22,10 @@ pub struct Args {
     /// and stable.
     #[arg(long = "variant")]
     variants: Vec<String>,
+    /// The program whose fragment stage is probed: blinn_phong, or hlsl (canonical and
+    /// stable only).
+    #[arg(long, default_value = "blinn_phong")]
+    program: String,
     /// The reduced-precision reference model the tables show beside the GPU and f64.
     #[arg(long, value_enum, default_value_t = PrecisionArg::F32)]
     precision: PrecisionArg,
@@ -60,6 +64,12 @@ fn options(args: &Args) -> Result<Options, String> {
         variants.push(v);
     }
     let mut options = Options::new(variants);
+    options.program = halfway::run::program::program_by_name(&args.program).ok_or_else(|| {
+        format!(
+            "error: unknown program `{}`: expected blinn_phong or hlsl",
+            args.program
+        )
+    })?;
     if let Some(path) = &args.domain {
         let text = std::fs::read_to_string(path)
             .map_err(|e| format!("{}: error: cannot read the domain: {e}", path.display()))?;
