@@ -13,6 +13,7 @@
 //! - [`maps`]: error maps as PNG (light distance × angle, shininess × N·H; GPU and f16).
 //! - [`output`]: the tables, `stress.md` and `stress.json`.
 
+pub mod cost;
 pub mod domain;
 pub mod fp16;
 pub mod maps;

@@ -293,6 +293,44 @@ fn stable_hlsl_keeps_the_canonical_accuracy() {
     }
 }
 
+/// The cost instrument on a few small rounds: canonical's paired ratio to itself is exactly
+/// 1, every variant's is a finite positive number, and the stable forms add instructions to
+/// the optimised fragment stage (`fp16_safe` more than `stable`: the cross-product lobe).
+#[test]
+fn cost_pairs_every_round_with_canonical() {
+    use halfway::stress::cost::{self, Options};
+    let options = Options {
+        size: 64,
+        rounds: 5,
+        warmup: 1,
+        ..Options::new()
+    };
+    let report = cost::run(&options).unwrap();
+    let names: Vec<&str> = report.rows.iter().map(|r| r.variant.as_str()).collect();
+    assert_eq!(names, ["canonical", "stable", "fp16_safe"]);
+    let [canonical, stable, fp16_safe] = &report.rows[..] else {
+        unreachable!()
+    };
+    assert_eq!(
+        (canonical.ratio, canonical.ratio_q1, canonical.ratio_q3),
+        (1.0, 1.0, 1.0)
+    );
+    for r in [stable, fp16_safe] {
+        assert!(r.ratio.is_finite() && r.ratio > 0.0, "{r:?}");
+        assert!(r.ratio_q1 <= r.ratio && r.ratio <= r.ratio_q3, "{r:?}");
+    }
+    assert!(canonical.spirv_opt < stable.spirv_opt, "{report:?}");
+    assert!(stable.spirv_opt < fp16_safe.spirv_opt, "{report:?}");
+    assert!(cost::markdown(&report).contains("| fp16_safe |"));
+    let hlsl = cost::run(&Options {
+        program: Program::Hlsl,
+        variants: vec![Variant::parse("stable").unwrap()],
+        ..options
+    })
+    .unwrap();
+    assert!(hlsl.rows[0].spirv_opt < hlsl.rows[1].spirv_opt, "{hlsl:?}");
+}
+
 /// The built-in domain parses and covers every region the issue lists.
 #[test]
 fn builtin_domain_covers_every_region() {

@@ -1,0 +1,251 @@
+//! The cost of stability: the GPU time of the stable variants (`stable`, `fp16_safe`)
+//! against the canonical program's, measured so that a shared machine's noise cancels, and a
+//! noise-free proxy beside it.
+//!
+//! **Timing.** Every variant draws the same scene from one [`draw::Batch`] (recorded once,
+//! submitted many times). A *round* submits each draw once, the order rotating from round to
+//! round, so every variant's frame lies next to a canonical frame in time. The figure is the
+//! median over rounds of the paired ratio t(variant) / t(canonical) of the same round, with
+//! its quartiles: a slow stretch of the machine (other processes, frequency changes) slows
+//! both frames of a round and cancels in their ratio, where a ratio of two medians taken
+//! apart does not.
+//!
+//! **Proxy.** The fragment stage's SPIR-V instruction count after `spirv-opt -O` (the
+//! optimiser a user would reach for): what the stable forms add to the code, free of timing
+//! noise (though not of how a driver weighs an instruction).
+
+use std::process::Command;
+
+use serde::Serialize;
+
+use crate::bench::pareto::{median, quantile};
+use crate::run::program::{program_name, CompiledProgram};
+use crate::run::vulkan::draw::{self, Draw, Format, Shader, Topology};
+use crate::run::vulkan::render::scene_inputs;
+use crate::run::vulkan::{Gpu, GpuOptions};
+use crate::run::Error;
+use crate::scene::{Program, Scene};
+use crate::specialize::stats::spirv_instructions;
+use crate::translate::Via;
+use crate::variant::Variant;
+
+/// What to measure.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// `blinn_phong` or `hlsl` (its canonical scene, sized below).
+    pub program: Program,
+    /// The variants to set against `canonical` (which is measured first, always).
+    pub variants: Vec<Variant>,
+    pub size: u32,
+    pub rounds: u32,
+    pub warmup: u32,
+    pub device: Option<String>,
+}
+
+impl Options {
+    /// `stable` and `fp16_safe` against canonical on `blinn_phong`, 1024 × 1024, 300 rounds.
+    pub fn new() -> Options {
+        Options {
+            program: Program::BlinnPhong,
+            variants: ["stable", "fp16_safe"]
+                .iter()
+                .map(|n| Variant::parse(n).expect("a built-in variant"))
+                .collect(),
+            size: 1024,
+            rounds: 300,
+            warmup: 3,
+            device: None,
+        }
+    }
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options::new()
+    }
+}
+
+/// One variant's cost.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Cost {
+    pub variant: String,
+    /// Median GPU time of its frames (timestamp queries around the render pass).
+    pub median_ms: f64,
+    /// Median, first and third quartile of the paired ratio to canonical, round by round
+    /// (1 for canonical itself).
+    pub ratio: f64,
+    pub ratio_q1: f64,
+    pub ratio_q3: f64,
+    /// The fragment stage's SPIR-V instructions as halfway writes them, and after
+    /// `spirv-opt -O`.
+    pub spirv: usize,
+    pub spirv_opt: usize,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Report {
+    pub device: String,
+    pub program: String,
+    pub size: u32,
+    pub rounds: u32,
+    /// `canonical` first, then the variants in the order asked.
+    pub rows: Vec<Cost>,
+}
+
+/// Measures every variant against canonical.
+pub fn run(options: &Options) -> Result<Report, Error> {
+    if options.rounds == 0 {
+        return Err(Error::Request("rounds must be at least 1".into()));
+    }
+    let mut gpu = Gpu::new(&GpuOptions {
+        device: options.device.clone(),
+        validation: false,
+    })?;
+    if gpu.timestamp_period_ns.is_none() {
+        return Err(Error::NoDevice(format!(
+            "{} has no timestamp queries on its graphics queue: the cost is timed with them",
+            gpu.name
+        )));
+    }
+    let base = Scene {
+        width: options.size,
+        height: options.size,
+        program: options.program,
+        ..Scene::default()
+    };
+    base.check("size")?;
+    let mut variants = vec![Variant::canonical()];
+    variants.extend(
+        options
+            .variants
+            .iter()
+            .filter(|v| **v != Variant::canonical()),
+    );
+    let mut compiled = Vec::new();
+    for v in &variants {
+        let scene = v.apply(&base)?;
+        let defines = v.defines_for(&scene)?;
+        let program = CompiledProgram::canonical_with(scene.program, Via::Naga, &defines)?;
+        compiled.push((scene, program));
+    }
+    let inputs = compiled
+        .iter()
+        .map(|(s, p)| scene_inputs(&p.vertex, &p.interfaces(), s, p.clip))
+        .collect::<Result<Vec<_>, _>>()?;
+    let targets: Vec<[(Format, [f32; 4]); 1]> = compiled
+        .iter()
+        .map(|(s, _)| [(Format::Rgba8Unorm, s.background.map(|x| x as f32))])
+        .collect();
+    let draws: Vec<Draw<'_>> = compiled
+        .iter()
+        .zip(&inputs)
+        .zip(&targets)
+        .map(|(((_, p), (mesh, streams, buffers)), targets)| Draw {
+            vertex: Shader::from(&p.vertex),
+            fragment: Shader::from(&p.fragment),
+            streams,
+            vertex_count: mesh.positions.len() as u32,
+            indices: Some(&mesh.indices),
+            topology: Topology::Triangles,
+            uniforms: buffers,
+            textures: &[],
+            width: options.size,
+            height: options.size,
+            targets,
+            depth: true,
+        })
+        .collect();
+    let n = draws.len();
+    let mut times: Vec<Vec<f64>> = vec![Vec::new(); n];
+    {
+        let mut batch = draw::prepare(&mut gpu, &draws)?;
+        for _ in 0..options.warmup {
+            for i in 0..n {
+                batch.submit(i)?;
+            }
+        }
+        for round in 0..options.rounds as usize {
+            for j in 0..n {
+                let i = (j + round) % n;
+                times[i].push(batch.submit(i)?.gpu_ms.unwrap_or(f64::NAN));
+            }
+        }
+    }
+    let mut rows = Vec::new();
+    for (i, (v, (_, program))) in variants.iter().zip(&compiled).enumerate() {
+        let ratios: Vec<f64> = times[i].iter().zip(&times[0]).map(|(t, c)| t / c).collect();
+        let words = &program.fragment.spirv;
+        rows.push(Cost {
+            variant: v.name(),
+            median_ms: median(&times[i]).unwrap_or(f64::NAN),
+            ratio: median(&ratios).unwrap_or(f64::NAN),
+            ratio_q1: quantile(&ratios, 0.25).unwrap_or(f64::NAN),
+            ratio_q3: quantile(&ratios, 0.75).unwrap_or(f64::NAN),
+            spirv: spirv_instructions(words),
+            spirv_opt: optimized_instructions(words).map_err(Error::Request)?,
+        });
+    }
+    Ok(Report {
+        device: gpu.name.clone(),
+        program: program_name(options.program).into(),
+        size: options.size,
+        rounds: options.rounds,
+        rows,
+    })
+}
+
+/// The instruction count of `words` after `spirv-opt -O` (spirv-tools).
+pub fn optimized_instructions(words: &[u32]) -> Result<usize, String> {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let dir = std::env::temp_dir().join(format!(
+        "halfway-cost-{}-{}",
+        std::process::id(),
+        NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+    ));
+    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot make {}: {e}", dir.display()))?;
+    let count = optimize_in(&dir, words);
+    // The folder is ours alone; a failure to remove it loses nothing.
+    let _ = std::fs::remove_dir_all(&dir);
+    count
+}
+
+fn optimize_in(dir: &std::path::Path, words: &[u32]) -> Result<usize, String> {
+    let (input, output) = (dir.join("in.spv"), dir.join("out.spv"));
+    std::fs::write(&input, crate::front::spirv::words_to_bytes(words))
+        .map_err(|e| format!("cannot write {}: {e}", input.display()))?;
+    let status = Command::new("spirv-opt")
+        .arg("-O")
+        .arg(&input)
+        .arg("-o")
+        .arg(&output)
+        .status()
+        .map_err(|e| format!("cannot run spirv-opt ({e}): apt-get install spirv-tools"))?;
+    if !status.success() {
+        return Err(format!("spirv-opt -O failed ({status})"));
+    }
+    let bytes =
+        std::fs::read(&output).map_err(|e| format!("cannot read {}: {e}", output.display()))?;
+    let words: Vec<u32> = bytes
+        .chunks_exact(4)
+        .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+        .collect();
+    Ok(spirv_instructions(&words))
+}
+
+/// The report as a Markdown table, with the command's settings.
+pub fn markdown(report: &Report) -> String {
+    let mut s = String::from(
+        "| variant | GPU median ms | paired ratio to canonical: median (quartiles) | SPIR-V instructions | after spirv-opt -O |\n| --- | --- | --- | --- | --- |\n",
+    );
+    for r in &report.rows {
+        s += &format!(
+            "| {} | {:.3} | {:.4} ({:.4} … {:.4}) | {} | {} |\n",
+            r.variant, r.median_ms, r.ratio, r.ratio_q1, r.ratio_q3, r.spirv, r.spirv_opt
+        );
+    }
+    s += &format!(
+        "\n{}, {}×{}, {} rounds (one frame of each variant per round, rotating order); device {}.\n",
+        report.program, report.size, report.size, report.rounds, report.device
+    );
+    s
+}
