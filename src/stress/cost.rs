@@ -76,6 +76,9 @@ pub struct Cost {
     pub ratio: f64,
     pub ratio_q1: f64,
     pub ratio_q3: f64,
+    /// A 95% confidence interval of the median ratio, distribution-free: the order
+    /// statistics at ranks n/2 ∓ 0.98·√n of the sorted ratios (the binomial interval).
+    pub ratio_ci: [f64; 2],
     /// The fragment stage's SPIR-V instructions as halfway writes them, and after
     /// `spirv-opt -O`.
     pub spirv: usize,
@@ -181,6 +184,7 @@ pub fn run(options: &Options) -> Result<Report, Error> {
             ratio: median(&ratios).unwrap_or(f64::NAN),
             ratio_q1: quantile(&ratios, 0.25).unwrap_or(f64::NAN),
             ratio_q3: quantile(&ratios, 0.75).unwrap_or(f64::NAN),
+            ratio_ci: median_interval(&ratios),
             spirv: spirv_instructions(words),
             spirv_opt: optimized_instructions(words).map_err(Error::Request)?,
         });
@@ -192,6 +196,22 @@ pub fn run(options: &Options) -> Result<Report, Error> {
         rounds: options.rounds,
         rows,
     })
+}
+
+/// The 95% distribution-free confidence interval of the median of `values`: the sorted
+/// values at ranks ⌊n/2 − 0.98√n⌋ and ⌈n/2 + 0.98√n⌉ (clamped to the ends), from the
+/// binomial count of values below the median.
+pub fn median_interval(values: &[f64]) -> [f64; 2] {
+    let mut sorted: Vec<f64> = values.iter().copied().filter(|v| !v.is_nan()).collect();
+    if sorted.is_empty() {
+        return [f64::NAN; 2];
+    }
+    sorted.sort_by(f64::total_cmp);
+    let n = sorted.len() as f64;
+    let half = 0.98 * n.sqrt();
+    let low = ((n / 2.0 - half).floor().max(0.0)) as usize;
+    let high = ((n / 2.0 + half).ceil() as usize).min(sorted.len() - 1);
+    [sorted[low], sorted[high]]
 }
 
 /// The instruction count of `words` after `spirv-opt -O` (spirv-tools).
@@ -235,12 +255,20 @@ fn optimize_in(dir: &std::path::Path, words: &[u32]) -> Result<usize, String> {
 /// The report as a Markdown table, with the command's settings.
 pub fn markdown(report: &Report) -> String {
     let mut s = String::from(
-        "| variant | GPU median ms | paired ratio to canonical: median (quartiles) | SPIR-V instructions | after spirv-opt -O |\n| --- | --- | --- | --- | --- |\n",
+        "| variant | GPU median ms | paired ratio to canonical: median | 95% interval of the median | quartiles | SPIR-V instructions | after spirv-opt -O |\n| --- | --- | --- | --- | --- | --- | --- |\n",
     );
     for r in &report.rows {
         s += &format!(
-            "| {} | {:.3} | {:.4} ({:.4} … {:.4}) | {} | {} |\n",
-            r.variant, r.median_ms, r.ratio, r.ratio_q1, r.ratio_q3, r.spirv, r.spirv_opt
+            "| {} | {:.3} | {:.4} | {:.4} … {:.4} | {:.4} … {:.4} | {} | {} |\n",
+            r.variant,
+            r.median_ms,
+            r.ratio,
+            r.ratio_ci[0],
+            r.ratio_ci[1],
+            r.ratio_q1,
+            r.ratio_q3,
+            r.spirv,
+            r.spirv_opt
         );
     }
     s += &format!(

@@ -318,6 +318,10 @@ fn cost_pairs_every_round_with_canonical() {
     for r in [stable, fp16_safe] {
         assert!(r.ratio.is_finite() && r.ratio > 0.0, "{r:?}");
         assert!(r.ratio_q1 <= r.ratio && r.ratio <= r.ratio_q3, "{r:?}");
+        assert!(
+            r.ratio_ci[0] <= r.ratio && r.ratio <= r.ratio_ci[1],
+            "{r:?}"
+        );
     }
     assert!(canonical.spirv_opt < stable.spirv_opt, "{report:?}");
     assert!(stable.spirv_opt < fp16_safe.spirv_opt, "{report:?}");
@@ -329,6 +333,16 @@ fn cost_pairs_every_round_with_canonical() {
     })
     .unwrap();
     assert!(hlsl.rows[0].spirv_opt < hlsl.rows[1].spirv_opt, "{hlsl:?}");
+}
+
+/// The median's interval: for 100 values 0..99 the ranks 50 ∓ 9.8, i.e. 40 and 60.
+#[test]
+fn cost_median_interval_takes_the_binomial_ranks() {
+    use halfway::stress::cost::median_interval;
+    let values: Vec<f64> = (0..100).map(f64::from).collect();
+    assert_eq!(median_interval(&values), [40.0, 60.0]);
+    assert_eq!(median_interval(&[3.0]), [3.0, 3.0]);
+    assert!(median_interval(&[]).iter().all(|x| x.is_nan()));
 }
 
 /// The built-in domain parses and covers every region the issue lists.
