@@ -128,7 +128,8 @@ fn stress_names_the_naive_failures_and_finds_none_in_stable() {
 }
 
 /// The error maps: four per variant; the stable variant's GPU maps show no NaN or Inf
-/// (magenta), the canonical f16 light map does (the light's position leaves f16's range).
+/// (magenta), the canonical f16 light map does (the light's position leaves f16's range),
+/// `fp16_safe`'s fewer than either.
 #[test]
 fn error_maps_show_where_f16_breaks_and_stable_does_not() {
     use halfway::compare::heatmap::NON_FINITE;
@@ -136,6 +137,7 @@ fn error_maps_show_where_f16_breaks_and_stable_does_not() {
     let mut options = Options::new(vec![
         Variant::canonical(),
         Variant::parse("stable").unwrap(),
+        Variant::parse("fp16_safe").unwrap(),
     ]);
     options.domain = Domain {
         random_cases: 0,
@@ -144,7 +146,7 @@ fn error_maps_show_where_f16_breaks_and_stable_does_not() {
     options.maps = true;
     let report = stress::run(&options).unwrap();
     let names: Vec<&str> = report.maps.iter().map(|m| m.name.as_str()).collect();
-    assert_eq!(names.len(), 8, "{names:?}");
+    assert_eq!(names.len(), 12, "{names:?}");
     let map = |name: &str| {
         &report
             .maps
@@ -165,6 +167,17 @@ fn error_maps_show_where_f16_breaks_and_stable_does_not() {
         assert_eq!(non_finite(name), 0, "{name}");
     }
     assert!(non_finite("canonical.light.f16.png") > 0);
+    // fp16_safe's f16 light map keeps only the far end, where the light's position itself
+    // leaves f16's range; the near end (the falloff past 65504) is gone.
+    let (naive, stable, safe) = (
+        non_finite("canonical.light.f16.png"),
+        non_finite("stable.light.f16.png"),
+        non_finite("fp16_safe.light.f16.png"),
+    );
+    println!(
+        "magenta cells of the f16 light maps: canonical {naive}, stable {stable}, fp16_safe {safe}"
+    );
+    assert!(safe < stable && safe < naive, "{naive} {stable} {safe}");
     let png = maps::png(&report.maps[0]).unwrap();
     assert_eq!(&png[1..4], b"PNG");
 }
