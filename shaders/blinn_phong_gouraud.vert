@@ -121,13 +121,14 @@ float lobeFromT(float t, float s) {
         float u = t / (2.0 - t);
         float u2 = u * u;
         float lnx = -2.0 * u * (1.0 + u2 * (0.33333334 + u2 * (0.2 + u2 * 0.14285715)));
-        return exp2(s * (lnx * 1.442695));
+        return exp2(s * (lnx * 1.44269504));
     }
     return SPECULAR_POWER(1.0 - t, s);
 }
 #define LOBE_FROM_T(t, s) lobeFromT(t, s)
 #endif
-// GUARDED_POWER's cases: x^0 is 1, 0^s is 0.
+// GUARDED_POWER's cases: x^0 is 1, 0^s is 0. HIGHLIGHT(x, n, h, s) is the Blinn-Phong
+// highlight of x = max(N.H, 0): here from n and h, which fp16_safe reads in place of x.
 float halfLobe(vec3 n, vec3 h, float s) {
     if (!(s > 0.0)) {
         return 1.0;
@@ -139,12 +140,16 @@ float halfLobe(vec3 n, vec3 h, float s) {
     vec3 c = cross(n, h);
     return LOBE_FROM_T(min(dot(c, c) / (1.0 + nh), 1.0), s);
 }
+#define HIGHLIGHT(x, n, h, s) halfLobe(n, h, s)
 #else
 // L + V of two unit (or zero) vectors is at most 2 long: only its zero needs a guard.
 #define HALF_UNIT(v) ((v) * inversesqrt(max(dot(v, v), SAFE_HALF_FLOOR)))
 #endif
 // pow(x, s) is undefined for x = 0 and s <= 0 (GLSL ES 1.00, 8.2): x^0 is 1, 0^s is 0.
 #define GUARDED_POWER(x, s) ((s) > 0.0 ? ((x) > 0.0 ? SPECULAR_POWER(min(x, 1.0), s) : 0.0) : 1.0)
+#ifndef HALFWAY_FP16_SAFE
+#define HIGHLIGHT(x, n, h, s) GUARDED_POWER(x, s)
+#endif
 #elif defined(HALFWAY_NORM_RSQRT)
 #define UNIT(v) ((v) * inversesqrt(dot(v, v)))
 #else
@@ -153,6 +158,7 @@ float halfLobe(vec3 n, vec3 h, float s) {
 #ifndef HALFWAY_STABLE
 #define GUARDED_POWER(x, s) SPECULAR_POWER(x, s)
 #define HALF_UNIT(v) UNIT(v)
+#define HIGHLIGHT(x, n, h, s) GUARDED_POWER(x, s)
 #endif
 
 void main() {
@@ -189,12 +195,8 @@ void main() {
             specular = GUARDED_POWER(specAngle, shininess / 4.0);
         } else {
             vec3 halfDir = HALF_UNIT(lightDir + viewDir);
-#ifdef HALFWAY_FP16_SAFE
-            specular = halfLobe(normal, halfDir, shininess);
-#else
             float specAngle = max(dot(halfDir, normal), 0.0);
-            specular = GUARDED_POWER(specAngle, shininess);
-#endif
+            specular = HIGHLIGHT(specAngle, normal, halfDir, shininess);
         }
     }
 

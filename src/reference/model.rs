@@ -273,11 +273,12 @@ fn guarded_power<R: Real>(x: R, s: R, forms: &Forms) -> R {
 /// (Filament's half-precision lobe), never forming N·H again; in the variant's specular form.
 fn half_lobe<R: Real>(n: V3<R>, h: V3<R>, s: R, forms: &Forms) -> R {
     // `!(s > 0.0)`, `!(nh > 0.0)`: a NaN takes the guarded value, as in GUARDED_POWER.
-    if !(s > R::zero()) {
+    let positive = |x: R| x.partial_cmp(&R::zero()) == Some(std::cmp::Ordering::Greater);
+    if !positive(s) {
         return R::one();
     }
     let nh = vec3::dot(n, h);
-    if !(nh > R::zero()) {
+    if !positive(nh) {
         return R::zero();
     }
     let c = vec3::cross(n, h);
@@ -298,7 +299,7 @@ fn half_lobe<R: Real>(n: V3<R>, h: V3<R>, s: R, forms: &Forms) -> R {
                     + u2 * (r(f64::from(0.333_333_34_f32))
                         + u2 * (r(0.2) + u2 * r(f64::from(0.142_857_15_f32))));
                 let lnx = r(-2.0) * u * series;
-                (s * (lnx * r(f64::from(1.442_695_f32)))).exp2()
+                (s * (lnx * r(f64::from(std::f32::consts::LOG2_E)))).exp2()
             } else {
                 specular_power(R::one() - t, s, forms)
             }
