@@ -168,6 +168,14 @@ pub fn run(options: &Options) -> Result<Report, Error> {
                 "blinn_phong_gouraud lights per vertex; stress probes the fragment stage of blinn_phong or hlsl".into(),
             ));
         }
+        // A variant the program does not take (`fp16_safe` for hlsl) is refused before any
+        // record, by name.
+        variant
+            .apply(&Scene {
+                program: options.program,
+                ..Scene::default()
+            })
+            .map_err(|e| Error::Request(e.0))?;
         let outputs = evaluate(
             &mut gpu,
             variant,

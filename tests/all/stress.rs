@@ -507,6 +507,11 @@ mod cli {
             (vec!["--variant", "gouraud"], "per-fragment"),
             (vec!["--variant", "nope"], "unknown variant"),
             (vec!["--variant", "stable+rsqrt"], "stable"),
+            (
+                vec!["--program", "hlsl", "--variant", "fp16_safe"],
+                "`canonical` and `stable`",
+            ),
+            (vec!["--program", "phong"], "unknown program `phong`"),
         ] {
             let o = halfway()
                 .arg("stress")
