@@ -10,6 +10,10 @@
 //! both frames of a round and cancels in their ratio, where a ratio of two medians taken
 //! apart does not.
 //!
+//! A control row draws the canonical program a second time, as a variant of its own: its
+//! paired ratio shows what the instrument reads for two identical programs (its bias and
+//! resolution on this machine), against which a variant's ratio is judged.
+//!
 //! **Proxy.** The fragment stage's SPIR-V instruction count after `spirv-opt -O` (the
 //! optimiser a user would reach for): what the stable forms add to the code, free of timing
 //! noise (though not of how a driver weighs an instruction).
@@ -65,6 +69,9 @@ impl Default for Options {
     }
 }
 
+/// The name of the control row: the canonical program drawn again as if it were a variant.
+pub const CONTROL: &str = "canonical (control)";
+
 /// One variant's cost.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Cost {
@@ -91,7 +98,7 @@ pub struct Report {
     pub program: String,
     pub size: u32,
     pub rounds: u32,
-    /// `canonical` first, then the variants in the order asked.
+    /// `canonical` first, then [`CONTROL`], then the variants in the order asked.
     pub rows: Vec<Cost>,
 }
 
@@ -117,7 +124,8 @@ pub fn run(options: &Options) -> Result<Report, Error> {
         ..Scene::default()
     };
     base.check("size")?;
-    let mut variants = vec![Variant::canonical()];
+    // Canonical, the control (canonical again), then the variants.
+    let mut variants = vec![Variant::canonical(), Variant::canonical()];
     variants.extend(
         options
             .variants
@@ -179,7 +187,7 @@ pub fn run(options: &Options) -> Result<Report, Error> {
         let ratios: Vec<f64> = times[i].iter().zip(&times[0]).map(|(t, c)| t / c).collect();
         let words = &program.fragment.spirv;
         rows.push(Cost {
-            variant: v.name(),
+            variant: if i == 1 { CONTROL.into() } else { v.name() },
             median_ms: median(&times[i]).unwrap_or(f64::NAN),
             ratio: median(&ratios).unwrap_or(f64::NAN),
             ratio_q1: quantile(&ratios, 0.25).unwrap_or(f64::NAN),

@@ -307,7 +307,8 @@ fn stable_hlsl_keeps_the_canonical_accuracy() {
 }
 
 /// The cost instrument on a few small rounds: canonical's paired ratio to itself is exactly
-/// 1, every variant's is a finite positive number, and the stable forms add instructions to
+/// 1, the control's (canonical drawn again) and every variant's a finite positive number
+/// inside its interval, and the stable forms add instructions to
 /// the optimised fragment stage (`fp16_safe` more than `stable`: the cross-product lobe).
 #[test]
 fn cost_pairs_every_round_with_canonical() {
@@ -320,15 +321,17 @@ fn cost_pairs_every_round_with_canonical() {
     };
     let report = cost::run(&options).unwrap();
     let names: Vec<&str> = report.rows.iter().map(|r| r.variant.as_str()).collect();
-    assert_eq!(names, ["canonical", "stable", "fp16_safe"]);
-    let [canonical, stable, fp16_safe] = &report.rows[..] else {
+    assert_eq!(names, ["canonical", cost::CONTROL, "stable", "fp16_safe"]);
+    let [canonical, control, stable, fp16_safe] = &report.rows[..] else {
         unreachable!()
     };
     assert_eq!(
         (canonical.ratio, canonical.ratio_q1, canonical.ratio_q3),
         (1.0, 1.0, 1.0)
     );
-    for r in [stable, fp16_safe] {
+    // The control is the same code as canonical, drawn apart.
+    assert_eq!(control.spirv, canonical.spirv);
+    for r in [control, stable, fp16_safe] {
         assert!(r.ratio.is_finite() && r.ratio > 0.0, "{r:?}");
         assert!(r.ratio_q1 <= r.ratio && r.ratio <= r.ratio_q3, "{r:?}");
         assert!(
@@ -345,7 +348,7 @@ fn cost_pairs_every_round_with_canonical() {
         ..options
     })
     .unwrap();
-    assert!(hlsl.rows[0].spirv_opt < hlsl.rows[1].spirv_opt, "{hlsl:?}");
+    assert!(hlsl.rows[0].spirv_opt < hlsl.rows[2].spirv_opt, "{hlsl:?}");
 }
 
 /// The median's interval: for 100 values 0..99 the ranks 50 ∓ 9.8, i.e. 40 and 60.
