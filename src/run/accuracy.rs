@@ -244,8 +244,7 @@ pub fn shade_capture_in<R: reference::Real>(
         };
         let rgb = match model {
             Program::Hlsl => {
-                reference::shade_hlsl_with::<R>(&inputs, &scene.light, &scene.material, forms)
-                    .color
+                reference::shade_hlsl_with::<R>(&inputs, &scene.light, &scene.material, forms).color
             }
             _ => {
                 reference::shade_fragment_with::<R>(&inputs, &scene.light, &scene.material, forms)

@@ -323,3 +323,33 @@ fn commands_that_cannot_apply_a_pass_refuse_it() {
     );
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
 }
+
+/// Issue 9's f16 goal on the GPU, with lavapipe's real half-precision arithmetic: the
+/// `fp16_safe` program computed in f16 is within 2 LSB of its own f64 model on the canonical
+/// scene (identical inputs), where the canonical program computed in f16 is not.
+#[test]
+fn fp16_safe_in_f16_on_lavapipe_is_within_2_lsb_where_the_canonical_code_is_not() {
+    let max_lsb_in_f16 = |name: &str| {
+        let v = Variant::parse(name).unwrap();
+        let scene = v.apply(&Scene::default()).unwrap();
+        let program = halfway::run::variant::program(&v, &scene, Via::Naga).unwrap();
+        let mut gpu = gpu();
+        let frame = vulkan::render(&mut gpu, &program, &scene, false).unwrap();
+        let varyings = &program.fragment.interface().varyings;
+        let cap =
+            vulkan::capture(&mut gpu, &program.vertex, varyings, &scene, program.clip).unwrap();
+        assert!(gpu.take_messages().is_empty(), "validation messages");
+        drop(gpu);
+        let (truth, covered) =
+            accuracy::shade_capture_in::<f64>(&cap, &scene, scene.program, &v.forms).unwrap();
+        let error = halfway::compare::compare_unorm8(&frame.unorm, &truth, Some(&covered));
+        eprintln!("{name} on lavapipe vs its f64 model: {error:?}");
+        assert_eq!(error.nan_count + error.inf_count, 0, "{name}: {error:?}");
+        error.max_lsb
+    };
+    assert!(
+        max_lsb_in_f16("f16") > 2,
+        "the canonical code in f16 shows the failure"
+    );
+    assert!(max_lsb_in_f16("f16+fp16_safe") <= 2);
+}
