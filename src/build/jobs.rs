@@ -4,10 +4,22 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use super::choices::Scene;
 use super::EntryPoint;
-use crate::diagnostic::Diagnostics;
+use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::source::{Source, Stage};
+use crate::specialize::{self, Specialization};
 use crate::translate::{self, FrontOptions, Output, Parsed, Target};
+
+/// What every job is compiled with.
+pub(super) struct Settings<'a> {
+    /// `NAME=VALUE` definitions: the build script's, then the variant's.
+    pub defines: &'a [(String, String)],
+    /// The targets, in the order of the outputs.
+    pub targets: &'a [Target],
+    /// The specialisation scene, if any.
+    pub scene: Option<&'a Scene>,
+}
 
 /// What one job reads: a pair lowered together, or one file.
 #[derive(Clone, Debug)]
@@ -61,6 +73,8 @@ pub(super) struct JobOutput {
     pub name: String,
     /// True for a pair (its stages share one uniform layout).
     pub pair: bool,
+    /// The scene's constants this job's shaders have (and were specialised with).
+    pub fixed: Vec<String>,
     /// Its compiled shaders.
     pub units: Vec<Unit>,
 }
@@ -207,11 +221,10 @@ fn group(sources: Vec<Source>, entries: &[EntryPoint]) -> Vec<Job> {
 /// is the job's units, or its diagnostics rendered against their files.
 pub(super) fn run(
     jobs: &[Job],
-    defines: &[(String, String)],
-    targets: &[Target],
+    settings: &Settings,
     parallel: bool,
 ) -> Vec<Result<JobOutput, Vec<String>>> {
-    let one = |job: &Job| run_job(job, defines, targets).map_err(|d| render(job, &d));
+    let one = |job: &Job| run_job(job, settings).map_err(|d| render(job, settings.scene, &d));
     let threads = if parallel {
         std::thread::available_parallelism().map_or(1, |n| n.get())
     } else {
@@ -237,15 +250,14 @@ pub(super) fn run(
     })
 }
 
-fn run_job(
-    job: &Job,
-    defines: &[(String, String)],
-    targets: &[Target],
-) -> Result<JobOutput, Diagnostics> {
-    let base = defines.iter().fold(FrontOptions::new(), |o, (n, v)| {
-        o.define(n.clone(), v.clone())
-    });
-    let parsed: Vec<(String, Parsed)> = match job {
+fn run_job(job: &Job, settings: &Settings) -> Result<JobOutput, Diagnostics> {
+    let base = settings
+        .defines
+        .iter()
+        .fold(FrontOptions::new(), |o, (n, v)| {
+            o.define(n.clone(), v.clone())
+        });
+    let parsed: Named = match job {
         Job::Pair { vert, frag, .. } => {
             let (v, f) = translate::parse_pair(vert, frag, &base)?;
             vec![("vert".into(), v), ("frag".into(), f)]
@@ -273,9 +285,14 @@ fn run_job(
             units
         }
     };
+    let (parsed, fixed) = match settings.scene {
+        Some(scene) => specialized(job, parsed, &scene.spec)?,
+        None => (parsed, Vec::new()),
+    };
     let mut units = Vec::new();
     for (name, parsed) in parsed {
-        let outputs = targets
+        let outputs = settings
+            .targets
             .iter()
             .map(|t| translate::write(&parsed, *t))
             .collect::<Result<Vec<_>, _>>()?;
@@ -290,7 +307,76 @@ fn run_job(
         Job::Pair { stem, .. } => (stem.clone(), true),
         Job::Single { source, .. } => (source.name.clone(), false),
     };
-    Ok(JobOutput { name, pair, units })
+    Ok(JobOutput {
+        name,
+        pair,
+        fixed,
+        units,
+    })
+}
+
+/// A job's parsed modules, each with its name in the generated module.
+type Named = Vec<(String, Parsed)>;
+
+/// A job's modules specialised to the scene's constants they have (a scene serves every job
+/// of the build, so each takes its own names), with those names.
+fn specialized(
+    job: &Job,
+    parsed: Named,
+    spec: &Specialization,
+) -> Result<(Named, Vec<String>), Diagnostics> {
+    let own = |units: &[&Parsed]| Specialization {
+        constants: spec
+            .constants
+            .iter()
+            .filter(|c| units.iter().any(|p| specialize::knows(p, &c.name)))
+            .cloned()
+            .collect(),
+    };
+    let all: Vec<&Parsed> = parsed.iter().map(|(_, p)| p).collect();
+    let mine = own(&all);
+    let fixed: Vec<String> = mine.constants.iter().map(|c| c.name.clone()).collect();
+    if fixed.is_empty() {
+        // Nothing of the scene is this job's: it stays as written (specialising would still
+        // drop unread members, changing the layout for no value the scene gave).
+        return Ok((parsed, fixed));
+    }
+    let out = match (job, &parsed[..]) {
+        (Job::Pair { .. }, [(vert_name, v), (frag_name, f)]) => {
+            let (v, f) = specialize::specialize_pair(v, f, &mine)?;
+            vec![(vert_name.clone(), v), (frag_name.clone(), f)]
+        }
+        _ => parsed
+            .iter()
+            .map(|(name, p)| Ok((name.clone(), specialize::specialize(p, &own(&[p]))?)))
+            .collect::<Result<_, Diagnostics>>()?,
+    };
+    Ok((out, fixed))
+}
+
+/// The scene's constants that no compiled shader has: a typo must not fix nothing.
+pub(super) fn unused_constants(scene: &Scene, jobs: &[JobOutput]) -> Vec<String> {
+    let text = scene.source.display_text();
+    scene
+        .spec
+        .constants
+        .iter()
+        .filter(|c| !jobs.iter().any(|j| j.fixed.contains(&c.name)))
+        .map(|c| {
+            let d = Diagnostic::error(
+                &scene.source.name,
+                format!(
+                    "`{}` is neither a uniform nor an override of any shader this build compiles",
+                    c.name
+                ),
+            );
+            let d = match c.origin.as_ref().and_then(|o| o.span.clone()) {
+                Some(span) => d.with_span(span),
+                None => d,
+            };
+            d.render(&text, false)
+        })
+        .collect()
 }
 
 /// The CLI's `--stage`/`--entry` hints mean nothing in a build script: say what to call.
@@ -309,9 +395,11 @@ fn with_entry_hint(mut d: Diagnostics, source: &Source) -> Diagnostics {
     d
 }
 
-/// Every diagnostic rendered against the text of the file it is about.
-fn render(job: &Job, diagnostics: &Diagnostics) -> Vec<String> {
-    let sources = job.sources();
+/// Every diagnostic rendered against the text of the file it is about (a shader of the job,
+/// or the scene).
+fn render(job: &Job, scene: Option<&Scene>, diagnostics: &Diagnostics) -> Vec<String> {
+    let mut sources = job.sources();
+    sources.extend(scene.map(|s| &s.source));
     diagnostics
         .0
         .iter()

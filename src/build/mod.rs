@@ -42,6 +42,7 @@
 //!   crate that includes it depends on `bytemuck` with its `derive` feature.
 
 mod cargo;
+mod choices;
 mod jobs;
 pub mod layout;
 pub mod rust;
@@ -61,6 +62,8 @@ pub struct Shaders {
     targets: Vec<Target>,
     entry_points: Vec<EntryPoint>,
     defines: Vec<(String, String)>,
+    variant: Option<String>,
+    scene: Option<String>,
     parallel: bool,
 }
 
@@ -90,6 +93,8 @@ impl Shaders {
             targets: vec![Target::SpirV],
             entry_points: Vec::new(),
             defines: Vec::new(),
+            variant: None,
+            scene: None,
             parallel: true,
         }
     }
@@ -127,6 +132,28 @@ impl Shaders {
     /// Adds a `NAME=VALUE` preprocessor definition for every GLSL and HLSL source.
     pub fn define(mut self, name: impl Into<String>, value: impl Into<String>) -> Self {
         self.defines.push((name.into(), value.into()));
+        self
+    }
+
+    /// Compiles a variant of the canonical shaders (`halfway variants` lists them; choices
+    /// joined by `+`, as `--variant` takes them): its `HALFWAY_*` defines are added to every
+    /// source. Only choices made in the shader source are accepted: `phong`, `gouraud` and
+    /// the tessellations are the host's (a uniform, a program, a mesh), and are refused
+    /// rather than compiled to the same files. `srgb` leaves the gamma to an sRGB attachment
+    /// the host must use. The number of squarings of `squaring` follows the scene's
+    /// `shininess` constant when [`Shaders::scene`] fixes it, else the canonical 16.
+    pub fn variant(mut self, name: impl Into<String>) -> Self {
+        self.variant = Some(name.into());
+        self
+    }
+
+    /// Specialises every shader to a scene file (TOML, relative to the manifest): its
+    /// `[constants]` table fixes uniforms (by their interface-map names) and `override`s
+    /// (by name or constant_id) as `halfway specialize --scene` does, so the folded members
+    /// leave the uniform blocks and their structs. A name no compiled shader has is an
+    /// error located in the file; the file is watched like the shaders.
+    pub fn scene(mut self, path: impl Into<String>) -> Self {
+        self.scene = Some(path.into());
         self
     }
 
@@ -170,12 +197,36 @@ impl Shaders {
         let found = jobs::find(manifest_dir, &self.patterns, &self.entry_points);
         let mut watch = found.watch;
         let mut errors = found.errors;
-        let results = jobs::run(&found.jobs, &self.defines, &self.targets, self.parallel);
+        let found_errors = errors.len();
+        let scene = self.scene.as_deref().and_then(|path| {
+            watch.push(manifest_dir.join(path));
+            choices::scene(manifest_dir, path)
+                .map_err(|e| errors.push(e))
+                .ok()
+        });
+        let mut defines = self.defines.clone();
+        if let Some(name) = &self.variant {
+            match choices::variant_defines(name, scene.as_ref()) {
+                Ok(d) => defines.extend(d),
+                Err(e) => errors.push(e),
+            }
+        }
         let mut compiled = Vec::new();
-        for result in results {
-            match result {
-                Ok(units) => compiled.push(units),
-                Err(rendered) => errors.extend(rendered),
+        // A bad variant or scene would change every output: the jobs wait for a fix.
+        if errors.len() == found_errors {
+            let settings = jobs::Settings {
+                defines: &defines,
+                targets: &self.targets,
+                scene: scene.as_ref(),
+            };
+            for result in jobs::run(&found.jobs, &settings, self.parallel) {
+                match result {
+                    Ok(units) => compiled.push(units),
+                    Err(rendered) => errors.extend(rendered),
+                }
+            }
+            if let Some(scene) = scene.as_ref().filter(|_| errors.is_empty()) {
+                errors.extend(jobs::unused_constants(scene, &compiled));
             }
         }
         watch.sort();

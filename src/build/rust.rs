@@ -97,6 +97,35 @@ pub(super) fn write_all(
     })
 }
 
+/// Adds to `into` the members of the same block as another stage of the pair sees it. A pair
+/// specialised to a scene keeps in each stage only the members that stage reads, at the
+/// offsets both share (`specialize::uniforms::repack`): the host's buffer holds them all.
+fn merge(into: &mut UniformBlock, other: &UniformBlock) -> Result<(), String> {
+    if (into.set, into.binding) != (other.set, other.binding) {
+        return Err("at two bindings".into());
+    }
+    for member in &other.members {
+        match into.members.iter().find(|m| m.name == member.name) {
+            Some(m) if m == member => {}
+            Some(_) => return Err(format!("`{}` differs", member.name)),
+            None => {
+                let end = member.offset + member.size;
+                if let Some(m) = into
+                    .members
+                    .iter()
+                    .find(|m| m.offset < end && member.offset < m.offset + m.size)
+                {
+                    return Err(format!("`{}` overlaps `{}`", member.name, m.name));
+                }
+                into.members.push(member.clone());
+            }
+        }
+    }
+    into.members.sort_by_key(|m| m.offset);
+    into.size = into.size.max(other.size);
+    Ok(())
+}
+
 /// `shaders/blinn_phong` → `blinn_phong`; `shaders/a.hlsl` → `a_hlsl`.
 fn job_module_name(job: &JobOutput) -> String {
     let last = job.name.rsplit('/').next().unwrap_or(&job.name);
@@ -132,19 +161,18 @@ fn job_module(
         job_module_name(job)
     )
     .ok();
-    let mut blocks: Vec<&UniformBlock> = Vec::new();
+    let mut blocks: Vec<UniformBlock> = Vec::new();
     let mut samplers: Vec<&SamplerBinding> = Vec::new();
     for unit in &job.units {
         for block in &unit.parsed.interface.uniform_blocks {
-            match blocks.iter().find(|b| b.name == block.name) {
-                Some(b) if *b == block => {}
-                Some(_) => {
-                    return Err(format!(
-                        "{}: error: the uniform block `{}` has two layouts in one job\n",
+            match blocks.iter_mut().find(|b| b.name == block.name) {
+                Some(b) => merge(b, block).map_err(|e| {
+                    format!(
+                        "{}: error: the uniform block `{}` has two layouts in one job: {e}\n",
                         unit.file, block.name
-                    ))
-                }
-                None => blocks.push(block),
+                    )
+                })?,
+                None => blocks.push(block.clone()),
             }
         }
         for s in &unit.parsed.interface.samplers {
@@ -153,7 +181,7 @@ fn job_module(
             }
         }
     }
-    for block in blocks {
+    for block in &blocks {
         let file = &job.units[0].file;
         out.push_str(&uniform_struct(block).map_err(|e| format!("{file}: error: {e}\n"))?);
     }

@@ -24,12 +24,6 @@ pub fn specialization(
     stages: &[&Parsed],
     clip: ClipDepth,
 ) -> Result<Specialization, Diagnostics> {
-    let at = |span: std::ops::Range<usize>| {
-        Some(Origin {
-            file: scene_file.to_owned(),
-            span: Some(span),
-        })
-    };
     let mut dynamic = HashSet::new();
     for name in &scene.dynamic {
         if !stages
@@ -52,23 +46,8 @@ pub fn specialization(
         }
         dynamic.insert(name.get_ref().clone());
     }
-    let mut constants: Vec<Constant> = Vec::new();
-    let mut seen = HashSet::new();
-    for (name, value) in &scene.constants {
-        let components = toml_components(value.get_ref()).ok_or_else(|| {
-            Diagnostic::error(
-                scene_file,
-                format!("constant `{name}` must be a number, a boolean or an array of numbers"),
-            )
-            .with_span(value.span())
-        })?;
-        seen.insert(name.clone());
-        constants.push(Constant {
-            name: name.clone(),
-            value: components,
-            origin: at(value.span()),
-        });
-    }
+    let mut constants: Vec<Constant> = specialize::table::constants(scene_file, &scene.constants)?;
+    let mut seen: HashSet<String> = constants.iter().map(|c| c.name.clone()).collect();
     for parsed in stages {
         for block in &parsed.interface.uniform_blocks {
             for member in &block.members {
@@ -131,24 +110,6 @@ fn components(parsed: &Parsed, name: &str, value: Value) -> Option<Vec<f64>> {
                     .collect(),
             )
         }
-    }
-}
-
-fn toml_components(value: &toml::Value) -> Option<Vec<f64>> {
-    match value {
-        toml::Value::Float(f) => Some(vec![*f]),
-        toml::Value::Integer(i) => Some(vec![*i as f64]),
-        toml::Value::Boolean(b) => Some(vec![*b as u8 as f64]),
-        toml::Value::Array(items) => items
-            .iter()
-            .map(|i| match i {
-                toml::Value::Float(f) => Some(*f),
-                toml::Value::Integer(i) => Some(*i as f64),
-                toml::Value::Boolean(b) => Some(*b as u8 as f64),
-                _ => None,
-            })
-            .collect(),
-        _ => None,
     }
 }
 

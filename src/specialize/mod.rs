@@ -25,6 +25,7 @@
 pub mod fold;
 pub mod prune;
 pub mod stats;
+pub mod table;
 pub mod uniforms;
 pub mod varyings;
 mod walk;

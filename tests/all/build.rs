@@ -390,3 +390,238 @@ fn an_absolute_pattern_is_read_as_it_is() {
         .unwrap_or_else(|f| panic!("{f}"));
     assert_eq!(compiled.outputs.len(), 2);
 }
+
+/// The canonical pair through the translator itself, with `defines`, then specialised.
+fn translated_pair(
+    defines: &[(String, String)],
+    spec: &halfway::Specialization,
+) -> (Vec<u32>, Vec<u32>) {
+    let (vp, vt) = canonical("blinn_phong.vert");
+    let (fp, ft) = canonical("blinn_phong.frag");
+    let options = defines
+        .iter()
+        .fold(FrontOptions::new(), |o, (n, v)| o.define(n, v));
+    let (v, f) = halfway::parse_pair(&Source::new(vp, vt), &Source::new(fp, ft), &options).unwrap();
+    let (v, f) = if spec.constants.is_empty() {
+        (v, f)
+    } else {
+        halfway::specialize_pair(&v, &f, spec).unwrap()
+    };
+    let words = |p: &halfway::Parsed| match halfway::write(p, Target::SpirV).unwrap() {
+        halfway::Output::SpirV(w) => w,
+        halfway::Output::Text(_) => unreachable!(),
+    };
+    (words(&v), words(&f))
+}
+
+/// The generated module's SPIR-V of the canonical pair's stages.
+fn built_pair(module: &str) -> (Vec<u32>, Vec<u32>) {
+    (
+        spirv_literal(module, "/// `shaders/blinn_phong.vert`."),
+        spirv_literal(module, "/// `shaders/blinn_phong.frag`."),
+    )
+}
+
+fn compile_pair(dir: &Path, shaders: Shaders) -> Result<String, halfway::build::Failed> {
+    let out = out_dir(dir);
+    let compiled = shaders
+        .glob("shaders/blinn_phong.*")
+        .compile_into(dir, &out)?;
+    Ok(std::fs::read_to_string(compiled.module).unwrap())
+}
+
+fn constant(name: &str, value: &[f64]) -> halfway::specialize::Constant {
+    halfway::specialize::Constant {
+        name: name.into(),
+        value: value.to_vec(),
+        origin: None,
+    }
+}
+
+#[test]
+fn a_variant_compiles_the_canonical_pair_with_its_defines() {
+    let dir = canonical_package();
+    let name = "squaring+gamma_sqrt";
+    let module =
+        compile_pair(dir.path(), Shaders::new().variant(name)).unwrap_or_else(|f| panic!("{f}"));
+    // shininess 16 = 2^4: four squarings (shaders/blinn_phong.frag's header; the render
+    // scene's default too).
+    #[cfg(feature = "render")]
+    assert_eq!(halfway::scene::Material::default().shininess, 16.0);
+    let defines = vec![
+        ("HALFWAY_SPEC_SQUARINGS".to_owned(), "4".to_owned()),
+        ("HALFWAY_GAMMA_SQRT".to_owned(), "1".to_owned()),
+    ];
+    let none = halfway::Specialization::default();
+    let expected = translated_pair(&defines, &none);
+    assert_eq!(built_pair(&module), expected);
+    tools::spirv_val(&expected.1);
+    assert_ne!(
+        expected.1,
+        translated_pair(&[], &none).1,
+        "the defines changed nothing"
+    );
+}
+
+#[test]
+fn a_variants_squarings_follow_the_scenes_shininess() {
+    let dir = canonical_package();
+    std::fs::write(
+        dir.path().join("scene.toml"),
+        "[constants]\nshininess = 64.0\n",
+    )
+    .unwrap();
+    let module = compile_pair(
+        dir.path(),
+        Shaders::new().variant("squaring").scene("scene.toml"),
+    )
+    .unwrap_or_else(|f| panic!("{f}"));
+    let defines = vec![("HALFWAY_SPEC_SQUARINGS".to_owned(), "6".to_owned())];
+    let spec = halfway::Specialization {
+        constants: vec![constant("shininess", &[64.0])],
+    };
+    let built = built_pair(&module);
+    assert_eq!(built, translated_pair(&defines, &spec));
+    tools::spirv_val(&built.1);
+
+    // 20 is no power of two: repeated squaring cannot reach it.
+    std::fs::write(
+        dir.path().join("scene.toml"),
+        "[constants]\nshininess = 20.0\n",
+    )
+    .unwrap();
+    let failed = compile_pair(
+        dir.path(),
+        Shaders::new().variant("squaring").scene("scene.toml"),
+    )
+    .expect_err("squaring to the power 20 compiled");
+    assert!(
+        failed.errors[0].contains("`squaring`"),
+        "{:#?}",
+        failed.errors
+    );
+}
+
+#[test]
+fn variant_choices_the_host_makes_are_refused_and_nothing_is_written() {
+    for name in [
+        "phong",
+        "phong_fit",
+        "gouraud",
+        "fine",
+        "coarse",
+        "exp2+phong",
+    ] {
+        let dir = canonical_package();
+        let failed = compile_pair(dir.path(), Shaders::new().variant(name))
+            .expect_err(&format!("variant `{name}` compiled"));
+        assert_eq!(failed.errors.len(), 1, "{:#?}", failed.errors);
+        assert!(
+            failed.errors[0].starts_with(&format!("error: variant `{name}`: a build script")),
+            "{}",
+            failed.errors[0]
+        );
+        assert_eq!(
+            std::fs::read_dir(dir.path().join("out")).unwrap().count(),
+            0
+        );
+    }
+}
+
+#[test]
+fn an_unknown_variant_is_an_error_that_lists_the_choices() {
+    let dir = canonical_package();
+    let failed = compile_pair(dir.path(), Shaders::new().variant("squaring+shiny"))
+        .expect_err("an unknown variant compiled");
+    assert!(
+        failed.errors[0].contains("unknown variant `shiny`"),
+        "{}",
+        failed.errors[0]
+    );
+    assert!(failed.errors[0].contains("schlick"), "{}", failed.errors[0]);
+}
+
+#[test]
+fn a_scene_folds_its_constants_out_of_the_shaders_and_the_uniform_struct() {
+    let dir = canonical_package();
+    std::fs::write(
+        dir.path().join("scene.toml"),
+        "[constants]\nshininess = 16.0\nmode = 0\nlightPos = [1.0, 2.0, 3.0]\n",
+    )
+    .unwrap();
+    let out = out_dir(dir.path());
+    let compiled = Shaders::new()
+        .glob("shaders/*.vert")
+        .glob("shaders/*.frag")
+        .scene("scene.toml")
+        .compile_into(dir.path(), &out)
+        .unwrap_or_else(|f| panic!("{f}"));
+    assert!(compiled.watch.contains(&dir.path().join("scene.toml")));
+    let module = std::fs::read_to_string(&compiled.module).unwrap();
+    let spec = halfway::Specialization {
+        constants: vec![
+            constant("shininess", &[16.0]),
+            constant("mode", &[0.0]),
+            constant("lightPos", &[1.0, 2.0, 3.0]),
+        ],
+    };
+    let built = built_pair(&module);
+    assert_eq!(built, translated_pair(&[], &spec));
+    tools::spirv_val(&built.0);
+    tools::spirv_val(&built.1);
+    // The pair's struct: folded members gone, the others kept (at the shrunk map's offsets,
+    // which `uniform_struct_asserts_every_offset_of_the_interface_map` checks in general).
+    let pair_struct = &module[module.find("pub mod blinn_phong {").unwrap()..];
+    let pair_struct = &pair_struct[..pair_struct.find("pub mod vert").unwrap()];
+    for gone in ["pub shininess:", "pub mode:", "pub light_pos:"] {
+        assert!(
+            !pair_struct.contains(gone),
+            "`{gone}` stayed in\n{pair_struct}"
+        );
+    }
+    assert!(pair_struct.contains("pub light_power:"), "{pair_struct}");
+}
+
+#[test]
+fn scene_errors_are_located_in_the_scene_file_and_nothing_is_written() {
+    let cases = [
+        // A name no shader has.
+        (
+            "[constants]\nshininess = 16.0\nnoSuchThing = 1.0\n",
+            "scene.toml:3:15:",
+            "noSuchThing",
+        ),
+        // Three components wanted.
+        (
+            "[constants]\nlightPos = 1.0\n",
+            "scene.toml:2:12:",
+            "3 components",
+        ),
+        // Not a number.
+        (
+            "[constants]\nshininess = \"high\"\n",
+            "scene.toml:2:13:",
+            "must be a number",
+        ),
+        // A render scene's field, which a build script cannot map to uniforms.
+        ("[light]\npower = 3.0\n", "scene.toml:1:", "[constants]"),
+        // Not TOML.
+        ("[constants\n", "scene.toml:1:", "invalid scene"),
+    ];
+    for (text, at, says) in cases {
+        let dir = canonical_package();
+        std::fs::write(dir.path().join("scene.toml"), text).unwrap();
+        let failed = compile_pair(dir.path(), Shaders::new().scene("scene.toml"))
+            .expect_err(&format!("the scene {text:?} compiled"));
+        assert_eq!(failed.errors.len(), 1, "{:#?}", failed.errors);
+        let error = &failed.errors[0];
+        assert!(error.starts_with(at), "{text:?}: not at {at}: {error}");
+        assert!(error.contains(says), "{text:?}: {error}");
+        assert!(error.contains('│'), "no excerpt in {error}");
+        assert!(failed.watch.contains(&dir.path().join("scene.toml")));
+        assert_eq!(
+            std::fs::read_dir(dir.path().join("out")).unwrap().count(),
+            0
+        );
+    }
+}

@@ -1,0 +1,103 @@
+//! What a build script chooses beyond its files: a variant of the canonical shaders (their
+//! `HALFWAY_*` defines, through [`crate::variant`], the one variant mechanism) and a
+//! specialisation scene (values by name, through [`crate::specialize`]).
+//!
+//! Both are read once, before any job runs, so that a bad name or a bad scene file is one
+//! error, not one per shader.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use crate::diagnostic::Diagnostic;
+use crate::source::Source;
+use crate::specialize::{self, Specialization};
+use crate::variant::{Model, Rate, Tessellation, Variant};
+
+/// The canonical shaders' shininess (their header: "shininess 16"). A variant's number of
+/// squarings follows the specular exponent, and a build script has no scene to take it from
+/// unless its scene fixes `shininess`.
+pub(super) const CANONICAL_SHININESS: f64 = 16.0;
+
+/// A scene file as a build script reads it: the `[constants]` table only.
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SceneFile {
+    #[serde(default)]
+    constants: BTreeMap<String, toml::Spanned<toml::Value>>,
+}
+
+/// A read scene: its source (diagnostics are rendered against it) and its values.
+#[derive(Clone, Debug)]
+pub(super) struct Scene {
+    /// The file, named relative to the manifest.
+    pub source: Source,
+    /// The values it fixes, each located in the file.
+    pub spec: Specialization,
+}
+
+/// Reads the scene at `path` (relative to `manifest_dir`). The error is rendered like every
+/// other build error.
+pub(super) fn scene(manifest_dir: &Path, path: &str) -> Result<Scene, String> {
+    let bytes = std::fs::read(manifest_dir.join(path))
+        .map_err(|e| format!("{path}: error: cannot read the scene file: {e}\n"))?;
+    let source = Source::new(path, bytes);
+    let text = source.display_text();
+    let file: SceneFile = toml::from_str(&text).map_err(|e| {
+        let d = Diagnostic::error(path, format!("invalid scene: {}", e.message())).with_note(
+            "a build script's scene fixes values by name under `[constants]` (uniforms by their \
+             interface-map names, `override`s by name or constant_id); the render scene's \
+             camera, light and material need the runners (feature `render`)",
+        );
+        let d = match e.span() {
+            Some(span) => d.with_span(span),
+            None => d,
+        };
+        d.render(&text, false)
+    })?;
+    let constants =
+        specialize::table::constants(path, &file.constants).map_err(|d| d.render(&text, false))?;
+    Ok(Scene {
+        source,
+        spec: Specialization { constants },
+    })
+}
+
+/// The defines of the variant `name`. Only choices in the shader source are a build
+/// script's: the others (the `mode` uniform, the program, the tessellation) are the host's,
+/// and compiling the same files for them would look like it worked.
+pub(super) fn variant_defines(
+    name: &str,
+    scene: Option<&Scene>,
+) -> Result<Vec<(String, String)>, String> {
+    let fail = |message: String| format!("error: variant `{name}`: {message}\n");
+    let variant = Variant::parse(name).map_err(|e| fail(e.0))?;
+    let host = [
+        (
+            variant.model != Model::BlinnPhong,
+            "the shading model is the `mode` uniform the host sets (and the shininess it uploads)",
+        ),
+        (
+            variant.rate != Rate::PerFragment,
+            "the rate is the program the host draws: compile `blinn_phong_gouraud.vert/.frag`",
+        ),
+        (
+            variant.tessellation != Tessellation::Scene,
+            "the tessellation is the host's mesh",
+        ),
+    ];
+    if let Some((_, why)) = host.iter().find(|(off, _)| *off) {
+        return Err(fail(format!(
+            "a build script compiles shader sources, and this choice is not in them: {why}"
+        )));
+    }
+    let shininess = scene
+        .and_then(|s| s.spec.constants.iter().find(|c| c.name == "shininess"))
+        .and_then(|c| match c.value[..] {
+            [s] => Some(s),
+            _ => None,
+        })
+        .unwrap_or(CANONICAL_SHININESS);
+    variant
+        .defines(variant.exponent(shininess))
+        .map_err(|e| fail(e.0))
+}
