@@ -299,3 +299,47 @@ fn smoke_user_pair_matches_gl() {
         .unwrap();
     assert!(canonical.check_matches_gl(1).is_err());
 }
+
+/// `halfway smoke --gl`: the GL oracle from the CLI. The `highp` pair passes at the default
+/// 1 LSB; the `mediump` original fails at 0 with the reason, exit status 1.
+#[cfg(feature = "cli")]
+#[test]
+fn smoke_cli_gl_holds_a_legacy_pair_to_gls_drawing() {
+    let (dir, vert, frag) = user_pair();
+    let size = dir.path().join("small.toml");
+    std::fs::write(&size, "width = 64\nheight = 64\n").unwrap();
+    let text = std::fs::read_to_string(&frag).unwrap();
+    let highp = dir.path().join("wrap_highp.frag");
+    std::fs::write(&highp, text.replace("mediump", "highp")).unwrap();
+    let smoke = |frag: &std::path::Path, gl: &[&str]| {
+        assert_cmd::Command::cargo_bin("halfway")
+            .unwrap()
+            .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+            .arg("smoke")
+            .args([&vert, frag])
+            .arg("--scene")
+            .arg(&size)
+            .arg("--gl")
+            .args(gl)
+            .output()
+            .unwrap()
+    };
+    let out = smoke(&highp, &[]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        stdout.contains("ok: GL draws the original sources alike"),
+        "{stdout}"
+    );
+    let out = smoke(&frag, &["0"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("GL draws the original sources alike") && stderr.contains("MISMATCH"),
+        "{stderr}"
+    );
+}

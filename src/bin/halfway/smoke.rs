@@ -1,6 +1,6 @@
-//! `halfway smoke a.vert a.frag [--uniforms u.toml] [--scene FILE] [--golden g.png] [--lsb N]`:
-//! a user's pair drawn on lavapipe with the validation layer on, held to `halfway::smoke`'s
-//! checks. Exit 1 with the reason on the first failure.
+//! `halfway smoke a.vert a.frag [--uniforms u.toml] [--scene FILE] [--golden g.png] [--lsb N]
+//! [--gl [LSB]]`: a user's pair drawn on lavapipe with the validation layer on, held to
+//! `halfway::smoke`'s checks. Exit 1 with the reason on the first failure.
 
 use std::path::{Path, PathBuf};
 
@@ -29,6 +29,11 @@ pub struct Args {
     /// Codes per channel the image may differ from the golden by.
     #[arg(long, default_value_t = 1)]
     lsb: u32,
+    /// Also draw the original legacy sources in Mesa's GL and hold lavapipe's drawings of the
+    /// translation to them within LSB codes (default 1). Not on by default: GL honours
+    /// `mediump`, which halfway computes in f32, so a `mediump` pair may differ by more.
+    #[arg(long, value_name = "LSB", num_args = 0..=1, default_missing_value = "1")]
+    gl: Option<u32>,
 }
 
 pub fn run(args: Args) -> i32 {
@@ -61,6 +66,12 @@ pub fn run(args: Args) -> i32 {
         checks.push((
             "matches the golden PNG",
             rendered.check_matches_png(golden, args.lsb),
+        ));
+    }
+    if let Some(lsb) = args.gl {
+        checks.push((
+            "GL draws the original sources alike",
+            rendered.check_matches_gl(lsb),
         ));
     }
     let mut report = String::new();
