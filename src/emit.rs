@@ -16,6 +16,7 @@ pub struct CanonicalStage {
     pub name: String,
     /// The canonical file it came from.
     pub source_name: &'static str,
+    /// The stage parsed and validated, ready for any target.
     pub parsed: Parsed,
 }
 
@@ -63,8 +64,11 @@ pub fn canonical_stages(
 pub struct Emitted {
     /// File name, e.g. `blinn_phong.frag.wgsl`.
     pub file_name: String,
+    /// The translated shader.
     pub output: Output,
+    /// The target it was written for.
     pub target: Target,
+    /// The stage, for tools that check the output (glslangValidator needs it).
     pub stage: Option<Stage>,
 }
 

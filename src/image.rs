@@ -6,13 +6,16 @@
 /// attachments and probe records, `f64` for the reference.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Image<T> {
+    /// Pixels per row.
     pub width: u32,
+    /// Rows.
     pub height: u32,
     /// Row-major, top row first, `width * height` pixels.
     pub pixels: Vec<[T; 4]>,
 }
 
 impl<T: Copy + Default> Image<T> {
+    /// An image of `T::default()` pixels, to be filled.
     pub fn new(width: u32, height: u32) -> Self {
         Image {
             width,
@@ -21,10 +24,12 @@ impl<T: Copy + Default> Image<T> {
         }
     }
 
+    /// The RGBA value at column `x`, row `y` (row 0 at the top).
     pub fn get(&self, x: u32, y: u32) -> [T; 4] {
         self.pixels[y as usize * self.width as usize + x as usize]
     }
 
+    /// Sets the RGBA value at column `x`, row `y`.
     pub fn set(&mut self, x: u32, y: u32, value: [T; 4]) {
         let w = self.width as usize;
         self.pixels[y as usize * w + x as usize] = value;

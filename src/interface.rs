@@ -6,7 +6,7 @@
 //! reports its choices here; `halfway translate --reflect` prints this as JSON and the runners
 //! build vertex layouts and uniform buffers from it instead of repeating constants by hand.
 //! For inputs that already carry explicit bindings (GLSL 450, HLSL, WGSL, SPIR-V) the same map
-//! is read back from the naga module by [`crate::reflect`].
+//! is read back from the naga module by `reflect`.
 
 use serde::{Deserialize, Serialize};
 

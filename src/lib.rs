@@ -3,7 +3,7 @@
 //!
 //! Data flows one way (see `ARCHITECTURE.md`):
 //! sources ([`source`], [`shaders`]) → front ends ([`front`]: legacy lowering, naga's GLSL,
-//! WGSL and SPIR-V readers, glslang) → a validated naga module ([`valid`]) → back ends
+//! WGSL and SPIR-V readers, glslang) → a validated naga module (`valid`) → back ends
 //! ([`back`]) → runners (`run`) → comparison with the reference (`reference`, `compare`).
 //! [`translate`] is the one entry point that walks the front half of that path.
 //!
@@ -40,6 +40,7 @@ halfway::smoke::Program::from_files("shaders/blinn_phong.vert", "shaders/blinn_p
 // every function here. Errors are the cold path of a translator; boxing them all would only
 // add noise.
 #![allow(clippy::result_large_err)]
+#![warn(missing_docs)]
 
 pub mod back;
 #[cfg(feature = "render")]
@@ -59,7 +60,7 @@ pub mod image;
 pub mod interface;
 #[cfg(feature = "render")]
 pub mod reference;
-pub mod reflect;
+pub(crate) mod reflect;
 #[cfg(feature = "render")]
 pub mod run;
 #[cfg(feature = "render")]
@@ -72,7 +73,7 @@ pub mod specialize;
 #[cfg(feature = "render")]
 pub mod stress;
 pub mod translate;
-pub mod valid;
+pub(crate) mod valid;
 pub mod variant;
 
 pub use diagnostic::{Diagnostic, Diagnostics};

@@ -5,6 +5,7 @@
 pub struct Canonical {
     /// File name in `shaders/`.
     pub name: &'static str,
+    /// The shader's source text.
     pub text: &'static str,
 }
 
@@ -14,6 +15,7 @@ impl Canonical {
         format!("shaders/{}", self.name)
     }
 
+    /// The shader as a [`crate::Source`], to translate like a user's file.
     pub fn source(&self) -> crate::Source {
         crate::Source::new(self.path(), self.text)
     }

@@ -24,6 +24,7 @@ use crate::back::GlslVersion;
 use crate::diagnostic::Diagnostic;
 use crate::valid::full_message;
 
+/// Writes GLSL of `version`; the binding rule (set 0's binding as the GL binding point) is this module's, so every caller gets the same one.
 pub fn write(
     file: &str,
     module: &naga::Module,

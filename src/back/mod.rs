@@ -15,10 +15,15 @@ use crate::source::Stage;
 /// A target language and its version.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Target {
+    /// SPIR-V words (the Vulkan runners' input, checked by `spirv-val` in the tests).
     SpirV,
+    /// WGSL text, read back by naga before it leaves `write`.
     Wgsl,
+    /// Metal Shading Language of the given version (Metal slots from the interface map).
     Msl(MslVersion),
+    /// GLSL of the given dialect (desktop or ES).
     Glsl(GlslVersion),
+    /// HLSL of the given shader model (registers from the bindings).
     Hlsl(ShaderModel),
 }
 
@@ -73,6 +78,7 @@ impl Target {
 pub struct MslVersion(pub u8, pub u8);
 
 impl MslVersion {
+    /// MSL 2.1: every Metal 2 GPU runs it.
     pub const DEFAULT: MslVersion = MslVersion(2, 1);
 }
 
@@ -90,8 +96,10 @@ pub enum GlslVersion {
 }
 
 impl GlslVersion {
+    /// GLSL ES 3.00: WebGL2's dialect, the nearest relative of the WebGL1 sources halfway reads.
     pub const DEFAULT: GlslVersion = GlslVersion::Es300;
 
+    /// Reads a version as the CLI spells it (`300es`, `450`, ...); `None` for one naga cannot write.
     pub fn parse(text: &str) -> Option<Self> {
         Some(match text {
             "300es" | "300-es" | "es300" | "300 es" => GlslVersion::Es300,
@@ -108,8 +116,10 @@ impl GlslVersion {
 pub struct ShaderModel(pub naga::back::hlsl::ShaderModel);
 
 impl ShaderModel {
+    /// Shader model 5.1: the oldest model with register spaces, which the set-to-space rule needs.
     pub const DEFAULT: ShaderModel = ShaderModel(naga::back::hlsl::ShaderModel::V5_1);
 
+    /// Reads a shader model as the CLI spells it (`5.1`, `6.0`, ...); `None` for an unknown one.
     pub fn parse(text: &str) -> Option<Self> {
         use naga::back::hlsl::ShaderModel as Sm;
         let model = match text
@@ -140,6 +150,7 @@ impl ShaderModel {
 pub enum Output {
     /// SPIR-V words.
     SpirV(Vec<u32>),
+    /// The text targets' output (WGSL, MSL, GLSL, HLSL).
     Text(String),
 }
 
@@ -152,6 +163,7 @@ impl Output {
         }
     }
 
+    /// The text of a text target; `None` for SPIR-V, so callers need not match.
     pub fn as_text(&self) -> Option<&str> {
         match self {
             Output::Text(text) => Some(text),

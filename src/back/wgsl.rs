@@ -5,6 +5,7 @@ use crate::back::wgsl_gaps;
 use crate::diagnostic::Diagnostic;
 use crate::valid::full_message;
 
+/// Writes WGSL, then reads it back with naga: WGSL naga cannot read is an error here, never a file.
 pub fn write(
     file: &str,
     module: &naga::Module,

@@ -41,6 +41,7 @@ pub const BUDGETS_LSB: [u32; 3] = [0, 1, 4];
 /// What to measure.
 #[derive(Clone, Debug)]
 pub struct Options {
+    /// The variants to time, each against its own f64 reference.
     pub variants: Vec<Variant>,
     /// Square image sizes (pixels per side).
     pub sizes: Vec<u32>,
@@ -48,9 +49,13 @@ pub struct Options {
     pub frames: u32,
     /// Untimed frames per variant and size before the timed ones.
     pub warmup: u32,
+    /// The scene every variant draws (variants change it as `Variant::apply` says).
     pub scene: Scene,
+    /// The front end the shaders go through (naga, or glslang for the second path).
     pub via: Via,
+    /// The Vulkan device by name (default: lavapipe), so a run on real hardware is one flag.
     pub device: Option<String>,
+    /// Runs with the validation layer on: slower, but a message makes the timings suspect.
     pub validation: bool,
 }
 
@@ -85,10 +90,13 @@ impl Options {
 pub struct Timing {
     /// Host wall time of `vkCreateGraphicsPipelines` (lavapipe compiles the shaders there).
     pub pipeline_ms: f64,
+    /// Median GPU time of one frame: the figure the ratios are made of (robust to outliers).
     pub median_ms: f64,
     /// First and third quartiles: the spread.
     pub q1_ms: f64,
+    /// See `q1_ms`.
     pub q3_ms: f64,
+    /// The timed frames the median is over.
     pub frames: u32,
     /// Median over the floor's median at the same size.
     pub ratio: f64,
@@ -104,8 +112,11 @@ impl Timing {
 /// One variant at one size.
 #[derive(Clone, Debug, Serialize)]
 pub struct Row {
+    /// The variant's name, as `--variant` reads it back.
     pub variant: String,
+    /// Pixels per side of the square image.
     pub size: u32,
+    /// Its GPU time and ratio to the floor.
     pub timing: Timing,
     /// Against the variant's own f64 reference on the inputs its fragment stage received.
     pub own: Metrics,
@@ -120,30 +131,41 @@ pub struct Row {
 /// The flat-colour floor at one size.
 #[derive(Clone, Debug, Serialize)]
 pub struct Floor {
+    /// Pixels per side of the square image.
     pub size: u32,
+    /// The flat-colour program's time: the cost of a frame with no lighting, which the ratios divide by.
     pub timing: Timing,
 }
 
 /// The fastest variant within one error budget at one size.
 #[derive(Clone, Debug, Serialize)]
 pub struct Recommendation {
+    /// Pixels per side of the square image.
     pub size: u32,
+    /// The error budget in 8-bit codes from the canonical image.
     pub budget_lsb: u32,
     /// `None` when no variant stays within the budget.
     pub variant: Option<String>,
+    /// The chosen variant's time over the floor's; `None` with the variant.
     pub ratio: Option<f64>,
 }
 
 /// A whole benchmark.
 #[derive(Clone, Debug, Serialize)]
 pub struct Report {
+    /// The device the timings come from (they hold for it only).
     pub device: String,
+    /// Timed frames per variant and size.
     pub frames: u32,
+    /// Untimed frames before them.
     pub warmup: u32,
+    /// The image sizes measured.
     pub sizes: Vec<u32>,
     /// The floor at each size (ratio 1 by definition).
     pub floor: Vec<Floor>,
+    /// Every variant at every size.
     pub rows: Vec<Row>,
+    /// The fastest variant per budget and size ([`BUDGETS_LSB`]).
     pub recommendations: Vec<Recommendation>,
     /// Validation messages (with `validation`), which make the run suspect.
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -153,7 +175,9 @@ pub struct Report {
 /// One step done, for a progress bar.
 #[derive(Clone, Debug)]
 pub struct Step {
+    /// Steps finished so far.
     pub done: u64,
+    /// Steps in the whole run, known up front so the bar can show a fraction.
     pub total: u64,
     /// The step just done: `512 px, schlick reference`, `512 px, frame 3`.
     pub label: String,

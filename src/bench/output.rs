@@ -126,6 +126,7 @@ pub fn csv(report: &Report) -> String {
     s
 }
 
+/// The report as JSON, for scripts that compare runs.
 pub fn json(report: &Report) -> Result<String, String> {
     serde_json::to_string_pretty(report)
         .map(|s| s + "\n")

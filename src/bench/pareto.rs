@@ -5,7 +5,9 @@
 /// One candidate: its time (any unit, smaller is better) and its error (smaller is better).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Point {
+    /// The cost axis (a time ratio): smaller is better.
     pub time: f64,
+    /// The error axis: smaller is better.
     pub error: f64,
 }
 

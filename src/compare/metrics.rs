@@ -51,6 +51,7 @@ pub enum Encoding {
 }
 
 impl Encoding {
+    /// The encoding's name in reports.
     pub fn name(self) -> &'static str {
         match self {
             Encoding::Unorm8 => "unorm8",
@@ -63,12 +64,16 @@ impl Encoding {
 /// A GPU image together with how it was stored.
 #[derive(Clone, Copy, Debug)]
 pub enum Stored<'a> {
+    /// 8-bit UNORM codes: compared with the reference quantized the same way.
     Unorm8(&'a Image<u8>),
+    /// 8-bit sRGB codes: the reference is encoded with the sRGB curve before comparing.
     Srgb8(&'a Image<u8>),
+    /// 32-bit floats: compared unquantized, to see error below one code.
     Float32(&'a Image<f32>),
 }
 
 impl Stored<'_> {
+    /// How the image stores its values, which decides how the reference is quantized.
     pub fn encoding(&self) -> Encoding {
         match self {
             Stored::Unorm8(_) => Encoding::Unorm8,

@@ -38,6 +38,7 @@ pub use values::{UniformsFile, Values};
 pub struct Request {
     /// The vertex shader; `None` draws `fragment` on the full-screen quad.
     pub vertex: Option<Source>,
+    /// The fragment shader (legacy GLSL, which GL compiles as written).
     pub fragment: Source,
     /// Image size, background, and for a vertex shader the mesh, camera, light and material
     /// behind the canonical uniform names.
@@ -53,6 +54,7 @@ pub struct Request {
     pub tolerance_lsb: u32,
     /// The Vulkan device (default: lavapipe).
     pub device: Option<String>,
+    /// Runs the Vulkan draws with the validation layer on.
     pub validation: bool,
 }
 
@@ -69,22 +71,34 @@ pub struct PathReport {
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub messages: Vec<String>,
     #[serde(skip)]
+    /// The lavapipe image, for a heatmap against GL's.
     pub image: Image<u8>,
 }
 
 /// The outcome.
 #[derive(Clone, Debug, Serialize)]
 pub struct Report {
+    /// The vertex shader's name (or the quad's).
     pub vertex: String,
+    /// The fragment shader's name.
     pub fragment: String,
+    /// GL's `GL_RENDERER`: which implementation the oracle was.
     pub gl_renderer: String,
+    /// GL's `GL_VERSION`.
     pub gl_version: String,
+    /// The GL API the context offered (ES 2 or ES 3).
     pub gl_api: Api,
+    /// GL's draw timings.
     pub gl_stats: RenderStats,
+    /// The Vulkan device the translation ran on.
     pub vulkan_device: String,
+    /// Image width in pixels.
     pub width: u32,
+    /// Image height in pixels.
     pub height: u32,
+    /// The tolerance the paths were held to.
     pub tolerance_lsb: u32,
+    /// One entry per front end that translated the pair.
     pub paths: Vec<PathReport>,
     /// Every path within the tolerance, no NaN or Inf, no validation message.
     pub passed: bool,

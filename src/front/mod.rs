@@ -11,8 +11,13 @@
 pub mod glsl;
 #[cfg(feature = "glslang")]
 pub mod glslang;
+// Public for now because `tests/all/legacy.rs` tests the lowering itself (its source map, its
+// refusals, stages naga never sees); the folder is being split (issue 11), which owns it and
+// its docs: once its tests move into it as unit tests, this becomes `pub(crate)` and the
+// `allow` goes.
+#[allow(missing_docs)]
 pub mod legacy;
-pub mod locate;
+pub(crate) mod locate;
 pub mod spirv;
 pub mod wgsl;
 

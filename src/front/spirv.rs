@@ -14,6 +14,8 @@ pub enum ClipSpace {
     Naga,
 }
 
+/// Reads SPIR-V words with naga (guarded); `clip_space` says whether naga flips `Position.y`
+/// on the way in (ordinary Vulkan SPIR-V) or reads the module as is.
 pub fn parse(file: &str, bytes: &[u8], clip_space: ClipSpace) -> Result<naga::Module, Diagnostics> {
     if bytes.len() < 20 || bytes.len() % 4 != 0 {
         return Err(Diagnostic::error(

@@ -6,6 +6,7 @@ use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::front::locate;
 use crate::guard;
 
+/// Reads WGSL with naga (guarded), with errors located in `text`.
 pub fn parse(file: &str, text: &str) -> Result<naga::Module, Diagnostics> {
     guard::check_nesting(file, text)?;
     let result = guard::isolate(file, "naga's WGSL front end", || {

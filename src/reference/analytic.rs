@@ -24,7 +24,9 @@ use crate::scene::{Program, Scene};
 pub enum Surface {
     /// Nothing: the clear colour.
     Background,
+    /// The ray hits the sphere first.
     Sphere,
+    /// The ray hits the plane first.
     Plane,
 }
 

@@ -26,7 +26,9 @@ use serde::{Deserialize, Serialize};
 /// `normal_interp` need not be unit length: the fragment shader normalizes it.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ShadingInputs {
+    /// The interpolated normal, as the fragment stage receives it (not renormalized).
     pub normal_interp: [f64; 3],
+    /// The interpolated view-space position.
     pub vert_pos: [f64; 3],
 }
 
@@ -487,8 +489,10 @@ pub enum Precision {
 }
 
 impl Precision {
+    /// Every precision, in reporting order.
     pub const ALL: [Precision; 3] = [Precision::F64, Precision::F32, Precision::F16];
 
+    /// The precision's name in reports (`f64`, `f32`, `f16`).
     pub fn name(self) -> &'static str {
         match self {
             Precision::F64 => f64::NAME,

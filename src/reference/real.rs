@@ -84,10 +84,12 @@ pub trait Real:
         }
     }
 
+    /// 0 in this precision.
     fn zero() -> Self {
         Self::from_f64(0.0)
     }
 
+    /// 1 in this precision.
     fn one() -> Self {
         Self::from_f64(1.0)
     }

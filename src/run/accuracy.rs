@@ -29,7 +29,9 @@ use crate::variant::{Forms, Gamma};
 /// The result of [`measure`].
 #[derive(Clone, Debug, Serialize)]
 pub struct Accuracy {
+    /// The program measured.
     pub program: String,
+    /// The device it ran on.
     pub device: String,
     /// The UNORM8 render against the reference on identical inputs (covered pixels).
     pub identical: Metrics,
@@ -43,7 +45,9 @@ pub struct Accuracy {
     /// Gouraud only: pixels where the capture's and the program's rasterizations disagree on
     /// the triangle; left out of the comparison. 0 for the other programs by construction.
     pub coverage_mismatch: u64,
+    /// The program's draw timings.
     pub render: RenderStats,
+    /// The capture draw's timings.
     pub capture: RenderStats,
     /// Every validation message of the renders and captures.
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -53,12 +57,15 @@ pub struct Accuracy {
 /// Everything [`measure`] computed, for callers that want the images too.
 #[derive(Clone, Debug)]
 pub struct Measured {
+    /// The figures.
     pub accuracy: Accuracy,
+    /// The program's render.
     pub frame: Frame,
     /// The f64 reference on identical inputs (background outside `covered`).
     pub reference: Image<f64>,
     /// The pixels the identical-inputs comparison covers.
     pub covered: Vec<bool>,
+    /// The ray-cast truth.
     pub analytic: AnalyticRender,
 }
 
@@ -131,10 +138,13 @@ pub struct IdenticalInputs {
     /// The reference image (background outside `covered`); for an sRGB-gamma program the
     /// linear colour, which the sRGB comparison encodes.
     pub reference: Image<f64>,
+    /// The pixels the capture covered.
     pub covered: Vec<bool>,
     /// Gouraud only: pixels left out because two rasterizations disagree (see [`Accuracy`]).
     pub coverage_mismatch: u64,
+    /// The capture draw's timings.
     pub capture: RenderStats,
+    /// Validation messages of the capture.
     pub messages: Vec<String>,
 }
 

@@ -55,11 +55,14 @@ pub enum Error {
     #[error("{0}")]
     NoDevice(String),
     #[error("the Vulkan validation layer VK_LAYER_KHRONOS_validation is missing: install vulkan-validationlayers (apt-get install vulkan-validationlayers)")]
+    /// The validation layer was asked for and is not installed (`scripts/setup.sh` installs it).
     NoValidationLayer,
     /// A Vulkan call failed.
     #[error("Vulkan: {call} failed: {result}")]
     Vulkan {
+        /// The function, as Vulkan names it.
         call: &'static str,
+        /// What it returned.
         result: ash::vk::Result,
     },
     /// No EGL / GL ES library or no surfaceless platform: the message names the packages.

@@ -11,7 +11,9 @@ use super::Error;
 /// One translated stage.
 #[derive(Debug)]
 pub struct CompiledStage {
+    /// The validated module and its interface map.
     pub parsed: Parsed,
+    /// The SPIR-V the Vulkan runner draws.
     pub spirv: Vec<u32>,
     /// The entry point's name in the SPIR-V (and the WGSL).
     pub entry: String,
@@ -47,6 +49,7 @@ impl CompiledStage {
         }
     }
 
+    /// This stage's interface map: the locations and the uniform layout the host feeds.
     pub fn interface(&self) -> &crate::InterfaceMap {
         &self.parsed.interface
     }
@@ -57,7 +60,9 @@ impl CompiledStage {
 pub struct CompiledProgram {
     /// `blinn_phong`, `blinn_phong_gouraud`, `hlsl`, or the caller's name.
     pub name: String,
+    /// The vertex stage.
     pub vertex: CompiledStage,
+    /// The fragment stage.
     pub fragment: CompiledStage,
     /// What the vertex shader expects of the `projection` uniform.
     pub clip: ClipDepth,

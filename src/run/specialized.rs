@@ -116,8 +116,11 @@ fn components(parsed: &Parsed, name: &str, value: Value) -> Option<Vec<f64>> {
 /// The scene's canonical program, generic and specialised to the scene, compiled for the
 /// runners, with what the specialisation did to each stage.
 pub struct Pair {
+    /// The program as written.
     pub generic: CompiledProgram,
+    /// The program specialised to the scene.
     pub specialized: CompiledProgram,
+    /// What the pass did to each stage (vertex, fragment).
     pub reports: [Report; 2],
 }
 

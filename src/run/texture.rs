@@ -8,7 +8,9 @@
 /// A 2-D texture or a cube map.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TextureKind {
+    /// A 2-D texture (`sampler2D`).
     TwoD,
+    /// A cube map (`samplerCube`).
     Cube,
 }
 
@@ -35,6 +37,7 @@ impl TextureKind {
 /// A square RGBA8 texture with its full mip chain.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Texture {
+    /// 2-D or cube.
     pub kind: TextureKind,
     /// Width and height of level 0 (a power of two).
     pub size: u32,
@@ -69,6 +72,7 @@ impl Texture {
         }
     }
 
+    /// Mip levels, down to 1 × 1.
     pub fn level_count(&self) -> u32 {
         self.levels.len() as u32
     }

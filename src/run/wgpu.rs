@@ -18,6 +18,7 @@ use crate::scene::Scene;
 pub struct WgpuGpu {
     device: wgpu::Device,
     queue: wgpu::Queue,
+    /// The adapter's name (lavapipe's is `llvmpipe`).
     pub name: String,
 }
 

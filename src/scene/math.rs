@@ -5,6 +5,7 @@
 /// Column-major 4×4 matrix: `m[c][r]` is column c, row r.
 pub type Mat4 = [[f64; 4]; 4];
 
+/// The 4 × 4 identity.
 pub const IDENTITY: Mat4 = [
     [1.0, 0.0, 0.0, 0.0],
     [0.0, 1.0, 0.0, 0.0],
@@ -12,14 +13,17 @@ pub const IDENTITY: Mat4 = [
     [0.0, 0.0, 0.0, 1.0],
 ];
 
+/// a − b.
 pub fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
+/// a · b.
 pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
+/// a × b.
 pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [
         a[1] * b[2] - a[2] * b[1],
@@ -28,11 +32,13 @@ pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
+/// a / |a|.
 pub fn normalize(a: [f64; 3]) -> [f64; 3] {
     let len = dot(a, a).sqrt();
     [a[0] / len, a[1] / len, a[2] / len]
 }
 
+/// The matrix product a b (column-major, as GLSL).
 pub fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
     let mut m = [[0.0; 4]; 4];
     for (c, col) in m.iter_mut().enumerate() {
@@ -43,6 +49,7 @@ pub fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
     m
 }
 
+/// m v.
 pub fn transform(m: &Mat4, v: [f64; 4]) -> [f64; 4] {
     let mut out = [0.0; 4];
     for (r, cell) in out.iter_mut().enumerate() {
@@ -51,6 +58,7 @@ pub fn transform(m: &Mat4, v: [f64; 4]) -> [f64; 4] {
     out
 }
 
+/// The transpose.
 pub fn transpose(m: &Mat4) -> Mat4 {
     let mut t = [[0.0; 4]; 4];
     for (c, col) in m.iter().enumerate() {

@@ -6,7 +6,9 @@ use super::Scene;
 /// them).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Mesh {
+    /// Object-space positions (the `inputPosition` attribute).
     pub positions: Vec<[f32; 3]>,
+    /// Object-space unit normals (the `inputNormal` attribute).
     pub normals: Vec<[f32; 3]>,
     /// Counter-clockwise seen from outside.
     pub indices: Vec<u32>,

@@ -32,6 +32,7 @@ pub enum Specular {
 }
 
 impl Specular {
+    /// The `mode` uniform's value for this model.
     pub fn mode(self) -> i32 {
         match self {
             Specular::BlinnPhong => 0,
@@ -42,14 +43,19 @@ impl Specular {
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
+/// The camera: the view and projection matrices the vertex stage gets.
 pub struct Camera {
     /// World-space eye position.
     pub eye: [f64; 3],
+    /// The point it looks at.
     pub target: [f64; 3],
+    /// The world's up direction.
     pub up: [f64; 3],
     /// Vertical field of view in degrees.
     pub fov_y_degrees: f64,
+    /// Near clipping distance.
     pub near: f64,
+    /// Far clipping distance.
     pub far: f64,
 }
 
@@ -70,7 +76,9 @@ impl Default for Camera {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Light {
+    /// View-space position.
     pub position: [f64; 3],
+    /// Linear RGB colour.
     pub color: [f64; 3],
     /// Power for the diffuse term (and the specular term in the GLSL shaders).
     pub power: f64,
@@ -91,12 +99,19 @@ impl Default for Light {
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
+/// The material: the canonical shaders' colour and specular uniforms.
 pub struct Material {
+    /// Ambient colour (`ambientColor`), linear RGB.
     pub ambient: [f64; 3],
+    /// Diffuse colour (`diffuseColor`), linear RGB.
     pub diffuse: [f64; 3],
+    /// Specular colour (`specColor`), linear RGB.
     pub specular: [f64; 3],
+    /// Specular exponent (`shininess`).
     pub shininess: f64,
+    /// Blinn–Phong or Phong (the `mode` uniform).
     pub specular_model: Specular,
+    /// Display gamma (`screenGamma`).
     pub screen_gamma: f64,
 }
 
@@ -117,11 +132,13 @@ impl Default for Material {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Geometry {
+    /// Sphere radius.
     pub sphere_radius: f64,
     /// Rings from pole to pole.
     pub sphere_stacks: u32,
     /// Segments around the axis.
     pub sphere_slices: u32,
+    /// Whether the plane is drawn.
     pub plane: bool,
     /// World-space height of the plane (y).
     pub plane_y: f64,
@@ -159,12 +176,19 @@ pub enum Encoding {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Scene {
+    /// Image width in pixels.
     pub width: u32,
+    /// Image height in pixels.
     pub height: u32,
+    /// The canonical program that shades it.
     pub program: Program,
+    /// The camera.
     pub camera: Camera,
+    /// The light.
     pub light: Light,
+    /// The material.
     pub material: Material,
+    /// The sphere and the plane.
     pub geometry: Geometry,
     /// Clear colour, linear RGBA.
     pub background: [f64; 4],

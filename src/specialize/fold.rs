@@ -25,7 +25,9 @@ use super::walk;
 /// argument whose only caller passes a local holding constants.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Root {
+    /// A global variable (a uniform).
     Global(Handle<GlobalVariable>),
+    /// A function argument, by index (a constant pointer passed down).
     Argument(u32),
 }
 
@@ -33,6 +35,7 @@ pub enum Root {
 /// type down), components in column-major order.
 #[derive(Clone, Debug, Default)]
 pub struct Fixed {
+    /// Fixed values by root and member path, components in order.
     pub leaves: HashMap<(Root, Vec<u32>), Vec<f64>>,
 }
 

@@ -1,7 +1,7 @@
 //! Scene specialisation on the naga module: what a scene fixes becomes constant, and what
 //! then cannot run goes.
 //!
-//! The pass sits between [`crate::valid`] and [`crate::back`], on the validated module, so it
+//! The pass sits between `valid` and [`crate::back`], on the validated module, so it
 //! works for every input language and every target:
 //!
 //! 1. `override`s and `layout(constant_id = N)` constants take their values (naga's
@@ -41,7 +41,9 @@ use crate::{front, guard, valid};
 /// Where a value came from, for located errors: a scene file's span, or the command line.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Origin {
+    /// The file the value came from (a scene file, or `--constant`).
     pub file: String,
+    /// Its byte range there, where known.
     pub span: Option<Range<usize>>,
 }
 
@@ -49,15 +51,18 @@ pub struct Origin {
 /// `light.position`), or an `override` / spec constant by its name or `constant_id`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Constant {
+    /// The uniform's interface-map name, or the override's name or `constant_id`.
     pub name: String,
     /// The components, matrices column by column; booleans as 0 and 1.
     pub value: Vec<f64>,
+    /// Where the value was written, for errors about it.
     pub origin: Option<Origin>,
 }
 
 /// What to fix.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Specialization {
+    /// The values, each by name.
     pub constants: Vec<Constant>,
 }
 
@@ -97,6 +102,7 @@ pub struct Report {
     pub folded_overrides: Vec<String>,
     /// Uniform members that left the block (folded or no longer read).
     pub removed_members: Vec<String>,
+    /// Dead code removed.
     pub removed: prune::Removed,
     /// Varyings that left the pair (nothing in the fragment stage reads them any more), by
     /// this stage's names.

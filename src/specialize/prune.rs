@@ -53,6 +53,7 @@ pub struct Removed {
     pub branches: usize,
     /// Stores into locals that nothing reads.
     pub stores: usize,
+    /// Local variables removed.
     pub locals: usize,
 }
 

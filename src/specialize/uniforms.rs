@@ -12,8 +12,11 @@ use crate::interface::InterfaceMap;
 /// Where a uniform member lives: its global, the struct member indices down to it, its type.
 #[derive(Clone, Debug)]
 pub struct Place {
+    /// The uniform block's global.
     pub global: Handle<GlobalVariable>,
+    /// Member indices from the block down to the value.
     pub path: Vec<u32>,
+    /// The value's type.
     pub ty: Handle<Type>,
 }
 

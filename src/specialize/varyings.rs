@@ -23,8 +23,11 @@ use crate::translate::Parsed;
 /// name one varying differently).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Shrunk {
+    /// The varyings removed, by the vertex stage's names.
     pub vertex_varyings: Vec<String>,
+    /// The same varyings, by the fragment stage's names.
     pub fragment_varyings: Vec<String>,
+    /// Vertex attributes removed (they only fed removed varyings).
     pub attributes: Vec<String>,
     /// Whether either module changed (it then needs compacting and validating again).
     pub changed: bool,

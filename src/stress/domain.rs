@@ -21,14 +21,23 @@ pub const BUILTIN: &str = include_str!("domain.toml");
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Domain {
+    /// Seed of the random records, so a run is reproducible.
     pub seed: u64,
+    /// Random light/material cases.
     pub random_cases: u32,
+    /// Random records per case.
     pub random_records: u32,
+    /// Light distances to probe.
     pub distances: Vec<f64>,
+    /// Shininess values to probe.
     pub shininess: Vec<f64>,
+    /// Angles between N and H to probe, in radians.
     pub half_angles: Vec<f64>,
+    /// Light powers to probe.
     pub powers: Vec<f64>,
+    /// Colour component values to probe.
     pub colours: Vec<f64>,
+    /// Offsets in ulps around the special points.
     pub ulps: Vec<i32>,
 }
 
@@ -39,8 +48,11 @@ pub struct Record {
     pub region: &'static str,
     /// The point of the model it tests, e.g. `L = -V: the half vector is zero`.
     pub what: String,
+    /// The light the record is shaded under.
     pub light: Light,
+    /// The material.
     pub material: Material,
+    /// The fragment stage's varyings.
     pub inputs: ShadingInputs,
 }
 

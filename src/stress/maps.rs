@@ -31,7 +31,9 @@ pub const SCALE_LSB: u32 = 16;
 /// One PNG: `<variant>.<plane>.<model>.png`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Map {
+    /// The map's file name stem.
     pub name: String,
+    /// The heatmap.
     pub image: Image<u8>,
 }
 

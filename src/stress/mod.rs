@@ -34,13 +34,18 @@ pub use domain::{Domain, Record};
 /// What to run.
 #[derive(Clone, Debug)]
 pub struct Options {
+    /// The variants to stress.
     pub variants: Vec<Variant>,
+    /// The records' domain.
     pub domain: Domain,
     /// The reduced-precision reference model the tables show beside the GPU (f32 or f16);
     /// the JSON has all of them.
     pub precision: Precision,
+    /// The front end the shaders go through.
     pub via: Via,
+    /// The Vulkan device by name (default: lavapipe).
     pub device: Option<String>,
+    /// Runs with the validation layer on.
     pub validation: bool,
     /// Also draw the error maps ([`maps`]).
     pub maps: bool,
@@ -67,14 +72,18 @@ pub const MODELS: [&str; 4] = ["gpu", "f64", "f32", "f16"];
 /// NaN and Inf counts of one model (a record counts once, NaN before Inf).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 pub struct Counts {
+    /// Records with a NaN.
     pub nan: usize,
+    /// Records with an infinity (and no NaN).
     pub inf: usize,
 }
 
 /// One region of one variant.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct RegionStats {
+    /// The region's name.
     pub region: String,
+    /// Records in it.
     pub records: usize,
     /// Per model, in the order of [`MODELS`].
     pub counts: [Counts; 4],
@@ -93,16 +102,22 @@ pub const TOLERANCE_LSB: u32 = 1;
 /// [`TOLERANCE_LSB`] from a finite f64 result) and the smallest record that shows it.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Mode {
+    /// The model (`gpu`, `f64`, `f32`, `f16`).
     pub model: &'static str,
+    /// `NaN`, `Inf` or `off`.
     pub kind: &'static str,
+    /// Records that show it.
     pub records: usize,
+    /// The smallest of them (the one to paste in a test).
     pub smallest: Record,
 }
 
 /// A point of the domain (a `what` label) where some model fails, and what each does there.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Point {
+    /// The point's label.
     pub what: String,
+    /// Its region.
     pub region: String,
     /// Per model of [`MODELS`] on the smallest record: `NaN`, `Inf`, `off` or `ok`.
     pub outcome: [&'static str; 4],
@@ -110,6 +125,7 @@ pub struct Point {
     pub lsb: [Option<u32>; 4],
     /// The records with this label where some model fails.
     pub records: usize,
+    /// The smallest of those records.
     pub smallest: Record,
     /// Per model of [`MODELS`], the RGB on the smallest record.
     pub values: [[f64; 3]; 4],
@@ -118,18 +134,28 @@ pub struct Point {
 /// Everything about one variant.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct VariantReport {
+    /// The variant's name.
     pub variant: String,
+    /// Per region.
     pub regions: Vec<RegionStats>,
+    /// Over every region.
     pub total: RegionStats,
+    /// The failure modes.
     pub modes: Vec<Mode>,
+    /// The points where some model fails.
     pub points: Vec<Point>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
+/// A whole stress run.
 pub struct Report {
+    /// The device the GPU results come from.
     pub device: String,
+    /// The reduced-precision model shown in the tables.
     pub precision: Precision,
+    /// Records per variant.
     pub records: usize,
+    /// One entry per variant.
     pub variants: Vec<VariantReport>,
     /// The validation layer's messages (with `validation` on).
     pub validation_messages: Vec<String>,

@@ -21,6 +21,7 @@ use serde::Serialize;
 #[serde(rename_all = "snake_case")]
 pub enum Model {
     #[default]
+    /// (N·H)^shininess: the canonical model.
     BlinnPhong,
     /// (R·V)^(shininess/4).
     Phong,
@@ -121,18 +122,26 @@ pub enum Guard {
 /// The arithmetic forms a variant changes, which the reference follows.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
 pub struct Forms {
+    /// How x^s is computed.
     pub specular_power: SpecularPower,
+    /// How vectors are normalised.
     pub normalize: Normalize,
+    /// How the colour is gamma-encoded.
     pub gamma: Gamma,
+    /// What happens where the canonical code is undefined.
     pub guard: Guard,
 }
 
 /// One variant: a choice on every axis.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
 pub struct Variant {
+    /// The specular model.
     pub model: Model,
+    /// Per fragment or per vertex.
     pub rate: Rate,
+    /// The arithmetic forms (the reference follows them).
     pub forms: Forms,
+    /// The sphere's tessellation.
     pub tessellation: Tessellation,
 }
 
@@ -143,6 +152,7 @@ pub struct Choice {
     pub name: &'static str,
     /// The axis it belongs to.
     pub axis: &'static str,
+    /// What the choice does, for `halfway variants`.
     pub about: &'static str,
     apply: fn(&mut Variant),
     is_set: fn(&Variant) -> bool,

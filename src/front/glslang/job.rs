@@ -9,7 +9,9 @@ use crate::source::Stage;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Dialect {
+    /// GLSL of any version glslang reads.
     Glsl,
+    /// HLSL, as glslang's HLSL front end reads it.
     Hlsl,
 }
 
@@ -27,8 +29,11 @@ pub enum Client {
 /// One compile.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Job {
+    /// The source language.
     pub dialect: Dialect,
+    /// The client semantics (Vulkan for SPIR-V, none to only validate).
     pub client: Client,
+    /// The shader stage, which glslang needs up front.
     pub stage: Stage,
     /// The source as the user wrote it. No NUL byte (checked before a job is made).
     pub text: String,
@@ -39,6 +44,7 @@ pub struct Job {
     /// The version assumed when `text` has no `#version` (glslang's `default_version`), and
     /// whether that default is the ES profile.
     pub default_version: i32,
+    /// Whether a source without `#version` is ES (ESSL 1.00) rather than desktop GLSL 1.10.
     pub default_es: bool,
     /// Enforce ESSL 1.00's Appendix A minimum (WebGL 1's rules): `for` loops only in the
     /// constant-bounded form, no `while`/`do`, array indexing only with constant-index
@@ -68,8 +74,12 @@ pub struct Outcome {
 /// `bN` → N, `sN` → 16 + N (D3D has 16 sampler slots), `tN` → 32 + N (128 slots),
 /// `uN` → 160 + N. The host binds its resources at these numbers.
 pub mod hlsl_bindings {
+    /// First binding of constant buffers (`b` registers).
     pub const CBUFFER: u32 = 0;
+    /// First binding of samplers (`s` registers).
     pub const SAMPLER: u32 = 16;
+    /// First binding of textures (`t` registers).
     pub const TEXTURE: u32 = 32;
+    /// First binding of UAVs (`u` registers).
     pub const UAV: u32 = 160;
 }

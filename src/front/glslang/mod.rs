@@ -40,7 +40,10 @@ pub enum Input<'a> {
     /// from older dialects; [`validate`] reads those).
     Glsl,
     /// HLSL with this entry point.
-    Hlsl { entry: &'a str },
+    Hlsl {
+        /// The entry point function (HLSL has no `main` by rule).
+        entry: &'a str,
+    },
 }
 
 /// Where glslang runs. It is C++: a crash inside it would take the calling process with it.

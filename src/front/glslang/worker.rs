@@ -99,7 +99,12 @@ pub enum Failure {
     Timeout(Duration),
     /// Exited without a readable answer (`code` is its exit status; `detail` its stderr or
     /// what was wrong with its answer).
-    NoAnswer { code: Option<i32>, detail: String },
+    NoAnswer {
+        /// The exit status; `None` when a signal ended it.
+        code: Option<i32>,
+        /// Its stderr, or what was wrong with its answer.
+        detail: String,
+    },
 }
 
 /// The timeout: [`TIMEOUT_ENV`] if set to a number of milliseconds, else [`DEFAULT_TIMEOUT`].

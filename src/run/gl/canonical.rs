@@ -29,23 +29,29 @@ use crate::translate::{self, Output, Target};
 pub struct GlRow {
     /// `original` or the GLSL output's dialect (`glsl es 3.00`, ...).
     pub source: String,
+    /// The GL API the context offered.
     pub api: Api,
     /// Against the f64 reference on identical inputs (the pixels lavapipe's capture covered).
     pub vs_reference: Metrics,
     /// Against lavapipe's render of halfway's SPIR-V, every pixel.
     pub vs_lavapipe: Metrics,
+    /// GL's draw timings.
     pub stats: RenderStats,
     /// The draw repeated (no first-draw compile), wall time through `glFinish`.
     pub again_ms: f64,
     #[serde(skip)]
+    /// GL's image, for the heatmap.
     pub image: Image<u8>,
 }
 
 /// The GL side of a canonical render.
 #[derive(Clone, Debug, Serialize)]
 pub struct GlReport {
+    /// GL's `GL_RENDERER`.
     pub renderer: String,
+    /// GL's `GL_VERSION`.
     pub version: String,
+    /// One row per canonical program drawn.
     pub rows: Vec<GlRow>,
 }
 

@@ -21,7 +21,9 @@ pub const PACKAGES: &str = "libegl1 libegl-mesa0 libgles2 libgl1-mesa-dri";
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Api {
+    /// OpenGL ES 2.0: ESSL 1.00 only.
     Gles2,
+    /// OpenGL ES 3.x, for ESSL 3.00 sources.
     Gles3,
     /// Desktop OpenGL, compatibility profile.
     Gl,
@@ -40,6 +42,7 @@ impl Api {
         }
     }
 
+    /// The API's name in reports.
     pub fn name(self) -> &'static str {
         match self {
             Api::Gles2 => "OpenGL ES 2",
@@ -57,7 +60,9 @@ pub struct GlContext {
     egl: Egl,
     display: egl::Display,
     context: egl::Context,
+    /// The GL functions, loaded through EGL.
     pub gl: glow::Context,
+    /// The API the context offers.
     pub api: Api,
     /// `GL_RENDERER`, e.g. `llvmpipe (LLVM 15.0.6, 256 bits)`.
     pub renderer: String,

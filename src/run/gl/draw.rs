@@ -24,7 +24,9 @@ use crate::run::Error;
 /// A shader as GL compiles it: its file name (for diagnostics) and its text.
 #[derive(Clone, Copy, Debug)]
 pub struct GlShader<'a> {
+    /// The name diagnostics give (GL's log is located in it).
     pub file: &'a str,
+    /// The source as GL compiles it.
     pub text: &'a str,
 }
 
@@ -42,17 +44,25 @@ pub trait Feed {
 
 /// Everything one draw needs.
 pub struct GlDraw<'a> {
+    /// The vertex shader.
     pub vertex: GlShader<'a>,
+    /// The fragment shader.
     pub fragment: GlShader<'a>,
+    /// The values for attributes and uniforms, by name.
     pub feed: &'a dyn Feed,
     /// Names as a uniform block reports them carry the block's instance first
     /// (`_group_0_binding_0_vs.lightPos` in naga's GLSL); `true` strips that first component
     /// before asking the feed.
     pub strip_block_instance: bool,
+    /// Vertices to draw.
     pub vertex_count: u32,
+    /// Indices into the vertex streams; `None` draws them in order.
     pub indices: Option<&'a [u32]>,
+    /// Triangles or points.
     pub topology: Topology,
+    /// Image width in pixels.
     pub width: u32,
+    /// Image height in pixels.
     pub height: u32,
     /// Colour targets, one draw each, with their clear colours.
     pub targets: &'a [(Format, [f32; 4])],
@@ -63,6 +73,7 @@ pub struct GlDraw<'a> {
 /// The targets' pixels, tightly packed rows, top row first (GL's bottom-left origin undone).
 #[derive(Clone, Debug)]
 pub struct GlOutput {
+    /// The bytes of each render target, row 0 at the top (as the Vulkan runner's).
     pub targets: Vec<Vec<u8>>,
     /// GPU time of the first target's draw from `GL_TIME_ELAPSED` queries
     /// (EXT_disjoint_timer_query / ARB_timer_query), where the context has them.

@@ -15,7 +15,9 @@ use crate::scene::Scene;
 /// One GL render.
 #[derive(Clone, Debug)]
 pub struct GlFrame {
+    /// The 8-bit image.
     pub unorm: Image<u8>,
+    /// The float image (NaN and infinity survive in it).
     pub float: Image<f32>,
     /// `gpu_ms` from GL timer queries around the repeated draw where the context has them
     /// (llvmpipe's do not cover its rasterizer threads: see the README), `submit_ms` the wall
@@ -24,8 +26,11 @@ pub struct GlFrame {
     pub stats: RenderStats,
     /// The same draw repeated, through `glFinish`: the draw without Mesa's first-draw compile.
     pub again_ms: f64,
+    /// The GL API the context offered.
     pub api: Api,
+    /// GL's `GL_RENDERER`.
     pub renderer: String,
+    /// GL's `GL_VERSION`.
     pub version: String,
 }
 

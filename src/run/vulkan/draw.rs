@@ -15,9 +15,11 @@ use crate::run::{vk_check, Error};
 /// A colour target's format.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
+    /// 8-bit UNORM: what a display shows.
     Rgba8Unorm,
     /// The framebuffer encodes linear → sRGB on store.
     Rgba8Srgb,
+    /// 32-bit floats: the shader's values unquantized, for NaN/Inf checks and sub-code error.
     Rgba32Float,
 }
 
@@ -30,6 +32,7 @@ impl Format {
         }
     }
 
+    /// Bytes of one pixel, for reading targets back.
     pub fn bytes_per_pixel(self) -> usize {
         match self {
             Format::Rgba8Unorm | Format::Rgba8Srgb => 4,
@@ -41,7 +44,9 @@ impl Format {
 /// SPIR-V and the entry point to run.
 #[derive(Clone, Copy, Debug)]
 pub struct Shader<'a> {
+    /// The module's words.
     pub spirv: &'a [u32],
+    /// The entry point's name in the module.
     pub entry: &'a str,
 }
 
@@ -55,7 +60,9 @@ impl<'a> From<&'a crate::run::program::CompiledStage> for Shader<'a> {
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// What the vertices make.
 pub enum Topology {
+    /// A triangle list.
     Triangles,
     /// One pixel per vertex; the vertex shader must write `PointSize`.
     Points,
@@ -66,24 +73,38 @@ pub enum Topology {
 /// 2-D, clamped to the edge for a cube, as the GL runner sets them) at `sampler_binding`.
 #[derive(Clone, Copy, Debug)]
 pub struct TextureBinding<'a> {
+    /// Descriptor set of both halves.
     pub set: u32,
+    /// Binding of the sampled image.
     pub texture_binding: u32,
+    /// Binding of the sampler.
     pub sampler_binding: u32,
+    /// The texels.
     pub texture: &'a Texture,
 }
 
 /// Everything one draw needs.
 #[derive(Clone, Debug)]
 pub struct Draw<'a> {
+    /// The vertex stage.
     pub vertex: Shader<'a>,
+    /// The fragment stage.
     pub fragment: Shader<'a>,
+    /// One buffer per vertex attribute, at its location.
     pub streams: &'a [VertexStream],
+    /// Vertices to draw.
     pub vertex_count: u32,
+    /// Indices into the streams; `None` draws them in order.
     pub indices: Option<&'a [u32]>,
+    /// Triangles or points.
     pub topology: Topology,
+    /// The uniform buffers, each at its set and binding.
     pub uniforms: &'a [UniformBuffer],
+    /// The textures of legacy samplers.
     pub textures: &'a [TextureBinding<'a>],
+    /// Image width in pixels.
     pub width: u32,
+    /// Image height in pixels.
     pub height: u32,
     /// Colour targets at locations 0, 1, ... with their clear colours.
     pub targets: &'a [(Format, [f32; 4])],
@@ -94,8 +115,11 @@ pub struct Draw<'a> {
 /// The targets' pixels, tightly packed rows, top row first.
 #[derive(Clone, Debug)]
 pub struct DrawOutput {
+    /// The bytes of each colour target, row 0 at the top.
     pub targets: Vec<Vec<u8>>,
+    /// GPU time from timestamp queries, where the device has them.
     pub gpu_ms: Option<f64>,
+    /// Host time of the submission and wait.
     pub submit_ms: f64,
 }
 
@@ -147,10 +171,12 @@ pub fn prepare<'g>(gpu: &'g mut Gpu, draws: &[Draw<'_>]) -> Result<Batch<'g>, Er
 }
 
 impl Batch<'_> {
+    /// The draws recorded.
     pub fn len(&self) -> usize {
         self.draws.len()
     }
 
+    /// Whether no draw was recorded.
     pub fn is_empty(&self) -> bool {
         self.draws.is_empty()
     }

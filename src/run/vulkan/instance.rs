@@ -48,6 +48,7 @@ pub struct Gpu {
     pub max_framebuffer: u32,
     /// The device's name, as the driver reports it.
     pub name: String,
+    /// Whether the validation layer is on (its messages are then collected).
     pub validation: bool,
 }
 

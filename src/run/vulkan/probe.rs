@@ -24,8 +24,11 @@ const MAX_WIDTH: u32 = 1024;
 /// The fragment shader's outputs, one per record, and what the draw cost.
 #[derive(Clone, Debug)]
 pub struct Probe {
+    /// The shaded colour of each record, in order.
     pub colors: Vec<[f32; 4]>,
+    /// The draw's timings.
     pub stats: RenderStats,
+    /// Validation messages.
     pub messages: Vec<String>,
 }
 

@@ -124,7 +124,9 @@ pub struct Capture {
     /// Per pixel: the triangle drawn there (its index in the index buffer / 3), or `None`
     /// for the background.
     pub primitive: Vec<Option<u32>>,
+    /// The draw's timings.
     pub stats: RenderStats,
+    /// Validation messages.
     pub messages: Vec<String>,
 }
 
