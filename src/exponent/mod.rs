@@ -14,8 +14,8 @@
 //! (least squares on α'_opt − 4α against 1/α at 31 log-spaced α; its lobe error stays within
 //! 3.1% of the optimum's and is 0.44–0.50 times 4α's; the tests in `tests/all/exponent.rs`
 //! re-derive the coefficients and print the table). [`phong_for_blinn`] inverts it for the Phong-comparison mode: the
-//! Phong exponent whose lobe best matches a Blinn–Phong shininess. [`plot`] draws the errors
-//! (`cargo run --example exponent_plot -- docs/exponent.png`).
+//! Phong exponent whose lobe best matches a Blinn–Phong shininess. `plot` (feature `render`)
+//! draws the errors (`cargo run --example exponent_plot -- docs/exponent.png`).
 
 #[cfg(feature = "render")]
 pub mod plot;

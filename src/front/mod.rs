@@ -3,12 +3,12 @@
 //!
 //! - [`legacy`]: GLSL 1.10/1.20 and GLSL ES 1.00 → Vulkan GLSL 450 text (halfway's own
 //!   lowering, since neither naga nor glslang takes these dialects to SPIR-V), which then goes
-//!   through [`glsl`] or, with `--via glslang`, through glslang and [`spirv`].
-//! - [`glsl`], [`wgsl`], [`spirv`]: naga's readers, guarded against panics.
+//!   through `glsl` or, with `--via glslang`, through glslang and [`spirv`].
+//! - `glsl`, `wgsl`, [`spirv`]: naga's readers, guarded against panics.
 //! - `glslang` (feature `glslang`): Debian's glslang, the reference GLSL front end and the
 //!   HLSL front end.
 
-pub mod glsl;
+pub(crate) mod glsl;
 #[cfg(feature = "glslang")]
 pub mod glslang;
 // Public for now because `tests/all/legacy.rs` tests the lowering itself (its source map, its
@@ -19,7 +19,7 @@ pub mod glslang;
 pub mod legacy;
 pub(crate) mod locate;
 pub mod spirv;
-pub mod wgsl;
+pub(crate) mod wgsl;
 
 use std::ops::Range;
 

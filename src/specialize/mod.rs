@@ -6,15 +6,15 @@
 //!
 //! 1. `override`s and `layout(constant_id = N)` constants take their values (naga's
 //!    `process_overrides`, which also folds the module's constant expressions);
-//! 2. [`fold`]: loads of fixed uniforms become constants, naga's constant evaluator folds
+//! 2. `fold`: loads of fixed uniforms become constants, naga's constant evaluator folds
 //!    what follows from them, and the identities that make a term vanish are applied;
-//! 3. [`prune`]: branches on constants, loops that never run, stores nobody reads, locals;
+//! 3. `prune`: branches on constants, loops that never run, stores nobody reads, locals;
 //! 4. `naga::compact` drops unused expressions, functions, globals, constants and types;
-//! 5. [`uniforms::shrink`]: uniform members nothing reads leave their block, and the
+//! 5. `uniforms::shrink`: uniform members nothing reads leave their block, and the
 //!    interface map follows (the host lays out its buffer from it); for a pair,
-//!    [`varyings::shrink`] then removes the varyings the fragment stage no longer reads from
+//!    `varyings::shrink` then removes the varyings the fragment stage no longer reads from
 //!    both stages and the attributes that only fed them from the vertex stage (the uniforms
-//!    only they read leave too), and [`uniforms::repack`] packs the block both stages share
+//!    only they read leave too), and `uniforms::repack` packs the block both stages share
 //!    from offset 0;
 //! 6. the result is validated like every other module before a back end sees it.
 //!
@@ -22,13 +22,15 @@
 //! (which uniforms the scene fixes, `dynamic = [...]`) lives with the runners, in
 //! `run::specialized` (feature `render`), since it needs the scene's meaning of each name.
 
-pub mod fold;
-pub mod prune;
+pub(crate) mod fold;
+pub(crate) mod prune;
 pub mod stats;
 pub mod table;
-pub mod uniforms;
-pub mod varyings;
+pub(crate) mod uniforms;
+pub(crate) mod varyings;
 mod walk;
+
+pub use prune::Removed;
 
 use std::ops::Range;
 
@@ -103,7 +105,7 @@ pub struct Report {
     /// Uniform members that left the block (folded or no longer read).
     pub removed_members: Vec<String>,
     /// Dead code removed.
-    pub removed: prune::Removed,
+    pub removed: Removed,
     /// Varyings that left the pair (nothing in the fragment stage reads them any more), by
     /// this stage's names.
     pub removed_varyings: Vec<String>,
