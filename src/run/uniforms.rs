@@ -247,6 +247,55 @@ fn write_member(bytes: &mut [u8], member: &UniformMember, value: &Value) -> Resu
     Ok(())
 }
 
+/// Reads one member back from a block's bytes, as [`write_member`] lays it out: its
+/// components in order (matrices column by column, array elements one after another), ints
+/// and bools as their values. A host that fills a block itself (a `#[repr(C)]` struct from
+/// `halfway::build`) hands its bytes to the runners this way, by name like any other value,
+/// so every runner gets them and a struct that puts a value elsewhere than the map shows.
+pub fn read_member(bytes: &[u8], member: &UniformMember) -> Result<Vec<f64>, Error> {
+    let bad =
+        |why: &str| Error::Interface(format!("uniform `{}` ({}): {why}", member.name, member.ty));
+    let word = |at: usize| {
+        bytes
+            .get(at..at + 4)
+            .map(|w| [w[0], w[1], w[2], w[3]])
+            .ok_or_else(|| bad("the member lies outside the block's bytes"))
+    };
+    let ty = member.ty.as_str();
+    let element = |at: usize, size: u32, out: &mut Vec<f64>| -> Result<(), Error> {
+        if let Some((kind, n)) = vector_shape(ty) {
+            for i in 0..n {
+                let w = word(at + 4 * i)?;
+                out.push(match kind {
+                    'f' => f32::from_le_bytes(w) as f64,
+                    'u' => u32::from_le_bytes(w) as f64,
+                    _ => i32::from_le_bytes(w) as f64,
+                });
+            }
+            return Ok(());
+        }
+        let (cols, rows) = matrix_shape(ty).ok_or_else(|| bad("unknown type"))?;
+        let stride = (size / cols) as usize;
+        for c in 0..cols as usize {
+            for r in 0..rows as usize {
+                out.push(f32::from_le_bytes(word(at + c * stride + 4 * r)?) as f64);
+            }
+        }
+        Ok(())
+    };
+    let base = member.offset as usize;
+    let mut out = Vec::new();
+    match (member.array_len, member.array_stride) {
+        (Some(len), Some(stride)) => {
+            for i in 0..len as usize {
+                element(base + i * stride as usize, stride, &mut out)?;
+            }
+        }
+        _ => element(base, member.size, &mut out)?,
+    }
+    Ok(out)
+}
+
 /// Writes one value of `member`'s element type at the start of `bytes`; `size` is the
 /// element's size in the block (a matrix's column stride is size / columns).
 fn write_element(

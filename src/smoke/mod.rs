@@ -60,6 +60,8 @@ pub struct Program {
     origin: Origin,
     scene: Scene,
     uniforms: Option<UniformsFile>,
+    /// Whole uniform blocks the host laid out itself: (set, binding, bytes).
+    blocks: Vec<(u32, u32, Vec<u8>)>,
 }
 
 impl Program {
@@ -79,6 +81,7 @@ impl Program {
             },
             scene: Scene::default(),
             uniforms: None,
+            blocks: Vec::new(),
         })
     }
 
@@ -92,6 +95,7 @@ impl Program {
                 ..Scene::default()
             },
             uniforms: None,
+            blocks: Vec::new(),
         }
     }
 
@@ -119,6 +123,17 @@ impl Program {
         Ok(self)
     }
 
+    /// The uniform block at `set`, `binding` as the host lays it out: its bytes, e.g.
+    /// `bytemuck::bytes_of(&uniforms)` of the `#[repr(C)]` struct `halfway::build` generates.
+    /// Each member is read from the bytes at the interface map's offset and drawn like a
+    /// value by name (on every runner, over the scene's and a uniforms file's values), so a
+    /// struct that puts a value where the map does not shows in the picture. The block's
+    /// size and place are checked when the program is drawn.
+    pub fn uniform_block(mut self, set: u32, binding: u32, bytes: impl Into<Vec<u8>>) -> Program {
+        self.blocks.push((set, binding, bytes.into()));
+        self
+    }
+
     /// Checks the uniforms file against the compiled program's uniform blocks and puts its
     /// values in the scene the runners read; for a user's pair, a uniform that neither the
     /// file, the scene nor an initializer gives a value is an error at its declaration.
@@ -134,6 +149,33 @@ impl Program {
                     _ => None,
                 })
                 .collect();
+        }
+        for (set, binding, bytes) in &self.blocks {
+            let block = blocks
+                .iter()
+                .find(|b| (b.set, b.binding) == (*set, *binding))
+                .ok_or_else(|| {
+                    let known: Vec<String> = blocks
+                        .iter()
+                        .map(|b| format!("`{}` (set {}, binding {})", b.name, b.set, b.binding))
+                        .collect();
+                    Error::Interface(format!(
+                        "the program has no uniform block at set {set}, binding {binding}; its blocks: {}",
+                        known.join(", ")
+                    ))
+                })?;
+            if bytes.len() != block.size as usize {
+                return Err(Error::Interface(format!(
+                    "uniform block `{}` is {} bytes in the interface map; {} bytes were given",
+                    block.name,
+                    block.size,
+                    bytes.len()
+                )));
+            }
+            for member in &block.members {
+                let value = uniforms::read_member(bytes, member)?;
+                self.scene.uniforms.insert(member.name.clone(), value);
+            }
         }
         let Origin::Files { vert, frag } = &self.origin else {
             return Ok(());

@@ -343,3 +343,67 @@ fn smoke_cli_gl_holds_a_legacy_pair_to_gls_drawing() {
         "{stderr}"
     );
 }
+
+/// `Program::uniform_block`: the whole block as a host lays it out (here by the runners' own
+/// writer, from the scene) draws the picture the same values give by name; one value moved
+/// in the bytes changes it; a block of the wrong size or place is refused with the reason.
+#[test]
+fn smoke_a_hosts_uniform_block_bytes_draw_like_the_same_values_by_name() {
+    use halfway::run::uniforms::{self, ClipDepth};
+    let dir = tempfile::tempdir().unwrap();
+    let mut paths = Vec::new();
+    let mut sources = Vec::new();
+    for name in ["blinn_phong.vert", "blinn_phong.frag"] {
+        let path = dir.path().join(name);
+        let text = halfway::shaders::find(name).unwrap().text;
+        std::fs::write(&path, text).unwrap();
+        sources.push(halfway::Source::new(path.to_string_lossy(), text));
+        paths.push(path);
+    }
+    let (v, f) =
+        halfway::parse_pair(&sources[0], &sources[1], &halfway::FrontOptions::new()).unwrap();
+    let blocks = uniforms::program_blocks(&[&v.interface, &f.interface]).unwrap();
+    assert_eq!(blocks.len(), 1);
+    let block = &blocks[0];
+    let scene = scene(48);
+    let bytes = uniforms::uniform_buffers(&scene, &blocks, ClipDepth::MinusOneToOne).unwrap()[0]
+        .bytes
+        .clone();
+    let program = || {
+        Program::from_files(&paths[0], &paths[1])
+            .unwrap()
+            .scene(scene.clone())
+    };
+    let by_name = program().render().unwrap();
+    let by_bytes = program()
+        .uniform_block(block.set, block.binding, bytes.clone())
+        .render()
+        .unwrap();
+    by_bytes.assert_no_validation_messages().assert_finite();
+    assert_eq!(by_bytes.image(), by_name.image());
+    // The light moved to the other side, in the bytes only: another picture.
+    let (_, light) = f.interface.uniform("lightPos").unwrap();
+    let mut moved = bytes.clone();
+    let at = light.offset as usize;
+    moved[at..at + 4].copy_from_slice(&(-1.0f32).to_le_bytes());
+    let by_moved = program()
+        .uniform_block(block.set, block.binding, moved)
+        .render()
+        .unwrap();
+    assert!(smoke::max_lsb(by_moved.image(), by_name.image()) > 8);
+    let short = program()
+        .uniform_block(block.set, block.binding, bytes[..bytes.len() - 16].to_vec())
+        .render()
+        .unwrap_err()
+        .to_string();
+    assert!(short.contains("bytes were given"), "{short}");
+    let elsewhere = program()
+        .uniform_block(block.set, block.binding + 5, bytes.clone())
+        .render()
+        .unwrap_err()
+        .to_string();
+    assert!(
+        elsewhere.contains("no uniform block at set 0, binding 5"),
+        "{elsewhere}"
+    );
+}
