@@ -147,7 +147,7 @@ impl Diagnostic {
             display_style: term::DisplayStyle::Rich,
             ..term::Config::default()
         };
-        if term::emit(&mut buffer, &config, &file, &diag).is_err() {
+        if term::emit_to_write_style(&mut buffer, &config, &file, &diag).is_err() {
             return String::new();
         }
         let mut rendered = String::from_utf8_lossy(buffer.as_slice()).into_owned();

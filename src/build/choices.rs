@@ -5,12 +5,10 @@
 //! Both are read once, before any job runs, so that a bad name or a bad scene file is one
 //! error, not one per shader.
 
-use std::collections::BTreeMap;
 use std::path::Path;
 
-use crate::diagnostic::Diagnostic;
 use crate::source::Source;
-use crate::specialize::{self, Specialization};
+use crate::specialize::Specialization;
 use crate::variant::{Model, Rate, Tessellation, Variant};
 
 /// The canonical shaders' shininess (their header: "shininess 16"). A variant's number of
@@ -19,11 +17,12 @@ use crate::variant::{Model, Rate, Tessellation, Variant};
 pub(super) const CANONICAL_SHININESS: f64 = 16.0;
 
 /// A scene file as a build script reads it: the `[constants]` table only.
+#[cfg(feature = "build-scene")]
 #[derive(serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SceneFile {
     #[serde(default)]
-    constants: BTreeMap<String, toml::Spanned<toml::Value>>,
+    constants: std::collections::BTreeMap<String, toml::Spanned<toml::Value>>,
 }
 
 /// A read scene: its source (diagnostics are rendered against it) and its values.
@@ -37,7 +36,11 @@ pub(super) struct Scene {
 
 /// Reads the scene at `path` (relative to `manifest_dir`). The error is rendered like every
 /// other build error.
+#[cfg(feature = "build-scene")]
 pub(super) fn scene(manifest_dir: &Path, path: &str) -> Result<Scene, String> {
+    use crate::diagnostic::Diagnostic;
+    use crate::specialize;
+
     let bytes = std::fs::read(manifest_dir.join(path))
         .map_err(|e| format!("{path}: error: cannot read the scene file: {e}\n"))?;
     let source = Source::new(path, bytes);
@@ -60,6 +63,15 @@ pub(super) fn scene(manifest_dir: &Path, path: &str) -> Result<Scene, String> {
         source,
         spec: Specialization { constants },
     })
+}
+
+/// Without the `build-scene` feature there is no TOML parser: the error says how to get one.
+#[cfg(not(feature = "build-scene"))]
+pub(super) fn scene(_manifest_dir: &Path, path: &str) -> Result<Scene, String> {
+    Err(format!(
+        "{path}: error: a scene file is TOML, which needs halfway's `build-scene` feature: \
+         halfway = {{ ..., default-features = false, features = [\"build-scene\"] }}\n"
+    ))
 }
 
 /// The defines of the variant `name`. Only choices in the shader source are a build

@@ -151,7 +151,9 @@ impl Shaders {
     /// `[constants]` table fixes uniforms (by their interface-map names) and `override`s
     /// (by name or constant_id) as `halfway specialize --scene` does, so the folded members
     /// leave the uniform blocks and their structs. A name no compiled shader has is an
-    /// error located in the file; the file is watched like the shaders.
+    /// error located in the file; the file is watched like the shaders. Reading TOML needs
+    /// halfway's `build-scene` feature (on with `render`), which a naga-only build leaves
+    /// out unless asked: `features = ["build-scene"]`.
     pub fn scene(mut self, path: impl Into<String>) -> Self {
         self.scene = Some(path.into());
         self

@@ -25,6 +25,7 @@
 pub(crate) mod fold;
 pub(crate) mod prune;
 pub mod stats;
+#[cfg(feature = "build-scene")]
 pub mod table;
 pub(crate) mod uniforms;
 pub(crate) mod varyings;

@@ -430,6 +430,7 @@ fn compile_pair(dir: &Path, shaders: Shaders) -> Result<String, halfway::build::
     Ok(std::fs::read_to_string(compiled.module).unwrap())
 }
 
+#[cfg(feature = "build-scene")]
 fn constant(name: &str, value: &[f64]) -> halfway::specialize::Constant {
     halfway::specialize::Constant {
         name: name.into(),
@@ -463,6 +464,7 @@ fn a_variant_compiles_the_canonical_pair_with_its_defines() {
     );
 }
 
+#[cfg(feature = "build-scene")]
 #[test]
 fn a_variants_squarings_follow_the_scenes_shininess() {
     let dir = canonical_package();
@@ -541,6 +543,7 @@ fn an_unknown_variant_is_an_error_that_lists_the_choices() {
     assert!(failed.errors[0].contains("schlick"), "{}", failed.errors[0]);
 }
 
+#[cfg(feature = "build-scene")]
 #[test]
 fn a_scene_folds_its_constants_out_of_the_shaders_and_the_uniform_struct() {
     let dir = canonical_package();
@@ -582,6 +585,7 @@ fn a_scene_folds_its_constants_out_of_the_shaders_and_the_uniform_struct() {
     assert!(pair_struct.contains("pub light_power:"), "{pair_struct}");
 }
 
+#[cfg(feature = "build-scene")]
 #[test]
 fn scene_errors_are_located_in_the_scene_file_and_nothing_is_written() {
     let cases = [
@@ -624,4 +628,25 @@ fn scene_errors_are_located_in_the_scene_file_and_nothing_is_written() {
             0
         );
     }
+}
+
+#[cfg(not(feature = "build-scene"))]
+#[test]
+fn a_scene_without_the_build_scene_feature_says_how_to_enable_it() {
+    let dir = canonical_package();
+    std::fs::write(
+        dir.path().join("scene.toml"),
+        "[constants]\nshininess = 16.0\n",
+    )
+    .unwrap();
+    let failed = compile_pair(dir.path(), Shaders::new().scene("scene.toml"))
+        .expect_err("a scene compiled without a TOML parser");
+    assert_eq!(failed.errors.len(), 1, "{:#?}", failed.errors);
+    assert!(
+        failed.errors[0].starts_with("scene.toml: error:")
+            && failed.errors[0].contains(r#"features = ["build-scene"]"#),
+        "{}",
+        failed.errors[0]
+    );
+    assert!(failed.watch.contains(&dir.path().join("scene.toml")));
 }
