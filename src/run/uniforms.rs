@@ -247,7 +247,7 @@ fn write_member(bytes: &mut [u8], member: &UniformMember, value: &Value) -> Resu
     Ok(())
 }
 
-/// Reads one member back from a block's bytes, as [`write_member`] lays it out: its
+/// Reads one member back from a block's bytes, as `write_member` lays it out: its
 /// components in order (matrices column by column, array elements one after another), ints
 /// and bools as their values. A host that fills a block itself (a `#[repr(C)]` struct from
 /// `halfway::build`) hands its bytes to the runners this way, by name like any other value,
