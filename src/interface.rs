@@ -6,7 +6,7 @@
 //! reports its choices here; `halfway translate --reflect` prints this as JSON and the runners
 //! build vertex layouts and uniform buffers from it instead of repeating constants by hand.
 //! For inputs that already carry explicit bindings (GLSL 450, HLSL, WGSL, SPIR-V) the same map
-//! is read back from the naga module by [`crate::reflect`].
+//! is read back from the naga module by `reflect`.
 
 use serde::{Deserialize, Serialize};
 
@@ -228,8 +228,12 @@ impl InterfaceMap {
 /// `uN` → 160 + N. The host binds its resources at these numbers; the GLSL back end takes
 /// the offsets off again for GL, which has a unit space per class (`back::glsl`).
 pub mod hlsl_bindings {
+    /// First binding of constant buffers (`b` registers).
     pub const CBUFFER: u32 = 0;
+    /// First binding of samplers (`s` registers).
     pub const SAMPLER: u32 = 16;
+    /// First binding of textures (`t` registers).
     pub const TEXTURE: u32 = 32;
+    /// First binding of UAVs (`u` registers).
     pub const UAV: u32 = 160;
 }

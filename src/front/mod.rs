@@ -3,18 +3,23 @@
 //!
 //! - [`legacy`]: GLSL 1.10/1.20 and GLSL ES 1.00 → Vulkan GLSL 450 text (halfway's own
 //!   lowering, since neither naga nor glslang takes these dialects to SPIR-V), which then goes
-//!   through [`glsl`] or, with `--via glslang`, through glslang and [`spirv`].
-//! - [`glsl`], [`wgsl`], [`spirv`]: naga's readers, guarded against panics.
+//!   through `glsl` or, with `--via glslang`, through glslang and [`spirv`].
+//! - `glsl`, `wgsl`, [`spirv`]: naga's readers, guarded against panics.
 //! - `glslang` (feature `glslang`): Debian's glslang, the reference GLSL front end and the
 //!   HLSL front end.
 
-pub mod glsl;
+pub(crate) mod glsl;
 #[cfg(feature = "glslang")]
 pub mod glslang;
+// Public for now because `tests/all/legacy.rs` tests the lowering itself (its source map, its
+// refusals, stages naga never sees); the folder is being split (issue 11), which owns it and
+// its docs: once its tests move into it as unit tests, this becomes `pub(crate)` and the
+// `allow` goes.
+#[allow(missing_docs)]
 pub mod legacy;
-pub mod locate;
+pub(crate) mod locate;
 pub mod spirv;
-pub mod wgsl;
+pub(crate) mod wgsl;
 
 use std::ops::Range;
 

@@ -8,8 +8,11 @@ const OP_CAPABILITY: u32 = 17;
 
 /// One instruction: its offset in words, opcode and every word (the first included).
 pub struct Instruction<'a> {
+    /// Where the instruction starts, in words from the module's first (the header's) word.
     pub at: usize,
+    /// The low half of its first word.
     pub opcode: u32,
+    /// All of its words, the opcode word first.
     pub words: &'a [u32],
 }
 

@@ -1,20 +1,20 @@
 //! Scene specialisation on the naga module: what a scene fixes becomes constant, and what
 //! then cannot run goes.
 //!
-//! The pass sits between [`crate::valid`] and [`crate::back`], on the validated module, so it
+//! The pass sits between `valid` and [`crate::back`], on the validated module, so it
 //! works for every input language and every target:
 //!
 //! 1. `override`s and `layout(constant_id = N)` constants take their values (naga's
 //!    `process_overrides`, which also folds the module's constant expressions);
-//! 2. [`fold`]: loads of fixed uniforms become constants, naga's constant evaluator folds
+//! 2. `fold`: loads of fixed uniforms become constants, naga's constant evaluator folds
 //!    what follows from them, and the identities that make a term vanish are applied;
-//! 3. [`prune`]: branches on constants, loops that never run, stores nobody reads, locals;
+//! 3. `prune`: branches on constants, loops that never run, stores nobody reads, locals;
 //! 4. `naga::compact` drops unused expressions, functions, globals, constants and types;
-//! 5. [`uniforms::shrink`]: uniform members nothing reads leave their block, and the
+//! 5. `uniforms::shrink`: uniform members nothing reads leave their block, and the
 //!    interface map follows (the host lays out its buffer from it); for a pair,
-//!    [`varyings::shrink`] then removes the varyings the fragment stage no longer reads from
+//!    `varyings::shrink` then removes the varyings the fragment stage no longer reads from
 //!    both stages and the attributes that only fed them from the vertex stage (the uniforms
-//!    only they read leave too), and [`uniforms::repack`] packs the block both stages share
+//!    only they read leave too), and `uniforms::repack` packs the block both stages share
 //!    from offset 0;
 //! 6. the result is validated like every other module before a back end sees it.
 //!
@@ -22,11 +22,15 @@
 //! (which uniforms the scene fixes, `dynamic = [...]`) lives with the runners, in
 //! `run::specialized` (feature `render`), since it needs the scene's meaning of each name.
 
-pub mod fold;
-pub mod prune;
+pub(crate) mod fold;
+pub(crate) mod prune;
 pub mod stats;
-pub mod uniforms;
-pub mod varyings;
+#[cfg(feature = "build-scene")]
+pub mod table;
+pub(crate) mod uniforms;
+pub(crate) mod varyings;
+
+pub use prune::Removed;
 
 use std::ops::Range;
 
@@ -39,7 +43,9 @@ use crate::{front, guard, valid};
 /// Where a value came from, for located errors: a scene file's span, or the command line.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Origin {
+    /// The file the value came from (a scene file, or `--constant`).
     pub file: String,
+    /// Its byte range there, where known.
     pub span: Option<Range<usize>>,
 }
 
@@ -47,15 +53,18 @@ pub struct Origin {
 /// `light.position`), or an `override` / spec constant by its name or `constant_id`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Constant {
+    /// The uniform's interface-map name, or the override's name or `constant_id`.
     pub name: String,
     /// The components, matrices column by column; booleans as 0 and 1.
     pub value: Vec<f64>,
+    /// Where the value was written, for errors about it.
     pub origin: Option<Origin>,
 }
 
 /// What to fix.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Specialization {
+    /// The values, each by name.
     pub constants: Vec<Constant>,
 }
 
@@ -95,7 +104,8 @@ pub struct Report {
     pub folded_overrides: Vec<String>,
     /// Uniform members that left the block (folded or no longer read).
     pub removed_members: Vec<String>,
-    pub removed: prune::Removed,
+    /// Dead code removed.
+    pub removed: Removed,
     /// Varyings that left the pair (nothing in the fragment stage reads them any more), by
     /// this stage's names.
     pub removed_varyings: Vec<String>,

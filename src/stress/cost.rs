@@ -40,9 +40,13 @@ pub struct Options {
     pub program: Program,
     /// The variants to set against `canonical` (which is measured first, always).
     pub variants: Vec<Variant>,
+    /// The square target's side in pixels.
     pub size: u32,
+    /// Timed rounds, one frame of every row each, in a rotating order.
     pub rounds: u32,
+    /// Untimed rounds before them (lavapipe compiles part of the draw state at first use).
     pub warmup: u32,
+    /// The Vulkan device whose name contains this (`None`: lavapipe).
     pub device: Option<String>,
 }
 
@@ -75,13 +79,16 @@ pub const CONTROL: &str = "canonical (control)";
 /// One variant's cost.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Cost {
+    /// The variant's name (or [`CONTROL`]).
     pub variant: String,
     /// Median GPU time of its frames (timestamp queries around the render pass).
     pub median_ms: f64,
     /// Median, first and third quartile of the paired ratio to canonical, round by round
     /// (1 for canonical itself).
     pub ratio: f64,
+    /// The first quartile of the paired ratios.
     pub ratio_q1: f64,
+    /// The third quartile of the paired ratios.
     pub ratio_q3: f64,
     /// A 95% confidence interval of the median ratio, distribution-free: the order
     /// statistics at ranks n/2 ∓ 0.98·√n of the sorted ratios (the binomial interval).
@@ -89,14 +96,20 @@ pub struct Cost {
     /// The fragment stage's SPIR-V instructions as halfway writes them, and after
     /// `spirv-opt -O`.
     pub spirv: usize,
+    /// The same after `spirv-opt -O`: the count a driver's compiler starts from, free of noise.
     pub spirv_opt: usize,
 }
 
+/// What one measurement found, with what it ran on.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Report {
+    /// The device's name as Vulkan reports it.
     pub device: String,
+    /// The program measured (`blinn_phong` or `hlsl`).
     pub program: String,
+    /// The target's side in pixels.
     pub size: u32,
+    /// Timed rounds.
     pub rounds: u32,
     /// `canonical` first, then [`CONTROL`], then the variants in the order asked.
     pub rows: Vec<Cost>,
