@@ -243,3 +243,84 @@ fn hlsl_registers_become_gl_units_of_their_class() {
     assert_eq!(binding_of("uniform image2D"), "1", "{glsl}");
     tools::glslang_validator_accepts(&glsl, Stage::Fragment).unwrap_or_else(|r| panic!("{r}"));
 }
+
+/// glslang puts the counter of every append and consume buffer on set 0, binding 0: with two
+/// such buffers and a `b0` cbuffer that is three resources on one binding, which naga rejects.
+/// halfway gives each counter a binding of its own in its buffer's set (after every other
+/// resource of that set); the WGSL and SPIR-V outputs are written and valid, and every other
+/// target either refuses or writes a file its reader accepts.
+#[test]
+fn append_and_consume_counters_get_bindings_of_their_own() {
+    let text = "
+cbuffer Frame : register(b0) { float4 tint; };
+struct Particle { float4 colour; };
+AppendStructuredBuffer<Particle> emitted : register(u1);
+ConsumeStructuredBuffer<Particle> queued : register(u2, space1);
+float4 PSMain(float4 pos : SV_Position) : SV_Target
+{
+    Particle p = queued.Consume();
+    p.colour *= tint;
+    emitted.Append(p);
+    return p.colour;
+}
+";
+    let (stage, entry) = (Stage::Fragment, "PSMain");
+    let parsed = halfway::parse(
+        &Source::new("counters_ps.hlsl", text.as_bytes().to_vec()),
+        &options(stage, entry).language(InputLanguage::Hlsl),
+    )
+    .unwrap_or_else(|d| panic!("{d}"));
+    for target in [
+        Target::Msl(MslVersion::DEFAULT),
+        Target::Glsl(GlslVersion::Desktop450),
+        Target::Hlsl(ShaderModel::DEFAULT),
+    ] {
+        match halfway::write(&parsed, target) {
+            Ok(output) => check("counters_ps", target, &output, stage, entry),
+            Err(d) => assert!(!d.to_string().contains("internal error"), "{target:?}: {d}"),
+        }
+    }
+    let spirv = halfway::write(&parsed, Target::SpirV).unwrap_or_else(|d| panic!("{d}"));
+    check("counters_ps", Target::SpirV, &spirv, stage, entry);
+    let wgsl = halfway::write(&parsed, Target::Wgsl).unwrap_or_else(|d| panic!("{d}"));
+    check("counters_ps", Target::Wgsl, &wgsl, stage, entry);
+
+    let Output::Text(wgsl) = wgsl else {
+        panic!("WGSL is text")
+    };
+    let module = naga::front::wgsl::parse_str(&wgsl).unwrap();
+    // naga's namer may suffix the names (`queued_1`: a struct is called `queued` too).
+    let binding = |name: &str, counter: bool| {
+        let (_, var) = module
+            .global_variables
+            .iter()
+            .find(|(_, v)| {
+                v.name
+                    .as_deref()
+                    .is_some_and(|n| n.starts_with(name) && n.contains("_count") == counter)
+            })
+            .unwrap_or_else(|| panic!("no global {name} (counter {counter}) in\n{wgsl}"));
+        let b = var.binding.as_ref().unwrap();
+        (b.group, b.binding)
+    };
+    let all: Vec<(u32, u32)> = [
+        ("frame", false),
+        ("emitted", false),
+        ("emitted", true),
+        ("queued", false),
+        ("queued", true),
+    ]
+    .into_iter()
+    .map(|(name, counter)| binding(name, counter))
+    .collect();
+    let mut distinct = all.clone();
+    distinct.sort();
+    distinct.dedup();
+    assert_eq!(
+        distinct.len(),
+        all.len(),
+        "shared bindings {all:?} in\n{wgsl}"
+    );
+    assert_eq!(binding("emitted", true).0, binding("emitted", false).0);
+    assert_eq!(binding("queued", true).0, 1, "{wgsl}");
+}
