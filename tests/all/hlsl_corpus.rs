@@ -324,3 +324,35 @@ float4 PSMain(float4 pos : SV_Position) : SV_Target
     assert_eq!(binding("emitted", true).0, binding("emitted", false).0);
     assert_eq!(binding("queued", true).0, 1, "{wgsl}");
 }
+
+/// glslang's I/O mapper fails without a message when the HLSL entry point is overloaded (it
+/// cannot tell which definition the stage starts in); halfway names the cause and points at
+/// the second definition; a call of the overload, or another function, does not count as one.
+#[test]
+fn an_overloaded_entry_point_is_a_located_error() {
+    let text = "float2 helper(float2 a) { return a; }
+float2 VSMain(float2 a) { return helper(a); }
+float4 VSMain(float4 p : POSITION) : SV_Position { return p * VSMain(p.xy).x; }
+";
+    let error = halfway::parse(
+        &Source::new("overloaded_vs.hlsl", text.as_bytes().to_vec()),
+        &options(Stage::Vertex, "VSMain").language(InputLanguage::Hlsl),
+    )
+    .err()
+    .expect("an overloaded entry point must be refused");
+    let report = error.to_string();
+    assert!(
+        report.contains("overloaded_vs.hlsl:3:8")
+            && report.contains("the entry point `VSMain` is overloaded (2 definitions)"),
+        "{report}"
+    );
+    // The same shader with one `VSMain` translates: the overload was the cause.
+    let single = text
+        .replace("float2 VSMain(", "float2 other(")
+        .replace("VSMain(p.xy)", "other(p.xy)");
+    halfway::parse(
+        &Source::new("single_vs.hlsl", single.into_bytes()),
+        &options(Stage::Vertex, "VSMain").language(InputLanguage::Hlsl),
+    )
+    .unwrap_or_else(|d| panic!("{d}"));
+}

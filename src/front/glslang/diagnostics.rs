@@ -193,3 +193,72 @@ pub fn missing_entry_point(file: &str, entry: &str, log: &str) -> Option<Diagnos
             .with_note("the entry point is the HLSL function the stage starts in: pass --entry with its name")
     })
 }
+
+/// What halfway logs when glslang's I/O mapper (which applies the HLSL register shifts and
+/// assigns locations) fails: glslang 12 itself logs nothing then.
+pub const IO_MAPPER_FAILED: &str =
+    "glslang could not assign the shader's locations and bindings (its I/O mapper gives no reason)";
+
+/// glslang's I/O mapper fails without a word when the HLSL entry point is overloaded (two
+/// definitions of `entry`, e.g. `float4 VSMain(float4 p)` and `float2 VSMain(float2 a)`):
+/// it cannot tell which one's parameters are the stage's inputs. When `text` defines `entry`
+/// more than once, the error points at the second definition.
+pub fn overloaded_entry_point(file: &str, entry: &str, text: &str) -> Option<Diagnostic> {
+    let definitions = definitions(text, entry);
+    let second = definitions.get(1)?;
+    Some(
+        Diagnostic::error(
+            file,
+            format!(
+                "the entry point `{entry}` is overloaded ({} definitions): glslang cannot tell \
+                 which one the stage starts in",
+                definitions.len()
+            ),
+        )
+        .with_span(second.clone())
+        .with_label(format!("another `{entry}`"))
+        .with_note("give the other overloads other names"),
+    )
+}
+
+/// The byte ranges of the names of the function definitions of `name` in `text`: the name as
+/// a whole identifier, not after `return`, then a parameter list, then a body or a semantic
+/// (`{` or `:`), not a prototype's `;` or a call's operator.
+fn definitions(text: &str, name: &str) -> Vec<Range<usize>> {
+    let ident = |c: char| c.is_ascii_alphanumeric() || c == '_';
+    text.match_indices(name)
+        .map(|(i, _)| i)
+        .filter(|&i| {
+            let before = text[..i].chars().next_back();
+            let glued = before.is_some_and(ident)
+                || text[i + name.len()..].chars().next().is_some_and(ident);
+            let previous = text[..i].trim_end();
+            let word_start = previous.rfind(|c: char| !ident(c)).map_or(0, |j| j + 1);
+            let previous_word = &previous[word_start..];
+            // A definition's name follows its return type; a call's follows an operator, a
+            // bracket or `return`.
+            !glued && !previous_word.is_empty() && previous_word != "return"
+        })
+        .filter(|&i| {
+            let rest = text[i + name.len()..].trim_start();
+            let Some(params) = rest.strip_prefix('(') else {
+                return false;
+            };
+            let mut depth = 1usize;
+            let close = params.char_indices().find(|&(_, c)| {
+                match c {
+                    '(' => depth += 1,
+                    ')' => depth -= 1,
+                    _ => {}
+                }
+                depth == 0
+            });
+            close.is_some_and(|(j, _)| {
+                params[j + 1..]
+                    .trim_start()
+                    .starts_with(|c: char| c == '{' || c == ':')
+            })
+        })
+        .map(|i| i..i + name.len())
+        .collect()
+}

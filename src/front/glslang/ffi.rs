@@ -572,7 +572,7 @@ fn run_here(job: &Job) -> Outcome {
     }
     // HLSL: apply the register shifts (glslang's I/O mapper; GLSL's bindings are explicit).
     if job.dialect == Dialect::Hlsl && !program.map_io(&mut log) {
-        return failed(log);
+        return failed(log + "ERROR: " + super::diagnostics::IO_MAPPER_FAILED + "\n");
     }
     let words = if job.spirv {
         program.spirv(stage(job.stage), &mut log)

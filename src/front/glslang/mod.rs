@@ -186,10 +186,16 @@ fn execute(file: &str, job: &Job, isolation: &Isolation) -> Result<Outcome, Diag
         }
     }
     if outcome.ok {
-        Ok(outcome)
-    } else {
-        Err(diagnostics::errors(file, &job.text, &outcome.log))
+        return Ok(outcome);
     }
+    if let Some(entry) = &job.entry {
+        if outcome.log.contains(diagnostics::IO_MAPPER_FAILED) {
+            if let Some(overloaded) = diagnostics::overloaded_entry_point(file, entry, &job.text) {
+                return Err(overloaded.into());
+            }
+        }
+    }
+    Err(diagnostics::errors(file, &job.text, &outcome.log))
 }
 
 /// - A NUL byte: C strings end there, glslang would read a truncated shader.
