@@ -253,11 +253,7 @@ fn definitions(text: &str, name: &str) -> Vec<Range<usize>> {
                 }
                 depth == 0
             });
-            close.is_some_and(|(j, _)| {
-                params[j + 1..]
-                    .trim_start()
-                    .starts_with(|c: char| c == '{' || c == ':')
-            })
+            close.is_some_and(|(j, _)| params[j + 1..].trim_start().starts_with(['{', ':']))
         })
         .map(|i| i..i + name.len())
         .collect()
