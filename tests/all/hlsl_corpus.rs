@@ -338,8 +338,7 @@ float4 VSMain(float4 p : POSITION) : SV_Position { return p * VSMain(p.xy).x; }
         &Source::new("overloaded_vs.hlsl", text.as_bytes().to_vec()),
         &options(Stage::Vertex, "VSMain").language(InputLanguage::Hlsl),
     )
-    .err()
-    .expect("an overloaded entry point must be refused");
+    .expect_err("an overloaded entry point must be refused");
     let report = error.to_string();
     assert!(
         report.contains("overloaded_vs.hlsl:3:8")
