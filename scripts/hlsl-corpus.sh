@@ -20,8 +20,9 @@
 #   halfway   halfway translate FILE --lang hlsl --stage STAGE --entry ENTRY -o out.wgsl,
 #             then `halfway validate out.wgsl`.
 # Every command runs under `timeout 60`: a hang counts with the crashes (any exit status of
-# halfway other than 0 or 1). Prints the counts, the goal's ratio, halfway's extra ones, each
-# halfway failure grouped by its first error message, the crashes, and the time taken.
+# halfway other than 0 or 1), and so does a file written with exit 1. Prints the counts, the
+# goal's ratio, halfway's extra ones, each halfway failure grouped by its first error
+# message, the crashes, and the time taken. Exits 1 when halfway crashed.
 set -u
 dir=${1:?usage: scripts/hlsl-corpus.sh DIR [LIST]}
 list=${2:-}
@@ -93,6 +94,7 @@ for f in "$dir"/*; do
             echo "written WGSL does not validate: $(grep -m1 -i error "$work/val.log")|$name" >> "$work/failures"
         fi
     else
+        [ -e "$work/out.wgsl" ] && crashes+=("$name (halfway exit 1 but out.wgsl written)")
         msg=$(grep -m1 -E 'error' "$work/half.log" | sed -E 's/^[^ ]*(:[0-9]+:[0-9]+)?: //')
         echo "${msg:-no message}|$name" >> "$work/failures"
     fi
@@ -114,12 +116,12 @@ echo "halfway gives valid WGSL in all: $half_ok; extra (baseline fails, halfway 
 for n in "${extra[@]}"; do echo "  + $n"; done
 echo "baseline succeeds, halfway fails: ${#base_only[@]}"
 for n in "${base_only[@]}"; do echo "  - $n"; done
-echo "halfway failures by message (exit 1, nothing valid written):"
+echo "halfway failures by message (exit 1):"
 cut -d'|' -f1 "$work/failures" | sort | uniq -c | sort -rn | while read -r count msg; do
     echo "  $count  $msg"
     awk -F'|' -v m="$msg" '$1 == m { printf "       %s\n", $2 }' "$work/failures"
 done
-echo "halfway crashes or hangs (exit status other than 0/1): ${#crashes[@]}"
+echo "halfway crashes, hangs (exit status other than 0/1) or files written with exit 1: ${#crashes[@]}"
 for n in "${crashes[@]}"; do echo "  ! $n"; done
 echo "glslangValidator crashes (baseline, for information): ${#base_crashes[@]}"
 for n in "${base_crashes[@]}"; do echo "  ! $n"; done
