@@ -596,8 +596,8 @@ fn hlsl(
     })?;
     let input = front::glslang::Input::Hlsl { entry };
     let (mut module, lines) = glslang_module(source, source.text()?, stage, input, options)?;
-    // glslang puts every append/consume counter on set 0, binding 0.
-    front::glslang::counters::assign_counter_bindings(&mut module);
+    // glslang puts `u` buffers in the `t` range and every append/consume counter on 0/0.
+    front::glslang::buffers::assign_buffer_bindings(&mut module);
     // glslang names HLSL functions and entry-point IO after HLSL's overload mangling.
     front::glslang::hlsl::readable_names(&mut module);
     Ok((module, lines))

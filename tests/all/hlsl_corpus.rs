@@ -355,3 +355,47 @@ float4 VSMain(float4 p : POSITION) : SV_Position { return p * VSMain(p.xy).x; }
     )
     .unwrap_or_else(|d| panic!("{d}"));
 }
+
+/// The register rule (`interface::hlsl_bindings`): `tN` → 32 + N, `uN` → 160 + N, for buffers
+/// too. glslang shifts every structured buffer by one SSBO base, so `register(t1)` and
+/// `register(u1)` met on one binding and naga refused the module; the writable one is moved
+/// to the `u` range.
+#[test]
+fn t_and_u_buffers_of_one_register_number_get_the_rule_s_bindings() {
+    let text = "
+StructuredBuffer<float4> inputs : register(t1);
+RWStructuredBuffer<float4> outputs : register(u1);
+RWByteAddressBuffer raw : register(u2);
+float4 PSMain(float4 pos : SV_Position) : SV_Target
+{
+    outputs[0] = inputs[0];
+    raw.Store(0, 7u);
+    return inputs[1];
+}
+";
+    let (stage, entry) = (Stage::Fragment, "PSMain");
+    let parsed = halfway::parse(
+        &Source::new("buffers_ps.hlsl", text.as_bytes().to_vec()),
+        &options(stage, entry).language(InputLanguage::Hlsl),
+    )
+    .unwrap_or_else(|d| panic!("{d}"));
+    let mut bindings: Vec<(String, u32)> = parsed
+        .module
+        .global_variables
+        .iter()
+        .filter_map(|(_, v)| Some((v.name.clone()?, v.binding.as_ref()?.binding)))
+        .collect();
+    bindings.sort();
+    assert_eq!(
+        bindings,
+        [
+            ("inputs".to_owned(), 32 + 1),
+            ("outputs".to_owned(), 160 + 1),
+            ("raw".to_owned(), 160 + 2)
+        ]
+    );
+    for target in [Target::SpirV, Target::Wgsl] {
+        let output = halfway::write(&parsed, target).unwrap_or_else(|d| panic!("{d}"));
+        check("buffers_ps", target, &output, stage, entry);
+    }
+}

@@ -270,7 +270,8 @@ impl<'a> Shader<'a> {
             (R::UBO, hlsl_bindings::CBUFFER),
             (R::Sampler, hlsl_bindings::SAMPLER),
             (R::Texture, hlsl_bindings::TEXTURE),
-            // StructuredBuffer / ByteAddressBuffer live in `t` registers too.
+            // StructuredBuffer / ByteAddressBuffer live in `t` registers too; glslang shifts
+            // the writable (`u`) ones with them, `buffers.rs` moves those on.
             (R::SSBO, hlsl_bindings::TEXTURE),
             (R::Image, hlsl_bindings::UAV),
             (R::UAV, hlsl_bindings::UAV),

@@ -17,9 +17,9 @@
 //! Files: `ffi.rs` (all `unsafe`), `shim.cpp` (the entry-point setters glslang 12.0.0 lacks),
 //! `job.rs` (a request as data), `diagnostics.rs` (glslang's log → diagnostics), `worker.rs`
 //! (the child-process isolation), `hlsl.rs` (readable names for HLSL-made modules),
-//! `counters.rs` (bindings for the counters of HLSL's append and consume buffers).
+//! `buffers.rs` (the bindings of HLSL buffers that glslang's I/O mapper gets wrong).
 
-pub mod counters;
+pub mod buffers;
 mod diagnostics;
 mod ffi;
 pub mod hlsl;
