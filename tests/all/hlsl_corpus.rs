@@ -243,3 +243,159 @@ fn hlsl_registers_become_gl_units_of_their_class() {
     assert_eq!(binding_of("uniform image2D"), "1", "{glsl}");
     tools::glslang_validator_accepts(&glsl, Stage::Fragment).unwrap_or_else(|r| panic!("{r}"));
 }
+
+/// glslang puts the counter of every append and consume buffer on set 0, binding 0: with two
+/// such buffers and a `b0` cbuffer that is three resources on one binding, which naga rejects.
+/// halfway gives each counter a binding of its own in its buffer's set (after every other
+/// resource of that set); the WGSL and SPIR-V outputs are written and valid, and every other
+/// target either refuses or writes a file its reader accepts.
+#[test]
+fn append_and_consume_counters_get_bindings_of_their_own() {
+    let text = "
+cbuffer Frame : register(b0) { float4 tint; };
+struct Particle { float4 colour; };
+AppendStructuredBuffer<Particle> emitted : register(u1);
+ConsumeStructuredBuffer<Particle> queued : register(u2, space1);
+float4 PSMain(float4 pos : SV_Position) : SV_Target
+{
+    Particle p = queued.Consume();
+    p.colour *= tint;
+    emitted.Append(p);
+    return p.colour;
+}
+";
+    let (stage, entry) = (Stage::Fragment, "PSMain");
+    let parsed = halfway::parse(
+        &Source::new("counters_ps.hlsl", text.as_bytes().to_vec()),
+        &options(stage, entry).language(InputLanguage::Hlsl),
+    )
+    .unwrap_or_else(|d| panic!("{d}"));
+    for target in [
+        Target::Msl(MslVersion::DEFAULT),
+        Target::Glsl(GlslVersion::Desktop450),
+        Target::Hlsl(ShaderModel::DEFAULT),
+    ] {
+        match halfway::write(&parsed, target) {
+            Ok(output) => check("counters_ps", target, &output, stage, entry),
+            Err(d) => assert!(!d.to_string().contains("internal error"), "{target:?}: {d}"),
+        }
+    }
+    let spirv = halfway::write(&parsed, Target::SpirV).unwrap_or_else(|d| panic!("{d}"));
+    check("counters_ps", Target::SpirV, &spirv, stage, entry);
+    let wgsl = halfway::write(&parsed, Target::Wgsl).unwrap_or_else(|d| panic!("{d}"));
+    check("counters_ps", Target::Wgsl, &wgsl, stage, entry);
+
+    let Output::Text(wgsl) = wgsl else {
+        panic!("WGSL is text")
+    };
+    let module = naga::front::wgsl::parse_str(&wgsl).unwrap();
+    // naga's namer may suffix the names (`queued_1`: a struct is called `queued` too).
+    let binding = |name: &str, counter: bool| {
+        let (_, var) = module
+            .global_variables
+            .iter()
+            .find(|(_, v)| {
+                v.name
+                    .as_deref()
+                    .is_some_and(|n| n.starts_with(name) && n.contains("_count") == counter)
+            })
+            .unwrap_or_else(|| panic!("no global {name} (counter {counter}) in\n{wgsl}"));
+        let b = var.binding.as_ref().unwrap();
+        (b.group, b.binding)
+    };
+    let all: Vec<(u32, u32)> = [
+        ("frame", false),
+        ("emitted", false),
+        ("emitted", true),
+        ("queued", false),
+        ("queued", true),
+    ]
+    .into_iter()
+    .map(|(name, counter)| binding(name, counter))
+    .collect();
+    let mut distinct = all.clone();
+    distinct.sort();
+    distinct.dedup();
+    assert_eq!(
+        distinct.len(),
+        all.len(),
+        "shared bindings {all:?} in\n{wgsl}"
+    );
+    assert_eq!(binding("emitted", true).0, binding("emitted", false).0);
+    assert_eq!(binding("queued", true).0, 1, "{wgsl}");
+}
+
+/// glslang's I/O mapper fails without a message when the HLSL entry point is overloaded (it
+/// cannot tell which definition the stage starts in); halfway names the cause and points at
+/// the second definition; a call of the overload, or another function, does not count as one.
+#[test]
+fn an_overloaded_entry_point_is_a_located_error() {
+    let text = "float2 helper(float2 a) { return a; }
+float2 VSMain(float2 a) { return helper(a); }
+float4 VSMain(float4 p : POSITION) : SV_Position { return p * VSMain(p.xy).x; }
+";
+    let error = halfway::parse(
+        &Source::new("overloaded_vs.hlsl", text.as_bytes().to_vec()),
+        &options(Stage::Vertex, "VSMain").language(InputLanguage::Hlsl),
+    )
+    .expect_err("an overloaded entry point must be refused");
+    let report = error.to_string();
+    assert!(
+        report.contains("overloaded_vs.hlsl:3:8")
+            && report.contains("the entry point `VSMain` is overloaded (2 definitions)"),
+        "{report}"
+    );
+    // The same shader with one `VSMain` translates: the overload was the cause.
+    let single = text
+        .replace("float2 VSMain(", "float2 other(")
+        .replace("VSMain(p.xy)", "other(p.xy)");
+    halfway::parse(
+        &Source::new("single_vs.hlsl", single.into_bytes()),
+        &options(Stage::Vertex, "VSMain").language(InputLanguage::Hlsl),
+    )
+    .unwrap_or_else(|d| panic!("{d}"));
+}
+
+/// The register rule (`interface::hlsl_bindings`): `tN` → 32 + N, `uN` → 160 + N, for buffers
+/// too. glslang shifts every structured buffer by one SSBO base, so `register(t1)` and
+/// `register(u1)` met on one binding and naga refused the module; the writable one is moved
+/// to the `u` range.
+#[test]
+fn t_and_u_buffers_of_one_register_number_get_the_rule_s_bindings() {
+    let text = "
+StructuredBuffer<float4> inputs : register(t1);
+RWStructuredBuffer<float4> outputs : register(u1);
+RWByteAddressBuffer raw : register(u2);
+float4 PSMain(float4 pos : SV_Position) : SV_Target
+{
+    outputs[0] = inputs[0];
+    raw.Store(0, 7u);
+    return inputs[1];
+}
+";
+    let (stage, entry) = (Stage::Fragment, "PSMain");
+    let parsed = halfway::parse(
+        &Source::new("buffers_ps.hlsl", text.as_bytes().to_vec()),
+        &options(stage, entry).language(InputLanguage::Hlsl),
+    )
+    .unwrap_or_else(|d| panic!("{d}"));
+    let mut bindings: Vec<(String, u32)> = parsed
+        .module
+        .global_variables
+        .iter()
+        .filter_map(|(_, v)| Some((v.name.clone()?, v.binding.as_ref()?.binding)))
+        .collect();
+    bindings.sort();
+    assert_eq!(
+        bindings,
+        [
+            ("inputs".to_owned(), 32 + 1),
+            ("outputs".to_owned(), 160 + 1),
+            ("raw".to_owned(), 160 + 2)
+        ]
+    );
+    for target in [Target::SpirV, Target::Wgsl] {
+        let output = halfway::write(&parsed, target).unwrap_or_else(|d| panic!("{d}"));
+        check("buffers_ps", target, &output, stage, entry);
+    }
+}

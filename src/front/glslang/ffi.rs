@@ -270,7 +270,8 @@ impl<'a> Shader<'a> {
             (R::UBO, hlsl_bindings::CBUFFER),
             (R::Sampler, hlsl_bindings::SAMPLER),
             (R::Texture, hlsl_bindings::TEXTURE),
-            // StructuredBuffer / ByteAddressBuffer live in `t` registers too.
+            // StructuredBuffer / ByteAddressBuffer live in `t` registers too; glslang shifts
+            // the writable (`u`) ones with them, `buffers.rs` moves those on.
             (R::SSBO, hlsl_bindings::TEXTURE),
             (R::Image, hlsl_bindings::UAV),
             (R::UAV, hlsl_bindings::UAV),
@@ -572,7 +573,7 @@ fn run_here(job: &Job) -> Outcome {
     }
     // HLSL: apply the register shifts (glslang's I/O mapper; GLSL's bindings are explicit).
     if job.dialect == Dialect::Hlsl && !program.map_io(&mut log) {
-        return failed(log);
+        return failed(log + "ERROR: " + super::diagnostics::IO_MAPPER_FAILED + "\n");
     }
     let words = if job.spirv {
         program.spirv(stage(job.stage), &mut log)

@@ -16,8 +16,10 @@
 //!
 //! Files: `ffi.rs` (all `unsafe`), `shim.cpp` (the entry-point setters glslang 12.0.0 lacks),
 //! `job.rs` (a request as data), `diagnostics.rs` (glslang's log → diagnostics), `worker.rs`
-//! (the child-process isolation), `hlsl.rs` (readable names for HLSL-made modules).
+//! (the child-process isolation), `hlsl.rs` (readable names for HLSL-made modules),
+//! `buffers.rs` (the bindings of HLSL buffers that glslang's I/O mapper gets wrong).
 
+pub mod buffers;
 mod diagnostics;
 mod ffi;
 pub mod hlsl;
@@ -187,10 +189,16 @@ fn execute(file: &str, job: &Job, isolation: &Isolation) -> Result<Outcome, Diag
         }
     }
     if outcome.ok {
-        Ok(outcome)
-    } else {
-        Err(diagnostics::errors(file, &job.text, &outcome.log))
+        return Ok(outcome);
     }
+    if let Some(entry) = &job.entry {
+        if outcome.log.contains(diagnostics::IO_MAPPER_FAILED) {
+            if let Some(overloaded) = diagnostics::overloaded_entry_point(file, entry, &job.text) {
+                return Err(overloaded.into());
+            }
+        }
+    }
+    Err(diagnostics::errors(file, &job.text, &outcome.log))
 }
 
 /// - A NUL byte: C strings end there, glslang would read a truncated shader.
