@@ -236,4 +236,29 @@ pub mod hlsl_bindings {
     pub const TEXTURE: u32 = 32;
     /// First binding of UAVs (`u` registers).
     pub const UAV: u32 = 160;
+
+    /// The first binding of the register class `var` came from, in a module compiled from
+    /// HLSL: what comes off its binding to give its register number back (0 for samplers,
+    /// which naga's HLSL reaches through a heap, and for what is not a resource).
+    pub fn class_base(module: &naga::Module, var: &naga::GlobalVariable) -> u32 {
+        use naga::{AddressSpace, ImageClass, StorageAccess, TypeInner};
+        let base = match (var.space, &module.types[var.ty].inner) {
+            (AddressSpace::Uniform, _) => CBUFFER,
+            (AddressSpace::Storage { access }, _) if access.contains(StorageAccess::STORE) => UAV,
+            (AddressSpace::Storage { .. }, _) => TEXTURE,
+            (
+                _,
+                TypeInner::Image {
+                    class: ImageClass::Storage { .. },
+                    ..
+                },
+            ) => UAV,
+            (_, TypeInner::Image { .. }) => TEXTURE,
+            _ => 0,
+        };
+        match var.binding {
+            Some(binding) if binding.binding >= base => base,
+            _ => 0,
+        }
+    }
 }

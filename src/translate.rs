@@ -343,7 +343,15 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
             )?)
         }
         Target::Hlsl(model) => {
-            Output::Text(back::hlsl::write(file, module, info, model, chosen()?)?)
+            let from_hlsl = parsed.language == Language::Hlsl;
+            Output::Text(back::hlsl::write(
+                file,
+                module,
+                info,
+                model,
+                chosen()?,
+                from_hlsl,
+            )?)
         }
     };
     Ok(output)

@@ -126,20 +126,17 @@ fn rename_identifier(text: &str, from: &str, to: &str) -> String {
 
 /// GL binding numbers by the rule in the module docs.
 fn gl_bindings(module: &naga::Module, from_hlsl: bool) -> glsl::BindingMap {
-    use crate::interface::hlsl_bindings as hlsl;
     module
         .global_variables
         .iter()
         .filter_map(|(_, var)| {
             let binding = var.binding?;
-            let register_base = match module.types[var.ty].inner {
-                _ if !from_hlsl => 0,
-                naga::TypeInner::Image {
-                    class: naga::ImageClass::Storage { .. },
-                    ..
-                } if binding.binding >= hlsl::UAV => hlsl::UAV,
-                naga::TypeInner::Image { .. } if binding.binding >= hlsl::TEXTURE => hlsl::TEXTURE,
-                _ => 0,
+            // Textures and images only: GL has one binding space for all storage buffers,
+            // where `t1` and `u1` buffers would meet.
+            let image = matches!(module.types[var.ty].inner, naga::TypeInner::Image { .. });
+            let register_base = match from_hlsl && image {
+                true => crate::interface::hlsl_bindings::class_base(module, var),
+                false => 0,
             };
             let unit = u8::try_from(binding.binding - register_base).ok()?;
             (binding.group == 0).then_some((binding, unit))

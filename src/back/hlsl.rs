@@ -2,7 +2,9 @@
 //!
 //! Registers follow a documented rule instead of naga's placeholders (`fake_missing_bindings`
 //! is off): a resource at `(set, binding)` takes register `binding` of its class (`b`, `t`,
-//! `s`, `u`) in `space{set}`. naga's HLSL reaches samplers through a sampler heap
+//! `s`, `u`) in `space{set}`; in a module compiled from HLSL, whose classes sit at fixed
+//! binding offsets (`interface::hlsl_bindings`), the offset comes off again, so
+//! `register(t3)` in is `register(t3)` out. naga's HLSL reaches samplers through a sampler heap
 //! (`s0, space0`; comparison samplers `s0, space1`) indexed by one `StructuredBuffer<uint>` per
 //! set, which takes the `t` register after the set's highest binding, in the set's space
 //! (naga's own placeholder is `space255`, which no D3D root signature or glslang maps).
@@ -39,10 +41,11 @@ pub fn write(
     info: &naga::valid::ModuleInfo,
     model: ShaderModel,
     entry: Option<&naga::EntryPoint>,
+    from_hlsl: bool,
 ) -> Result<String, Diagnostic> {
     let options = hlsl::Options {
         shader_model: model.0,
-        binding_map: binding_map(module),
+        binding_map: binding_map(module, from_hlsl),
         sampler_buffer_binding_map: sampler_index_buffers(module),
         fake_missing_bindings: false,
         immediates_target: Some(immediates_target(module)),
@@ -79,14 +82,19 @@ fn target(space: u32, register: u32) -> hlsl::BindTarget {
     }
 }
 
-/// Register `binding` in `space{set}`, for every resource.
-fn binding_map(module: &naga::Module) -> hlsl::BindingMap {
+/// Register `binding` in `space{set}` (less its class's offset for a module from HLSL), for
+/// every resource.
+fn binding_map(module: &naga::Module, from_hlsl: bool) -> hlsl::BindingMap {
     module
         .global_variables
         .iter()
         .filter_map(|(_, var)| {
             let binding = var.binding?;
-            let mut bind = target(binding.group, binding.binding);
+            let base = match from_hlsl {
+                true => crate::interface::hlsl_bindings::class_base(module, var),
+                false => 0,
+            };
+            let mut bind = target(binding.group, binding.binding - base);
             if let naga::TypeInner::BindingArray { size, .. } = module.types[var.ty].inner {
                 bind.binding_array_size = match size {
                     naga::ArraySize::Constant(n) => Some(n.get()),

@@ -399,3 +399,53 @@ float4 PSMain(float4 pos : SV_Position) : SV_Target
         check("buffers_ps", target, &output, stage, entry);
     }
 }
+
+/// HLSL to HLSL keeps every register: the class offsets halfway gives the Vulkan bindings
+/// (`t` at 32 + N, `u` at 160 + N) come off again, for textures, buffers and UAVs alike, and
+/// glslang reads the result.
+#[test]
+fn hlsl_registers_survive_a_round_trip_to_hlsl() {
+    let hlsl = "Texture2D ramp : register(t3);\n\
+                SamplerState smp : register(s0);\n\
+                RWTexture2D<float4> history : register(u1);\n\
+                StructuredBuffer<float4> sb : register(t1);\n\
+                RWStructuredBuffer<float4> rb : register(u2);\n\
+                cbuffer P : register(b1) { float4 k; };\n\
+                float4 PSMain(float4 pos : SV_Position) : SV_Target\n\
+                {\n\
+                \x20   float4 c = ramp.Sample(smp, pos.xy) + sb[0] + k;\n\
+                \x20   history[uint2(pos.xy)] = c;\n\
+                \x20   rb[1] = c;\n\
+                \x20   return c;\n\
+                }\n";
+    let source = Source::new("registers.hlsl", hlsl.as_bytes().to_vec());
+    let parsed = halfway::parse(
+        &source,
+        &options(Stage::Fragment, "PSMain").language(InputLanguage::Hlsl),
+    )
+    .unwrap_or_else(|d| panic!("{d}"));
+    let Output::Text(out) = halfway::write(&parsed, Target::Hlsl(ShaderModel::DEFAULT)).unwrap()
+    else {
+        panic!("HLSL as binary");
+    };
+    let register_of = |name: &str| {
+        out.lines()
+            .find(|l| l.contains(&format!(" {name}")) && l.contains("register("))
+            .and_then(|l| l.split("register(").nth(1))
+            .and_then(|rest| rest.split([')', ',']).next())
+            .unwrap_or_else(|| panic!("no register for {name} in\n{out}"))
+            .to_owned()
+    };
+    assert_eq!(register_of("ramp"), "t3", "{out}");
+    assert_eq!(register_of("history"), "u1", "{out}");
+    assert_eq!(register_of("sb_1"), "t1", "{out}");
+    assert_eq!(register_of("rb_1"), "u2", "{out}");
+    assert_eq!(register_of("p"), "b1", "{out}");
+    check(
+        "registers.hlsl",
+        Target::Hlsl(ShaderModel::DEFAULT),
+        &Output::Text(out.clone()),
+        Stage::Fragment,
+        "PSMain",
+    );
+}
