@@ -309,12 +309,31 @@ fn loose_uniform_float_and_vec2_arrays() {
     assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
 }
 
+/// ESSL 1.00 §4.1.8: a `mat2` member of a uniform struct. naga lays out no two-row matrix in
+/// a struct, so the lowering stores it as `mat2x4` (std140 gives `mat2`'s columns 16 bytes too).
 #[test]
-#[ignore = "the lowering refuses a mat2 member in a uniform struct (issue 11: std140 matCx2 padding)"]
 fn loose_uniform_mat2_in_struct() {
     let frag = "precision highp float;\nvarying vec2 uv;\nstruct Xf { mat2 m; vec2 t; };\nuniform Xf xf;\nvoid main() {\n  gl_FragColor = vec4(xf.m * uv + xf.t, 0.5, 1.0);\n}\n";
     let uniforms = "[xf]\nm = [[0.0, 1.0], [1.0, 0.0]]\nt = [0.125, 0.25]\n";
     assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+}
+
+/// ESSL 1.00 §5.4.3 (struct constructors), §5.5–§5.6 (a matrix column `m[i]`, a component
+/// `m[i][j]`), §5.8 (assignment): every use of a `mat2` member of a local struct, drawn by GL
+/// from the original and on lavapipe from the `mat2x4`-member lowering.
+#[test]
+fn mat2_members_of_local_structs_are_read_and_written() {
+    let frag = "precision highp float;\nvarying vec2 uv;\n\
+        struct Xf { float w; mat2 m; };\n\
+        void main() {\n\
+          Xf a = Xf(0.5, mat2(uv.x, 0.25, uv.y, 0.75));\n\
+          Xf b = a;\n\
+          b.m[1][0] = 1.0 - uv.x;\n\
+          b.m = b.m * a.m;\n\
+          vec2 col = b.m[1] + a.m[0];\n\
+          vec2 p = a.m * vec2(a.w, 1.0);\n\
+          gl_FragColor = vec4(col * 0.5, p.x * 0.5 + b.m[0].y * 0.25, 1.0);\n}\n";
+    assert_match(&check(None, frag, "", small_scene(32, 32)));
 }
 
 /// The built-in constants differ by design: halfway's lowering gives them ESSL 1.00 §7.4's

@@ -1229,3 +1229,78 @@ fn local_const_ints_size_local_arrays() {
     };
     crate::tools::spirv_val(&words);
 }
+
+#[test]
+fn two_row_matrix_struct_members_are_stored_with_four_rows_at_std140_offsets() {
+    // naga's reader lays out every struct by std140 and refuses `matCx2` there; the lowering
+    // stores such a member as `matCx4`. std140 (GLSL 4.50 §7.6.2.2, rule 5) gives each column of
+    // a `mat2` (`mat3x2`) 16 bytes, a `vec4`'s, so a uniform struct keeps the declared offsets:
+    // here `xf.m` at 16 (32 bytes), `xf.t` at 48, `xf.r` (a `mat3x2`, GLSL 1.20) at 64 (48 bytes).
+    let text = "#version 120\n\
+        struct Xf { float w; mat2 m; vec2 t; mat3x2 r; };\n\
+        uniform Xf xf;\n\
+        uniform float after;\n\
+        void main() {\n\
+            Xf a = Xf(1.0, mat2(0.5), vec2(0.25), mat3x2(1.0));\n\
+            a.m = a.m * xf.m;\n\
+            a.m[0][1] = xf.m[1].y;\n\
+            vec2 c = a.m[1] + xf.r[2] + a.r * vec3(1.0);\n\
+            gl_FragColor = vec4(c, a.m[0][1] + after, 1.0);\n\
+        }\n";
+    let parsed = check("two_row.frag", text);
+    let lowered = glsl(&parsed);
+    for needle in [
+        "struct Xf { float w; mat2x4 m; vec2 t; mat3x4 r; };",
+        "Xf a = Xf(1.0, mat2x4(mat2(0.5)), vec2(0.25), mat3x4(mat3x2(1.0)));",
+        "a.m = mat2x4(mat2(a.m) * mat2(xf[0].m));",
+        "a.m[0][1] = xf[0].m[1].y;",
+        "vec2 c = a.m[1].xy + xf[0].r[2].xy + mat3x2(a.r) * vec3(1.0);",
+    ] {
+        assert!(lowered.contains(needle), "{needle}\n{lowered}");
+    }
+    let i = &parsed.interface;
+    let member = |n: &str| {
+        let (_, m) = i
+            .uniform(n)
+            .unwrap_or_else(|| panic!("{n} in {:?}", i.uniform_blocks));
+        (m.ty.clone(), m.offset, m.size)
+    };
+    assert_eq!(member("xf.w"), ("float".into(), 0, 4));
+    assert_eq!(member("xf.m"), ("mat2".into(), 16, 32));
+    assert_eq!(member("xf.t"), ("vec2".into(), 48, 8));
+    assert_eq!(member("xf.r"), ("mat3x2".into(), 64, 48));
+    assert_eq!(member("after"), ("float".into(), 112, 4));
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+    let wgsl = halfway::write(&parsed, halfway::Target::Wgsl).unwrap();
+    crate::tools::wgsl_roundtrip(wgsl.as_text().unwrap());
+
+    // What the tokens cannot settle stays a located refusal.
+    let head = "precision mediump float;\nstruct S { mat2 m; };\n";
+    for (body, at, what) in [
+        (
+            "S s = S(mat2(1.0));\ns.m[1] = vec2(0.0);\n",
+            (5, 8),
+            "a column store",
+        ),
+        (
+            "S s = S(mat2(1.0));\ns.m += mat2(1.0);\n",
+            (5, 5),
+            "a compound assignment",
+        ),
+    ] {
+        let text = format!("{head}void main() {{\n{body}gl_FragColor = vec4(s.m[0][0]);\n}}\n");
+        let (e, got) = error("two_row_err.frag", &text);
+        assert_eq!(got, at, "{e}");
+        assert!(e.to_string().contains(what), "{what}: {e}");
+    }
+    let (e, at) = error(
+        "two_row_array.frag",
+        "precision mediump float;\nstruct S { mat2 m[2]; };\nvoid main() { S s; gl_FragColor = vec4(s.m[0][0][0]); }\n",
+    );
+    assert_eq!(at, (2, 17), "{e}");
+    assert!(e.to_string().contains("an array of `mat2` members"), "{e}");
+}

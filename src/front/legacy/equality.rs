@@ -74,7 +74,7 @@ fn bounds_right(t: &Tok) -> bool {
 }
 
 /// The index of the bracket that closes (`forward`) or opens the one at `k`.
-fn matching(toks: &[Tok], k: usize, forward: bool) -> Option<usize> {
+pub(super) fn matching(toks: &[Tok], k: usize, forward: bool) -> Option<usize> {
     let mut depth = 0i32;
     let mut i = k;
     loop {
@@ -98,7 +98,7 @@ fn matching(toks: &[Tok], k: usize, forward: bool) -> Option<usize> {
 }
 
 /// The first token of the postfix expression that ends at `end`.
-fn operand_start(toks: &[Tok], end: usize) -> Option<usize> {
+pub(super) fn operand_start(toks: &[Tok], end: usize) -> Option<usize> {
     let mut k = end;
     loop {
         let t = &toks[k];

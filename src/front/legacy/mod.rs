@@ -39,6 +39,7 @@ mod program;
 mod rewrite;
 mod stage;
 pub(crate) mod tokens;
+mod two_row;
 mod uniforms;
 
 use std::ops::Range;

@@ -65,6 +65,8 @@ pub struct Rewriter<'a> {
     pub stand_ins: bool,
     /// Struct comparisons written as `halfway_equal` calls (`equality.rs`), with stand-ins.
     pub splices: super::equality::Splices,
+    /// Two-row matrix members of structs, stored as `matCx4` (`two_row.rs`).
+    pub two_row: super::two_row::Edits,
     /// Uniforms read through a load function ([`Wrap::Load`]) → their struct's (new) name.
     pub loads: BTreeMap<String, String>,
     /// `const int` locals with a literal value in the function being written: naga's reader
@@ -228,6 +230,7 @@ impl<'a> Rewriter<'a> {
             wrap_main: stage == Stage::Vertex,
             stand_ins: false,
             splices: super::equality::Splices::default(),
+            two_row: super::two_row::Edits::default(),
             loads: BTreeMap::new(),
             local_consts: Vec::new(),
         }
@@ -274,8 +277,15 @@ impl<'a> Rewriter<'a> {
                 out.place(tok, call);
                 out.gen_prefix(call, Some(tok.span.clone()));
             }
+            if let Some(open) = self.two_row.before.get(&i) {
+                out.place(tok, open);
+                out.gen_prefix(open, Some(tok.span.clone()));
+            }
             let from = i;
-            if self.splices.operators.contains(&i) {
+            if let Some(stored) = self.two_row.replace.get(&i) {
+                out.token(tok, stored);
+                i += 1;
+            } else if self.splices.operators.contains(&i) {
                 out.gen(",", Some(tok.span.clone()));
                 i += 1;
             } else if tok.kind != Kind::Ident {
@@ -285,6 +295,9 @@ impl<'a> Rewriter<'a> {
                 i = self.ident(i, range.end, out)?;
             }
             for (k, t) in toks.iter().enumerate().take(i).skip(from) {
+                if let Some(close) = self.two_row.after.get(&k) {
+                    out.gen(close, Some(t.span.clone()));
+                }
                 if self.splices.after.contains(&k) {
                     out.gen(")", Some(t.span.clone()));
                 }

@@ -12,7 +12,7 @@ use super::program::Program;
 use super::rewrite::{Rewriter, Wrap};
 use super::tokens::Dialect;
 use super::uniforms::{storage, stored};
-use super::{builtins, emit, equality, functions, layout, Lowered, SourceMap, BLOCK_NAME};
+use super::{builtins, emit, equality, functions, layout, two_row, Lowered, SourceMap, BLOCK_NAME};
 
 pub(super) fn dialect_name(d: Dialect) -> &'static str {
     match d {
@@ -126,6 +126,7 @@ pub(super) fn emit_stage(
     if stand_ins {
         rw.splices = equality::comparisons(toks, &p.structs);
     }
+    rw.two_row = two_row::edits(a.file, toks)?;
     let compares = !rw.splices.is_empty();
     let mut copies = Copies::default();
     let mut attribute_location = 0;
@@ -243,7 +244,7 @@ pub(super) fn emit_block(a: &Analysis<'_>, si: usize, p: &Program, out: &mut emi
                 let array = m.array.map(|n| format!("[{n}]")).unwrap_or_default();
                 text.push_str(&format!(
                     " {} {}{array};",
-                    p.namer.get(&m.ty),
+                    p.namer.get(two_row::stored_type(&m.ty)),
                     p.namer.get(&m.name)
                 ));
             }

@@ -28,9 +28,9 @@ pub(super) fn check_block_type(
         for m in &def.members {
             if let Some(b) = layout::builtin(&m.ty) {
                 // A `bool`/`bvecN` member is stored as `int`/`ivecN` (see `stored`); an array
-                // of them would need std140's 16-byte stride, and naga lays out no two-row
-                // matrix in any struct.
-                if (b.kind == 'b' && m.array.is_some()) || (b.columns > 1 && b.rows == 2) {
+                // of them would need std140's 16-byte stride. (A two-row matrix member is
+                // stored as `matCx4`, the same std140 offsets: `two_row.rs`.)
+                if b.kind == 'b' && m.array.is_some() {
                     return Err(format!(
                         "a `{}` member (`{}.{}`) in a uniform struct is not supported by halfway's lowering",
                         m.ty, ty, m.name
@@ -205,7 +205,8 @@ pub(super) fn storage(
                 values.push(format!("halfway_load_{inner}(s.{member})"));
             }
             _ => {
-                fields.push_str(&format!(" {} {member}{array};", namer.get(&m.ty)));
+                let ty = namer.get(super::two_row::stored_type(&m.ty));
+                fields.push_str(&format!(" {ty} {member}{array};"));
                 values.push(format!("s.{member}"));
             }
         }
