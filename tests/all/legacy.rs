@@ -1278,6 +1278,27 @@ fn two_row_matrix_struct_members_are_stored_with_four_rows_at_std140_offsets() {
     let wgsl = halfway::write(&parsed, halfway::Target::Wgsl).unwrap();
     crate::tools::wgsl_roundtrip(wgsl.as_text().unwrap());
 
+    // With a `bool` member too, the block's std140 copy holds the `mat2x4` and the load
+    // function copies it: `l.m` stays at 16 (the `bool` takes an `int`'s 4 bytes, §4.1.8).
+    let text = "precision mediump float;\nstruct L { bool on; mat2 m; };\nuniform L l;\n\
+        void main() { L c = l; gl_FragColor = vec4(c.on ? c.m * vec2(1.0) : l.m[1], 0.0, 1.0); }\n";
+    let parsed = check("two_row_bool.frag", text);
+    let lowered = glsl(&parsed);
+    for needle in [
+        "struct halfway_std140_L { int on; mat2x4 m; };",
+        "L halfway_load_L(halfway_std140_L s) { return L(bool(s.on), s.m); }",
+        "mat2(c.m) * vec2(1.0) : halfway_load_L(l[0]).m[1].xy",
+    ] {
+        assert!(lowered.contains(needle), "{needle}\n{lowered}");
+    }
+    let (_, m) = parsed.interface.uniform("l.m").expect("l.m");
+    assert_eq!((m.ty.as_str(), m.offset, m.size), ("mat2", 16, 32));
+    let halfway::Output::SpirV(words) = halfway::write(&parsed, halfway::Target::SpirV).unwrap()
+    else {
+        unreachable!()
+    };
+    crate::tools::spirv_val(&words);
+
     // What the tokens cannot settle stays a located refusal.
     let head = "precision mediump float;\nstruct S { mat2 m; };\n";
     for (body, at, what) in [
