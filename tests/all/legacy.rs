@@ -1325,3 +1325,16 @@ fn two_row_matrix_struct_members_are_stored_with_four_rows_at_std140_offsets() {
     assert_eq!(at, (2, 17), "{e}");
     assert!(e.to_string().contains("an array of `mat2` members"), "{e}");
 }
+
+#[test]
+fn swizzle_store_on_a_matrix_column_is_a_located_error() {
+    // ESSL 1.00 §5.5 allows `m[3].wx = v` (a swizzle of a column as an l-value); naga's reader
+    // refuses it, and the lowering cannot rewrite it without types (a copy through an `inout`
+    // parameter makes naga fail internally). It stays naga's error, at the swizzle.
+    let (e, at) = error(
+        "column_swizzle.frag",
+        "precision mediump float;\nvoid main() {\n    mat4 m = mat4(1.0);\n    m[3].wx = vec2(0.5);\n    gl_FragColor = m[3];\n}\n",
+    );
+    assert_eq!(at, (4, 9), "{e}");
+    assert!(e.to_string().contains("\"wx\""), "{e}");
+}
