@@ -77,37 +77,47 @@ float squarings(float x) {
 //   SAFE_TINY        vectors whose largest component is at most this become zero;
 //   SAFE_HALF_FLOOR  |L + V|^2 at most this: no half vector (L = -V);
 //   SAFE_COLOR       the bound of every colour;
+//   SAFE_BOUND(c)    each colour at most SAFE_COLOR before it is multiplied (f16), or left
+//                    (f32: the products below are bounded, the sum is clamped);
 //   SAFE_CLAMP(x)    each product of the falloff saturates at 65504 (f16) or is left (f32);
-//   SAFE_PAIR(c, l)  colour times light colour, at most 255 in f16 (255 * 255 < 65504);
+//   SAFE_PAIR(c, l)  colour times light colour, at most 255 in f16 (255 * 255 < 65504), at
+//                    most 65504 in f32 (a product of two finite colours may be Inf: the
+//                    bound makes it finite, and Inf times a zero factor would be NaN);
+//   INVERSE_LENGTH(q) 1 / sqrt(q) for a length^2 q, shared by the light vector and the
+//                    falloff (f32: q floored at 2^-126, the smallest normal float, so a zero
+//                    vector stays zero without a comparison; f16: 0 at or below the largest
+//                    f32 subnormal, which f16 rounds to 0: the test is q > 0);
 //   SAFE_FACTOR(x)   lambertian or highlight times falloff, at most 85 in f16, so that the
 //                    ambient and two terms of 255 * 85 stay below 65504.
 #if defined(HALFWAY_FP16_SAFE)
 #define SAFE_TINY 6.1035156e-5
 #define SAFE_HALF_FLOOR 6.1035156e-5
 #define SAFE_COLOR 255.0
+#define SAFE_BOUND(c) min(c, vec3(SAFE_COLOR))
 #define SAFE_CLAMP(x) min(x, 65504.0)
 #define SAFE_PAIR(c, l) min((c) * (l), 255.0)
+#define INVERSE_LENGTH(q) ((q) > 1.1754942e-38 ? inversesqrt(q) : 0.0)
 #define SAFE_FACTOR(x) min(x, 85.0)
 #else
 #define SAFE_TINY 2.3509887e-38
 #define SAFE_HALF_FLOOR 1e-30
 #define SAFE_COLOR 65504.0
+#define SAFE_BOUND(c) (c)
 #define SAFE_CLAMP(x) (x)
-#define SAFE_PAIR(c, l) ((c) * (l))
+#define SAFE_PAIR(c, l) min((c) * (l), vec3(SAFE_COLOR))
+#define INVERSE_LENGTH(q) inversesqrt(max(q, 1.1754944e-38))
 #define SAFE_FACTOR(x) (x)
 #endif
 // Scaled by 4 / (the largest component) before squaring (no overflow or underflow in the
 // dot product; 4/m is a normal float for every m in (SAFE_TINY, the largest float), one
 // division in place of three); smaller vectors (which a GPU may flush to zero) become the
 // zero vector, and it stays zero: normalize(0) and inversesqrt(0) are undefined. (f32's
-// 2^-125 is 0 in f16: there the test is m > 0.)
+// 2^-125 is 0 in f16: there the test is m > 0.) Branch-free: a scaled vector's largest
+// component is 4, so |w|^2 >= 16 and the floor of 1 only ever acts on the zero vector.
 vec3 safeUnit(vec3 v) {
     float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
-    if (m > SAFE_TINY) {
-        vec3 w = v * (4.0 / m);
-        return w * inversesqrt(dot(w, w));
-    }
-    return vec3(0.0);
+    vec3 w = v * (m > SAFE_TINY ? 4.0 / m : 0.0);
+    return w * inversesqrt(max(dot(w, w), 1.0));
 }
 #define UNIT(v) safeUnit(v)
 #if defined(HALFWAY_FP16_SAFE)
@@ -167,8 +177,14 @@ float halfLobe(vec3 n, vec3 h, float s) {
 // L + V of two unit (or zero) vectors is at most 2 long: only its zero needs a guard.
 #define HALF_UNIT(v) ((v) * inversesqrt(max(dot(v, v), SAFE_HALF_FLOOR)))
 #endif
-// pow(x, s) is undefined for x = 0 and s <= 0 (GLSL ES 1.00, 8.2): x^0 is 1, 0^s is 0.
+// pow(x, s) is undefined for x = 0 and s <= 0 (GLSL ES 1.00, 8.2): x^0 is 1. For s > 0,
+// pow(0, s), Schlick's form and the squarings give 0^s = 0 as they stand; only
+// exp2(s * log2(x)) needs x > 0 (log2 is undefined for x <= 0).
+#if defined(HALFWAY_SPEC_EXP2)
 #define GUARDED_POWER(x, s) ((s) > 0.0 ? ((x) > 0.0 ? SPECULAR_POWER(min(x, 1.0), s) : 0.0) : 1.0)
+#else
+#define GUARDED_POWER(x, s) ((s) > 0.0 ? SPECULAR_POWER(min(x, 1.0), s) : 1.0)
+#endif
 #ifndef HALFWAY_FP16_SAFE
 #define HIGHLIGHT(x, n, h, s) GUARDED_POWER(x, s)
 #endif
@@ -196,14 +212,17 @@ void main() {
 #ifdef HALFWAY_STABLE
     // The falloff without squaring a large distance: lightPower / reach^2 / |d / reach|^2,
     // with reach (the largest component) at least 0.01 and the power at most 65504; the
-    // scaled vector is also the one normalised (zero below the smallest normal float).
+    // scaled vector is also the one normalised, and 1 / |d / reach|^2 (at most 1: it is 1
+    // where reach is the floor) is the square of its inverse length. (Where the light vector
+    // is zero, lambertian and specular are 0 and the falloff does not matter.)
     float reach = max(max(max(abs(lightDir.x), abs(lightDir.y)), abs(lightDir.z)), 0.01);
     float inverseReach = 1.0 / reach;
     vec3 scaled = lightDir * inverseReach;
     float scaled2 = dot(scaled, scaled);
+    float inverseLength = INVERSE_LENGTH(scaled2);
     float falloff = SAFE_CLAMP(SAFE_CLAMP(min(lightPower, 65504.0) * inverseReach) * inverseReach)
-        / max(scaled2, 1.0);
-    lightDir = scaled2 > 1.1754942e-38 ? scaled * inversesqrt(scaled2) : vec3(0.0);
+        * min(inverseLength * inverseLength, 1.0);
+    lightDir = scaled * inverseLength;
 #else
     float distance = dot(lightDir, lightDir);
     lightDir = UNIT(lightDir);
@@ -226,12 +245,12 @@ void main() {
     }
 
 #ifdef HALFWAY_STABLE
-    // Colours at most SAFE_COLOR, the scalar factors first, the sum clamped to [0, 65504].
-    vec3 big = vec3(SAFE_COLOR);
-    vec3 lightBounded = min(lightColor, big);
-    vec3 colorLinear = clamp(min(ambientColor, big)
-        + SAFE_PAIR(min(diffuseColor, big), lightBounded) * SAFE_FACTOR(lambertian * falloff)
-        + SAFE_PAIR(min(specColor, big), lightBounded) * SAFE_FACTOR(specular * falloff),
+    // Colours and their products bounded, the scalar factors first, the sum clamped to
+    // [0, 65504].
+    vec3 lightBounded = SAFE_BOUND(lightColor);
+    vec3 colorLinear = clamp(SAFE_BOUND(ambientColor)
+        + SAFE_PAIR(SAFE_BOUND(diffuseColor), lightBounded) * SAFE_FACTOR(lambertian * falloff)
+        + SAFE_PAIR(SAFE_BOUND(specColor), lightBounded) * SAFE_FACTOR(specular * falloff),
         0.0, 65504.0);
 #else
     vec3 colorLinear = ambientColor

@@ -66,22 +66,20 @@ struct VSOutput
 #if defined(HALFWAY_STABLE)
 // Scaled by 4 / (the largest component) before squaring (no overflow or underflow in the
 // dot product); smaller vectors (which a GPU may flush to zero) become the zero vector, and
-// it stays zero: normalize(0) is undefined.
+// it stays zero: normalize(0) is undefined. Branch-free: a scaled vector's largest component
+// is 4, so |w|^2 >= 16 and the floor of 1 only ever acts on the zero vector.
 float3 SafeUnit(float3 v)
 {
     float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
-    if (m > 2.3509887e-38) // 2^-125: 4/m is still a normal float
-    {
-        float3 w = v * (4.0 / m);
-        return w * rsqrt(dot(w, w));
-    }
-    return float3(0.0, 0.0, 0.0);
+    float3 w = v * (m > 2.3509887e-38 ? 4.0 / m : 0.0); // 2^-125: 4/m is still a normal float
+    return w * rsqrt(max(dot(w, w), 1.0));
 }
 #define UNIT(v) SafeUnit(v)
 // L + V of two unit (or zero) vectors is at most 2 long: only its zero needs a guard.
 #define HALF_UNIT(v) ((v) * rsqrt(max(dot(v, v), 1e-30)))
-// pow(x, s) is undefined for x = 0 and s <= 0: x^0 is 1, 0^s is 0.
-#define GUARDED_POWER(x, s) ((s) > 0.0 ? ((x) > 0.0 ? pow(min(x, 1.0), s) : 0.0) : 1.0)
+// pow(x, s) is undefined for x = 0 and s <= 0: x^0 is 1; for s > 0, pow(0, s) is 0 as it
+// stands. x is saturated by the caller.
+#define GUARDED_POWER(x, s) ((s) > 0.0 ? pow(x, s) : 1.0)
 #else
 #define UNIT(v) normalize(v)
 #define HALF_UNIT(v) normalize(v)
@@ -99,13 +97,15 @@ Lighting GetPointLight(PointLight light, float3 pos3D, float3 viewDir, float3 no
 #if defined(HALFWAY_STABLE)
         // The inverse square without squaring a large distance: 1 / reach^2 / |d / reach|^2,
         // with reach (the largest component) at least 0.01; the scaled vector is also the one
-        // normalised (zero below the smallest normal float).
+        // normalised (its length^2 floored at 2^-126, the smallest normal float: 0 stays 0), and
+        // 1 / |d / reach|^2 (at most 1) is the square of its inverse length.
         float reach = max(max(max(abs(lightDir.x), abs(lightDir.y)), abs(lightDir.z)), 0.01);
         float inverseReach = 1.0 / reach;
         float3 scaled = lightDir * inverseReach;
         float scaled2 = dot(scaled, scaled);
-        float falloff = inverseReach * inverseReach / max(scaled2, 1.0);
-        lightDir = scaled2 > 1.1754942e-38 ? scaled * rsqrt(scaled2) : float3(0.0, 0.0, 0.0);
+        float inverseLength = rsqrt(max(scaled2, 1.1754944e-38));
+        float falloff = inverseReach * inverseReach * min(inverseLength * inverseLength, 1.0);
+        lightDir = scaled * inverseLength;
 #else
         float distance = length(lightDir);
         lightDir = lightDir / distance;           // = normalize(lightDir)
@@ -162,8 +162,8 @@ float4 PSMain(VSOutput input) : SV_Target
     float3 viewDir = UNIT(-input.viewPos);
     Lighting lit = GetPointLight(light, input.viewPos, viewDir, normal);
 #if defined(HALFWAY_STABLE)
-    // Colours at most 65504, the sum clamped to [0, 65504].
-    float3 colorLinear = clamp(min(ambientColor, 65504.0)
+    // Colours at most 65504, the sum clamped to [0, 65504] (which bounds the ambient colour).
+    float3 colorLinear = clamp(ambientColor
         + min(diffuseMaterial, 65504.0) * lit.Diffuse
         + min(specularMaterial, 65504.0) * lit.Specular, 0.0, 65504.0);
 #else

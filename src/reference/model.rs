@@ -138,8 +138,9 @@ fn glsl_lighting<R: Real>(normal: V3<R>, vert_pos: V3<R>, u: &Uniforms<R>, forms
 struct Safe<R> {
     tiny: R,
     half_floor: R,
-    color: R,
-    /// `SAFE_CLAMP`, `SAFE_PAIR`, `SAFE_FACTOR`: `None` where the f32 code leaves the value.
+    /// `SAFE_BOUND`, `SAFE_CLAMP`, `SAFE_PAIR`, `SAFE_FACTOR`: `None` where the code leaves
+    /// the value (f32 bounds the colours' products, f16 the colours as well).
+    color: Option<R>,
     clamp: Option<R>,
     pair: Option<R>,
     factor: Option<R>,
@@ -153,7 +154,7 @@ impl<R: Real> Safe<R> {
             Safe {
                 tiny,
                 half_floor: tiny,
-                color: r(255.0),
+                color: Some(r(255.0)),
                 clamp: Some(r(65504.0)),
                 pair: Some(r(255.0)),
                 factor: Some(r(85.0)),
@@ -163,9 +164,9 @@ impl<R: Real> Safe<R> {
                 // `2.3509887e-38`, 2^-125, as the shader's literal rounds.
                 tiny: r(f64::from(2.350_988_7e-38_f32)),
                 half_floor: r(f64::from(1e-30_f32)),
-                color: r(65504.0),
+                color: None,
                 clamp: None,
-                pair: None,
+                pair: Some(r(65504.0)),
                 factor: None,
             }
         }
@@ -179,7 +180,7 @@ fn bounded<R: Real>(x: R, bound: Option<R>) -> R {
 
 /// The same body under `HALFWAY_STABLE`: the falloff from the largest component (at least
 /// 0.01) without squaring the distance, the light vector normalised from its scaled form, the
-/// power at most 65504 and the colours at most `SAFE_COLOR`, the scalar factors multiplied
+/// power at most 65504 and the colours (f16) or their products (f32) bounded, the scalar factors multiplied
 /// first, the guarded power, the linear colour clamped to [0, 65504]; with
 /// `HALFWAY_FP16_SAFE` the f16-sized bounds and the highlight from |N × H|² / (1 + N·H).
 fn glsl_lighting_stable<R: Real>(
@@ -195,15 +196,13 @@ fn glsl_lighting_stable<R: Real>(
     let inverse_reach = R::one() / reach;
     let scaled = vec3::scale(light_dir, inverse_reach);
     let scaled2 = vec3::dot(scaled, scaled);
+    // One inverse length for the light vector and the falloff's 1 / max(|scaled|², 1).
+    let inverse_length = inverse_length(scaled2, forms.guard);
     let falloff = bounded(
         bounded(u.light_power.min(big) * inverse_reach, safe.clamp) * inverse_reach,
         safe.clamp,
-    ) / scaled2.max(R::one());
-    let light_dir = if scaled2 > largest_subnormal() {
-        vec3::scale(scaled, scaled2.inverse_sqrt())
-    } else {
-        [R::zero(); 3]
-    };
+    ) * (inverse_length * inverse_length).min(R::one());
+    let light_dir = vec3::scale(scaled, inverse_length);
 
     let lambertian = vec3::dot(light_dir, normal).max(R::zero());
     let mut specular = R::zero();
@@ -232,7 +231,7 @@ fn glsl_lighting_stable<R: Real>(
         };
     }
 
-    let bound = |c: V3<R>| c.map(|x| x.min(safe.color));
+    let bound = |c: V3<R>| c.map(|x| bounded(x, safe.color));
     let light_color = bound(u.light_color);
     let term = |color: V3<R>, factor: R| {
         let pair = vec3::mul(bound(color), light_color).map(|x| bounded(x, safe.pair));
@@ -256,16 +255,32 @@ fn glsl_lighting_stable<R: Real>(
     }
 }
 
-/// The shaders' `GUARDED_POWER(x, s)`: x^0 is 1, 0^s is 0, the base at most 1.
+/// The shaders' `GUARDED_POWER(x, s)`: x^0 is 1, the base at most 1; 0^s is 0 as pow,
+/// Schlick's form and the squarings give it, and by a test of x only for exp2(s · log2 x).
 fn guarded_power<R: Real>(x: R, s: R, forms: &Forms) -> R {
     if s > R::zero() {
-        if x > R::zero() {
+        if x > R::zero() || !matches!(forms.specular_power, SpecularPower::Exp2) {
             specular_power(x.min(R::one()), s, forms)
         } else {
             R::zero()
         }
     } else {
         R::one()
+    }
+}
+
+/// The GLSL shaders' `INVERSE_LENGTH(q)`, 1 / √q for a length² q: f32 floors q at 2^-126
+/// (a zero vector stays zero without a comparison); `HALFWAY_FP16_SAFE` gives 0 at or below
+/// the largest f32 subnormal, which f16 rounds to 0.
+fn inverse_length<R: Real>(q: R, guard: Guard) -> R {
+    if guard == Guard::Fp16Safe {
+        if q > largest_subnormal() {
+            q.inverse_sqrt()
+        } else {
+            R::zero()
+        }
+    } else {
+        q.max(smallest_normal()).inverse_sqrt()
     }
 }
 
@@ -313,6 +328,11 @@ fn largest_subnormal<R: Real>() -> R {
     R::from_f64(f64::from(f32::from_bits(0x007f_ffff)))
 }
 
+/// The shaders' `1.1754944e-38`, 2^-126, the smallest normal f32.
+fn smallest_normal<R: Real>() -> R {
+    R::from_f64(f64::from(f32::MIN_POSITIVE))
+}
+
 /// The largest absolute component.
 fn max_abs<R: Real>(v: V3<R>) -> R {
     let a = |x: R| x.max(-x);
@@ -324,12 +344,15 @@ fn max_abs<R: Real>(v: V3<R>) -> R {
 /// zero stays zero.
 fn safe_unit<R: Real>(v: V3<R>, guard: Guard) -> V3<R> {
     let m = max_abs(v);
-    if m > Safe::<R>::new(guard).tiny {
-        let w = vec3::scale(v, R::from_f64(4.0) / m);
-        vec3::scale(w, vec3::dot(w, w).inverse_sqrt())
+    // Branch-free in the shaders: the scale is 0 for a small vector, and |w|² is floored at 1
+    // (a scaled vector's is at least 16).
+    let k = if m > Safe::<R>::new(guard).tiny {
+        R::from_f64(4.0) / m
     } else {
-        [R::zero(); 3]
-    }
+        R::zero()
+    };
+    let w = vec3::scale(v, k);
+    vec3::scale(w, vec3::dot(w, w).max(R::one()).inverse_sqrt())
 }
 
 /// The shaders' `unit(v)`: `normalize(v)`, or `v * inversesqrt(dot(v, v))` with
@@ -500,7 +523,7 @@ pub fn shade_hlsl_with<R: Real>(
     forms: &Forms,
 ) -> Shade {
     if forms.guard.is_stable() {
-        return shade_hlsl_stable::<R>(inputs, light, material, forms);
+        return shade_hlsl_stable::<R>(inputs, light, material);
     }
     let u = Uniforms::<R>::new(light, material);
     let pos: V3<R> = vec3::lift(inputs.vert_pos);
@@ -558,14 +581,10 @@ pub fn shade_hlsl_with<R: Real>(
 
 /// `blinn_phong.hlsl` under `HALFWAY_STABLE`: `SafeUnit` for the normal and the view, the
 /// falloff 1 / reach² / |d / reach|² (reach at least 0.01) with the light vector normalised
-/// from its scaled form, `GUARDED_POWER`, the powers and colours at most 65504 with the scalar
-/// factors first, the linear colour clamped to [0, 65504].
-fn shade_hlsl_stable<R: Real>(
-    inputs: &ShadingInputs,
-    light: &Light,
-    material: &Material,
-    forms: &Forms,
-) -> Shade {
+/// from its scaled form, `GUARDED_POWER`, the powers and the light and material colours at
+/// most 65504 with the scalar factors first, the linear colour clamped to [0, 65504] (which
+/// bounds the ambient colour).
+fn shade_hlsl_stable<R: Real>(inputs: &ShadingInputs, light: &Light, material: &Material) -> Shade {
     let u = Uniforms::<R>::new(light, material);
     let big = R::from_f64(65504.0);
     let bound = |c: V3<R>| c.map(|x| x.min(big));
@@ -583,12 +602,10 @@ fn shade_hlsl_stable<R: Real>(
         let inverse_reach = R::one() / reach;
         let scaled = vec3::scale(light_dir, inverse_reach);
         let scaled2 = vec3::dot(scaled, scaled);
-        let falloff = inverse_reach * inverse_reach / scaled2.max(R::one());
-        let light_dir = if scaled2 > largest_subnormal() {
-            vec3::scale(scaled, scaled2.inverse_sqrt())
-        } else {
-            [R::zero(); 3]
-        };
+        let inverse_length = scaled2.max(smallest_normal()).inverse_sqrt();
+        let falloff =
+            inverse_reach * inverse_reach * (inverse_length * inverse_length).min(R::one());
+        let light_dir = vec3::scale(scaled, inverse_length);
 
         let n_dot_l = vec3::dot(normal, light_dir);
         diffuse_intensity = saturate(n_dot_l);
@@ -599,16 +616,15 @@ fn shade_hlsl_stable<R: Real>(
         if n_dot_l > R::zero() {
             specular_intensity = if u.phong {
                 let r = vec3::reflect(vec3::neg(light_dir), normal);
-                guarded_power(
+                hlsl_guarded_power(
                     saturate(vec3::dot(r, view_dir)),
                     u.shininess / R::from_f64(4.0),
-                    forms,
                 )
             } else {
                 let h = vec3::add(light_dir, view_dir);
                 let floor = R::from_f64(f64::from(1e-30_f32));
                 let h = vec3::scale(h, vec3::dot(h, h).max(floor).inverse_sqrt());
-                guarded_power(saturate(vec3::dot(normal, h)), u.shininess, forms)
+                hlsl_guarded_power(saturate(vec3::dot(normal, h)), u.shininess)
             };
             specular = vec3::scale(
                 bound(u.light_color),
@@ -618,7 +634,7 @@ fn shade_hlsl_stable<R: Real>(
     }
 
     let linear = vec3::add(
-        vec3::add(bound(u.ambient), vec3::mul(bound(u.diffuse), diffuse)),
+        vec3::add(u.ambient, vec3::mul(bound(u.diffuse), diffuse)),
         vec3::mul(bound(u.specular), specular),
     )
     .map(|x| x.max(R::zero()).min(big));
@@ -628,6 +644,15 @@ fn shade_hlsl_stable<R: Real>(
         specular: specular_intensity.to_f64(),
         linear: vec3::lower(linear),
         color: vec3::lower(color),
+    }
+}
+
+/// `blinn_phong.hlsl`'s `GUARDED_POWER(x, s)` for a saturated x: x^0 is 1, pow(0, s > 0) is 0.
+fn hlsl_guarded_power<R: Real>(x: R, s: R) -> R {
+    if s > R::zero() {
+        x.pow(s)
+    } else {
+        R::one()
     }
 }
 
