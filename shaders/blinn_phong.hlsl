@@ -66,12 +66,16 @@ struct VSOutput
 #if defined(HALFWAY_STABLE)
 // Scaled by 4 / (the largest component) before squaring (no overflow or underflow in the
 // dot product); smaller vectors (which a GPU may flush to zero) become the zero vector, and
-// it stays zero: normalize(0) is undefined. Branch-free: a scaled vector's largest component
-// is 4, so |w|^2 >= 16 and the floor of 1 only ever acts on the zero vector.
+// it stays zero: normalize(0) is undefined. The scale is 2^(2 - e) for m = 1.f * 2^e, made
+// from m's bits (256 minus the biased exponent): a power of two scales exactly and costs no
+// division; it is a normal float for every m above 2^-125. Branch-free: a scaled vector's
+// largest component is at least 4, so |w|^2 >= 16 and the floor of 1 only ever acts on the
+// zero vector.
 float3 SafeUnit(float3 v)
 {
     float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
-    float3 w = v * (m > 2.3509887e-38 ? 4.0 / m : 0.0); // 2^-125: 4/m is still a normal float
+    float k = asfloat(0x80000000u - (asuint(m) & 0x7F800000u));
+    float3 w = v * (m > 2.3509887e-38 ? k : 0.0); // 2^-125
     return w * rsqrt(max(dot(w, w), 1.0));
 }
 #define UNIT(v) SafeUnit(v)

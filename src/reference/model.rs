@@ -589,8 +589,8 @@ fn shade_hlsl_stable<R: Real>(inputs: &ShadingInputs, light: &Light, material: &
     let big = R::from_f64(65504.0);
     let bound = |c: V3<R>| c.map(|x| x.min(big));
     let pos: V3<R> = vec3::lift(inputs.vert_pos);
-    let normal = safe_unit(vec3::lift::<R>(inputs.normal_interp), Guard::Stable);
-    let view_dir = safe_unit(vec3::neg(pos), Guard::Stable);
+    let normal = hlsl_safe_unit(vec3::lift::<R>(inputs.normal_interp));
+    let view_dir = hlsl_safe_unit(vec3::neg(pos));
 
     let mut diffuse = [R::zero(); 3];
     let mut specular = [R::zero(); 3];
@@ -645,6 +645,22 @@ fn shade_hlsl_stable<R: Real>(inputs: &ShadingInputs, light: &Light, material: &
         linear: vec3::lower(linear),
         color: vec3::lower(color),
     }
+}
+
+/// `blinn_phong.hlsl`'s `SafeUnit(v)`: `safe_unit` with the scale 2^(2 − e) for the largest
+/// component m = 1.f · 2^e (the shader makes it from m's bits, without a division), 0 at or
+/// below 2^-125.
+fn hlsl_safe_unit<R: Real>(v: V3<R>) -> V3<R> {
+    let m = max_abs(v);
+    let k = if m > Safe::<R>::new(Guard::Stable).tiny {
+        // m.to_f64() is exact; its binary exponent is the f32's.
+        let e = ((m.to_f64().to_bits() >> 52) & 0x7ff) as i32 - 1023;
+        R::from_f64(2f64.powi(2 - e))
+    } else {
+        R::zero()
+    };
+    let w = vec3::scale(v, k);
+    vec3::scale(w, vec3::dot(w, w).max(R::one()).inverse_sqrt())
 }
 
 /// `blinn_phong.hlsl`'s `GUARDED_POWER(x, s)` for a saturated x: x^0 is 1, pow(0, s > 0) is 0.
