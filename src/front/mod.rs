@@ -11,11 +11,8 @@
 pub(crate) mod glsl;
 #[cfg(feature = "glslang")]
 pub mod glslang;
-// Public for now because `tests/all/legacy.rs` tests the lowering itself (its source map, its
-// refusals, stages naga never sees); the folder is being split (issue 11), which owns it and
-// its docs: once its tests move into it as unit tests, this becomes `pub(crate)` and the
-// `allow` goes.
-#[allow(missing_docs)]
+// Public for a port that wants the lowered text itself (what `Parsed::lowered` holds) with its
+// interface map and source map, and for `tests/all/legacy.rs`, which tests the lowering alone.
 pub mod legacy;
 pub(crate) mod locate;
 pub mod spirv;

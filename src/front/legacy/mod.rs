@@ -64,10 +64,14 @@ pub const DEPTH_RANGE: &str = "halfway_DepthRange";
 /// A legacy shader rewritten as Vulkan-flavoured GLSL 450 that naga's GLSL front end reads.
 #[derive(Clone, Debug)]
 pub struct Lowered {
+    /// The stage the text is for (from the file name or the caller).
     pub stage: Stage,
     /// The generated `#version 450` source.
     pub glsl: String,
+    /// The lowering's choices: locations, bindings, the uniform block's std140 layout, and
+    /// what the host must set that the source did not (e.g. `gl_DepthRange`).
     pub interface: InterfaceMap,
+    /// From byte ranges of [`Lowered::glsl`] back to the user's file, for located errors.
     pub source_map: SourceMap,
 }
 
