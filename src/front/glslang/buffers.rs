@@ -1,7 +1,7 @@
 //! Bindings of HLSL buffers that glslang's I/O mapper gets wrong.
 //!
 //! halfway shifts each HLSL register class to its own binding range
-//! ([`hlsl_bindings`](crate::interface::hlsl_bindings): `tN` → 32 + N, `uN` → 160 + N).
+//! ([`crate::interface::hlsl_bindings`]: `tN` → 32 + N, `uN` → 160 + N).
 //! glslang's I/O mapper (without its HLSL mode, which 12.0.0's C interface cannot switch on)
 //! sees buffers by type, not by register class: every structured or byte-address buffer is
 //! one "SSBO" class, so halfway's one SSBO shift is the `t` one and a `RWStructuredBuffer` at
