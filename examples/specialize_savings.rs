@@ -13,7 +13,6 @@
 //! only).
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use halfway::back::{GlslVersion, MslVersion, ShaderModel};
 use halfway::run::specialized;
@@ -92,7 +91,10 @@ fn ratio(g: usize, s: usize) -> String {
 
 fn row(g: &CompiledStage, s: &CompiledStage) -> Result<String, Box<dyn std::error::Error>> {
     let (cg, cs) = (stats::counts(&g.parsed)?, stats::counts(&s.parsed)?);
-    let (og, os) = (optimized(&g.spirv)?, optimized(&s.spirv)?);
+    let (og, os) = (
+        stats::optimized_instructions(&g.spirv)?,
+        stats::optimized_instructions(&s.spirv)?,
+    );
     let lines = |p: &halfway::Parsed| -> Result<String, Box<dyn std::error::Error>> {
         let mut out = Vec::new();
         for t in [
@@ -121,30 +123,6 @@ fn row(g: &CompiledStage, s: &CompiledStage) -> Result<String, Box<dyn std::erro
         lines(&g.parsed)?,
         lines(&s.parsed)?,
     ))
-}
-
-/// The instruction count after `spirv-opt -O` (spirv-tools).
-fn optimized(words: &[u32]) -> Result<usize, Box<dyn std::error::Error>> {
-    let dir = std::env::temp_dir().join(format!("halfway-savings-{}", std::process::id()));
-    std::fs::create_dir_all(&dir)?;
-    let (input, output) = (dir.join("in.spv"), dir.join("out.spv"));
-    std::fs::write(&input, halfway::front::spirv::words_to_bytes(words))?;
-    let status = Command::new("spirv-opt")
-        .arg("-O")
-        .arg(&input)
-        .arg("-o")
-        .arg(&output)
-        .status()
-        .map_err(|e| format!("cannot run spirv-opt ({e}): apt-get install spirv-tools"))?;
-    if !status.success() {
-        return Err("spirv-opt -O failed".into());
-    }
-    let bytes = std::fs::read(&output)?;
-    let words: Vec<u32> = bytes
-        .chunks_exact(4)
-        .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
-        .collect();
-    Ok(stats::spirv_instructions(&words))
 }
 
 /// Median GPU time of the generic and the specialised frame, interleaved.

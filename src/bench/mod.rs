@@ -376,24 +376,14 @@ pub fn run(options: &Options, progress: &mut dyn FnMut(Step)) -> Result<Report, 
             })
             .collect();
         let n = draws.len();
-        let mut times: Vec<Vec<f64>> = vec![Vec::new(); n];
+        let times;
         let mut images = Vec::new();
         let mut pipeline_ms = Vec::new();
         {
             let mut batch = draw::prepare(&mut gpu, &draws)?;
-            for _ in 0..options.warmup {
-                for i in 0..n {
-                    batch.submit(i)?;
-                }
-            }
-            for frame in 0..options.frames as usize {
-                for j in 0..n {
-                    let i = (j + frame) % n;
-                    let t = batch.submit(i)?;
-                    times[i].push(t.gpu_ms.unwrap_or(f64::NAN));
-                }
-                step(&mut done, format!("{size} px, frame {}", frame + 1));
-            }
+            times = batch.interleaved(options.warmup, options.frames, |frame| {
+                step(&mut done, format!("{size} px, frame {}", frame + 1))
+            })?;
             for i in 0..n {
                 let bytes = batch.targets(i)?;
                 images.push(unorm_image(&bytes[0], size, size));

@@ -1,6 +1,8 @@
 //! What a module costs, counted the same way before and after specialisation: SPIR-V
 //! instructions, naga expressions and statements, uniform-block bytes, varyings, attributes.
 
+use std::process::Command;
+
 use serde::Serialize;
 
 use crate::diagnostic::Diagnostics;
@@ -34,6 +36,44 @@ pub fn spirv_instructions(words: &[u32]) -> usize {
         at += len.max(1);
     }
     count
+}
+
+/// The instruction count of `words` after `spirv-opt -O` (spirv-tools).
+pub fn optimized_instructions(words: &[u32]) -> Result<usize, String> {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let dir = std::env::temp_dir().join(format!(
+        "halfway-spirv-opt-{}-{}",
+        std::process::id(),
+        NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+    ));
+    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot make {}: {e}", dir.display()))?;
+    let count = optimize_in(&dir, words);
+    // The folder is ours alone; a failure to remove it loses nothing.
+    let _ = std::fs::remove_dir_all(&dir);
+    count
+}
+
+fn optimize_in(dir: &std::path::Path, words: &[u32]) -> Result<usize, String> {
+    let (input, output) = (dir.join("in.spv"), dir.join("out.spv"));
+    std::fs::write(&input, crate::front::spirv::words_to_bytes(words))
+        .map_err(|e| format!("cannot write {}: {e}", input.display()))?;
+    let status = Command::new("spirv-opt")
+        .arg("-O")
+        .arg(&input)
+        .arg("-o")
+        .arg(&output)
+        .status()
+        .map_err(|e| format!("cannot run spirv-opt ({e}): apt-get install spirv-tools"))?;
+    if !status.success() {
+        return Err(format!("spirv-opt -O failed ({status})"));
+    }
+    let bytes =
+        std::fs::read(&output).map_err(|e| format!("cannot read {}: {e}", output.display()))?;
+    let words: Vec<u32> = bytes
+        .chunks_exact(4)
+        .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+        .collect();
+    Ok(spirv_instructions(&words))
 }
 
 /// Counts `parsed`.

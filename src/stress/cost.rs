@@ -18,8 +18,6 @@
 //! optimiser a user would reach for): what the stable forms add to the code, free of timing
 //! noise (though not of how a driver weighs an instruction).
 
-use std::process::Command;
-
 use serde::Serialize;
 
 use crate::bench::pareto::{median, quantile};
@@ -29,7 +27,7 @@ use crate::run::vulkan::render::scene_inputs;
 use crate::run::vulkan::{Gpu, GpuOptions};
 use crate::run::Error;
 use crate::scene::{Program, Scene};
-use crate::specialize::stats::spirv_instructions;
+use crate::specialize::stats::{optimized_instructions, spirv_instructions};
 use crate::translate::Via;
 use crate::variant::Variant;
 
@@ -179,22 +177,10 @@ pub fn run(options: &Options) -> Result<Report, Error> {
             depth: true,
         })
         .collect();
-    let n = draws.len();
-    let mut times: Vec<Vec<f64>> = vec![Vec::new(); n];
-    {
+    let times = {
         let mut batch = draw::prepare(&mut gpu, &draws)?;
-        for _ in 0..options.warmup {
-            for i in 0..n {
-                batch.submit(i)?;
-            }
-        }
-        for round in 0..options.rounds as usize {
-            for j in 0..n {
-                let i = (j + round) % n;
-                times[i].push(batch.submit(i)?.gpu_ms.unwrap_or(f64::NAN));
-            }
-        }
-    }
+        batch.interleaved(options.warmup, options.rounds, |_| {})?
+    };
     let mut rows = Vec::new();
     for (i, (v, (_, program))) in variants.iter().zip(&compiled).enumerate() {
         let ratios: Vec<f64> = times[i].iter().zip(&times[0]).map(|(t, c)| t / c).collect();
@@ -233,44 +219,6 @@ pub fn median_interval(values: &[f64]) -> [f64; 2] {
     let low = ((n / 2.0 - half).floor().max(0.0)) as usize;
     let high = ((n / 2.0 + half).ceil() as usize).min(sorted.len() - 1);
     [sorted[low], sorted[high]]
-}
-
-/// The instruction count of `words` after `spirv-opt -O` (spirv-tools).
-pub fn optimized_instructions(words: &[u32]) -> Result<usize, String> {
-    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-    let dir = std::env::temp_dir().join(format!(
-        "halfway-cost-{}-{}",
-        std::process::id(),
-        NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
-    ));
-    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot make {}: {e}", dir.display()))?;
-    let count = optimize_in(&dir, words);
-    // The folder is ours alone; a failure to remove it loses nothing.
-    let _ = std::fs::remove_dir_all(&dir);
-    count
-}
-
-fn optimize_in(dir: &std::path::Path, words: &[u32]) -> Result<usize, String> {
-    let (input, output) = (dir.join("in.spv"), dir.join("out.spv"));
-    std::fs::write(&input, crate::front::spirv::words_to_bytes(words))
-        .map_err(|e| format!("cannot write {}: {e}", input.display()))?;
-    let status = Command::new("spirv-opt")
-        .arg("-O")
-        .arg(&input)
-        .arg("-o")
-        .arg(&output)
-        .status()
-        .map_err(|e| format!("cannot run spirv-opt ({e}): apt-get install spirv-tools"))?;
-    if !status.success() {
-        return Err(format!("spirv-opt -O failed ({status})"));
-    }
-    let bytes =
-        std::fs::read(&output).map_err(|e| format!("cannot read {}: {e}", output.display()))?;
-    let words: Vec<u32> = bytes
-        .chunks_exact(4)
-        .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
-        .collect();
-    Ok(spirv_instructions(&words))
 }
 
 /// The report as a Markdown table, with the command's settings.

@@ -192,6 +192,33 @@ impl Batch<'_> {
         self.draws[i].submit()
     }
 
+    /// `warmup` untimed rounds of every draw, then `rounds` timed ones in a rotating order
+    /// (round r starts at draw r mod n), so that the machine's drift hits every draw alike:
+    /// each draw's GPU times, NaN where the queue has no timestamps. `after_round` hears of
+    /// each finished timed round (a progress bar).
+    pub fn interleaved(
+        &mut self,
+        warmup: u32,
+        rounds: u32,
+        mut after_round: impl FnMut(usize),
+    ) -> Result<Vec<Vec<f64>>, Error> {
+        let n = self.len();
+        for _ in 0..warmup {
+            for i in 0..n {
+                self.submit(i)?;
+            }
+        }
+        let mut times = vec![Vec::with_capacity(rounds as usize); n];
+        for round in 0..rounds as usize {
+            for j in 0..n {
+                let i = (j + round) % n;
+                times[i].push(self.submit(i)?.gpu_ms.unwrap_or(f64::NAN));
+            }
+            after_round(round);
+        }
+        Ok(times)
+    }
+
     /// Draw `i`'s targets as its last submit left them.
     pub fn targets(&self, i: usize) -> Result<Vec<Vec<u8>>, Error> {
         let p = &self.draws[i];
