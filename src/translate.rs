@@ -496,7 +496,7 @@ fn finish(
         None => valid::validate(&source.name, &module, &front::same_span),
     }
     .map_err(|d| match source.text() {
-        Ok(text) if d.span.is_none() => place_built_in(d, text, language),
+        Ok(text) if d.span.is_none() => place_entry_point(place_built_in(d, text, language), text),
         _ => d,
     })?;
     let (mut interface, lowered, source_map) = match lowered {
@@ -546,6 +546,29 @@ fn place_built_in(diag: Diagnostic, text: &str, language: Language) -> Diagnosti
     match front::locate::word(text, &spelled) {
         Some(span) => diag.with_span(span),
         None => diag,
+    }
+}
+
+/// The validator's other entry-point errors (an input or output type no stage can pass, a
+/// missing binding) carry no span either; they are about the entry point's declaration,
+/// found as its name before a `(`.
+fn place_entry_point(diag: Diagnostic, text: &str) -> Diagnostic {
+    let name = diag
+        .message
+        .split_once("Entry point ")
+        .and_then(|(_, rest)| rest.split_whitespace().next());
+    let is_word = |c: char| c.is_alphanumeric() || c == '_';
+    let declaration = name.and_then(|name| {
+        text.match_indices(name)
+            .map(|(at, _)| at..at + name.len())
+            .find(|span| {
+                !text[..span.start].chars().next_back().is_some_and(is_word)
+                    && text[span.end..].trim_start().starts_with('(')
+            })
+    });
+    match declaration {
+        Some(span) if diag.span.is_none() => diag.with_span(span),
+        _ => diag,
     }
 }
 

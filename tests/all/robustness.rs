@@ -697,3 +697,23 @@ fn an_array_of_textures_is_refused_for_glsl_at_its_declaration() {
     let output = translate("a.wgsl", text.as_bytes(), WGSL, &FrontOptions::default()).unwrap();
     check_output(&output, WGSL, Stage::Fragment);
 }
+
+/// The validator's entry-point interface errors carry no span; they are placed at the entry
+/// point's declaration (here a `bool` varying, which no stage can pass), in HLSL and WGSL.
+#[test]
+fn entry_point_interface_errors_point_at_the_entry_point() {
+    let hlsl = "// PSMain: the pixel shader\nstruct PSIn { float4 pos : SV_Position; nointerpolation bool b : FLAG; };\nfloat4 PSMain(PSIn i) : SV_Target\n{\n    return i.b ? float4(1, 0, 0, 1) : float4(0, 0, 0, 1);\n}\n";
+    let options = FrontOptions::new()
+        .stage(Stage::Fragment)
+        .entry("PSMain")
+        .language(halfway::InputLanguage::Hlsl);
+    let error = translate("b.hlsl", hlsl.as_bytes(), WGSL, &options).unwrap_err();
+    let (at, message) = located("b.hlsl", hlsl.as_bytes(), &error);
+    assert!(message.contains("Entry point PSMain"), "{message}");
+    assert_eq!(at, (3, 8), "{error}");
+    let wgsl = "@fragment\nfn fs_main(@location(0) @interpolate(flat) b: bool) -> @location(0) vec4<f32> {\n    return select(vec4<f32>(0.0), vec4<f32>(1.0), b);\n}\n";
+    let error = translate("b.wgsl", wgsl.as_bytes(), SPV, &FrontOptions::new()).unwrap_err();
+    let (at, message) = located("b.wgsl", wgsl.as_bytes(), &error);
+    assert!(message.contains("Entry point fs_main"), "{message}");
+    assert_eq!(at, (2, 4), "{error}");
+}
