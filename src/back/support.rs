@@ -145,7 +145,14 @@ pub fn check(
                         image,
                         depth_ref: Some(_),
                         ..
-                    } if image_dim(module, f, image) == Some(ImageDimension::D1) => {
+                    } if matches!(
+                        image_type(module, f, image),
+                        Some(TypeInner::Image {
+                            dim: ImageDimension::D1,
+                            ..
+                        })
+                    ) =>
+                    {
                         Some(expression_span(f, h))
                     }
                     _ => None,
@@ -193,7 +200,14 @@ pub fn check(
         Target::Hlsl(_) => {
             if let Some(span) = functions(module).find_map(|f| {
                 statement_where(&f.body, &|statement| match *statement {
-                    Statement::ImageStore { image, .. } => is_1d_array_storage(module, f, image),
+                    Statement::ImageStore { image, .. } => matches!(
+                        image_type(module, f, image),
+                        Some(TypeInner::Image {
+                            dim: ImageDimension::D1,
+                            arrayed: true,
+                            class: ImageClass::Storage { .. },
+                        })
+                    ),
                     _ => false,
                 })
             }) {
@@ -297,34 +311,16 @@ fn statement_where(
     })
 }
 
-/// The dimension of `image` (an expression of `f` naming a texture global).
-fn image_dim(
-    module: &Module,
+/// The texture type of `image`, an expression of `f` naming a texture global.
+fn image_type<'m>(
+    module: &'m Module,
     f: &naga::Function,
     image: Handle<Expression>,
-) -> Option<ImageDimension> {
+) -> Option<&'m TypeInner> {
     let Expression::GlobalVariable(global) = f.expressions[image] else {
         return None;
     };
-    match module.types[module.global_variables[global].ty].inner {
-        TypeInner::Image { dim, .. } => Some(dim),
-        _ => None,
-    }
-}
-
-/// Whether `image` (an expression of `f`) is a 1D-array storage texture global.
-fn is_1d_array_storage(module: &Module, f: &naga::Function, image: Handle<Expression>) -> bool {
-    let Expression::GlobalVariable(global) = f.expressions[image] else {
-        return false;
-    };
-    matches!(
-        module.types[module.global_variables[global].ty].inner,
-        TypeInner::Image {
-            dim: ImageDimension::D1,
-            arrayed: true,
-            class: ImageClass::Storage { .. },
-        }
-    )
+    Some(&module.types[module.global_variables[global].ty].inner)
 }
 
 fn functions(module: &Module) -> impl Iterator<Item = &naga::Function> {
