@@ -5,8 +5,8 @@
 //! here as `DEP_GLSLANG_FLAVOR`), it compiles `src/front/glslang/shim.cpp`, the entry-point
 //! setters 12.0.0's C interface lacks, and sets `cfg(halfway_glslang_shim)` so that the Rust
 //! side calls them. Without the metadata (glslang-sys's own 16.x build, which has the real
-//! setters) it compiles nothing. With the feature off it does nothing at all: a
-//! `default-features = false` user compiles no C++.
+//! setters) it compiles nothing. With the feature off (the default) it does nothing at all: a
+//! build script that depends on halfway compiles no C++.
 
 use std::env;
 

@@ -14,7 +14,7 @@
 #
 # For each shader:
 #   baseline  glslangValidator -D -V -S STAGE -e ENTRY with the register shifts halfway uses
-#             (--ssb 16 --stb 32 --suavb 160 --sib 160, as tests/all/tools.rs), then naga
+#             (--ssb 16 --stb 32 --suavb 160 --sib 160, as tests/support/tools.rs), then naga
 #             reads the SPIR-V and writes WGSL (`halfway translate base.spv`, halfway's SPIR-V
 #             input: what naga-cli does), and the WGSL is read back (`halfway validate`).
 #   halfway   halfway translate FILE --lang hlsl --stage STAGE --entry ENTRY -o out.wgsl,

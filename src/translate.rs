@@ -76,6 +76,12 @@ impl FrontOptions {
         self
     }
 
+    /// Adds `NAME=VALUE` defines, in order (a variant's defines).
+    pub fn defines(mut self, defines: &[(String, String)]) -> Self {
+        self.defines.extend_from_slice(defines);
+        self
+    }
+
     /// Chooses the GLSL front end.
     pub fn via(mut self, via: Via) -> Self {
         self.via = via;

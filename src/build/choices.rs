@@ -49,7 +49,7 @@ pub(super) fn scene(manifest_dir: &Path, path: &str) -> Result<Scene, String> {
         let d = Diagnostic::error(path, format!("invalid scene: {}", e.message())).with_note(
             "a build script's scene fixes values by name under `[constants]` (uniforms by their \
              interface-map names, `override`s by name or constant_id); the render scene's \
-             camera, light and material need the runners (feature `render`)",
+             camera, light and material are for the runners (the `halfway-run` crate)",
         );
         let d = match e.span() {
             Some(span) => d.with_span(span),

@@ -12,7 +12,7 @@ pub(crate) mod glsl;
 #[cfg(feature = "glslang")]
 pub mod glslang;
 // Public for a port that wants the lowered text itself (what `Parsed::lowered` holds) with its
-// interface map and source map, and for `tests/all/legacy.rs`, which tests the lowering alone.
+// interface map and source map, and for `tests/core/legacy.rs`, which tests the lowering alone.
 pub mod legacy;
 pub(crate) mod locate;
 pub mod spirv;

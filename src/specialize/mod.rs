@@ -20,7 +20,7 @@
 //!
 //! [`specialize`] takes values by name ([`Specialization`]); the scene file's part
 //! (which uniforms the scene fixes, `dynamic = [...]`) lives with the runners, in
-//! `run::specialized` (feature `render`), since it needs the scene's meaning of each name.
+//! `halfway_run::specialized`, since it needs the scene's meaning of each name.
 
 pub(crate) mod fold;
 pub(crate) mod prune;

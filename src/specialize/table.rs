@@ -1,5 +1,5 @@
 //! A `[constants]` table of a TOML file as [`Constant`]s: the one reading of it, shared by the
-//! runners' scene (`halfway specialize --scene`, feature `render`) and a build script's scene
+//! runners' scene (`halfway specialize --scene`, in `halfway-run`) and a build script's scene
 //! (`halfway::build::Shaders::scene`, naga only), so that both files mean the same.
 
 use std::collections::BTreeMap;

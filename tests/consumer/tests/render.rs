@@ -1,11 +1,11 @@
-//! The consumer's smoke test: the canonical pair drawn on lavapipe through `halfway::smoke`,
+//! The consumer's smoke test: the canonical pair drawn on lavapipe through `halfway_run::smoke`,
 //! its uniform block filled from the generated `#[repr(C)]` struct alone. The picture must be
 //! the one halfway draws from the same values by name, so a struct that put one value off
 //! its offset would fail here. Needs lavapipe and the validation layer (fails without them).
 
-use halfway::run::uniforms::{projection, ClipDepth};
-use halfway::scene::{math, Scene};
-use halfway::smoke::Program;
+use halfway_run::uniforms::{projection, ClipDepth};
+use halfway_run::scene::{math, Scene};
+use halfway_run::smoke::Program;
 use halfway_consumer::{blinn_phong, classic_uniforms, uniform_bytes};
 
 const VERT: &str = concat!(
@@ -61,5 +61,5 @@ fn the_generated_struct_fills_the_uniform_block_of_a_smoke_test() {
         .uniform_block(set, binding, uniform_bytes(&u))
         .render()
         .unwrap();
-    assert!(halfway::smoke::max_lsb(moved.image(), by_name.image()) > 8);
+    assert!(halfway_run::smoke::max_lsb(moved.image(), by_name.image()) > 8);
 }

@@ -1,0 +1,133 @@
+//! `halfway bench [--variants LIST|all] [--sizes 256,512,1024] [--frames N] [--out DIR] ...`:
+//! parses arguments, runs `halfway_run::bench`, shows its progress on stderr and prints its table.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+use halfway::Via;
+use halfway_run::bench::{self, output, Options};
+use halfway_run::scene::Scene;
+use indicatif::{ProgressBar, ProgressStyle};
+
+use crate::input::{self, ViaArg};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Comma-separated variants (`halfway variants` lists them), or `all`.
+    #[arg(long, default_value = "all")]
+    variants: String,
+    /// Comma-separated square image sizes (default 256,512,1024; --quick: 64,128).
+    #[arg(long)]
+    sizes: Option<String>,
+    /// Timed frames per variant and size (default 30; --quick: 3).
+    #[arg(long)]
+    frames: Option<u32>,
+    /// Untimed warm-up frames per variant and size (default 3; --quick: 1).
+    #[arg(long)]
+    warmup: Option<u32>,
+    /// Scene file (TOML); its size is replaced by each of --sizes.
+    #[arg(long)]
+    scene: Option<PathBuf>,
+    /// Folder for bench.md, bench.csv, bench.json and bench.png (created if missing).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Small sizes and few frames: a check that everything runs, not a measurement.
+    #[arg(long)]
+    quick: bool,
+    /// Print the report as JSON on stdout (and no progress bar).
+    #[arg(long)]
+    json: bool,
+    /// Which front end reads the GLSL shaders.
+    #[arg(long, value_enum, default_value_t = ViaArg::Naga)]
+    via: ViaArg,
+    /// Vulkan device: an index or a name substring (default: lavapipe).
+    #[arg(long)]
+    device: Option<String>,
+    /// Turn on the Vulkan validation layer (slows every frame: not for figures).
+    #[arg(long)]
+    validation: bool,
+}
+
+fn parse_sizes(text: &str) -> Result<Vec<u32>, String> {
+    text.split(',')
+        .map(|s| {
+            s.trim().parse::<u32>().map_err(|_| {
+                format!(
+                    "error: --sizes: `{}` is not a whole number (e.g. --sizes 256,512,1024)",
+                    s.trim()
+                )
+            })
+        })
+        .collect()
+}
+
+fn options(args: &Args) -> Result<Options, String> {
+    let mut options = if args.quick {
+        Options::quick()
+    } else {
+        Options::full()
+    };
+    options.variants =
+        halfway::variant::parse_list(&args.variants).map_err(|e| format!("error: {e}"))?;
+    if let Some(sizes) = &args.sizes {
+        options.sizes = parse_sizes(sizes)?;
+    }
+    if let Some(frames) = args.frames {
+        options.frames = frames;
+    }
+    if let Some(warmup) = args.warmup {
+        options.warmup = warmup;
+    }
+    if let Some(path) = &args.scene {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("{}: error: cannot read the scene: {e}", path.display()))?;
+        options.scene = Scene::from_toml(&path.display().to_string(), &text)
+            .map_err(|d| d.render(&text, false))?;
+    }
+    options.via = match args.via {
+        ViaArg::Naga => Via::Naga,
+        ViaArg::Glslang => Via::Glslang,
+    };
+    options.device = args.device.clone();
+    options.validation = args.validation;
+    Ok(options)
+}
+
+pub fn run(args: Args) -> i32 {
+    let options = match options(&args) {
+        Ok(o) => o,
+        Err(message) => {
+            eprintln!("{}", message.trim_end());
+            return 1;
+        }
+    };
+    let bar = if args.json || !std::io::stderr().is_terminal() {
+        ProgressBar::hidden()
+    } else {
+        let bar = ProgressBar::new(0);
+        if let Ok(style) = ProgressStyle::with_template("{bar:30} {pos}/{len} {wide_msg} ETA {eta}")
+        {
+            bar.set_style(style);
+        }
+        bar
+    };
+    let result = bench::run(&options, &mut |step| {
+        bar.set_length(step.total);
+        bar.set_position(step.done);
+        bar.set_message(step.label);
+    });
+    bar.finish_and_clear();
+    let report = match result {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return 1;
+        }
+    };
+    let text = if args.json {
+        output::json(&report)
+    } else {
+        Ok(output::markdown(&report))
+    };
+    input::finish_report(args.out.as_deref(), || output::files(&report), text)
+}

@@ -1,0 +1,185 @@
+//! What the subcommands share: reading inputs, the front-end options every reading command
+//! takes, and printing diagnostics.
+
+use std::io::{IsTerminal, Read, Write};
+use std::path::Path;
+
+use halfway::{Diagnostics, FrontOptions, InputLanguage, Source, Stage, Via};
+
+/// Front-end options common to `translate`, `validate` and `emit`.
+#[derive(clap::Args, Clone, Debug)]
+pub struct FrontArgs {
+    /// The stage, where the file name does not tell it (`.glsl`, `.hlsl`, stdin).
+    #[arg(long, value_parser = parse_stage)]
+    pub stage: Option<Stage>,
+    /// Entry point: required for HLSL; picks one of several in WGSL or SPIR-V.
+    #[arg(long)]
+    pub entry: Option<String>,
+    /// Preprocessor definition, NAME or NAME=VALUE (GLSL and HLSL).
+    #[arg(short = 'D', value_name = "NAME[=VALUE]", value_parser = parse_define)]
+    pub define: Vec<(String, String)>,
+    /// Which front end reads GLSL: naga (fast, default) or glslang (glslang → SPIR-V → naga).
+    #[arg(long, value_enum, default_value_t = ViaArg::Naga)]
+    pub via: ViaArg,
+    /// Input language, where the extension does not tell it (HLSL in a `.frag` file, stdin):
+    /// glsl (dialect from #version), hlsl, wgsl or spv.
+    #[arg(long, value_parser = parse_language)]
+    pub lang: Option<InputLanguage>,
+}
+
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ViaArg {
+    Naga,
+    Glslang,
+}
+
+impl FrontArgs {
+    pub fn options(&self, reference_check: bool) -> FrontOptions {
+        let mut options = FrontOptions::new()
+            .via(match self.via {
+                ViaArg::Naga => Via::Naga,
+                ViaArg::Glslang => Via::Glslang,
+            })
+            .reference_check(reference_check);
+        options.stage = self.stage;
+        options.entry = self.entry.clone();
+        options.defines = self.define.clone();
+        options.language = self.lang;
+        options.glslang_isolation(glslang_worker())
+    }
+}
+
+/// glslang is C++ and may crash on odd input: the CLI runs it in a child process (this
+/// executable, re-run as a worker), so that a crash is reported, not suffered.
+pub fn glslang_worker() -> halfway::front::glslang::Isolation {
+    match std::env::current_exe() {
+        Ok(exe) => halfway::front::glslang::Isolation::Worker(exe),
+        Err(_) => halfway::front::glslang::Isolation::InProcess,
+    }
+}
+
+fn parse_stage(text: &str) -> Result<Stage, String> {
+    match text {
+        "vert" | "vertex" => Ok(Stage::Vertex),
+        "frag" | "fragment" | "pixel" => Ok(Stage::Fragment),
+        "comp" | "compute" => Ok(Stage::Compute),
+        _ => Err("expected vert, frag or comp".into()),
+    }
+}
+
+fn parse_language(text: &str) -> Result<InputLanguage, String> {
+    InputLanguage::parse(text).ok_or_else(|| "expected glsl, hlsl, wgsl or spv".into())
+}
+
+fn parse_define(text: &str) -> Result<(String, String), String> {
+    let (name, value) = text.split_once('=').unwrap_or((text, "1"));
+    if name.is_empty() {
+        return Err("a definition needs a name: -D NAME or -D NAME=VALUE".into());
+    }
+    Ok((name.to_owned(), value.to_owned()))
+}
+
+/// Reads `path` (`-` is stdin) into a [`Source`]. A failure is reported and gives exit 1.
+pub fn read_source(path: &str) -> Result<Source, i32> {
+    if path == "-" {
+        let mut bytes = Vec::new();
+        if let Err(e) = std::io::stdin().read_to_end(&mut bytes) {
+            eprintln!("<stdin>: error: cannot read standard input: {e}");
+            return Err(1);
+        }
+        return Ok(Source::new("<stdin>", bytes));
+    }
+    match std::fs::read(path) {
+        Ok(bytes) => Ok(Source::new(path, bytes)),
+        Err(e) => {
+            eprintln!("{path}: error: cannot read the file: {e}");
+            Err(1)
+        }
+    }
+}
+
+/// Prints diagnostics about `source` to stderr, in colour on a terminal.
+pub fn report(source: &Source, diagnostics: &Diagnostics) {
+    let color = std::io::stderr().is_terminal() && std::env::var_os("NO_COLOR").is_none();
+    eprint!("{}", diagnostics.render(&source.display_text(), color));
+}
+
+/// Writes `bytes` to `path` (`-` is stdout). A failure is reported and gives exit 1.
+pub fn write_output(path: &str, bytes: &[u8]) -> Result<(), i32> {
+    let result = if path == "-" {
+        let mut stdout = std::io::stdout().lock();
+        stdout.write_all(bytes).and_then(|_| stdout.flush())
+    } else {
+        if let Some(parent) = Path::new(path)
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+        {
+            if let Err(e) = std::fs::create_dir_all(parent) {
+                eprintln!("{path}: error: cannot create the folder: {e}");
+                return Err(1);
+            }
+        }
+        std::fs::write(path, bytes)
+    };
+    match result {
+        Ok(()) => Ok(()),
+        // The reader went away (`halfway shaders | head`): nothing is lost that anyone wanted.
+        Err(e) if path == "-" && e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => {
+            eprintln!("{path}: error: cannot write: {e}");
+            Err(1)
+        }
+    }
+}
+
+/// Prints `text` on stdout; see [`write_output`].
+pub fn print(text: &str) -> Result<(), i32> {
+    write_output("-", text.as_bytes())
+}
+
+/// The defines of `--variant NAME` for a single shader (`translate`, `emit`): the variant's
+/// forms in the canonical shaders, for the canonical scene's shininess. The choices that live
+/// in the host (`phong`'s `mode` uniform, `gouraud`'s program, the tessellation, `srgb`'s
+/// attachment) change no shader text but the forms they imply. An unknown name is reported
+/// and gives exit 1.
+pub fn variant_defines(name: &str) -> Result<Vec<(String, String)>, i32> {
+    let shininess = halfway_run::scene::Material::default().shininess;
+    halfway::variant::Variant::parse(name)
+        .and_then(|v| v.defines_only("`translate` and `emit`").map(|()| v))
+        .and_then(|v| v.defines(v.exponent(shininess)))
+        .map_err(|e| {
+            eprintln!("error: {e}");
+            1
+        })
+}
+
+/// Reads a scene file (TOML); the error is rendered as `path:line:col: error:` with the
+/// excerpt.
+pub fn scene_file(path: &Path) -> Result<halfway_run::scene::Scene, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("{}: error: cannot read the scene: {e}", path.display()))?;
+    let name = path.display().to_string();
+    halfway_run::scene::Scene::from_toml(&name, &text).map_err(|d| d.render(&text, false))
+}
+
+/// The end of an instrument's run (`bench`, `stress`): its files into `--out`, all or none,
+/// then its JSON (`--json`) or Markdown on stdout.
+pub fn finish_report<N: AsRef<str>>(
+    out: Option<&Path>,
+    files: impl FnOnce() -> Result<Vec<(N, Vec<u8>)>, String>,
+    text: Result<String, String>,
+) -> i32 {
+    if let Some(dir) = out {
+        if let Err(message) = files().and_then(|f| halfway_run::bench::output::write_all(dir, &f)) {
+            eprintln!("error: {message}");
+            return 1;
+        }
+    }
+    match text {
+        Ok(text) => print(&text).err().unwrap_or(0),
+        Err(message) => {
+            eprintln!("error: {message}");
+            1
+        }
+    }
+}

@@ -1,0 +1,786 @@
+//! The GL oracle: Mesa's GL ES (through EGL's surfaceless platform) draws the original legacy
+//! source, lavapipe draws halfway's translation of it, and the images must agree — for the
+//! canonical programs, for every GLSL output halfway writes, and for each construct the
+//! lowering rewrites. A missing EGL/GLES library fails these tests with the packages to
+//! install; nothing here skips.
+
+use std::sync::MutexGuard;
+
+use halfway::{Source, Via};
+use halfway_run::accuracy;
+use halfway_run::crosscheck::{self, values, Report, Request};
+use halfway_run::gl::{canonical, Api, GlContext};
+use halfway_run::scene::{Program, Scene};
+use halfway_run::texture::{Texture, TextureKind};
+use halfway_run::vulkan::Gpu;
+use halfway_run::CompiledProgram;
+
+/// The process's shared lavapipe device, validation on.
+fn gpu() -> MutexGuard<'static, Gpu> {
+    Gpu::shared().unwrap_or_else(|e| panic!("cannot open the Vulkan device: {e}"))
+}
+
+fn small_scene(width: u32, height: u32) -> Scene {
+    Scene {
+        width,
+        height,
+        ..Scene::default()
+    }
+}
+
+/// Cross-checks `frag` (on the full-screen quad, or with `vert`) with `uniforms` (TOML).
+fn check(vert: Option<&str>, frag: &str, uniforms: &str, scene: Scene) -> Report {
+    check_drawn(vert, frag, uniforms, scene, false)
+}
+
+fn check_drawn(
+    vert: Option<&str>,
+    frag: &str,
+    uniforms: &str,
+    scene: Scene,
+    points: bool,
+) -> Report {
+    check_within(vert, frag, uniforms, scene, points, 1)
+}
+
+/// [`check_drawn`] with a tolerance other than 1 LSB.
+fn check_within(
+    vert: Option<&str>,
+    frag: &str,
+    uniforms: &str,
+    scene: Scene,
+    points: bool,
+    tolerance_lsb: u32,
+) -> Report {
+    let request = Request {
+        vertex: vert.map(|v| Source::new("test.vert", v)),
+        fragment: Source::new("test.frag", frag),
+        scene,
+        uniforms: values::UniformsFile::from_toml("uniforms.toml", uniforms).unwrap(),
+        points,
+        tolerance_lsb,
+        device: None,
+        validation: true,
+    };
+    crosscheck::crosscheck_on(&mut gpu(), &request).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The report must pass, and GL's image must show more than one colour (a blank image on
+/// both sides would match vacuously).
+fn assert_match(report: &Report) {
+    // `cargo test -p halfway-run --test run gl:: -- --nocapture` prints the README's construct table rows.
+    eprintln!("{}", report.summary());
+    let mut colours: Vec<[u8; 4]> = report.gl_image.pixels.clone();
+    colours.sort_unstable();
+    colours.dedup();
+    assert!(
+        colours.len() > 1,
+        "GL drew a single colour {:?}: nothing was compared",
+        colours[0]
+    );
+    assert!(report.passed, "{}", report.summary());
+    assert_eq!(report.paths.len(), crosscheck::front_ends().len());
+}
+
+#[test]
+fn gl_contexts_of_each_dialect_run_on_llvmpipe() {
+    for api in [Api::Gles2, Api::Gles3, Api::Gl] {
+        let ctx = GlContext::new(api).unwrap_or_else(|e| panic!("{api:?}: {e}"));
+        assert!(ctx.renderer.contains("llvmpipe"), "{}", ctx.renderer);
+        let es = ctx.version.starts_with("OpenGL ES");
+        assert_eq!(es, api != Api::Gl, "{api:?}: {}", ctx.version);
+    }
+}
+
+#[test]
+fn dialect_decides_the_context() {
+    assert_eq!(Api::for_source("void main() {}"), Api::Gles2);
+    assert_eq!(Api::for_source("#version 100\nvoid main() {}"), Api::Gles2);
+    assert_eq!(
+        Api::for_source("#version 300 es\nvoid main() {}"),
+        Api::Gles3
+    );
+    assert_eq!(
+        Api::for_source("// c\n#version 120\nvoid main() {}"),
+        Api::Gl
+    );
+}
+
+/// `render --backend gl` for each canonical program: the original source in GL and every
+/// GLSL output in GL, against lavapipe's render and the f64 reference. The README's table
+/// "The GL oracle" holds these figures.
+fn gl_rows(program: Program) -> canonical::GlReport {
+    let scene = Scene {
+        program,
+        ..small_scene(128, 128)
+    };
+    let compiled = CompiledProgram::canonical(program, Via::Naga).unwrap();
+    let measured = accuracy::measure(&mut gpu(), &compiled, program, Via::Naga, &scene)
+        .unwrap_or_else(|e| panic!("{e}"));
+    canonical::measure(&compiled, program, &measured, &scene).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn every_glsl_output_drawn_by_gl_matches_lavapipe_and_the_reference() {
+    for program in [
+        Program::BlinnPhong,
+        Program::BlinnPhongGouraud,
+        Program::Hlsl,
+    ] {
+        let report = gl_rows(program);
+        let outputs: Vec<_> = report
+            .rows
+            .iter()
+            .filter(|r| r.source != "original")
+            .collect();
+        assert_eq!(outputs.len(), canonical::OUTPUTS.len());
+        for row in outputs {
+            for (what, m) in [
+                ("lavapipe", &row.vs_lavapipe),
+                ("reference", &row.vs_reference),
+            ] {
+                assert!(
+                    m.max_lsb <= 1 && m.share_within_1_lsb == 1.0,
+                    "{program:?} {} vs {what}: {m}",
+                    row.source
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn gouraud_original_in_gl_matches_lavapipe_within_1_lsb() {
+    let report = gl_rows(Program::BlinnPhongGouraud);
+    let row = &report.rows[0];
+    assert_eq!(row.source, "original");
+    assert_eq!(row.api, Api::Gles2);
+    for m in [&row.vs_lavapipe, &row.vs_reference] {
+        assert!(m.max_lsb <= 1 && m.share_within_1_lsb == 1.0, "{m}");
+    }
+}
+
+/// `blinn_phong.frag` says `precision mediump float`: Mesa's GL ES honours it on llvmpipe
+/// (its error against f64 is the size of the reference's f16 emulation), while halfway's
+/// translation computes in f32. With `highp` written instead, GL and lavapipe agree within
+/// 1 LSB; as written, they differ by at most 4 LSB (the README's figure).
+#[test]
+fn per_fragment_original_differs_only_by_mediump() {
+    let report = gl_rows(Program::BlinnPhong);
+    let row = &report.rows[0];
+    assert_eq!(row.source, "original");
+    assert!(
+        row.vs_lavapipe.max_lsb > 1,
+        "mediump made no difference: {}",
+        row.vs_lavapipe
+    );
+    assert!(row.vs_lavapipe.max_lsb <= 4, "{}", row.vs_lavapipe);
+    let vert = halfway::shaders::find("blinn_phong.vert").unwrap().source();
+    let frag = halfway::shaders::find("blinn_phong.frag").unwrap().source();
+    let highp = frag
+        .text()
+        .unwrap()
+        .replace("precision mediump float;", "precision highp float;");
+    let report = check(
+        Some(vert.text().unwrap()),
+        &highp,
+        "",
+        small_scene(128, 128),
+    );
+    assert_match(&report);
+}
+
+#[test]
+fn gl_frag_data_0() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nvoid main() { gl_FragData[0] = vec4(uv, 0.25, 1.0); }\n";
+    assert_match(&check(None, frag, "", small_scene(64, 64)));
+}
+
+/// A non-square image: a wrong `gl_FragCoord` flip or viewport height shows.
+#[test]
+fn gl_frag_coord() {
+    let frag = "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(gl_FragCoord.x / 96.0, gl_FragCoord.y / 48.0, gl_FragCoord.z, 1.0);\n}\n";
+    assert_match(&check(None, frag, "", small_scene(96, 48)));
+}
+
+/// The vertex shader mirrors the upper half of the sphere, so its triangles turn their
+/// backs: both sides must agree which fragments face front.
+#[test]
+fn gl_front_facing() {
+    let vert = "attribute vec3 inputPosition;\nuniform mat4 projection, modelview;\nvoid main() {\n  gl_Position = projection * modelview * vec4(inputPosition, 1.0);\n  if (inputPosition.y > 0.0) gl_Position.x = -gl_Position.x;\n}\n";
+    let frag = "precision highp float;\nvoid main() {\n  gl_FragColor = gl_FrontFacing ? vec4(1.0, 0.5, 0.0, 1.0) : vec4(0.0, 0.25, 1.0, 1.0);\n}\n";
+    let report = check(Some(vert), frag, "", small_scene(64, 64));
+    assert_match(&report);
+    let has = |c: [u8; 4]| report.gl_image.pixels.contains(&c);
+    assert!(
+        has([255, 128, 0, 255]) && has([0, 64, 255, 255]),
+        "both faces drawn"
+    );
+}
+
+/// Point sprites: a 4×4 grid of 16-pixel points, each shaded by its `gl_PointCoord`
+/// (origin top-left in both GL ES and Vulkan).
+#[test]
+fn gl_point_coord_with_points() {
+    let frag =
+        "precision highp float;\nvoid main() { gl_FragColor = vec4(gl_PointCoord, 0.5, 1.0); }\n";
+    let report = check_drawn(None, frag, "", small_scene(64, 64), true);
+    assert_match(&report);
+    // Sixteen 16×16 sprites, each with its own ramp: far more than two colours.
+    let mut colours = report.gl_image.pixels.clone();
+    colours.sort_unstable();
+    colours.dedup();
+    assert!(colours.len() > 16, "{} colours", colours.len());
+}
+
+#[test]
+fn discard() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nvoid main() {\n  if (uv.x + uv.y > 1.0) discard;\n  gl_FragColor = vec4(uv, 1.0, 1.0);\n}\n";
+    assert_match(&check(None, frag, "", small_scene(64, 64)));
+}
+
+/// Precision qualifiers on declarations, parameters and a default statement; the values
+/// are exact in f16, so GL's mediump arithmetic and halfway's f32 must agree.
+#[test]
+fn precision_qualifiers() {
+    let frag = "precision mediump float;\nprecision lowp int;\nvarying highp vec2 uv;\nuniform mediump float half_;\nlowp vec4 shade(in mediump vec2 p, highp float k) { return vec4(p * k, k, 1.0); }\nvoid main() {\n  mediump int i = 2;\n  gl_FragColor = shade(uv, half_ * float(i) * 0.5);\n}\n";
+    assert_match(&check(None, frag, "half_ = 0.5", small_scene(64, 64)));
+}
+
+#[test]
+fn define_heavy_shader() {
+    let frag = r#"precision highp float;
+#define SCALE 0.5
+#define MIX(a, b, t) ((a) + ((b) - (a)) * (t))
+#define CHANNELS 3
+#if CHANNELS == 3 && defined(SCALE)
+#  define COLOR(v) vec4(v, 1.0)
+#else
+#  define COLOR(v) vec4(1.0)
+#endif
+#ifndef UNDEFINED_THING
+#  define OFFSET vec3(0.125)
+#endif
+varying vec2 uv;
+void main() {
+    vec3 c = MIX(vec3(uv, 0.0), vec3(1.0, 0.0, uv.x), SCALE) + OFFSET;
+    gl_FragColor = COLOR(c);
+}
+"#;
+    assert_match(&check(None, frag, "", small_scene(64, 64)));
+}
+
+/// Loose uniforms of the scalar, vector and square-matrix types.
+#[test]
+fn loose_uniforms_scalars_vectors_matrices() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nuniform float f;\nuniform vec2 v2;\nuniform vec3 v3;\nuniform vec4 v4;\nuniform int i;\nuniform ivec2 i2;\nuniform bool b;\nuniform bvec2 b2;\nuniform mat2 m2;\nuniform mat3 m3;\nuniform mat4 m4;\nvoid main() {\n  vec2 p = m2 * uv;\n  vec3 q = m3 * vec3(uv, 1.0);\n  vec4 r = m4 * vec4(uv, 0.0, 1.0);\n  float s = b ? f : 0.0;\n  if (b2.y) s += 0.125 * float(i + i2.x - i2.y);\n  gl_FragColor = vec4(p.x * v2.x + q.y * v3.z, r.y * v4.w + s, q.z * v3.x + p.y * v2.y, 1.0) * 0.5;\n}\n";
+    let uniforms = "f = 0.25\nv2 = [0.5, 0.75]\nv3 = [0.25, 0.5, 0.75]\nv4 = [0.1, 0.2, 0.3, 0.9]\ni = 3\ni2 = [2, 1]\nb = true\nb2 = [false, true]\nm2 = [[0.0, 1.0], [1.0, 0.0]]\nm3 = [[1.0, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 0.25]]\nm4 = [[0.5, 0.0, 0.0, 0.0], [0.0, 0.5, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.25, 0.25, 0.0, 1.0]]\n";
+    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+}
+
+#[test]
+fn loose_uniform_struct() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nstruct Lamp { vec3 color; float power; };\nuniform Lamp lamp;\nvoid main() {\n  gl_FragColor = vec4(lamp.color * uv.x * lamp.power, 1.0);\n}\n";
+    let uniforms = "[lamp]\ncolor = [1.0, 0.5, 0.25]\npower = 0.75\n";
+    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+}
+
+/// ESSL 1.00 §4.1.8/§5.4.1: a `bool` member of a uniform struct; the block stores it as an
+/// `int` (std140 gives both 4 bytes), read back as `bool(x)`.
+#[test]
+fn loose_uniform_bool_in_struct() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nstruct Lamp { vec3 color; bool on; };\nuniform Lamp lamp;\nvoid main() {\n  gl_FragColor = lamp.on ? vec4(lamp.color * uv.x, 1.0) : vec4(1.0);\n}\n";
+    let uniforms = "[lamp]\ncolor = [1.0, 0.5, 0.25]\non = true\n";
+    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+}
+
+#[test]
+fn loose_uniform_vec4_array() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nuniform vec4 colors[3];\nvoid main() {\n  int k = int(uv.x * 2.99);\n  vec4 c = colors[0];\n  if (k == 1) c = colors[1];\n  if (k == 2) c = colors[2];\n  gl_FragColor = c * uv.y;\n}\n";
+    let uniforms = "colors = [[1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0], [0.0, 0.0, 1.0, 1.0]]\n";
+    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+}
+
+#[test]
+fn loose_uniform_float_and_vec2_arrays() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nuniform float w[3];\nuniform vec2 o[2];\nvoid main() {\n  gl_FragColor = vec4(uv.x * w[0] + o[0].x, uv.y * w[1] + o[1].y, w[2], 1.0);\n}\n";
+    let uniforms = "w = [0.5, 0.75, 0.25]\no = [[0.125, 0.0], [0.0, 0.25]]\n";
+    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+}
+
+/// ESSL 1.00 §4.1.8: a `mat2` member of a uniform struct. naga lays out no two-row matrix in
+/// a struct, so the lowering stores it as `mat2x4` (std140 gives `mat2`'s columns 16 bytes too).
+#[test]
+fn loose_uniform_mat2_in_struct() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nstruct Xf { mat2 m; vec2 t; };\nuniform Xf xf;\nvoid main() {\n  gl_FragColor = vec4(xf.m * uv + xf.t, 0.5, 1.0);\n}\n";
+    let uniforms = "[xf]\nm = [[0.0, 1.0], [1.0, 0.0]]\nt = [0.125, 0.25]\n";
+    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+}
+
+/// ESSL 1.00 §5.4.3 (struct constructors), §5.5–§5.6 (a matrix column `m[i]`, a component
+/// `m[i][j]`), §5.8 (assignment): every use of a `mat2` member of a local struct, drawn by GL
+/// from the original and on lavapipe from the `mat2x4`-member lowering.
+#[test]
+fn mat2_members_of_local_structs_are_read_and_written() {
+    let frag = "precision highp float;\nvarying vec2 uv;\n\
+        struct Xf { float w; mat2 m; };\n\
+        void main() {\n\
+          Xf a = Xf(0.5, mat2(uv.x, 0.25, uv.y, 0.75));\n\
+          Xf b = a;\n\
+          b.m[1][0] = 1.0 - uv.x;\n\
+          b.m = b.m * a.m;\n\
+          vec2 col = b.m[1] + a.m[0];\n\
+          vec2 p = a.m * vec2(a.w, 1.0);\n\
+          gl_FragColor = vec4(col * 0.5, p.x * 0.5 + b.m[0].y * 0.25, 1.0);\n}\n";
+    assert_match(&check(None, frag, "", small_scene(32, 32)));
+}
+
+/// The built-in constants differ by design: halfway's lowering gives them ESSL 1.00 §7.4's
+/// minimum values (no device is known when a shader is translated, and a shader sized by
+/// the minimums runs on every device), while GL compiles in the implementation's own (Mesa's
+/// `gl_MaxDrawBuffers` is 8 where the minimum is 1). `tests/core/legacy.rs` checks the
+/// lowering's values; this check waits for an option to translate for a known device.
+#[test]
+#[ignore = "by design: the lowering uses ESSL 1.00's minimums, GL its own limits"]
+fn built_in_constants() {
+    let frag = "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(float(gl_MaxDrawBuffers) / 16.0, float(gl_MaxTextureImageUnits) / 64.0, float(gl_MaxVertexAttribs) / 64.0, float(gl_MaxFragmentUniformVectors) / 4096.0);\n}\n";
+    let report = check(None, frag, "", small_scene(8, 8));
+    assert!(report.passed, "{}", report.summary());
+}
+
+#[test]
+fn attribute_that_means_no_stream_is_a_located_error() {
+    let vert = "attribute vec3 inputPosition;\nattribute float weirdness;\nvarying float w;\nvoid main() { w = weirdness; gl_Position = vec4(inputPosition, 1.0); }\n";
+    let frag =
+        "precision highp float;\nvarying float w;\nvoid main() { gl_FragColor = vec4(w); }\n";
+    let request = Request {
+        vertex: Some(Source::new("test.vert", vert)),
+        fragment: Source::new("test.frag", frag),
+        scene: small_scene(16, 16),
+        uniforms: Default::default(),
+        points: false,
+        tolerance_lsb: 1,
+        device: None,
+        validation: true,
+    };
+    match crosscheck::crosscheck_on(&mut gpu(), &request) {
+        Err(halfway_run::Error::Shader(d)) => {
+            let d = &d.0[0];
+            assert_eq!(d.file, "test.vert");
+            assert_eq!(d.line_col(vert), Some((2, 17)), "{}", d.message);
+            assert!(d.message.contains("weirdness"), "{}", d.message);
+        }
+        other => panic!("expected a located error, got {other:?}"),
+    }
+}
+
+#[test]
+fn gl_compile_errors_are_located_in_the_source() {
+    let frag =
+        "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(undefined_thing);\n}\n";
+    let request = Request {
+        vertex: None,
+        fragment: Source::new("bad.frag", frag),
+        scene: small_scene(16, 16),
+        uniforms: Default::default(),
+        points: false,
+        tolerance_lsb: 1,
+        device: None,
+        validation: true,
+    };
+    // halfway's own front end rejects it first (when the quad's vertex shader is made),
+    // located in the same file; either way the error points into bad.frag.
+    match crosscheck::crosscheck_on(&mut gpu(), &request) {
+        Err(halfway_run::Error::Shader(d)) => {
+            assert_eq!(d.0[0].file, "bad.frag");
+            assert_eq!(d.0[0].line_col(frag).map(|(l, _)| l), Some(3));
+        }
+        other => panic!("expected a located error, got {other:?}"),
+    }
+}
+
+/// A shader halfway never sees: GL's own compile log, located in the file GL compiled.
+#[test]
+fn gl_compile_log_is_located() {
+    use halfway_run::feed::{Geometry, SceneFeed};
+    use halfway_run::gl::{self, GlShader};
+    let vert = "attribute vec2 quad_position;\nvoid main() { gl_Position = vec4(quad_position, 0.0, 1.0); }\n";
+    let frag =
+        "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(undefined_thing);\n}\n";
+    let scene = small_scene(8, 8);
+    let geometry = Geometry::full_screen_quad();
+    let values = Default::default();
+    let feed = SceneFeed {
+        scene: &scene,
+        geometry: &geometry,
+        clip: halfway_run::ClipDepth::MinusOneToOne,
+        values: &values,
+        aliases: Default::default(),
+    };
+    let result = gl::render(
+        GlShader {
+            file: "q.vert",
+            text: vert,
+        },
+        GlShader {
+            file: "bad.frag",
+            text: frag,
+        },
+        &feed,
+        false,
+        &geometry,
+        &scene,
+    );
+    match result {
+        Err(halfway_run::Error::Shader(d)) => {
+            assert_eq!(d.0[0].file, "bad.frag");
+            assert_eq!(
+                d.0[0].line_col(frag).map(|(l, _)| l),
+                Some(3),
+                "{}",
+                d.0[0].message
+            );
+            assert!(
+                d.0[0].message.contains("undefined_thing"),
+                "{}",
+                d.0[0].message
+            );
+        }
+        Err(e) => panic!("expected GL's located error, got {e}"),
+        Ok(_) => panic!("GL compiled an undefined name"),
+    }
+}
+
+/// Desktop GLSL 1.20 (`#version 120`, a `const` initialised by a built-in call) needs a
+/// desktop compatibility context; the scene's mesh feeds `position`/`normal`.
+#[test]
+fn desktop_glsl_120_pair_in_a_compatibility_context() {
+    let vert = "#version 120\nattribute vec3 position;\nattribute vec3 normal;\nuniform mat4 projection, modelview;\nvarying vec3 n;\nvoid main() { n = normal; gl_Position = projection * modelview * vec4(position, 1.0); }\n";
+    let frag = "#version 120\nvarying vec3 n;\nconst vec3 L = normalize(vec3(1.0, 1.0, 1.0));\nvoid main() { gl_FragColor = vec4(vec3(max(dot(normalize(n), L), 0.0)), 1.0); }\n";
+    let report = check(Some(vert), frag, "", small_scene(64, 64));
+    assert_eq!(report.gl_api, Api::Gl);
+    assert_match(&report);
+}
+
+/// The generated texture has its full chain (32 down to 1), each level its own blue (what
+/// `assert_mip_levels_seen` counts), each cube face its own texels.
+#[test]
+fn generated_texture_has_distinct_levels_and_faces() {
+    let t = Texture::generated(TextureKind::Cube, "env");
+    assert_eq!(t.level_count(), 6);
+    for (level, faces) in t.levels.iter().enumerate() {
+        let s = t.level_size(level as u32) as usize;
+        assert_eq!(s, 32 >> level);
+        assert_eq!(faces.len(), 6);
+        assert!(faces.iter().all(|f| f.len() == s * s * 4));
+        for (i, a) in faces.iter().enumerate() {
+            for b in &faces[i + 1..] {
+                assert_ne!(a, b, "two faces of level {level} are equal");
+            }
+        }
+    }
+    let blues: Vec<u8> = t.levels.iter().map(|l| l[0][2]).collect();
+    assert_eq!(blues, [20, 60, 100, 140, 180, 220]);
+}
+
+/// The pattern depends on the sampler's name (two samplers swapped would show) and on
+/// nothing else (both runners generate the same bytes).
+#[test]
+fn generated_texture_depends_on_the_name_only() {
+    let a = Texture::generated(TextureKind::TwoD, "a");
+    assert_ne!(
+        a.levels[0],
+        Texture::generated(TextureKind::TwoD, "b").levels[0]
+    );
+    assert_eq!(a, Texture::generated(TextureKind::TwoD, "a"));
+}
+
+/// An array of samplers is refused by the GL runner, located at its declaration: never a
+/// silent black texture.
+#[test]
+fn sampler_array_is_a_located_refusal() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nuniform sampler2D tex[2];\nvoid main() { gl_FragColor = texture2D(tex[0], uv) + texture2D(tex[1], uv); }\n";
+    // With a vertex shader given, GL draws first (halfway's lowering refuses sampler arrays
+    // too, but that is the lowering's test): this is the GL runner's refusal.
+    let vert = "attribute vec3 position;\nvarying vec2 uv;\nvoid main() { uv = position.xy; gl_Position = vec4(position, 1.0); }\n";
+    let request = Request {
+        vertex: Some(Source::new("tex.vert", vert)),
+        fragment: Source::new("tex.frag", frag),
+        scene: small_scene(16, 16),
+        uniforms: Default::default(),
+        points: false,
+        tolerance_lsb: 1,
+        device: None,
+        validation: true,
+    };
+    match crosscheck::crosscheck_on(&mut gpu(), &request) {
+        Err(halfway_run::Error::Shader(d)) => {
+            assert_eq!(d.0[0].line_col(frag), Some((3, 19)), "{}", d.0[0].message);
+            assert!(
+                d.0[0].message.contains("no arrays of samplers"),
+                "{}",
+                d.0[0].message
+            );
+        }
+        other => panic!("expected a located refusal, got {other:?}"),
+    }
+}
+
+/// The generated textures code each mip level in blue (20, 60, 100, ...): GL's image of the
+/// original must show at least `levels` of them blended, or a lost bias or `Lod` could not
+/// show in the comparison.
+fn assert_mip_levels_seen(report: &Report, levels: usize) {
+    let mut blues: Vec<u8> = report.gl_image.pixels.iter().map(|p| p[2]).collect();
+    blues.sort_unstable();
+    blues.dedup();
+    assert!(
+        blues.len() >= levels,
+        "GL's image shows blues {blues:?}: fewer than {levels} mip levels sampled"
+    );
+}
+
+const TEXTURED_QUAD: &str = "precision highp float;\nvarying vec2 uv;\nuniform sampler2D tex;\n";
+
+/// `texture2D` on the full-screen quad, the coordinates scaled past 1 (GL's repeat wrap)
+/// so that the 32-texel texture is minified: every pixel blends level 1 into level 0.
+#[test]
+fn texture_2d() {
+    let frag = format!(
+        "{TEXTURED_QUAD}void main() {{ gl_FragColor = texture2D(tex, uv * 2.5 - 0.25); }}\n"
+    );
+    let report = check(None, &frag, "", small_scene(64, 64));
+    assert_match(&report);
+    let level_0_blue = 20;
+    assert!(
+        report.gl_image.pixels.iter().all(|p| p[2] > level_0_blue),
+        "GL sampled level 0 alone: no mipmapping was compared"
+    );
+}
+
+/// `texture2D` with a bias growing across the image to 1.5: levels 0 to 2 blended.
+#[test]
+fn texture_2d_bias() {
+    let frag = format!(
+        "{TEXTURED_QUAD}void main() {{ gl_FragColor = texture2D(tex, uv * 2.0, 1.5 * uv.x); }}\n"
+    );
+    let report = check(None, &frag, "", small_scene(64, 64));
+    assert_match(&report);
+    assert_mip_levels_seen(&report, 3);
+}
+
+/// The coordinates of the projective tests: s and t over a q that varies across the image.
+const PROJ_VEC3: &str = "vec3(uv * 3.0, 1.0 + uv.y)";
+const PROJ_VEC4: &str = "vec4(uv * 3.0, 7.0, 1.0 + uv.x)";
+
+/// A perspective division feeding texture coordinates is where GL's and lavapipe's
+/// drawings of the same shader differ by up to 2 LSB on 2 % of the pixels: the same 2 LSB
+/// appear with the division written out (`texture2D(tex, p.xy / p.z)`), which the
+/// `texture_2d_proj_is_the_division_on_both_sides` test shows draws exactly what
+/// `texture2DProj` draws, on each side. So the bound of the two projective tests is 2 LSB,
+/// and what is proven about the lowering is that exact equality.
+const PROJ_TOLERANCE_LSB: u32 = 2;
+
+/// `texture2DProj` with a `vec3`: s and t divided by the third component.
+#[test]
+fn texture_2d_proj_vec3() {
+    let frag = format!(
+        "{TEXTURED_QUAD}void main() {{ gl_FragColor = texture2DProj(tex, {PROJ_VEC3}); }}\n"
+    );
+    let report = check_within(
+        None,
+        &frag,
+        "",
+        small_scene(64, 64),
+        false,
+        PROJ_TOLERANCE_LSB,
+    );
+    assert_match(&report);
+    assert_mip_levels_seen(&report, 2);
+}
+
+/// `texture2DProj` with a `vec4` and a bias: divided by the fourth component, the third
+/// ignored (a lowering that divided by z would sample elsewhere).
+#[test]
+fn texture_2d_proj_vec4() {
+    let frag = format!(
+        "{TEXTURED_QUAD}void main() {{ gl_FragColor = texture2DProj(tex, {PROJ_VEC4}, 0.5); }}\n"
+    );
+    let report = check_within(
+        None,
+        &frag,
+        "",
+        small_scene(64, 64),
+        false,
+        PROJ_TOLERANCE_LSB,
+    );
+    assert_match(&report);
+    assert_mip_levels_seen(&report, 2);
+}
+
+/// Largest RGB difference between two images of one size.
+fn max_lsb(a: &halfway_run::image::Image<u8>, b: &halfway_run::image::Image<u8>) -> u8 {
+    assert_eq!((a.width, a.height), (b.width, b.height));
+    a.pixels
+        .iter()
+        .zip(&b.pixels)
+        .flat_map(|(p, q)| (0..3).map(move |i| p[i].abs_diff(q[i])))
+        .max()
+        .unwrap_or(0)
+}
+
+/// `texture2DProj(tex, p)` is `texture2D(tex, p.xy / p.z)` (vec3) and
+/// `texture2D(tex, p.xy / p.w, bias)` (vec4) by ESSL 1.00 §8.7: GL's drawing of each Proj
+/// form equals GL's drawing of the division written out, and halfway's translation of it
+/// drawn on lavapipe equals the translation of the division, pixel for pixel.
+#[test]
+fn texture_2d_proj_is_the_division_on_both_sides() {
+    for (proj, division) in [
+        (
+            format!("texture2DProj(tex, {PROJ_VEC3})"),
+            format!("texture2D(tex, {PROJ_VEC3}.xy / {PROJ_VEC3}.z)"),
+        ),
+        (
+            format!("texture2DProj(tex, {PROJ_VEC4}, 0.5)"),
+            format!("texture2D(tex, {PROJ_VEC4}.xy / {PROJ_VEC4}.w, 0.5)"),
+        ),
+    ] {
+        let draw = |call: &str| {
+            let frag = format!("{TEXTURED_QUAD}void main() {{ gl_FragColor = {call}; }}\n");
+            check_within(
+                None,
+                &frag,
+                "",
+                small_scene(64, 64),
+                false,
+                PROJ_TOLERANCE_LSB,
+            )
+        };
+        let (p, d) = (draw(&proj), draw(&division));
+        assert_eq!(
+            max_lsb(&p.gl_image, &d.gl_image),
+            0,
+            "GL: {proj} vs {division}"
+        );
+        for (pp, dp) in p.paths.iter().zip(&d.paths) {
+            assert_eq!(
+                max_lsb(&pp.image, &dp.image),
+                0,
+                "lavapipe via {}: {proj} vs {division}",
+                pp.via
+            );
+        }
+    }
+}
+
+/// `texture2DLod` in the vertex shader (vertex texture fetch: no derivatives there), the
+/// level varying over the sphere from 0 to 4, the colour interpolated to the fragments.
+#[test]
+fn texture_2d_lod_in_the_vertex_shader() {
+    let vert = "attribute vec3 position;\nuniform mat4 projection, modelview;\nuniform sampler2D tex;\nvarying vec4 c;\nvoid main() {\n  c = texture2DLod(tex, position.xy * 0.5 + 0.5, 2.0 + 2.0 * position.y);\n  gl_Position = projection * modelview * vec4(position, 1.0);\n}\n";
+    let frag = "precision highp float;\nvarying vec4 c;\nvoid main() { gl_FragColor = c; }\n";
+    let report = check(Some(vert), frag, "", small_scene(64, 64));
+    assert_match(&report);
+    assert_mip_levels_seen(&report, 3);
+}
+
+const CUBE_VERT: &str = "attribute vec3 position;\nattribute vec3 normal;\nuniform mat4 projection, modelview;\nvarying vec3 n;\nvoid main() { n = normal; gl_Position = projection * modelview * vec4(position, 1.0); }\n";
+
+/// `textureCube` by the sphere's normals: the faces the sphere shows, each tinted its own.
+#[test]
+fn texture_cube() {
+    let frag = "precision highp float;\nvarying vec3 n;\nuniform samplerCube env;\nvoid main() { gl_FragColor = textureCube(env, n); }\n";
+    let report = check(Some(CUBE_VERT), frag, "", small_scene(64, 64));
+    assert_match(&report);
+}
+
+/// `textureCube` with a bias of 2: levels 2 and 3 of each face.
+#[test]
+fn texture_cube_bias() {
+    let frag = "precision highp float;\nvarying vec3 n;\nuniform samplerCube env;\nvoid main() { gl_FragColor = textureCube(env, n, 2.0); }\n";
+    let report = check(Some(CUBE_VERT), frag, "", small_scene(64, 64));
+    assert_match(&report);
+    assert_mip_levels_seen(&report, 2);
+}
+
+/// Two samplers at once, one in each stage's list: each name gets its own texture on both
+/// sides (swapped bindings would show).
+#[test]
+fn two_samplers() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nuniform sampler2D a;\nuniform sampler2D b;\nvoid main() { gl_FragColor = vec4(texture2D(a, uv).rg, texture2D(b, uv * 2.0).rb); }\n";
+    assert_match(&check(None, frag, "", small_scene(64, 64)));
+}
+
+/// The uniforms file: structs flatten to `s.member`, arrays of tables to `a[i].member`,
+/// nested lists flatten in order, and a value that is no number is located.
+#[test]
+fn uniforms_file_names_and_errors() {
+    use halfway_run::uniforms::Value;
+    let text = "m = [[1, 2], [3, 4]]\nb = true\n[light]\ncolor = [0.5, 0.25, 1.0]\n[[lamps]]\npower = 2.0\n[[lamps]]\npower = 3.0\n";
+    let v = values::from_toml("u.toml", text).unwrap();
+    assert_eq!(v["m"], Value::Floats(vec![1.0, 2.0, 3.0, 4.0]));
+    assert_eq!(v["b"], Value::Floats(vec![1.0]));
+    assert_eq!(v["light.color"], Value::Floats(vec![0.5, 0.25, 1.0]));
+    assert_eq!(v["lamps[1].power"], Value::Floats(vec![3.0]));
+    let bad = "tint = [1.0, 0.5]\nname = \"red\"\n";
+    let d = values::from_toml("u.toml", bad).unwrap_err();
+    assert_eq!(d.line_col(bad), Some((2, 1)), "{}", d.message);
+    assert!(d.message.contains("`name`"), "{}", d.message);
+}
+
+/// ESSL 1.00 §5.4.1: a `bool` or `bvecN` converted by a vector constructor gives 1.0 / 1 per
+/// true component and 0 per false one; §5.4.2: a scalar is splatted, and a vector longer
+/// than the constructor loses its last components. naga's reader gets the one-argument
+/// `bool` forms wrong, so the lowering calls stand-ins there (`legacy.rs` checks the text).
+#[test]
+fn bool_arguments_of_vector_constructors_convert_per_component() {
+    let frag = "precision highp float;\nvarying vec2 uv;\nvoid main() {\n\
+        bvec3 b = bvec3(uv.x > 0.5, uv.y > 0.5, uv.x > uv.y);\n\
+        vec3 c = vec3(b);\n\
+        ivec2 i = ivec2(b);\n\
+        vec4 s = vec4(b.z);\n\
+        gl_FragColor = vec4(c.x * 0.2 + float(i.y) * 0.4, c.z, s.w * 0.6, 1.0);\n}\n";
+    let report = check(None, frag, "", small_scene(32, 32));
+    assert_match(&report);
+    let has = |c: [u8; 4]| report.gl_image.pixels.contains(&c);
+    // x > 0.5, y < 0.5, x > y: c = (1, 0, 1), i.y = 0, s = 1.
+    assert!(has([51, 255, 153, 255]), "{}", report.summary());
+}
+
+/// ESSL 1.00 §6.1: a function may be declared by a prototype, called, and defined later, in
+/// any order, overloads included.
+#[test]
+fn functions_called_before_their_definitions_through_prototypes() {
+    let frag = "precision highp float;\nvarying vec2 uv;\n\
+        float shade(vec2 p);\nfloat shade(float p);\nvec3 tint(float v);\n\
+        void main() { gl_FragColor = vec4(tint(shade(uv)), 1.0); }\n\
+        vec3 tint(float v) { return vec3(v, 1.0 - v, shade(v)); }\n\
+        float shade(float p) { return p * 0.5; }\n\
+        float shade(vec2 p) { return fract(p.x * 2.0 + p.y); }\n";
+    assert_match(&check(None, frag, "", small_scene(32, 32)));
+}
+
+/// ESSL 1.00 §5.7: `==` on structs is true when every member (nested structs included) is
+/// equal, `!=` is its negation. naga refuses struct operands, so the lowering compares member
+/// by member through a generated function.
+#[test]
+fn struct_equality_compares_every_member() {
+    let frag = "precision highp float;\nvarying vec2 uv;\n\
+        struct Inner { bool on; vec2 p; };\n\
+        struct Outer { float w; Inner inner; };\n\
+        void main() {\n\
+          Outer a = Outer(1.0, Inner(uv.x > 0.5, vec2(0.25, floor(uv.y * 2.0))));\n\
+          Outer b = Outer(1.0, Inner(true, vec2(0.25, 1.0)));\n\
+          float same = a == b ? 1.0 : 0.0;\n\
+          float differ = (a != Outer(1.0, Inner(false, vec2(0.25, 0.0)))) ? 1.0 : 0.0;\n\
+          gl_FragColor = vec4(same, differ, 0.0, 1.0);\n}\n";
+    let report = check(None, frag, "", small_scene(32, 32));
+    assert_match(&report);
+    let has = |c: [u8; 4]| report.gl_image.pixels.contains(&c);
+    // uv.x > 0.5 and uv.y >= 0.5: equal to b (and not to the other); uv.x <= 0.5 and
+    // uv.y < 0.5: equal to the other (and not to b).
+    assert!(
+        has([255, 255, 0, 255]) && has([0, 0, 0, 255]),
+        "{}",
+        report.summary()
+    );
+}

@@ -1,0 +1,215 @@
+//! The external checkers the tests hold outputs to: Debian's `spirv-val` and
+//! `glslangValidator`. A missing tool fails the test with the package to install; it never
+//! skips.
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+use halfway::Stage;
+
+fn run_tool(program: &str, package: &str, args: &[&str], stdin: Option<&[u8]>) -> (bool, String) {
+    let mut child = Command::new(program)
+        .args(args)
+        .stdin(if stdin.is_some() { Stdio::piped() } else { Stdio::null() })
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("cannot run `{program}` ({e}): install it with `apt-get install {package}` (scripts/setup.sh does)"));
+    if let Some(bytes) = stdin {
+        child.stdin.take().unwrap().write_all(bytes).unwrap();
+    }
+    let out = child.wait_with_output().unwrap();
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (out.status.success(), text)
+}
+
+/// Checks a SPIR-V module with `spirv-val` (Vulkan 1.0 rules); panics with its report.
+pub fn spirv_val(words: &[u32]) {
+    let bytes = halfway::front::spirv::words_to_bytes(words);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("module.spv");
+    std::fs::write(&path, bytes).unwrap();
+    let (ok, report) = run_tool(
+        "spirv-val",
+        "spirv-tools",
+        &["--target-env", "vulkan1.0", path.to_str().unwrap()],
+        None,
+    );
+    assert!(ok, "spirv-val rejected the module:\n{report}");
+}
+
+/// Disassembles SPIR-V with `spirv-dis`, for snapshots a reviewer can read.
+pub fn spirv_dis(words: &[u32]) -> String {
+    let bytes = halfway::front::spirv::words_to_bytes(words);
+    let (ok, text) = run_tool(
+        "spirv-dis",
+        "spirv-tools",
+        &["--no-color", "-"],
+        Some(&bytes),
+    );
+    assert!(ok, "spirv-dis failed:\n{text}");
+    text
+}
+
+/// Checks GLSL text with `glslangValidator` as a `stage` shader; panics with its report.
+pub fn glslang_validator(text: &str, stage: Stage) {
+    glslang_validator_accepts(text, stage).unwrap_or_else(|report| panic!("{report}"));
+}
+
+/// GLSL text through `glslangValidator` as a `stage` shader: its report when it rejects.
+pub fn glslang_validator_accepts(text: &str, stage: Stage) -> Result<(), String> {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join(format!("shader.{}", stage.extension()));
+    std::fs::write(&path, text).unwrap();
+    let (ok, report) = run_tool(
+        "glslangValidator",
+        "glslang-tools",
+        &[path.to_str().unwrap()],
+        None,
+    );
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "glslangValidator rejected:\n{report}\n--- source ---\n{text}"
+        ))
+    }
+}
+
+/// Parses and validates WGSL with naga again: a WGSL output must be valid WGSL input.
+pub fn wgsl_roundtrip(text: &str) {
+    let module = naga::front::wgsl::parse_str(text).unwrap_or_else(|e| {
+        panic!(
+            "WGSL does not parse again: {}\n{text}",
+            e.emit_to_string(text)
+        )
+    });
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::all(),
+    )
+    .validate(&module)
+    .unwrap_or_else(|e| panic!("WGSL does not validate again: {e:?}\n{text}"));
+}
+
+/// Fails when `text` holds a placeholder binding: naga's `[[user(fakeN)]]` (MSL with
+/// `fake_missing_bindings`) or any other name with `fake`, and HLSL's placeholder register
+/// space `space255`.
+pub fn assert_no_placeholder_bindings(name: &str, text: &str) {
+    for placeholder in ["fake", "space255"] {
+        assert!(
+            !text.contains(placeholder),
+            "{name} has a placeholder binding (`{placeholder}`):\n{text}"
+        );
+    }
+}
+
+/// HLSL to SPIR-V with `glslangValidator -D -V` (halfway's register shifts: `s` +16, `t` +32,
+/// `u` +160), legalised or not (`-Od`): the baseline halfway's HLSL path is compared with.
+pub fn glslang_validator_hlsl(
+    path: &str,
+    stage: Stage,
+    entry: &str,
+    legalise: bool,
+) -> Result<Vec<u8>, String> {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out.spv");
+    let mut args = vec![
+        "-D",
+        "-V",
+        "-S",
+        stage.extension(),
+        "-e",
+        entry,
+        "--ssb",
+        "16",
+        "--stb",
+        "32",
+        "--suavb",
+        "160",
+        "--sib",
+        "160",
+        "-o",
+    ];
+    args.push(out.to_str().unwrap());
+    if !legalise {
+        args.push("-Od");
+    }
+    args.push(path);
+    let (ok, report) = run_tool("glslangValidator", "glslang-tools", &args, None);
+    if ok {
+        Ok(std::fs::read(&out).unwrap())
+    } else {
+        Err(report)
+    }
+}
+
+/// Checks HLSL text with glslang's HLSL front end (`glslangValidator -D -V`) as a `stage`
+/// shader starting at `entry`; panics with its report.
+pub fn hlsl_validator(text: &str, stage: Stage, entry: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("shader.hlsl");
+    std::fs::write(&path, text).unwrap();
+    let out = dir.path().join("shader.spv");
+    let (ok, report) = run_tool(
+        "glslangValidator",
+        "glslang-tools",
+        &[
+            "-D",
+            "-V",
+            "-S",
+            stage.extension(),
+            "-e",
+            entry,
+            path.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert!(
+        ok,
+        "glslangValidator rejected the HLSL:\n{report}\n--- source ---\n{text}"
+    );
+}
+
+/// The naga HLSL idiom in `text` that FXC and DXC take and glslang's HLSL front end does not
+/// (the README's known gaps), if any: a private array zero-initialised by a cast
+/// (`static float g[4] = (float[4])0;`) or an array built from arrays
+/// (`Constructarray2_array3_float__`).
+pub fn hlsl_idiom_glslang_cannot_read(text: &str) -> Option<&'static str> {
+    let cast_array = text.lines().any(|line| {
+        let line = line.trim();
+        line.starts_with("static ") && line.contains("[") && line.ends_with("])0;")
+    });
+    if cast_array {
+        return Some("a private array zero-initialised by a cast");
+    }
+    let nested = text.match_indices("Constructarray").any(|(at, name)| {
+        let rest = &text[at + name.len()..];
+        rest.trim_start_matches(|c: char| c.is_ascii_digit())
+            .starts_with("_array")
+    });
+    nested.then_some("an array built from arrays")
+}
+
+/// The workspace root. Every crate's tests name the shared files (`shaders/`, `tests/scenes/`)
+/// from there, wherever Cargo runs them (a package's tests run in the package's folder).
+pub fn workspace_root() -> &'static std::path::Path {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .ancestors()
+        .find(|dir| dir.join("Cargo.lock").is_file())
+        .expect("the workspace root holds Cargo.lock")
+}
+
+/// A path under the workspace root, as a string for the APIs that take `&str`.
+pub fn workspace_path(relative: &str) -> String {
+    workspace_root()
+        .join(relative)
+        .to_string_lossy()
+        .into_owned()
+}
