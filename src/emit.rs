@@ -81,12 +81,12 @@ pub fn emit(
     for stage in stages {
         for &target in targets {
             let output = translate::write(&stage.parsed, target)
-                .map_err(|d| (stage.parsed.file.clone(), d))?;
+                .map_err(|d| (stage.parsed.file().to_owned(), d))?;
             files.push(Emitted {
                 file_name: format!("{}.{}", stage.name, target.extension()),
                 output,
                 target,
-                stage: stage.parsed.stage,
+                stage: stage.parsed.stage(),
             });
         }
     }
@@ -100,7 +100,7 @@ pub fn interfaces(stages: &[CanonicalStage]) -> Vec<(String, &InterfaceMap)> {
         .filter(|s| s.name.ends_with(".frag") || s.source_name.ends_with(".hlsl"))
         .map(|s| {
             let stem = s.name.trim_end_matches(".frag");
-            (format!("{stem}.interface.json"), &s.parsed.interface)
+            (format!("{stem}.interface.json"), s.parsed.interface())
         })
         .collect()
 }

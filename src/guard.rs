@@ -4,7 +4,7 @@
 //! parsers recurse, so deep nesting can overflow a stack, which Rust cannot catch. Every call
 //! into naga on user input therefore goes through [`isolate`]: it turns a panic into a
 //! [`Diagnostic`], keeps the panic message off stderr, and makes sure a large stack is under
-//! the call. [`check_nesting`] refuses nesting deep enough to threaten even that stack before
+//! the call. `check_nesting` refuses nesting deep enough to threaten even that stack before
 //! any parser sees it. glslang is C++ and can abort the process; it has its own isolation in
 //! `front::glslang`.
 //!
@@ -20,7 +20,8 @@ use crate::diagnostic::Diagnostic;
 
 mod depth;
 
-/// Deepest nesting accepted (see [`check_nesting`] for what counts as a level). Real shaders stay far below; naga's recursive parsers
+/// Deepest nesting accepted (brackets, nested statements, conditionals and prefix operators
+/// together count as levels). Real shaders stay far below; naga's recursive parsers
 /// use a few KiB of stack a level (tens of KiB in debug builds).
 pub const MAX_NESTING: usize = 256;
 
@@ -64,7 +65,7 @@ pub fn isolate<T>(file: &str, what: &str, f: impl FnOnce() -> T) -> Result<T, Di
 
 /// [`isolate`] for callers that word the error themselves (having found where in the input
 /// the panic comes from): the panic's message as the error.
-pub fn catch<T>(f: impl FnOnce() -> T) -> Result<T, String> {
+pub(crate) fn catch<T>(f: impl FnOnce() -> T) -> Result<T, String> {
     quiet_guard_panics();
     GUARD_DEPTH.with(|d| d.set(d.get() + 1));
     let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
@@ -102,7 +103,7 @@ fn quiet_guard_panics() {
 /// [`MAX_CHAIN`] binary operators, pointing at the token that crossed the limit. The depth is the real one the parsers recurse on: brackets, but also braceless
 /// statement chains (`if (c) if (c) ...`), `else if` chains, conditionals and prefix-operator
 /// runs (counted by the private `guard::depth` scanner). Comments and preprocessor lines are skipped.
-pub fn check_nesting(file: &str, text: &str) -> Result<(), Diagnostic> {
+pub(crate) fn check_nesting(file: &str, text: &str) -> Result<(), Diagnostic> {
     match depth::first_excess(text, MAX_NESTING, MAX_CHAIN) {
         None => Ok(()),
         Some((span, depth::Excess::Depth)) => Err(Diagnostic::error(

@@ -151,7 +151,7 @@ pub struct InterfaceMap {
     /// The default float precision a `precision` statement set, per stage, if any.
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub default_float_precision: Option<Precision>,
-    /// Metal's argument slots for the resources above (see [`crate::back::msl::slots`]).
+    /// Metal's argument slots for the resources above (the rule in `back/msl/slots.rs`).
     #[serde(skip_serializing_if = "MslSlots::is_empty", default)]
     pub msl: MslSlots,
 }
@@ -227,10 +227,11 @@ impl InterfaceMap {
 /// `bN` → N, `sN` → 16 + N (D3D has 16 sampler slots), `tN` → 32 + N (128 slots),
 /// `uN` → 160 + N. The host binds its resources at these numbers; the GLSL back end takes
 /// the offsets off again for GL, which has a unit space per class (`back::glsl`).
-pub mod hlsl_bindings {
+pub(crate) mod hlsl_bindings {
     /// First binding of constant buffers (`b` registers).
     pub const CBUFFER: u32 = 0;
     /// First binding of samplers (`s` registers).
+    #[cfg_attr(not(feature = "glslang"), allow(dead_code))] // glslang maps them, nothing else
     pub const SAMPLER: u32 = 16;
     /// First binding of textures (`t` registers).
     pub const TEXTURE: u32 = 32;

@@ -2,14 +2,25 @@
 //! a build script depends on: naga and nothing that draws. The runners and the f64 reference
 //! that prove the translated shaders right are `halfway-run`; the CLI is `halfway-cli`.
 //!
-//! Data flows one way (see `ARCHITECTURE.md`):
-//! sources ([`source`], [`shaders`]) → front ends ([`front`]: legacy lowering, naga's GLSL,
-//! WGSL and SPIR-V readers, glslang) → a validated naga module (`valid`) → back ends
-//! ([`back`]); `halfway-run` takes it on to the runners and the comparison with the reference.
-//! [`translate`] is the one entry point that walks the front half of that path.
+//! The whole translator is four calls, with the types at this page's root:
 //!
-//! [`build`] sits on top, for users' build scripts; `halfway_run::smoke` is its counterpart
-//! for users' tests (Vulkan smoke tests on lavapipe).
+//! - [`parse`] / [`parse_pair`]: a [`Source`] (legacy GLSL, GLSL, HLSL, WGSL, SPIR-V) to a
+//!   validated module, [`Parsed`], with its [`InterfaceMap`] (locations, bindings, std140
+//!   layout); how to read it is [`FrontOptions`];
+//! - [`specialize`] / [`specialize_pair`]: a scene's fixed values ([`Specialization`]) folded
+//!   into the module, and what then cannot run removed;
+//! - [`write`]: a module to a [`Target`] ([`GlslVersion`], [`MslVersion`], [`ShaderModel`]),
+//!   after a located refusal of what the target cannot hold;
+//! - every error is a [`Diagnostic`] located in the user's file.
+//!
+//! Data flows one way (see `ARCHITECTURE.md`): sources → front ends → a validated naga module
+//! → passes on the module → back ends; `halfway-run` takes it on to the runners and the
+//! comparison with the reference. The modules below serve the other two crates and users'
+//! build scripts: [`build`] (halfway as a build-script dependency), [`shaders`] and
+//! [`variant`] (the canonical shaders and their variant defines), [`specialize`](mod@specialize)
+//! and [`precision`] (the passes' reports and the precision variants), [`interface`] (the
+//! interface map's parts), [`legacy`] (the legacy lowering alone), [`glslang`] (the reference
+//! front end and its worker process), [`emit`], [`exponent`] and [`guard`].
 //!
 //! ```no_run
 //! // build.rs
@@ -27,26 +38,29 @@
 #![allow(clippy::result_large_err)]
 #![warn(missing_docs)]
 
-pub mod back;
+mod back;
 pub mod build;
-pub mod diagnostic;
+mod diagnostic;
 pub mod emit;
 pub mod exponent;
-pub mod front;
+mod front;
 pub mod guard;
 pub mod interface;
+mod parsed;
 pub mod precision;
-pub(crate) mod reflect;
+mod reflect;
 pub mod shaders;
-pub mod source;
+mod source;
 pub mod specialize;
-pub mod translate;
-pub(crate) mod valid;
+mod translate;
+mod valid;
 pub mod variant;
-pub(crate) mod walk;
+mod walk;
 
-pub use diagnostic::{Diagnostic, Diagnostics};
+pub use back::{GlslVersion, MslVersion, ShaderModel};
+pub use diagnostic::{Diagnostic, Diagnostics, Severity};
+pub use front::{glslang, legacy};
 pub use interface::InterfaceMap;
-pub use source::{InputLanguage, Language, Source, Stage};
+pub use source::{InputLanguage, Language, Source, Stage, VersionDirective};
 pub use specialize::{specialize, specialize_pair, Specialization};
 pub use translate::{parse, parse_pair, write, FrontOptions, Output, Parsed, Target, Via};

@@ -196,9 +196,9 @@ impl Source {
         if hint != Language::Glsl {
             return Ok(hint);
         }
-        Ok(match glsl_version(self.text()?) {
+        Ok(match VersionDirective::find(self.text()?) {
             None
-            | Some(GlslVersion {
+            | Some(VersionDirective {
                 number: 100 | 110 | 120,
                 ..
             }) => Language::LegacyGlsl,
@@ -228,36 +228,39 @@ impl Source {
     }
 }
 
-/// A `#version` directive.
+/// A GLSL `#version` directive: what the runners read to pick a GL API for a source, and the
+/// front ends to pick a dialect.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct GlslVersion {
+pub struct VersionDirective {
     /// The version number: 100, 110, 120, 300, 450, ...
     pub number: u16,
     /// `es` profile (`#version 300 es`, or 100, which is ES by definition).
     pub es: bool,
 }
 
-/// The first `#version` directive, skipping comments and blank lines before it, as GLSL
-/// allows. `None` when there is none (GLSL 1.10 by the spec, ESSL 1.00 in WebGL).
-pub fn glsl_version(text: &str) -> Option<GlslVersion> {
-    let mut rest = text;
-    loop {
-        rest = rest.trim_start();
-        if let Some(after) = rest.strip_prefix("//") {
-            rest = after.split_once('\n').map_or("", |(_, r)| r);
-        } else if let Some(after) = rest.strip_prefix("/*") {
-            rest = after.split_once("*/").map_or("", |(_, r)| r);
-        } else {
-            break;
+impl VersionDirective {
+    /// The first `#version` directive of `text`, skipping comments and blank lines before it,
+    /// as GLSL allows. `None` when there is none (GLSL 1.10 by the spec, ESSL 1.00 in WebGL).
+    pub fn find(text: &str) -> Option<VersionDirective> {
+        let mut rest = text;
+        loop {
+            rest = rest.trim_start();
+            if let Some(after) = rest.strip_prefix("//") {
+                rest = after.split_once('\n').map_or("", |(_, r)| r);
+            } else if let Some(after) = rest.strip_prefix("/*") {
+                rest = after.split_once("*/").map_or("", |(_, r)| r);
+            } else {
+                break;
+            }
         }
+        let directive = rest
+            .strip_prefix('#')?
+            .trim_start()
+            .strip_prefix("version")?;
+        let line = directive.lines().next().unwrap_or("");
+        let mut words = line.split_whitespace();
+        let number: u16 = words.next()?.parse().ok()?;
+        let es = number == 100 || words.next() == Some("es");
+        Some(VersionDirective { number, es })
     }
-    let directive = rest
-        .strip_prefix('#')?
-        .trim_start()
-        .strip_prefix("version")?;
-    let line = directive.lines().next().unwrap_or("");
-    let mut words = line.split_whitespace();
-    let number: u16 = words.next()?.parse().ok()?;
-    let es = number == 100 || words.next() == Some("es");
-    Some(GlslVersion { number, es })
 }

@@ -1,15 +1,18 @@
 //! Back ends: a validated naga module out to each target language. One module per language;
 //! each takes the module, its `ModuleInfo` and the entry point to write, never source text.
+//! They are private: [`write`] (in `write.rs`) is the only way to them, and it runs the
+//! support check (`support.rs`) first.
 
-pub mod glsl;
-pub mod hlsl;
-pub mod msl;
-pub mod spv;
-pub mod support;
-pub mod wgsl;
+mod glsl;
+mod hlsl;
+mod msl;
+mod spv;
+mod support;
+mod wgsl;
+mod write;
 
-use crate::diagnostic::Diagnostic;
-use crate::source::Stage;
+pub(crate) use msl::slots::slots as msl_slots;
+pub use write::write;
 
 /// A target language and its version.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -168,57 +171,5 @@ impl Output {
             Output::Text(text) => Some(text),
             Output::SpirV(_) => None,
         }
-    }
-}
-
-/// The one entry point a single-entry back end writes: `wanted` when given, else the module's
-/// only entry point of `stage` (or its only entry point).
-pub fn pick_entry_point<'m>(
-    file: &str,
-    module: &'m naga::Module,
-    stage: Option<Stage>,
-    wanted: Option<&str>,
-) -> Result<&'m naga::EntryPoint, Diagnostic> {
-    let matching: Vec<&naga::EntryPoint> = module
-        .entry_points
-        .iter()
-        .filter(|ep| stage.is_none_or(|s| ep.stage == s.to_naga()))
-        .filter(|ep| wanted.is_none_or(|w| ep.name == w))
-        .collect();
-    match matching.as_slice() {
-        [one] => Ok(one),
-        [] => {
-            let names: Vec<String> = module
-                .entry_points
-                .iter()
-                .map(|ep| format!("{} ({:?})", ep.name, ep.stage))
-                .collect();
-            Err(Diagnostic::error(
-                file,
-                match wanted {
-                    Some(w) => format!("no entry point named `{w}`"),
-                    None => "the shader has no entry point for this stage".to_owned(),
-                },
-            )
-            .with_note(format!(
-                "entry points: {}",
-                if names.is_empty() {
-                    "none".to_owned()
-                } else {
-                    names.join(", ")
-                }
-            )))
-        }
-        many => Err(Diagnostic::error(
-            file,
-            format!(
-                "the module has {} entry points ({}); choose one with --entry",
-                many.len(),
-                many.iter()
-                    .map(|ep| ep.name.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-        )),
     }
 }

@@ -267,7 +267,7 @@ fn run_job(job: &Job, settings: &Settings) -> Result<JobOutput, Diagnostics> {
             entry_points,
         } if entry_points.is_empty() => {
             let parsed = translate::parse(source, &base).map_err(|d| with_entry_hint(d, source))?;
-            let name = match parsed.stage {
+            let name = match parsed.stage() {
                 Some(stage) => stage.extension().to_owned(),
                 None => "module".to_owned(),
             };
@@ -298,7 +298,7 @@ fn run_job(job: &Job, settings: &Settings) -> Result<JobOutput, Diagnostics> {
             .collect::<Result<Vec<_>, _>>()?;
         units.push(Unit {
             name,
-            file: parsed.file.clone(),
+            file: parsed.file().to_owned(),
             parsed,
             outputs,
         });

@@ -164,7 +164,7 @@ fn job_module(
     let mut blocks: Vec<UniformBlock> = Vec::new();
     let mut samplers: Vec<&SamplerBinding> = Vec::new();
     for unit in &job.units {
-        for block in &unit.parsed.interface.uniform_blocks {
+        for block in &unit.parsed.interface().uniform_blocks {
             match blocks.iter_mut().find(|b| b.name == block.name) {
                 Some(b) => merge(b, block).map_err(|e| {
                     format!(
@@ -175,7 +175,7 @@ fn job_module(
                 None => blocks.push(block.clone()),
             }
         }
-        for s in &unit.parsed.interface.samplers {
+        for s in &unit.parsed.interface().samplers {
             if !samplers.iter().any(|o| o.name == s.name) {
                 samplers.push(s);
             }
@@ -235,7 +235,7 @@ fn unit_module(
     };
     writeln!(out, "    /// `{base}`.").ok();
     writeln!(out, "    pub mod {} {{", layout::field_name(&unit.name)).ok();
-    if let Some(entry) = &unit.parsed.entry {
+    if let Some(entry) = unit.parsed.entry() {
         writeln!(
             out,
             "        /// The entry point's name in the outputs.\n        pub const ENTRY: &str = {entry:?};"
@@ -271,7 +271,7 @@ fn unit_module(
         }
         files.push((path, output.to_bytes()));
     }
-    let interface = &unit.parsed.interface;
+    let interface = unit.parsed.interface();
     let consts = |out: &mut String, module: &str, doc: &str, items: Vec<(&str, &str, u32)>| {
         if items.is_empty() {
             return Ok(());

@@ -3,19 +3,24 @@
 //!
 //! - [`legacy`]: GLSL 1.10/1.20 and GLSL ES 1.00 → Vulkan GLSL 450 text (halfway's own
 //!   lowering, since neither naga nor glslang takes these dialects to SPIR-V), which then goes
-//!   through `glsl` or, with `--via glslang`, through glslang and [`spirv`].
-//! - `glsl`, `wgsl`, [`spirv`]: naga's readers, guarded against panics.
-//! - `glslang` (feature `glslang`): Debian's glslang, the reference GLSL front end and the
-//!   HLSL front end.
+//!   through `glsl` or, with `--via glslang`, through glslang and `spirv`.
+//! - `glsl`, `wgsl`, `spirv`: naga's readers, guarded against panics.
+//! - [`glslang`] (feature `glslang`): Debian's glslang, the reference GLSL front end and the
+//!   HLSL front end; without the feature, `no_glslang.rs` in its place refuses every request.
+//!
+//! Two are public, at the crate's root: `legacy`, for a port that wants the lowered text
+//! itself with its interface map and source map (and for the tests of the lowering alone),
+//! and `glslang`, for its reference check, its worker process and the CLI's worker entry.
 
 pub(crate) mod glsl;
 #[cfg(feature = "glslang")]
 pub mod glslang;
-// Public for a port that wants the lowered text itself (what `Parsed::lowered` holds) with its
-// interface map and source map, and for `tests/core/legacy.rs`, which tests the lowering alone.
+#[cfg(not(feature = "glslang"))]
+#[path = "no_glslang.rs"]
+pub mod glslang;
 pub mod legacy;
 pub(crate) mod locate;
-pub mod spirv;
+pub(crate) mod spirv;
 pub(crate) mod wgsl;
 
 use std::ops::Range;

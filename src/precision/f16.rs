@@ -22,16 +22,16 @@ use naga::{
 };
 
 use crate::diagnostic::Diagnostic;
-use crate::translate::Parsed;
+use crate::parsed::Parsed;
 use crate::walk;
-use crate::{front, guard, valid};
+use crate::guard;
 
 /// `parsed` with its arithmetic in `f16`, validated again.
 pub fn transform(parsed: &Parsed) -> Result<Parsed, Diagnostic> {
-    let file = &parsed.file;
-    let module = guard::isolate(file, "the f16 transform", || to_f16(&parsed.module))?
+    let file = parsed.file();
+    let module = guard::isolate(file, "the f16 transform", || to_f16(parsed.module()))?
         .map_err(|message| Diagnostic::error(file, format!("the f16 transform: {message}")))?;
-    let info = valid::validate(file, &module, &front::same_span).map_err(|d| {
+    parsed.with_module(module).map_err(|d| {
         Diagnostic::error(
             file,
             format!(
@@ -40,8 +40,7 @@ pub fn transform(parsed: &Parsed) -> Result<Parsed, Diagnostic> {
             ),
         )
         .with_note("it covers arithmetic on scalars, vectors and matrices read from uniforms and varyings (the canonical shaders); textures, storage buffers and overrides stay out of its reach")
-    })?;
-    Ok(parsed.with_module(module, info))
+    })
 }
 
 /// Whether `module` declares a 16-bit float type (what a device needs `shaderFloat16` for).

@@ -26,7 +26,7 @@ pub(crate) mod fold;
 pub(crate) mod prune;
 pub mod stats;
 #[cfg(feature = "build-scene")]
-pub mod table;
+pub(crate) mod table;
 pub(crate) mod uniforms;
 pub(crate) mod varyings;
 
@@ -37,8 +37,8 @@ use std::ops::Range;
 use naga::compact::KeepUnused;
 
 use crate::diagnostic::{Diagnostic, Diagnostics};
-use crate::translate::Parsed;
-use crate::{front, guard, valid};
+use crate::parsed::{Parsed, Unvalidated};
+use crate::{guard, valid};
 
 /// Where a value came from, for located errors: a scene file's span, or the command line.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -140,62 +140,61 @@ pub fn specialize_pair_reported(
         .iter()
         .find(|c| !knows(vert, &c.name) && !knows(frag, &c.name))
     {
-        return Err(unknown(c, &format!("{} or {}", vert.file, frag.file)).into());
+        return Err(unknown(c, &format!("{} or {}", vert.file(), frag.file())).into());
     }
-    let (mut v, mut f) = (
+    let ((v, mut v_report), (f, mut f_report)) = (
         specialize_reported(vert, spec, false)?,
         specialize_reported(frag, spec, false)?,
     );
+    // The pair's interface shrinks in place, and each module is validated again after.
+    let (mut v, mut f) = (v.into_unvalidated(), f.into_unvalidated());
     // Varyings the fragment stage no longer reads, and what only fed them.
-    let file = v.0.file.clone();
+    let file = v.file.clone();
     let shrunk = guard::isolate(&file, "the specialisation pass", || {
-        varyings::shrink(&mut v.0, &mut f.0)
+        varyings::shrink(&mut v, &mut f)
     })?;
-    let narrowed = shrunk.changed;
-    if narrowed {
-        v.1.removed_varyings = shrunk.vertex_varyings;
-        v.1.removed_attributes = shrunk.attributes;
-        f.1.removed_varyings = shrunk.fragment_varyings;
-        for (parsed, report) in [(&mut v.0, &mut v.1), (&mut f.0, &mut f.1)] {
-            naga::compact::compact(&mut parsed.module, KeepUnused::No);
-            let members = uniforms::shrink(&mut parsed.module, &mut parsed.interface);
+    if shrunk.changed {
+        v_report.removed_varyings = shrunk.vertex_varyings;
+        v_report.removed_attributes = shrunk.attributes;
+        f_report.removed_varyings = shrunk.fragment_varyings;
+        for (stage, report) in [(&mut v, &mut v_report), (&mut f, &mut f_report)] {
+            naga::compact::compact(&mut stage.module, KeepUnused::No);
+            let members = uniforms::shrink(&mut stage.module, &mut stage.interface);
             report.removed_members.extend(members);
         }
     }
     // The block both stages share shrinks to what either still reads, packed from 0.
     let moved = uniforms::repack(&mut [
-        (&mut v.0.module, &mut v.0.interface),
-        (&mut f.0.module, &mut f.0.interface),
+        (&mut v.module, &mut v.interface),
+        (&mut f.module, &mut f.interface),
     ]);
-    if moved || narrowed {
-        for parsed in [&mut v.0, &mut f.0] {
-            let file = parsed.file.clone();
-            let module = &mut parsed.module;
+    let validated = |mut stage: Unvalidated| -> Result<Parsed, Diagnostics> {
+        let file = stage.file.clone();
+        if moved || shrunk.changed {
+            let module = &mut stage.module;
             guard::isolate(&file, "the specialisation pass", || {
                 naga::compact::compact(module, KeepUnused::No)
             })?;
-            parsed.info =
-                valid::validate(&file, &parsed.module, &front::same_span).map_err(|d| {
-                    Diagnostic::error(
-                        &file,
-                        format!(
-                            "specialisation failed in shrinking the interface: {}",
-                            d.message
-                        ),
-                    )
-                    .with_note(
-                        "this is a bug in halfway: please report it with the shader and the scene",
-                    )
-                })?;
         }
-    }
-    Ok((v, f))
+        stage.validate().map_err(|d| {
+            Diagnostic::error(
+                &file,
+                format!(
+                    "specialisation failed in shrinking the interface: {}",
+                    d.message
+                ),
+            )
+            .with_note("this is a bug in halfway: please report it with the shader and the scene")
+            .into()
+        })
+    };
+    Ok(((validated(v)?, v_report), (validated(f)?, f_report)))
 }
 
 /// Whether `name` is a uniform member or an override of `parsed`.
-pub fn knows(parsed: &Parsed, name: &str) -> bool {
-    override_of(&parsed.module, name).is_some()
-        || uniforms::place(&parsed.module, &parsed.interface, name).is_some()
+pub(crate) fn knows(parsed: &Parsed, name: &str) -> bool {
+    override_of(parsed.module(), name).is_some()
+        || uniforms::place(parsed.module(), parsed.interface(), name).is_some()
 }
 
 fn override_of(module: &naga::Module, name: &str) -> Option<naga::Handle<naga::Override>> {
@@ -235,7 +234,7 @@ pub fn specialize_reported(
     spec: &Specialization,
     strict: bool,
 ) -> Result<(Parsed, Report), Diagnostics> {
-    guard::isolate(&parsed.file, "the specialisation pass", || {
+    guard::isolate(parsed.file(), "the specialisation pass", || {
         specialize_unguarded(parsed, spec, strict)
     })?
 }
@@ -256,7 +255,7 @@ fn specialize_unguarded(
             )
             .into());
         }
-        if let Some(o) = override_of(&parsed.module, &c.name) {
+        if let Some(o) = override_of(parsed.module(), &c.name) {
             if c.value.len() != 1 {
                 return Err(located(
                     c,
@@ -269,27 +268,27 @@ fn specialize_unguarded(
                 .into());
             }
             // naga keys an override by its `constant_id` when it has one, else by its name.
-            let o = &parsed.module.overrides[o];
+            let o = &parsed.module().overrides[o];
             let key = o.id.map_or_else(|| c.name.clone(), |id| id.to_string());
             constants.insert(key, c.value[0]);
             report.folded_overrides.push(c.name.clone());
-        } else if strict && uniforms::place(&parsed.module, &parsed.interface, &c.name).is_none() {
-            return Err(unknown(c, &parsed.file).into());
+        } else if strict && uniforms::place(parsed.module(), parsed.interface(), &c.name).is_none() {
+            return Err(unknown(c, parsed.file()).into());
         }
     }
-    let entry = parsed.entry.as_deref().and_then(|name| {
+    let entry = parsed.entry().and_then(|name| {
         parsed
-            .module
+            .module()
             .entry_points
             .iter()
             .find(|ep| ep.name == name)
             .map(|ep| (ep.stage, name))
     });
     let (module, info) =
-        naga::back::pipeline_constants::process_overrides(&parsed.module, &parsed.info, entry, &constants)
+        naga::back::pipeline_constants::process_overrides(parsed.module(), parsed.info(), entry, &constants)
             .map_err(|e| {
                 Diagnostic::error(
-                    &parsed.file,
+                    parsed.file(),
                     format!("cannot fix the overrides: {}", valid::full_message(&e)),
                 )
                 .with_note("give every override without a default a value: --constant NAME=VALUE, or the scene's [constants] table")
@@ -299,7 +298,7 @@ fn specialize_unguarded(
     // 2. Uniforms.
     let mut fixed = fold::Fixed::default();
     for c in &spec.constants {
-        let Some(place) = uniforms::place(&module, &parsed.interface, &c.name) else {
+        let Some(place) = uniforms::place(&module, parsed.interface(), &c.name) else {
             continue;
         };
         let (n, integer) = uniforms::components(&module, place.ty).ok_or_else(|| {
@@ -341,7 +340,7 @@ fn specialize_unguarded(
     }
     let bug = |what: &str, e: String| {
         Diagnostic::error(
-            &parsed.file,
+            parsed.file(),
             format!("specialisation failed in {what}: {e}"),
         )
         .with_note("this is a bug in halfway: please report it with the shader and the scene")
@@ -356,7 +355,7 @@ fn specialize_unguarded(
     }
     // 4.–5. Unused items, then unread uniform members.
     naga::compact::compact(&mut module, KeepUnused::No);
-    let mut interface = parsed.interface.clone();
+    let mut interface = parsed.interface().clone();
     report.removed_members = uniforms::shrink(&mut module, &mut interface);
     naga::compact::compact(&mut module, KeepUnused::No);
     interface.samplers.retain(|s| {
@@ -366,19 +365,13 @@ fn specialize_unguarded(
                 .is_some_and(|b| b.group == s.set && b.binding == s.texture_binding)
         })
     });
-    // 6. Validation, as for every module.
-    let info = valid::validate(&parsed.file, &module, &front::same_span)
+    // 6. Validation, as for every module. Kept statements keep their spans, so errors a back
+    // end finds still point into the user's file; the lowered text no longer matches the
+    // module and goes.
+    let specialized = parsed
+        .with_module_and_interface(module, interface)
         .map_err(|d| bug("validation", d.message))?;
-    Ok((
-        // Kept statements keep their spans, so errors a back end finds still point into the
-        // user's file; the lowered text no longer matches the module.
-        Parsed {
-            interface,
-            lowered: None,
-            ..parsed.with_module(module, info)
-        },
-        report,
-    ))
+    Ok((specialized, report))
 }
 
 fn add(total: &mut prune::Removed, one: prune::Removed) {

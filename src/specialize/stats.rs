@@ -5,8 +5,9 @@ use std::process::Command;
 
 use serde::Serialize;
 
+use crate::back::{self, Output, Target};
 use crate::diagnostic::Diagnostics;
-use crate::translate::{self, Output, Parsed, Target};
+use crate::parsed::Parsed;
 
 /// The sizes of one module.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
@@ -78,13 +79,13 @@ fn optimize_in(dir: &std::path::Path, words: &[u32]) -> Result<usize, String> {
 
 /// Counts `parsed`.
 pub fn counts(parsed: &Parsed) -> Result<Counts, Diagnostics> {
-    let words = match translate::write(parsed, Target::SpirV) {
+    let words = match back::write(parsed, Target::SpirV) {
         Ok(Output::SpirV(words)) => Some(words),
         Ok(Output::Text(_)) => None,
-        Err(_) if !parsed.module.overrides.is_empty() => None,
+        Err(_) if !parsed.module().overrides.is_empty() => None,
         Err(e) => return Err(e),
     };
-    let module = &parsed.module;
+    let module = parsed.module();
     let functions = module
         .functions
         .iter()
@@ -104,7 +105,7 @@ pub fn counts(parsed: &Parsed) -> Result<Counts, Diagnostics> {
         spirv_instructions: words.as_deref().map(spirv_instructions),
         expressions,
         statements,
-        uniform_bytes: parsed.interface.uniform_blocks.iter().map(|b| b.size).sum(),
+        uniform_bytes: parsed.interface().uniform_blocks.iter().map(|b| b.size).sum(),
         varyings: reflected.varyings.len(),
         attributes: if vertex {
             reflected.attributes.len()

@@ -17,7 +17,7 @@ use std::collections::HashSet;
 use naga::{Binding, Expression, Function, Handle, Module, ShaderStage, Statement, TypeInner};
 
 use super::prune;
-use crate::translate::Parsed;
+use crate::parsed::Unvalidated;
 use crate::walk;
 
 /// What left the interface, by each stage's interface-map names (the stages of an HLSL pair
@@ -38,7 +38,7 @@ pub struct Shrunk {
 /// fed them from `vert`, and updates both interface maps. Where [`Shrunk::changed`], the
 /// modules need `naga::compact` and validation afterwards. The varyings stay when the vertex
 /// stage's outputs are not in the shape described in the module docs.
-pub fn shrink(vert: &mut Parsed, frag: &mut Parsed) -> Shrunk {
+pub fn shrink(vert: &mut Unvalidated, frag: &mut Unvalidated) -> Shrunk {
     let (Some(v), Some(f)) = (
         entry(&vert.module, ShaderStage::Vertex),
         entry(&frag.module, ShaderStage::Fragment),
@@ -65,7 +65,7 @@ pub fn shrink(vert: &mut Parsed, frag: &mut Parsed) -> Shrunk {
         &attributes.iter().map(|&(i, _)| i).collect(),
     );
     let attribute_locations: HashSet<u32> = attributes.iter().map(|&(_, l)| l).collect();
-    let drop = |parsed: &mut Parsed| {
+    let drop = |parsed: &mut Unvalidated| {
         let mut gone = Vec::new();
         parsed.interface.varyings.retain(|var| {
             let go = locations.contains(&var.location);

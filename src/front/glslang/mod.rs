@@ -16,21 +16,29 @@
 //!
 //! Files: `ffi.rs` (all `unsafe`), `shim.cpp` (the entry-point setters glslang 12.0.0 lacks),
 //! `job.rs` (a request as data), `diagnostics.rs` (glslang's log → diagnostics), `worker.rs`
-//! (the child-process isolation), `hlsl.rs` (readable names for HLSL-made modules),
-//! `buffers.rs` (the bindings of HLSL buffers that glslang's I/O mapper gets wrong).
+//! (the child-process isolation) and `isolation.rs` (where glslang runs), `read.rs` (glslang's
+//! SPIR-V read back by naga), `hlsl.rs` (readable names for HLSL-made modules), `buffers.rs`
+//! (the bindings of HLSL buffers that glslang's I/O mapper gets wrong).
+//!
+//! Without the `glslang` feature, `front/no_glslang.rs` stands in for this module: the same
+//! functions for `translate`, each refusing with a located error.
 
-pub mod buffers;
+mod buffers;
 mod diagnostics;
 mod ffi;
-pub mod hlsl;
+mod hlsl;
+mod isolation;
 pub mod job;
+mod read;
 pub mod worker;
 
 use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::front::check_define;
 use crate::guard;
-use crate::source::{glsl_version, Stage};
+use crate::source::{Stage, VersionDirective};
 
+pub use isolation::Isolation;
+pub(crate) use read::{read_glsl, read_hlsl};
 pub use worker::{worker_main, WORKER_ARG};
 
 use job::{Client, Dialect, Job, Outcome};
@@ -46,17 +54,6 @@ pub enum Input<'a> {
         /// The entry point function (HLSL has no `main` by rule).
         entry: &'a str,
     },
-}
-
-/// Where glslang runs. It is C++: a crash inside it would take the calling process with it.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
-pub enum Isolation {
-    /// In this process (fast; for trusted input and tests).
-    #[default]
-    InProcess,
-    /// In a child process: this executable run with the worker argument ([`WORKER_ARG`]),
-    /// which must call [`worker_main`]. A crash or a hang of glslang becomes a diagnostic.
-    Worker(std::path::PathBuf),
 }
 
 /// Checks `text` with glslang as the reference front end, in its own dialect:
@@ -78,7 +75,7 @@ pub fn validate(
     defines: &[(String, String)],
     isolation: &Isolation,
 ) -> Result<(), Diagnostics> {
-    let version = glsl_version(text);
+    let version = VersionDirective::find(text);
     // ESSL 1.00: no `#version` (WebGL 1's reading) or `#version 100`.
     let essl_100 = version.is_none_or(|v| v.number == 100);
     let (client, default_version, default_es) = match version {

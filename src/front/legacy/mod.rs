@@ -53,13 +53,13 @@ use program::Program;
 use stage::emit_stage;
 
 /// Name of the uniform block the loose uniforms are gathered into.
-pub const BLOCK_NAME: &str = "halfway_Uniforms";
+pub(crate) const BLOCK_NAME: &str = "halfway_Uniforms";
 /// Name of the block member the host sets to the framebuffer height (for `gl_FragCoord`).
-pub const VIEWPORT_HEIGHT: &str = "halfway_viewportHeight";
+pub(crate) const VIEWPORT_HEIGHT: &str = "halfway_viewportHeight";
 
 /// The prefix of the uniforms `gl_DepthRange.near`, `.far` and `.diff` become (ESSL 1.00
 /// §7.5: a uniform struct GL sets from `glDepthRange`; Vulkan has none).
-pub const DEPTH_RANGE: &str = "halfway_DepthRange";
+pub(crate) const DEPTH_RANGE: &str = "halfway_DepthRange";
 
 /// A legacy shader rewritten as Vulkan-flavoured GLSL 450 that naga's GLSL front end reads.
 #[derive(Clone, Debug)]
@@ -101,7 +101,7 @@ pub fn lower(
 /// [`lower`], with calls of the built-ins naga lacks on some argument types (scalar `dot`,
 /// `matrixCompMult`, ...) written as calls of stand-ins (see `builtins.rs`): for when naga
 /// rejects what [`lower`] wrote.
-pub fn lower_with_stand_ins(
+pub(crate) fn lower_with_stand_ins(
     file: &str,
     text: &str,
     stage: Stage,
@@ -133,7 +133,7 @@ pub fn lower_pair(
 }
 
 /// [`lower_pair`] with stand-ins, as [`lower_with_stand_ins`].
-pub fn lower_pair_with_stand_ins(
+pub(crate) fn lower_pair_with_stand_ins(
     vert: (&str, &str),
     frag: (&str, &str),
     defines: &[(String, String)],

@@ -35,17 +35,20 @@ pub struct Lines {
 
 impl Lines {
     /// The source line the instruction at byte `offset` came from.
+    #[cfg(test)]
     pub fn line_at(&self, offset: usize) -> Option<u32> {
         let after = self.marks.partition_point(|&(at, _)| at <= offset);
         after.checked_sub(1).and_then(|i| self.marks[i].1)
     }
 
     /// Whether the module had any line information.
+    #[cfg(test)]
     pub fn is_empty(&self) -> bool {
         self.marks.iter().all(|(_, line)| line.is_none())
     }
 
     /// Resolves every line against the source `text`, for [`Lines::text_span`].
+    #[cfg_attr(not(feature = "glslang"), allow(dead_code))] // glslang's SPIR-V only
     pub fn in_text(mut self, text: &str) -> Self {
         let starts: Vec<usize> = std::iter::once(0)
             .chain(text.match_indices('\n').map(|(at, _)| at + 1))
@@ -68,6 +71,7 @@ impl Lines {
 
 /// The byte range of 1-based `line` in `text` (whose line starts are `starts`), leading and
 /// trailing blanks left out.
+#[cfg_attr(not(feature = "glslang"), allow(dead_code))] // glslang's SPIR-V only
 fn line_range(text: &str, starts: &[usize], line: usize) -> Option<Range<usize>> {
     let start = *starts.get(line.checked_sub(1)?)?;
     let body = text[start..].split('\n').next()?;

@@ -13,6 +13,7 @@ pub enum ClipSpace {
     Vulkan,
     /// SPIR-V compiled from source already in naga's convention (the legacy lowering's output
     /// through glslang): read as is.
+    #[cfg_attr(not(feature = "glslang"), allow(dead_code))] // glslang's SPIR-V only
     Naga,
 }
 

@@ -1,0 +1,116 @@
+//! The one door to the back ends: [`write`] chooses the entry points, refuses what the target
+//! cannot hold ([`super::support`]), and only then calls a writer. The writers are private to
+//! `back`, so no caller can skip the check, and every module they see is a [`Parsed`], which
+//! only validation makes.
+
+use super::{glsl, hlsl, msl, spv, support, wgsl, Output, Target};
+use crate::diagnostic::{Diagnostic, Diagnostics};
+use crate::guard;
+use crate::parsed::Parsed;
+use crate::source::Language;
+
+/// Writes a parsed module to `target`. Guarded ([`crate::guard`]): a panic in naga's writer
+/// becomes an error about the input.
+pub fn write(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {
+    guard::isolate(parsed.file(), "the translator", || {
+        write_unguarded(parsed, target)
+    })?
+}
+
+fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {
+    let (file, module, info) = (parsed.file(), parsed.module(), parsed.info());
+    let single = || parsed.entry_point(parsed.stage());
+    // SPIR-V, MSL and HLSL hold several entry points in one file; write them all when the
+    // input had several and none was chosen.
+    let chosen = || -> Result<Option<&naga::EntryPoint>, Diagnostic> {
+        if parsed.entry().is_none() && parsed.stage().is_none() && module.entry_points.len() > 1
+        {
+            Ok(None)
+        } else {
+            single().map(Some)
+        }
+    };
+    if module.entry_points.is_empty() && target != Target::Wgsl {
+        return Err(no_entry_point(parsed, target).into());
+    }
+    support::check(file, module, info, target, &|span| {
+        parsed.original_span(span)
+    })?;
+    // HLSL's registers were mapped to bindings on the way in; the HLSL and GLSL writers take
+    // that mapping off again.
+    let from_hlsl = parsed.language() == Language::Hlsl;
+    let output = match target {
+        Target::SpirV => Output::SpirV(spv::write(file, module, info, chosen()?)?),
+        Target::Wgsl => Output::Text(wgsl::write(file, module, info)?),
+        Target::Msl(version) => {
+            let slots = &parsed.interface().msl;
+            Output::Text(msl::write(file, module, info, version, chosen()?, slots)?)
+        }
+        Target::Glsl(version) => Output::Text(glsl::write(
+            file,
+            module,
+            info,
+            version,
+            single()?,
+            from_hlsl,
+        )?),
+        Target::Hlsl(model) => Output::Text(hlsl::write(
+            file,
+            module,
+            info,
+            model,
+            chosen()?,
+            from_hlsl,
+        )?),
+    };
+    Ok(output)
+}
+
+/// A module without an entry point (a WGSL library file, say) is valid WGSL but no shader
+/// for the other targets. The error points at the file's first declaration: the fact is
+/// about the whole file, and that is where a reader starts looking.
+fn no_entry_point(parsed: &Parsed, target: Target) -> Diagnostic {
+    let module = parsed.module();
+    let first = module
+        .overrides
+        .iter()
+        .map(|(h, _)| module.overrides.get_span(h))
+        .chain(
+            module
+                .constants
+                .iter()
+                .map(|(h, _)| module.constants.get_span(h)),
+        )
+        .chain(
+            module
+                .global_variables
+                .iter()
+                .map(|(h, _)| module.global_variables.get_span(h)),
+        )
+        .chain(
+            module
+                .functions
+                .iter()
+                .map(|(h, _)| module.functions.get_span(h)),
+        )
+        .filter_map(|span| parsed.original_span(span.to_range()?))
+        .min_by_key(|span| span.start);
+    let diag = Diagnostic::error(
+        parsed.file(),
+        format!(
+            "the file declares no entry point, and {} output needs one",
+            match target {
+                Target::SpirV => "SPIR-V",
+                Target::Msl(_) => "MSL",
+                Target::Glsl(_) => "GLSL",
+                Target::Hlsl(_) => "HLSL",
+                Target::Wgsl => "WGSL",
+            }
+        ),
+    )
+    .with_note("mark the shader's function `@vertex`, `@fragment` or `@compute` (WGSL output can hold a module without one)");
+    match first {
+        Some(span) => diag.with_span(span),
+        None => diag,
+    }
+}
