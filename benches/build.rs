@@ -4,8 +4,8 @@
 //! Run (the dev profile, near what a build script gets): `cargo bench --profile dev --bench build`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use halfway::back::MslVersion;
 use halfway::build::Shaders;
+use halfway::MslVersion;
 use halfway::Target;
 
 fn sequential_against_parallel(c: &mut Criterion) {

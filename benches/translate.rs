@@ -5,7 +5,7 @@
 //! Run: `cargo bench --bench translate`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use halfway::back::MslVersion;
+use halfway::MslVersion;
 use halfway::{emit, shaders, FrontOptions, Target};
 
 fn canonical_to_three_targets(c: &mut Criterion) {
@@ -30,7 +30,8 @@ fn canonical_to_three_targets(c: &mut Criterion) {
     });
     // The same work minus halfway's lowering: naga alone on the GLSL 450 the lowering wrote,
     // as naga's CLI would run it. The difference is what the lowering costs.
-    let lowered = halfway::parse(&frag, &options).unwrap().lowered.unwrap();
+    let parsed = halfway::parse(&frag, &options).unwrap();
+    let lowered = parsed.lowered().unwrap().to_owned();
     let lowered = halfway::Source::new("lowered.frag", lowered);
     c.bench_function("lowered GLSL 450 -> msl (naga alone)", |b| {
         b.iter(|| {

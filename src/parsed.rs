@@ -193,6 +193,14 @@ impl Parsed {
         self.with_module_and_interface(module, self.parts.interface.clone())
     }
 
+    /// The same module with `interface` as what the host feeds: for a module read back from
+    /// one of halfway's own outputs, whose locations and bindings are the original's while its
+    /// names are the writer's. The module is untouched, so it stays validated.
+    pub fn with_interface(mut self, interface: InterfaceMap) -> Parsed {
+        self.parts.interface = interface;
+        self
+    }
+
     /// [`Parsed::with_module`] for a pass that also changed what the host feeds
     /// (specialisation removes uniform members, varyings and attributes).
     pub(crate) fn with_module_and_interface(

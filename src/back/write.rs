@@ -23,8 +23,7 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
     // SPIR-V, MSL and HLSL hold several entry points in one file; write them all when the
     // input had several and none was chosen.
     let chosen = || -> Result<Option<&naga::EntryPoint>, Diagnostic> {
-        if parsed.entry().is_none() && parsed.stage().is_none() && module.entry_points.len() > 1
-        {
+        if parsed.entry().is_none() && parsed.stage().is_none() && module.entry_points.len() > 1 {
             Ok(None)
         } else {
             single().map(Some)

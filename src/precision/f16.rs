@@ -22,9 +22,9 @@ use naga::{
 };
 
 use crate::diagnostic::Diagnostic;
+use crate::guard;
 use crate::parsed::Parsed;
 use crate::walk;
-use crate::guard;
 
 /// `parsed` with its arithmetic in `f16`, validated again.
 pub fn transform(parsed: &Parsed) -> Result<Parsed, Diagnostic> {

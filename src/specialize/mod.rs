@@ -26,7 +26,7 @@ pub(crate) mod fold;
 pub(crate) mod prune;
 pub mod stats;
 #[cfg(feature = "build-scene")]
-pub(crate) mod table;
+pub mod table;
 pub(crate) mod uniforms;
 pub(crate) mod varyings;
 
@@ -272,7 +272,8 @@ fn specialize_unguarded(
             let key = o.id.map_or_else(|| c.name.clone(), |id| id.to_string());
             constants.insert(key, c.value[0]);
             report.folded_overrides.push(c.name.clone());
-        } else if strict && uniforms::place(parsed.module(), parsed.interface(), &c.name).is_none() {
+        } else if strict && uniforms::place(parsed.module(), parsed.interface(), &c.name).is_none()
+        {
             return Err(unknown(c, parsed.file()).into());
         }
     }

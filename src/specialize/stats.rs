@@ -105,7 +105,12 @@ pub fn counts(parsed: &Parsed) -> Result<Counts, Diagnostics> {
         spirv_instructions: words.as_deref().map(spirv_instructions),
         expressions,
         statements,
-        uniform_bytes: parsed.interface().uniform_blocks.iter().map(|b| b.size).sum(),
+        uniform_bytes: parsed
+            .interface()
+            .uniform_blocks
+            .iter()
+            .map(|b| b.size)
+            .sum(),
         varyings: reflected.varyings.len(),
         attributes: if vertex {
             reflected.attributes.len()

@@ -317,7 +317,6 @@ fn place_entry_point(diag: Diagnostic, text: &str) -> Diagnostic {
     }
 }
 
-
 /// glslang's check of a GLSL source in its own dialect, when asked for (`--reference`).
 fn reference_check(
     source: &Source,

@@ -140,7 +140,7 @@ fn uniform_struct_asserts_every_offset_of_the_interface_map() {
         &FrontOptions::new(),
     )
     .unwrap();
-    let block = &f.interface.uniform_blocks[0];
+    let block = &f.interface().uniform_blocks[0];
     assert!(block.members.len() >= 10);
     let name = block.name.to_upper_camel_case();
     for m in &block.members {
@@ -164,7 +164,7 @@ fn uniform_struct_fields_follow_std140() {
         uniform float a;\nuniform vec3 b;\nuniform mat3 m;\nuniform float arr[3];\nuniform vec2 c;\n\
         void main() { gl_FragColor = vec4(a + b.x + m[0].x + arr[2] + c.y); }\n";
     let parsed = halfway::parse(&Source::new("u.frag", frag), &FrontOptions::new()).unwrap();
-    let block = &parsed.interface.uniform_blocks[0];
+    let block = &parsed.interface().uniform_blocks[0];
     let laid = layout::layout(block).unwrap();
     let members: Vec<(String, String, u32)> = laid
         .fields

@@ -8,8 +8,8 @@
 
 use std::path::PathBuf;
 
-use halfway::back::{GlslVersion, MslVersion, ShaderModel};
 use halfway::{FrontOptions, InputLanguage, Output, Source, Stage, Target};
+use halfway::{GlslVersion, MslVersion, ShaderModel};
 
 use crate::tools;
 
@@ -160,8 +160,8 @@ fn hlsl_in_a_frag_file_is_read_with_lang_hlsl() {
         &options(Stage::Fragment, "PSMain").language(InputLanguage::Hlsl),
     )
     .unwrap_or_else(|d| panic!("{d}"));
-    assert_eq!(parsed.language, halfway::Language::Hlsl);
-    assert_eq!(parsed.entry.as_deref(), Some("PSMain"));
+    assert_eq!(parsed.language(), halfway::Language::Hlsl);
+    assert_eq!(parsed.entry().as_deref(), Some("PSMain"));
 }
 
 #[test]
@@ -380,7 +380,7 @@ float4 PSMain(float4 pos : SV_Position) : SV_Target
     )
     .unwrap_or_else(|d| panic!("{d}"));
     let mut bindings: Vec<(String, u32)> = parsed
-        .module
+        .module()
         .global_variables
         .iter()
         .filter_map(|(_, v)| Some((v.name.clone()?, v.binding.as_ref()?.binding)))

@@ -1,9 +1,9 @@
 //! The translator end to end: every canonical shader × every target, pinned by snapshots and
 //! held to the external checkers.
 
-use halfway::back::{GlslVersion, MslVersion, ShaderModel};
 use halfway::emit::{self, CanonicalStage};
 use halfway::{FrontOptions, Output, Target};
+use halfway::{GlslVersion, MslVersion, ShaderModel};
 
 use crate::tools;
 
@@ -131,7 +131,7 @@ fn msl_slots_follow_the_documented_rule_and_are_listed() {
     )
     .unwrap();
     let slots: Vec<(u32, String, u32)> = parsed
-        .interface
+        .interface()
         .msl
         .resources
         .iter()
@@ -156,7 +156,7 @@ fn msl_slots_follow_the_documented_rule_and_are_listed() {
     ] {
         assert!(msl.contains(attribute), "no {attribute}:\n{msl}");
     }
-    let json = serde_json::to_value(&parsed.interface).unwrap();
+    let json = serde_json::to_value(&parsed.interface()).unwrap();
     assert_eq!(json["msl"]["resources"][0]["name"], "halfway_Uniforms");
     assert_eq!(json["msl"]["resources"][3]["table"], "texture");
     assert_eq!(json["msl"]["resources"][3]["slot"], 1);

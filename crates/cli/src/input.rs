@@ -51,10 +51,10 @@ impl FrontArgs {
 
 /// glslang is C++ and may crash on odd input: the CLI runs it in a child process (this
 /// executable, re-run as a worker), so that a crash is reported, not suffered.
-pub fn glslang_worker() -> halfway::front::glslang::Isolation {
+pub fn glslang_worker() -> halfway::glslang::Isolation {
     match std::env::current_exe() {
-        Ok(exe) => halfway::front::glslang::Isolation::Worker(exe),
-        Err(_) => halfway::front::glslang::Isolation::InProcess,
+        Ok(exe) => halfway::glslang::Isolation::Worker(exe),
+        Err(_) => halfway::glslang::Isolation::InProcess,
     }
 }
 

@@ -60,8 +60,8 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    if std::env::args().nth(1).as_deref() == Some(halfway::front::glslang::WORKER_ARG) {
-        return ExitCode::from(halfway::front::glslang::worker_main() as u8);
+    if std::env::args().nth(1).as_deref() == Some(halfway::glslang::WORKER_ARG) {
+        return ExitCode::from(halfway::glslang::worker_main() as u8);
     }
     let cli = Cli::parse();
     // Last line of defence: the library turns every known failure into a diagnostic, but a

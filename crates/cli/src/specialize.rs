@@ -180,7 +180,7 @@ fn specialize_all(
     let refs: Vec<&Parsed> = parsed.iter().collect();
     let mut spec = match (scene, &args.scene) {
         (Some(scene), Some(file)) => {
-            let clip = if parsed.iter().any(|p| p.language == Language::Hlsl) {
+            let clip = if parsed.iter().any(|p| p.language() == Language::Hlsl) {
                 ClipDepth::ZeroToOne
             } else {
                 ClipDepth::MinusOneToOne
@@ -207,7 +207,7 @@ fn specialize_all(
         let output = if parsed.len() == 1 {
             args.output.clone()
         } else {
-            let name = Path::new(&generic.file)
+            let name = Path::new(&generic.file())
                 .file_name()
                 .map(|n| n.to_string_lossy().into_owned())
                 .unwrap_or_else(|| "shader".into());
@@ -218,7 +218,7 @@ fn specialize_all(
         };
         out.push((
             StageReport {
-                input: generic.file.clone(),
+                input: generic.file().to_owned(),
                 output,
                 report,
                 generic: stats::counts(generic)?,

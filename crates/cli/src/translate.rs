@@ -2,8 +2,8 @@
 
 use std::path::Path;
 
-use halfway::back::{GlslVersion, MslVersion, ShaderModel};
 use halfway::{Diagnostic, Target};
+use halfway::{GlslVersion, MslVersion, ShaderModel};
 
 use crate::input::{self, FrontArgs};
 
@@ -139,7 +139,7 @@ pub fn run(mut args: Args) -> i32 {
         }
     }
     if args.lowered {
-        match &parsed.lowered {
+        match &parsed.lowered() {
             Some(glsl) => {
                 if let Err(code) = input::print(glsl) {
                     return code;
@@ -159,7 +159,7 @@ pub fn run(mut args: Args) -> i32 {
         }
     }
     if args.reflect {
-        match serde_json::to_string_pretty(&parsed.interface) {
+        match serde_json::to_string_pretty(&parsed.interface()) {
             Ok(json) => {
                 if let Err(code) = input::print(&format!("{json}\n")) {
                     return code;

@@ -14,8 +14,8 @@
 
 use std::path::{Path, PathBuf};
 
-use halfway::back::{GlslVersion, MslVersion, ShaderModel};
 use halfway::specialize::stats;
+use halfway::{GlslVersion, MslVersion, ShaderModel};
 use halfway::{Target, Via};
 use halfway_run::scene::Scene;
 use halfway_run::specialized;

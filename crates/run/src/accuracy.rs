@@ -23,8 +23,8 @@ use crate::reference::{self, AnalyticRender, ShadingInputs};
 use crate::scene::math;
 use crate::scene::mesh::{scene_mesh, Mesh};
 use crate::scene::{Program, Scene};
-use halfway::translate::Via;
 use halfway::variant::{Forms, Gamma};
+use halfway::Via;
 
 /// The result of [`measure`].
 #[derive(Clone, Debug, Serialize)]

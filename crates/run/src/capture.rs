@@ -10,8 +10,8 @@
 //!   shader runs on chosen inputs.
 
 use halfway::interface::Varying;
-use halfway::source::{Source, Stage};
-use halfway::translate::{self, FrontOptions};
+use halfway::FrontOptions;
+use halfway::{Source, Stage};
 
 use super::program::CompiledStage;
 use super::uniforms::{stream_of, Stream};
@@ -90,7 +90,7 @@ pub fn probe_vertex_source(varyings: &[Varying], width: u32, height: u32) -> Res
 /// Compiles a helper through the translator.
 pub fn compile(name: &str, text: &str, stage: Stage) -> Result<CompiledStage, Error> {
     let source = Source::new(name, text);
-    let parsed = translate::parse(&source, &FrontOptions::new().stage(stage))?;
+    let parsed = halfway::parse(&source, &FrontOptions::new().stage(stage))?;
     CompiledStage::new(parsed, stage)
 }
 

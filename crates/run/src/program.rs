@@ -2,8 +2,8 @@
 //! the parsed modules with their interface maps, and SPIR-V for Vulkan.
 
 use crate::scene::Program;
-use halfway::source::Stage;
-use halfway::translate::{self, FrontOptions, Output, Parsed, Target, Via};
+use halfway::Stage;
+use halfway::{FrontOptions, Output, Parsed, Target, Via};
 
 use super::uniforms::ClipDepth;
 use super::Error;
@@ -22,15 +22,11 @@ pub struct CompiledStage {
 impl CompiledStage {
     /// Writes SPIR-V for `parsed`'s entry point of `stage`.
     pub fn new(parsed: Parsed, stage: Stage) -> Result<CompiledStage, Error> {
-        let entry = match &parsed.entry {
-            Some(e) => e.clone(),
-            None => {
-                halfway::back::pick_entry_point(&parsed.file, &parsed.module, Some(stage), None)?
-                    .name
-                    .clone()
-            }
+        let entry = match parsed.entry() {
+            Some(e) => e.to_owned(),
+            None => parsed.entry_point(Some(stage))?.name.clone(),
         };
-        let spirv = match translate::write(&parsed, Target::SpirV)? {
+        let spirv = match halfway::write(&parsed, Target::SpirV)? {
             Output::SpirV(words) => words,
             Output::Text(_) => {
                 return Err(Error::Interface("the SPIR-V back end wrote text".into()))
@@ -45,7 +41,7 @@ impl CompiledStage {
 
     /// The translator's WGSL for this stage (what the wgpu runner draws with).
     pub fn wgsl(&self) -> Result<String, Error> {
-        match translate::write(&self.parsed, Target::Wgsl)? {
+        match halfway::write(&self.parsed, Target::Wgsl)? {
             Output::Text(text) => Ok(text),
             Output::SpirV(_) => Err(Error::Interface("the WGSL back end wrote SPIR-V".into())),
         }
@@ -53,7 +49,7 @@ impl CompiledStage {
 
     /// This stage's interface map: the locations and the uniform layout the host feeds.
     pub fn interface(&self) -> &halfway::InterfaceMap {
-        &self.parsed.interface
+        self.parsed.interface()
     }
 }
 
@@ -152,13 +148,13 @@ pub fn canonical_pair(
                 .ok_or_else(|| {
                     Error::Interface(format!("no canonical program {}", program_name(program)))
                 })?;
-            let (vert, frag) = translate::parse_pair(&canonical(v)?, &canonical(f)?, &options)?;
+            let (vert, frag) = halfway::parse_pair(&canonical(v)?, &canonical(f)?, &options)?;
             Ok((vert, frag, ClipDepth::MinusOneToOne))
         }
         Program::Hlsl => {
             let source = canonical("blinn_phong.hlsl")?;
             let stage = |stage: Stage, entry: &str| {
-                translate::parse(
+                halfway::parse(
                     &source,
                     &FrontOptions::new()
                         .stage(stage)

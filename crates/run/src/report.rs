@@ -14,8 +14,8 @@ use crate::compare::{self, Metrics, Stored};
 use crate::image::Image;
 use crate::reference::{self, AnalyticRender};
 use crate::scene::Scene;
-use halfway::translate::Via;
 use halfway::variant::{Gamma, Variant};
+use halfway::Via;
 
 /// Where the picture is drawn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]

@@ -8,9 +8,9 @@
 use std::collections::HashSet;
 
 use crate::scene::{Encoding, Scene};
-use halfway::diagnostic::{Diagnostic, Diagnostics};
 use halfway::specialize::{self, Constant, Origin, Report, Specialization};
-use halfway::translate::{Parsed, Via};
+use halfway::{Diagnostic, Diagnostics};
+use halfway::{Parsed, Via};
 
 use super::program::{canonical_pair, program_name, CompiledProgram};
 use super::uniforms::{self, ClipDepth, Value};
@@ -28,7 +28,7 @@ pub fn specialization(
     for name in &scene.dynamic {
         if !stages
             .iter()
-            .any(|p| p.interface.uniform(name.get_ref()).is_some())
+            .any(|p| p.interface().uniform(name.get_ref()).is_some())
         {
             return Err(Diagnostic::error(
                 scene_file,
@@ -49,7 +49,7 @@ pub fn specialization(
     let mut constants: Vec<Constant> = specialize::table::constants(scene_file, &scene.constants)?;
     let mut seen: HashSet<String> = constants.iter().map(|c| c.name.clone()).collect();
     for parsed in stages {
-        for block in &parsed.interface.uniform_blocks {
+        for block in &parsed.interface().uniform_blocks {
             for member in &block.members {
                 if dynamic.contains(&member.name) || !seen.insert(member.name.clone()) {
                     continue;
@@ -84,7 +84,7 @@ pub fn specialization(
 fn uniform_names(stages: &[&Parsed]) -> Vec<String> {
     let mut names: Vec<String> = stages
         .iter()
-        .flat_map(|p| p.interface.uniform_blocks.iter())
+        .flat_map(|p| p.interface().uniform_blocks.iter())
         .flat_map(|b| b.members.iter().map(|m| m.name.clone()))
         .collect();
     names.sort();
@@ -98,7 +98,7 @@ fn components(parsed: &Parsed, name: &str, value: Value) -> Option<Vec<f64>> {
         Value::Floats(v) => Some(v),
         Value::Int(i) => Some(vec![i as f64]),
         Value::Matrix(m) => {
-            let (_, member) = parsed.interface.uniform(name)?;
+            let (_, member) = parsed.interface().uniform(name)?;
             let (columns, rows) = crate::uniforms::matrix_shape(&member.ty)?;
             Some(
                 m.iter()

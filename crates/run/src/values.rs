@@ -19,8 +19,8 @@ use std::collections::BTreeMap;
 use std::ops::Range;
 
 use crate::uniforms::{self, Value};
-use halfway::diagnostic::Diagnostic;
 use halfway::interface::{UniformBlock, UniformMember};
+use halfway::Diagnostic;
 
 /// Uniform values by source name (`tint`, `light.position`, `lamps[1].color`).
 pub type Values = BTreeMap<String, Value>;

@@ -8,8 +8,8 @@ use super::program::{canonical_pair, program_name, CompiledProgram};
 use super::{specialized, Error};
 use crate::scene::Scene;
 use crate::scene::SceneVariant;
-use halfway::translate::Via;
 use halfway::variant::{Precision, Variant};
+use halfway::Via;
 
 /// `variant`'s program for `scene`, which the variant was applied to
 /// ([`Variant::apply`]: its program, shininess and tessellation are the variant's).

@@ -34,7 +34,14 @@ pub(crate) fn read_hlsl(
             .with_note("pass --entry NAME, e.g. --entry PSMain")
     })?;
     let input = Input::Hlsl { entry };
-    let (mut module, lines) = read(&source.name, source.text()?, stage, input, defines, isolation)?;
+    let (mut module, lines) = read(
+        &source.name,
+        source.text()?,
+        stage,
+        input,
+        defines,
+        isolation,
+    )?;
     // glslang puts `u` buffers in the `t` range and every append/consume counter on 0/0.
     buffers::assign_buffer_bindings(&mut module);
     // glslang names HLSL functions and entry-point IO after HLSL's overload mangling.
@@ -54,10 +61,7 @@ fn read(
     isolation: &Isolation,
 ) -> Result<(naga::Module, Lines), Diagnostics> {
     let words = compile(file, text, stage, input, defines, isolation)?;
-    let (module, lines) = spirv::parse_with_lines(
-        file,
-        &spirv::words_to_bytes(&words),
-        spirv::ClipSpace::Naga,
-    )?;
+    let (module, lines) =
+        spirv::parse_with_lines(file, &spirv::words_to_bytes(&words), spirv::ClipSpace::Naga)?;
     Ok((module, lines.in_text(text)))
 }

@@ -23,7 +23,7 @@
 
 use std::path::{Path, PathBuf};
 
-use halfway::front::glslang::Isolation;
+use halfway::glslang::Isolation;
 use halfway::{FrontOptions, Output, Source, Stage, Target};
 use proptest::prelude::Rng;
 use proptest::test_runner::{RngAlgorithm, TestRng};
@@ -353,14 +353,10 @@ fn run_case(seed: &Seed, text: &str, worker: &Path) -> Result<(), String> {
         Ok(parsed) => parsed,
         Err(errors) => return no_panic(&errors),
     };
-    let single = halfway::back::pick_entry_point(
-        &parsed.file,
-        &parsed.module,
-        parsed.stage,
-        parsed.entry.as_deref(),
-    )
-    .ok()
-    .map(|ep| (stage_of(ep.stage), ep.name.clone()));
+    let single = parsed
+        .entry_point(parsed.stage())
+        .ok()
+        .map(|ep| (stage_of(ep.stage), ep.name.clone()));
     for target in Target::ALL {
         match halfway::write(&parsed, target) {
             Err(errors) => no_panic(&errors)?,
@@ -424,7 +420,7 @@ fn fuzz_the_pipeline_with_structured_mutations() {
             Err(what) => findings.push(format!(
                 "case {case} (seed {}): {what}\n--- input ---\n{}",
                 seed.name,
-                &text[..halfway::diagnostic::floor_char_boundary(&text, 2_000)]
+                text.chars().take(2_000).collect::<String>()
             )),
         }
     }

@@ -5,8 +5,8 @@
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use halfway::front::glslang::job::{Client, Dialect, Job};
-use halfway::front::glslang::{self, worker, Input, Isolation};
+use halfway::glslang::job::{Client, Dialect, Job};
+use halfway::glslang::{self, worker, Input, Isolation};
 use halfway::{FrontOptions, Output, Source, Stage, Target, Via};
 
 use crate::tools::{spirv_val, wgsl_roundtrip};
@@ -106,7 +106,7 @@ fn assert_readable(name: &str, out: &str, entry: &str) {
 fn translate_hlsl(name: &str, bytes: Vec<u8>, entry: &str, stage: Stage, targets: &[Target]) {
     let parsed = halfway::parse(&Source::new(name, bytes), &hlsl_options(entry, stage))
         .unwrap_or_else(|e| panic!("{name} {entry}: {e}"));
-    assert_eq!(parsed.entry.as_deref(), Some(entry));
+    assert_eq!(parsed.entry().as_deref(), Some(entry));
     for &target in targets {
         let output = halfway::write(&parsed, target)
             .unwrap_or_else(|e| panic!("{name} {entry} → {target:?}: {e}"));
@@ -177,7 +177,7 @@ fn hlsl_test_shaders_translate_to_wgsl_msl_and_spirv() {
         let targets = [
             Target::SpirV,
             Target::Wgsl,
-            Target::Msl(halfway::back::MslVersion::DEFAULT),
+            Target::Msl(halfway::MslVersion::DEFAULT),
         ];
         translate_hlsl(
             path.to_str().unwrap(),
@@ -204,7 +204,7 @@ fn hlsl_register_classes_get_their_own_binding_ranges() {
         )
         .unwrap();
         let mut found: Vec<(String, u32, u32)> = parsed
-            .module
+            .module()
             .global_variables
             .iter()
             .filter_map(|(_, v)| Some((v.name.clone()?, v.binding?.group, v.binding?.binding)))
@@ -621,8 +621,8 @@ fn both_glsl_paths_give_valid_spirv() {
             let wgsl = text_of(&parsed);
             wgsl_roundtrip(&wgsl);
             outputs.push((
-                parsed.module.entry_points.len(),
-                parsed.interface.clone(),
+                parsed.module().entry_points.len(),
+                parsed.interface().clone(),
                 wgsl,
             ));
         }

@@ -33,18 +33,18 @@ fn float_width(inner: &naga::TypeInner) -> Option<u8> {
 
 /// The float widths of the arithmetic (binary operators and built-in functions) of every
 /// function of `parsed`, by the validator's types.
-fn arithmetic_widths(parsed: &halfway::translate::Parsed) -> Vec<u8> {
-    let module = &parsed.module;
+fn arithmetic_widths(parsed: &halfway::Parsed) -> Vec<u8> {
+    let module = &parsed.module();
     let functions = module
         .functions
         .iter()
-        .map(|(h, f)| (f, &parsed.info[h]))
+        .map(|(h, f)| (f, &parsed.info()[h]))
         .chain(
             module
                 .entry_points
                 .iter()
                 .enumerate()
-                .map(|(i, ep)| (&ep.function, parsed.info.get_entry_point(i))),
+                .map(|(i, ep)| (&ep.function, parsed.info().get_entry_point(i))),
         );
     let mut widths = Vec::new();
     for (function, info) in functions {
@@ -73,9 +73,9 @@ fn f16_transform_validates_and_every_float_operation_is_f16() {
         before.len() > 20 && before.iter().all(|w| *w == 4),
         "{before:?}"
     );
-    assert!(!f16::uses_f16(&frag.module));
+    assert!(!f16::uses_f16(&frag.module()));
     let half = f16::transform(&frag).unwrap();
-    assert!(f16::uses_f16(&half.module));
+    assert!(f16::uses_f16(&half.module()));
     let after = arithmetic_widths(&half);
     assert_eq!(
         after.len(),
@@ -83,8 +83,8 @@ fn f16_transform_validates_and_every_float_operation_is_f16() {
         "the transform changes no operation"
     );
     assert!(after.iter().all(|w| *w == 2), "{after:?}");
-    let ep = &half.module.entry_points[0];
-    let types = &half.module.types;
+    let ep = &half.module().entry_points[0];
+    let types = &half.module().types;
     let result = ep.function.result.as_ref().unwrap();
     let mut interface: Vec<naga::Handle<naga::Type>> =
         ep.function.arguments.iter().map(|a| a.ty).collect();
@@ -101,7 +101,11 @@ fn f16_transform_validates_and_every_float_operation_is_f16() {
             .all(|t| float_width(&types[*t].inner) != Some(2)),
         "nothing 16-bit in the interface"
     );
-    assert_eq!(half.interface, frag.interface, "the interface map stays");
+    assert_eq!(
+        half.interface(),
+        frag.interface(),
+        "the interface map stays"
+    );
 }
 
 /// The same through glslang's SPIR-V (`--via glslang`), whose module naga's SPIR-V reader
@@ -138,7 +142,7 @@ fn f16_spirv_is_valid_and_needs_no_16_bit_interface() {
         "the vertex stage stays f32"
     );
     // What the Vulkan runner checks before it asks the device for shaderFloat16.
-    use halfway::precision::spirv::{declares, FLOAT16};
+    use halfway::precision::{declares, FLOAT16};
     assert!(declares(&program.fragment.spirv, FLOAT16));
     assert!(!declares(&program.vertex.spirv, FLOAT16));
 }

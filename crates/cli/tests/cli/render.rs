@@ -416,8 +416,8 @@ fn render_cli_rejects_bad_arguments() {
 /// Both GLSL stages are read as one pair would be linked: same varyings, same block.
 #[test]
 fn render_hlsl_and_glsl_outputs_read_back_by_glslang() {
-    use halfway::back::{GlslVersion, ShaderModel};
     use halfway::{FrontOptions, Source, Stage, Target};
+    use halfway::{GlslVersion, ShaderModel};
     use halfway_run::CompiledStage;
     let targets = [
         Target::Hlsl(ShaderModel::DEFAULT),
@@ -442,11 +442,10 @@ fn render_hlsl_and_glsl_outputs_read_back_by_glslang() {
                 if matches!(target, Target::Hlsl(_)) {
                     options = options.entry(compiled.entry.clone());
                 }
-                let mut parsed = halfway::parse(&Source::new(name, output.to_bytes()), &options)
+                let parsed = halfway::parse(&Source::new(name, output.to_bytes()), &options)
                     .unwrap_or_else(|d| panic!("{program:?} {target:?}: {d}"));
                 // The host keeps binding what the original interface map says.
-                parsed.interface = compiled.parsed.interface.clone();
-                parsed
+                parsed.with_interface(compiled.parsed.interface().clone())
             };
             let read_back = CompiledProgram::new(
                 &format!("{} as {target:?}", original.name),

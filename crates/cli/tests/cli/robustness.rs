@@ -4,8 +4,8 @@
 //! not a caught panic; no input aborts the process.
 
 use assert_cmd::Command;
-use halfway::back::{GlslVersion, MslVersion, ShaderModel};
 use halfway::{Diagnostics, FrontOptions, Output, Source, Stage, Target};
+use halfway::{GlslVersion, MslVersion, ShaderModel};
 
 use crate::tools;
 

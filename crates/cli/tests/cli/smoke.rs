@@ -355,7 +355,7 @@ fn smoke_a_hosts_uniform_block_bytes_draw_like_the_same_values_by_name() {
     }
     let (v, f) =
         halfway::parse_pair(&sources[0], &sources[1], &halfway::FrontOptions::new()).unwrap();
-    let blocks = uniforms::program_blocks(&[&v.interface, &f.interface]).unwrap();
+    let blocks = uniforms::program_blocks(&[&v.interface(), &f.interface()]).unwrap();
     assert_eq!(blocks.len(), 1);
     let block = &blocks[0];
     let scene = scene(48);
@@ -375,7 +375,7 @@ fn smoke_a_hosts_uniform_block_bytes_draw_like_the_same_values_by_name() {
     by_bytes.assert_no_validation_messages().assert_finite();
     assert_eq!(by_bytes.image(), by_name.image());
     // The light moved to the other side, in the bytes only: another picture.
-    let (_, light) = f.interface.uniform("lightPos").unwrap();
+    let (_, light) = f.interface().uniform("lightPos").unwrap();
     let mut moved = bytes.clone();
     let at = light.offset as usize;
     moved[at..at + 4].copy_from_slice(&(-1.0f32).to_le_bytes());

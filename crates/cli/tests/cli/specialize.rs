@@ -47,8 +47,8 @@ fn fixing_mode_removes_the_phong_branch_and_the_member() {
     assert!(text(&frag, Target::Wgsl).contains("reflect("));
     assert!(!wgsl.contains("reflect("), "{wgsl}");
     assert!(wgsl.contains("lightPos"), "{wgsl}");
-    assert!(special.interface.uniform("mode").is_none());
-    assert!(special.interface.uniform("lightPos").is_some());
+    assert!(special.interface().uniform("mode").is_none());
+    assert!(special.interface().uniform("lightPos").is_some());
     assert!(report.removed.branches >= 1, "{report:?}");
     assert_eq!(report.folded_uniforms, ["mode"]);
     tools::wgsl_roundtrip(&wgsl);
@@ -69,7 +69,7 @@ fn zero_specular_removes_the_specular_term() {
     let wgsl = text(&special, Target::Wgsl);
     // The gamma `pow` stays (screenGamma is dynamic here); the highlight's goes.
     assert_eq!(wgsl.matches("pow(").count(), 1, "{wgsl}");
-    assert!(special.interface.uniform("shininess").is_none(), "{wgsl}");
+    assert!(special.interface().uniform("shininess").is_none(), "{wgsl}");
     tools::wgsl_roundtrip(&wgsl);
 }
 
@@ -111,7 +111,7 @@ fn glsl_constant_id_to_spirv_validates() {
             constants: vec![constant(name, &[0.5])],
         };
         let special = specialize::specialize(&parsed, &spec).unwrap();
-        assert!(special.module.overrides.is_empty());
+        assert!(special.module().overrides.is_empty());
         let words = match halfway::write(&special, Target::SpirV).unwrap() {
             halfway::Output::SpirV(w) => w,
             halfway::Output::Text(_) => unreachable!(),
@@ -150,7 +150,7 @@ fn an_unread_varying_and_its_attribute_leave_the_pair() {
     );
     let (vert, frag) = halfway::parse_pair(&vert, &frag, &FrontOptions::default()).unwrap();
     let names = |p: &Parsed| {
-        let i = &p.interface;
+        let i = &p.interface();
         (
             i.varyings
                 .iter()
@@ -205,7 +205,7 @@ fn an_unread_varying_and_its_attribute_leave_the_pair() {
             halfway::Output::SpirV(words) => tools::spirv_val(&words),
             halfway::Output::Text(_) => unreachable!(),
         }
-        let glsl = text(parsed, Target::Glsl(halfway::back::GlslVersion::DEFAULT));
+        let glsl = text(parsed, Target::Glsl(halfway::GlslVersion::DEFAULT));
         tools::glslang_validator(&glsl, stage);
     }
 }
@@ -467,16 +467,13 @@ mod matrix {
                 tools::wgsl_roundtrip(&compiled.wgsl().unwrap());
                 let glsl = text(
                     &compiled.parsed,
-                    Target::Glsl(halfway::back::GlslVersion::DEFAULT),
+                    Target::Glsl(halfway::GlslVersion::DEFAULT),
                 );
                 tools::glslang_validator(&glsl, stage);
+                text(&compiled.parsed, Target::Msl(halfway::MslVersion::DEFAULT));
                 text(
                     &compiled.parsed,
-                    Target::Msl(halfway::back::MslVersion::DEFAULT),
-                );
-                text(
-                    &compiled.parsed,
-                    Target::Hlsl(halfway::back::ShaderModel::DEFAULT),
+                    Target::Hlsl(halfway::ShaderModel::DEFAULT),
                 );
             }
         }

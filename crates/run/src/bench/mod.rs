@@ -32,8 +32,8 @@ use crate::vulkan::draw::{self, Draw, Format, Shader, Topology};
 use crate::vulkan::render::{scene_inputs, unorm_image};
 use crate::vulkan::{Gpu, GpuOptions};
 use crate::Error;
-use halfway::translate::Via;
 use halfway::variant::{self, Gamma, Variant};
+use halfway::Via;
 
 /// The error budgets the recommendation answers, in LSB of an 8-bit channel against the
 /// canonical f64 image.

@@ -28,8 +28,8 @@ use crate::vulkan::render::unorm_image;
 use crate::vulkan::{Gpu, GpuOptions};
 use crate::{Error, RenderStats};
 use halfway::interface::SamplerBinding;
-use halfway::source::{Source, Stage};
-use halfway::translate::{self, FrontOptions, Via};
+use halfway::{FrontOptions, Via};
+use halfway::{Source, Stage};
 
 pub use values::{UniformsFile, Values};
 
@@ -173,11 +173,11 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> 
         Some(v) if request.points => (v.clone(), Geometry::point_grid(4)),
         Some(v) => (v.clone(), Geometry::new(scene_mesh(scene))),
         None => {
-            let parsed = translate::parse(fragment, &FrontOptions::new().stage(Stage::Fragment))?;
+            let parsed = halfway::parse(fragment, &FrontOptions::new().stage(Stage::Fragment))?;
             let text = quad::vertex_source(
                 &fragment.name,
                 fragment_text,
-                &parsed.interface.varyings,
+                &parsed.interface().varyings,
                 request.points,
             )?;
             let geometry = if request.points {
@@ -217,7 +217,7 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> 
     for via in front_ends() {
         let started = std::time::Instant::now();
         let options = FrontOptions::new().via(via);
-        let (v, f) = translate::parse_pair(&vertex, fragment, &options)?;
+        let (v, f) = halfway::parse_pair(&vertex, fragment, &options)?;
         let program = CompiledProgram::new(&fragment.name, v, f, ClipDepth::MinusOneToOne)?;
         let textures = program_textures(&program, &feed)?;
         let bindings: Vec<TextureBinding<'_>> = textures

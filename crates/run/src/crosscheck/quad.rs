@@ -4,8 +4,8 @@
 //! w = 1). For points it also writes `gl_PointSize` = 16. It is ESSL 1.00 source, so GL compiles it as written and halfway lowers it like
 //! any other legacy vertex shader.
 
-use halfway::diagnostic::Diagnostic;
 use halfway::interface::Varying;
+use halfway::Diagnostic;
 
 /// The file name diagnostics give the generated shader.
 pub const NAME: &str = "<full-screen quad>.vert";
@@ -18,7 +18,7 @@ pub fn vertex_source(
     varyings: &[Varying],
     points: bool,
 ) -> Result<String, Diagnostic> {
-    let version = halfway::source::glsl_version(fragment_text);
+    let version = halfway::VersionDirective::find(fragment_text);
     let (header, precision) = match version {
         None => (String::new(), "highp "),
         Some(v) if v.es => (format!("#version {}\n", v.number), "highp "),

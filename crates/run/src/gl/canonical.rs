@@ -21,8 +21,8 @@ use crate::program::{program_name, CompiledProgram};
 use crate::scene::mesh::scene_mesh;
 use crate::scene::{Program, Scene};
 use crate::{Error, RenderStats};
-use halfway::back::GlslVersion;
-use halfway::translate::{self, Output, Target};
+use halfway::GlslVersion;
+use halfway::{Output, Target};
 
 /// One GL draw of the program and how it compares.
 #[derive(Clone, Debug, Serialize)]
@@ -63,8 +63,8 @@ pub const OUTPUTS: [(GlslVersion, &str); 4] = [
     (GlslVersion::Desktop450, "glsl 4.50 output"),
 ];
 
-fn text(parsed: &translate::Parsed, target: Target) -> Result<String, Error> {
-    match translate::write(parsed, target)? {
+fn text(parsed: &halfway::Parsed, target: Target) -> Result<String, Error> {
+    match halfway::write(parsed, target)? {
         Output::Text(t) => Ok(t),
         Output::SpirV(_) => Err(Error::Interface("the GLSL back end wrote SPIR-V".into())),
     }

@@ -34,7 +34,7 @@ impl Api {
     /// spec; the canonical shaders are written to be ESSL 1.00 too, and GLES 2 is what
     /// WebGL1 runs them on, so a source without `#version` is drawn as ESSL 1.00).
     pub fn for_source(text: &str) -> Api {
-        match halfway::source::glsl_version(text) {
+        match halfway::VersionDirective::find(text) {
             None => Api::Gles2,
             Some(v) if v.es && v.number == 100 => Api::Gles2,
             Some(v) if v.es => Api::Gles3,

@@ -19,7 +19,7 @@ use crate::texture::{Texture, TextureKind};
 use crate::uniforms::Value;
 use crate::vulkan::draw::{Format, Topology};
 use crate::Error;
-use halfway::diagnostic::{Diagnostic, Diagnostics};
+use halfway::{Diagnostic, Diagnostics};
 
 /// A shader as GL compiles it: its file name (for diagnostics) and its text.
 #[derive(Clone, Copy, Debug)]

@@ -3,7 +3,7 @@
 //! become diagnostics pointing into the text GL compiled; a line neither shape matches is
 //! kept whole as an unlocated diagnostic, so nothing GL said is lost.
 
-use halfway::diagnostic::{Diagnostic, Diagnostics};
+use halfway::{Diagnostic, Diagnostics};
 
 /// The byte offset of 1-based `line`, `column` (characters) in `text`.
 fn offset(text: &str, line: usize, column: usize) -> Option<usize> {

@@ -41,8 +41,8 @@ use crate::values::UniformsFile;
 use crate::vulkan::{self, Frame, Gpu};
 use crate::wgpu::{self as wgpu_runner, WgpuGpu};
 use crate::{accuracy, CompiledProgram, Error};
-use halfway::source::Source;
-use halfway::translate::{self, FrontOptions, Via};
+use halfway::Source;
+use halfway::{FrontOptions, Via};
 
 pub use golden::BLESS_VAR;
 
@@ -208,7 +208,7 @@ impl Program {
         match &self.origin {
             Origin::Canonical(program) => CompiledProgram::canonical(*program, via),
             Origin::Files { vert, frag } => {
-                let (v, f) = translate::parse_pair(vert, frag, &FrontOptions::new().via(via))?;
+                let (v, f) = halfway::parse_pair(vert, frag, &FrontOptions::new().via(via))?;
                 CompiledProgram::new(&vert.name, v, f, ClipDepth::MinusOneToOne)
             }
         }

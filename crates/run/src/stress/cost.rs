@@ -29,8 +29,8 @@ use crate::vulkan::render::scene_inputs;
 use crate::vulkan::{Gpu, GpuOptions};
 use crate::Error;
 use halfway::specialize::stats::{optimized_instructions, spirv_instructions};
-use halfway::translate::Via;
 use halfway::variant::Variant;
+use halfway::Via;
 
 /// What to measure.
 #[derive(Clone, Debug)]

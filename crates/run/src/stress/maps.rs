@@ -19,8 +19,8 @@ use crate::scene::{Light, Material, Program, Scene};
 use crate::vulkan::probe::probe;
 use crate::vulkan::Gpu;
 use crate::Error;
-use halfway::translate::Via;
 use halfway::variant::Variant;
+use halfway::Via;
 
 use super::domain::Record;
 

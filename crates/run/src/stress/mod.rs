@@ -29,8 +29,8 @@ use crate::scene::{Light, Material, Program, Scene};
 use crate::vulkan::probe::{as_uploaded, probe};
 use crate::vulkan::{Gpu, GpuOptions};
 use crate::Error;
-use halfway::translate::Via;
 use halfway::variant::{Forms, Rate, Variant};
+use halfway::Via;
 
 pub use domain::{Domain, Record};
 

@@ -16,7 +16,7 @@ use crate::reference::ShadingInputs;
 use crate::scene::Scene;
 use crate::uniforms::{self, Stream, VertexStream};
 use crate::{Error, RenderStats};
-use halfway::source::Stage;
+use halfway::Stage;
 
 /// The widest probe target; more records wrap to further rows.
 const MAX_WIDTH: u32 = 1024;

@@ -13,7 +13,7 @@ use crate::scene::Scene;
 use crate::uniforms::{self, ClipDepth, UniformBuffer, VertexStream};
 use crate::{Error, RenderStats};
 use halfway::interface::Varying;
-use halfway::source::Stage;
+use halfway::Stage;
 
 /// One render of the scene.
 #[derive(Clone, Debug)]
