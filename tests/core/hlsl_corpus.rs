@@ -161,7 +161,7 @@ fn hlsl_in_a_frag_file_is_read_with_lang_hlsl() {
     )
     .unwrap_or_else(|d| panic!("{d}"));
     assert_eq!(parsed.language(), halfway::Language::Hlsl);
-    assert_eq!(parsed.entry().as_deref(), Some("PSMain"));
+    assert_eq!(parsed.entry(), Some("PSMain"));
 }
 
 #[test]

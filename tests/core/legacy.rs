@@ -362,7 +362,7 @@ fn uniform_multi_declarators_and_arrays() {
     let text = "attribute vec4 p;\nuniform mat4 a, b, c;\nuniform vec4 colors[4];\nuniform float weights[3];\nuniform vec3 tail;\n\
                 void main() { gl_Position = a * b * c * p + colors[3] * weights[2] + vec4(tail, 0.0); }\n";
     let parsed = check("u.vert", text);
-    let i = &parsed.interface();
+    let i = parsed.interface();
     let offset = |n: &str| i.uniform(n).unwrap().1.offset;
     assert_eq!((offset("a"), offset("b"), offset("c")), (0, 64, 128));
     let colors = i.uniform("colors").unwrap().1;
@@ -382,7 +382,7 @@ fn uniform_multi_declarators_and_arrays() {
     );
     assert_eq!(offset("tail"), 304);
     assert_eq!(i.uniform_blocks[0].size, 320);
-    let module = &parsed.module();
+    let module = parsed.module();
     let block = module
         .global_variables
         .iter()
@@ -403,7 +403,7 @@ fn struct_uniform_is_flattened_in_the_interface() {
                 uniform float exposure;\nuniform Light light;\nuniform Light lamps[2];\n\
                 void main() { gl_FragColor = vec4(light.color * light.power * exposure + lamps[1].position, 1.0); }\n";
     let parsed = check("st.frag", text);
-    let i = &parsed.interface();
+    let i = parsed.interface();
     let m = |n: &str| {
         i.uniform(n)
             .unwrap_or_else(|| panic!("{n} in {:?}", i.uniform_blocks))
@@ -444,7 +444,7 @@ fn bool_uniforms_are_stored_as_int() {
     assert!(out.contains("ivec4 many[2];"), "{out}");
     assert!(out.contains("(many[1].x != 0)"), "{out}");
     assert!(out.contains("mat2(rot[0].xy, rot[1].xy)"), "{out}");
-    let i = &parsed.interface();
+    let i = parsed.interface();
     assert_eq!(i.uniform("enabled").unwrap().1.ty, "bool");
     assert_eq!(i.uniform("rot").unwrap().1.size, 32);
     assert_eq!(i.uniform("many").unwrap().1.array_stride, Some(16));
@@ -505,7 +505,7 @@ fn vertex_z_is_remapped_after_main() {
         out.contains("gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;"),
         "{out}"
     );
-    assert_eq!(parsed.entry().as_deref(), Some("main"));
+    assert_eq!(parsed.entry(), Some("main"));
     let fragment = check("z.frag", FRAG_MAIN);
     assert!(!glsl(&fragment).contains("halfway_main"));
 }
@@ -787,10 +787,10 @@ fn struct_of_scalars_keeps_std140_alignment_in_naga() {
     let text = "precision mediump float;\nstruct Pair { float a; float b; };\nuniform float x;\nuniform Pair p;\nuniform float y;\n\
                 void main() { gl_FragColor = vec4(x, p.a, p.b, y); }\n";
     let parsed = check("sp.frag", text);
-    let i = &parsed.interface();
+    let i = parsed.interface();
     let m = |n: &str| i.uniform(n).unwrap().1.offset;
     assert_eq!((m("x"), m("p.a"), m("p.b"), m("y")), (0, 16, 20, 32));
-    let module = &parsed.module();
+    let module = parsed.module();
     let block = module
         .global_variables
         .iter()
@@ -1169,7 +1169,7 @@ fn bool_members_of_uniform_structs_keep_std140_offsets_and_read_back_as_bool() {
     ] {
         assert!(lowered.contains(needle), "{needle}\n{lowered}");
     }
-    let i = &parsed.interface();
+    let i = parsed.interface();
     let member = |n: &str| {
         let (_, m) = i
             .uniform(n)
@@ -1259,7 +1259,7 @@ fn two_row_matrix_struct_members_are_stored_with_four_rows_at_std140_offsets() {
     ] {
         assert!(lowered.contains(needle), "{needle}\n{lowered}");
     }
-    let i = &parsed.interface();
+    let i = parsed.interface();
     let member = |n: &str| {
         let (_, m) = i
             .uniform(n)

@@ -156,7 +156,7 @@ fn msl_slots_follow_the_documented_rule_and_are_listed() {
     ] {
         assert!(msl.contains(attribute), "no {attribute}:\n{msl}");
     }
-    let json = serde_json::to_value(&parsed.interface()).unwrap();
+    let json = serde_json::to_value(parsed.interface()).unwrap();
     assert_eq!(json["msl"]["resources"][0]["name"], "halfway_Uniforms");
     assert_eq!(json["msl"]["resources"][3]["table"], "texture");
     assert_eq!(json["msl"]["resources"][3]["slot"], 1);

@@ -159,7 +159,7 @@ pub fn run(mut args: Args) -> i32 {
         }
     }
     if args.reflect {
-        match serde_json::to_string_pretty(&parsed.interface()) {
+        match serde_json::to_string_pretty(parsed.interface()) {
             Ok(json) => {
                 if let Err(code) = input::print(&format!("{json}\n")) {
                     return code;

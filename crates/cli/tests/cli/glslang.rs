@@ -106,7 +106,7 @@ fn assert_readable(name: &str, out: &str, entry: &str) {
 fn translate_hlsl(name: &str, bytes: Vec<u8>, entry: &str, stage: Stage, targets: &[Target]) {
     let parsed = halfway::parse(&Source::new(name, bytes), &hlsl_options(entry, stage))
         .unwrap_or_else(|e| panic!("{name} {entry}: {e}"));
-    assert_eq!(parsed.entry().as_deref(), Some(entry));
+    assert_eq!(parsed.entry(), Some(entry));
     for &target in targets {
         let output = halfway::write(&parsed, target)
             .unwrap_or_else(|e| panic!("{name} {entry} → {target:?}: {e}"));

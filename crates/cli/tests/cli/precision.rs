@@ -34,7 +34,7 @@ fn float_width(inner: &naga::TypeInner) -> Option<u8> {
 /// The float widths of the arithmetic (binary operators and built-in functions) of every
 /// function of `parsed`, by the validator's types.
 fn arithmetic_widths(parsed: &halfway::Parsed) -> Vec<u8> {
-    let module = &parsed.module();
+    let module = parsed.module();
     let functions = module
         .functions
         .iter()
@@ -73,9 +73,9 @@ fn f16_transform_validates_and_every_float_operation_is_f16() {
         before.len() > 20 && before.iter().all(|w| *w == 4),
         "{before:?}"
     );
-    assert!(!f16::uses_f16(&frag.module()));
+    assert!(!f16::uses_f16(frag.module()));
     let half = f16::transform(&frag).unwrap();
-    assert!(f16::uses_f16(&half.module()));
+    assert!(f16::uses_f16(half.module()));
     let after = arithmetic_widths(&half);
     assert_eq!(
         after.len(),

@@ -355,7 +355,7 @@ fn smoke_a_hosts_uniform_block_bytes_draw_like_the_same_values_by_name() {
     }
     let (v, f) =
         halfway::parse_pair(&sources[0], &sources[1], &halfway::FrontOptions::new()).unwrap();
-    let blocks = uniforms::program_blocks(&[&v.interface(), &f.interface()]).unwrap();
+    let blocks = uniforms::program_blocks(&[v.interface(), f.interface()]).unwrap();
     assert_eq!(blocks.len(), 1);
     let block = &blocks[0];
     let scene = scene(48);

@@ -150,7 +150,7 @@ fn an_unread_varying_and_its_attribute_leave_the_pair() {
     );
     let (vert, frag) = halfway::parse_pair(&vert, &frag, &FrontOptions::default()).unwrap();
     let names = |p: &Parsed| {
-        let i = &p.interface();
+        let i = p.interface();
         (
             i.varyings
                 .iter()
