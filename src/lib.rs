@@ -7,9 +7,9 @@
 //! - [`parse`] / [`parse_pair`]: a [`Source`] (legacy GLSL, GLSL, HLSL, WGSL, SPIR-V) to a
 //!   validated module, [`Parsed`], with its [`InterfaceMap`] (locations, bindings, std140
 //!   layout); how to read it is [`FrontOptions`];
-//! - [`specialize`] / [`specialize_pair`]: a scene's fixed values ([`Specialization`]) folded
+//! - [`specialize()`] / [`specialize_pair`]: a scene's fixed values ([`Specialization`]) folded
 //!   into the module, and what then cannot run removed;
-//! - [`write`]: a module to a [`Target`] ([`GlslVersion`], [`MslVersion`], [`ShaderModel`]),
+//! - [`write()`]: a module to a [`Target`] ([`GlslVersion`], [`MslVersion`], [`ShaderModel`]),
 //!   after a located refusal of what the target cannot hold;
 //! - every error is a [`Diagnostic`] located in the user's file.
 //!
@@ -60,7 +60,9 @@ mod walk;
 pub use back::{GlslVersion, MslVersion, ShaderModel};
 pub use diagnostic::{Diagnostic, Diagnostics, Severity};
 pub use front::{glslang, legacy};
+#[doc(inline)]
 pub use interface::InterfaceMap;
 pub use source::{InputLanguage, Language, Source, Stage, VersionDirective};
+#[doc(inline)]
 pub use specialize::{specialize, specialize_pair, Specialization};
 pub use translate::{parse, parse_pair, write, FrontOptions, Output, Parsed, Target, Via};

@@ -1,7 +1,7 @@
 //! Scene specialisation on the naga module: what a scene fixes becomes constant, and what
 //! then cannot run goes.
 //!
-//! The pass sits between `valid` and [`crate::back`], on the validated module, so it
+//! The pass sits between `valid` and `back`, on the validated module, so it
 //! works for every input language and every target:
 //!
 //! 1. `override`s and `layout(constant_id = N)` constants take their values (naga's

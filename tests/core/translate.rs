@@ -195,3 +195,95 @@ fn glsl_versions_naga_cannot_read_say_what_can() {
         assert!(first.notes.iter().any(|n| n.contains(hint)), "{first:?}");
     }
 }
+
+/// A pass hands its module back through `Parsed::with_module`, which validates it: a module
+/// the pass broke is refused with the validator's error, located in the user's file through
+/// the input's maps (here the legacy lowering's source map), and a sound one comes back
+/// without the lowered text it no longer matches.
+#[test]
+fn with_module_validates_what_a_pass_returns() {
+    let frag = halfway::shaders::find("blinn_phong.frag").unwrap().source();
+    let text = frag.text().unwrap().to_owned();
+    let parsed = halfway::parse(&frag, &FrontOptions::default()).unwrap();
+    assert!(parsed.lowered().is_some());
+    let same = parsed.with_module(parsed.module().clone()).unwrap();
+    assert_eq!(same.lowered(), None);
+    assert_eq!(same.interface(), parsed.interface());
+    let mut broken = parsed.module().clone();
+    let stores = broken
+        .functions
+        .iter_mut()
+        .map(|(_, f)| f)
+        .chain(broken.entry_points.iter_mut().map(|ep| &mut ep.function))
+        .flat_map(|f| f.body.iter_mut())
+        .find_map(|s| match s {
+            naga::Statement::Store { pointer, value } => Some((pointer, value)),
+            _ => None,
+        });
+    let (pointer, value) = stores.expect("the canonical fragment shader stores");
+    std::mem::swap(pointer, value);
+    let error = parsed.with_module(broken).unwrap_err();
+    assert!(error.message.starts_with("invalid shader"), "{error:?}");
+    assert_eq!(error.file, frag.name);
+    let (line, _) = error.line_col(&text).expect("located in the user's file");
+    assert!(text.lines().nth(line - 1).is_some(), "{error:?}");
+}
+
+/// Without the `glslang` feature, `front::glslang` is a stub: every request that needs
+/// glslang is refused, naming what asked and the feature, and nothing else changes.
+#[cfg(not(feature = "glslang"))]
+#[test]
+fn without_the_glslang_feature_each_glslang_request_is_refused() {
+    use halfway::{Source, Stage, Via};
+    let shader = |name: &str| halfway::shaders::find(name).unwrap().source();
+    let (vert, frag) = (shader("blinn_phong.vert"), shader("blinn_phong.frag"));
+    let modern = Source::new(
+        "m.frag",
+        "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n",
+    );
+    let hlsl = Source::new("b.hlsl", "float4 PSMain() : SV_Target { return 1; }\n");
+    let via = FrontOptions::new().via(Via::Glslang);
+    let check = FrontOptions::new().reference_check(true);
+    let cases = [
+        (
+            halfway::parse(&frag, &via),
+            "blinn_phong.frag",
+            "--via glslang",
+        ),
+        (halfway::parse(&modern, &via), "m.frag", "--via glslang"),
+        (
+            halfway::parse_pair(&vert, &frag, &via).map(|(v, _)| v),
+            "blinn_phong.vert",
+            "--via glslang",
+        ),
+        (
+            halfway::parse(&frag, &check),
+            "blinn_phong.frag",
+            "the reference check",
+        ),
+        (
+            halfway::parse(&modern, &check),
+            "m.frag",
+            "the reference check",
+        ),
+        (
+            halfway::parse(
+                &hlsl,
+                &FrontOptions::new().stage(Stage::Fragment).entry("PSMain"),
+            ),
+            "b.hlsl",
+            "HLSL input",
+        ),
+    ];
+    for (result, file, what) in cases {
+        let error = result.unwrap_err();
+        assert_eq!(
+            error.first_message(),
+            format!("{what} needs glslang, and halfway was built without the `glslang` feature")
+        );
+        assert!(error.0[0].file.ends_with(file), "{error:?}");
+    }
+    // The same sources read without glslang.
+    halfway::parse(&modern, &FrontOptions::default()).unwrap();
+    halfway::parse_pair(&vert, &frag, &FrontOptions::default()).unwrap();
+}

@@ -207,7 +207,7 @@ fn specialize_all(
         let output = if parsed.len() == 1 {
             args.output.clone()
         } else {
-            let name = Path::new(&generic.file())
+            let name = Path::new(generic.file())
                 .file_name()
                 .map(|n| n.to_string_lossy().into_owned())
                 .unwrap_or_else(|| "shader".into());

@@ -4,8 +4,8 @@
 //! of the same shading model. It is what a user's tests depend on; the translator itself
 //! (naga only) is the `halfway` crate, and the CLI is `halfway-cli`.
 //!
-//! Data flows one way, on from the core's `translate`:
-//! [`program`] (sources through `halfway::translate`) → [`uniforms`]/[`values`]/[`feed`]
+//! Data flows one way, on from the core's `parse` and `write`:
+//! [`program`] (sources through `halfway::parse`) → [`uniforms`]/[`values`]/[`feed`]
 //! (what each input gets) → runners ([`vulkan`], [`wgpu`], [`gl`]) → [`image`] →
 //! [`reference`](mod@reference) and [`compare`] (the f64 truth and the error metrics). Above the runners sit
 //! the instruments ([`bench`](mod@bench), [`stress`]) and the harnesses ([`smoke`], [`crosscheck`]).

@@ -18,7 +18,7 @@ pub fn program(variant: &Variant, scene: &Scene, via: Via) -> Result<CompiledPro
     let (vert, frag, clip) = canonical_pair(scene.program, via, &defines)?;
     let (vert, frag) = if variant.specialized {
         let spec = specialized::specialization(scene, "scene", &[&vert, &frag], clip)?;
-        halfway::specialize::specialize_pair(&vert, &frag, &spec)?
+        halfway::specialize_pair(&vert, &frag, &spec)?
     } else {
         (vert, frag)
     };
