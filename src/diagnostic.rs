@@ -13,6 +13,17 @@ use codespan_reporting::diagnostic::{Diagnostic as CsDiagnostic, Label};
 use codespan_reporting::files::SimpleFile;
 use codespan_reporting::term::{self, termcolor};
 
+/// Maps a span in the text a parser saw to a span in the user's file (the legacy lowering's
+/// source map, SPIR-V's line map): what every stage that reports on a module's spans takes,
+/// from the front ends to the back ends' support checks, so that each diagnostic points at
+/// what the user wrote.
+pub type SpanMap<'a> = &'a (dyn Fn(Range<usize>) -> Option<Range<usize>> + Sync);
+
+/// The identity [`SpanMap`], for parsers that read the user's file as written.
+pub fn same_span(span: Range<usize>) -> Option<Range<usize>> {
+    Some(span)
+}
+
 /// How bad a diagnostic is. Only errors fail a translation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]

@@ -40,6 +40,7 @@ pub(crate) mod reflect;
 pub mod shaders;
 pub mod source;
 pub mod specialize;
+pub mod spirv_words;
 pub mod translate;
 pub(crate) mod valid;
 pub mod variant;

@@ -273,12 +273,7 @@ fn type_name(module: &Module, ty: Handle<naga::Type>) -> String {
 /// Texture/sampler pairs as the code combines them in `ImageSample` expressions.
 fn samplers(module: &Module) -> Vec<SamplerBinding> {
     let mut pairs: Vec<(Handle<naga::GlobalVariable>, Handle<naga::GlobalVariable>)> = Vec::new();
-    let functions = module
-        .functions
-        .iter()
-        .map(|(_, f)| f)
-        .chain(module.entry_points.iter().map(|ep| &ep.function));
-    for function in functions {
+    for function in crate::walk::functions(module) {
         for (_, expr) in function.expressions.iter() {
             if let Expression::ImageSample { image, sampler, .. } = expr {
                 if let (Expression::GlobalVariable(t), Expression::GlobalVariable(s)) = (

@@ -228,7 +228,7 @@ fn parse_unguarded(source: &Source, options: &FrontOptions) -> Result<Parsed, Di
                         text,
                         stage,
                         &options.defines,
-                        &front::same_span,
+                        &crate::diagnostic::same_span,
                     )
                     .map_err(|d| with_version_hint(d, text))?,
                     None,
@@ -499,7 +499,7 @@ fn finish(
         None if !spans_in_text => valid::validate(&source.name, &module, &|span| {
             lines.as_ref().and_then(|l| l.text_span(span))
         }),
-        None => valid::validate(&source.name, &module, &front::same_span),
+        None => valid::validate(&source.name, &module, &crate::diagnostic::same_span),
     }
     .map_err(|d| match source.text() {
         Ok(text) if d.span.is_none() => place_entry_point(place_built_in(d, text, language), text),
@@ -661,7 +661,7 @@ fn glslang_module(
     )?;
     let (module, lines) = front::spirv::parse_with_lines(
         &source.name,
-        &front::spirv::words_to_bytes(&words),
+        &crate::spirv_words::words_to_bytes(&words),
         front::spirv::ClipSpace::Naga,
     )?;
     Ok((module, lines.in_text(text)))

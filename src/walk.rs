@@ -1,13 +1,38 @@
-//! The expression handles inside naga's expressions and statements, visited in one place.
+//! The handles and blocks inside naga's functions, visited in one place.
 //!
-//! naga keeps its own handle walkers private (`back::pipeline_constants::adjust_expr`,
-//! `compact`'s tracers), so halfway carries this one, written after naga 30's `adjust_expr` /
+//! naga keeps its own walkers private (`back::pipeline_constants::adjust_expr`, `compact`'s
+//! tracers), so halfway carries this one, written after naga 30's `adjust_expr` /
 //! `adjust_stmt`, for everything that reads or rewrites a validated module: the
-//! specialisation pass remaps handles with it and reads operands for its liveness analysis;
-//! the back ends' support checks measure expression depth and find a global's uses with it. Emit ranges are not operands: they are handled where
-//! statements are rebuilt.
+//! specialisation and f16 passes remap handles with it and read operands for their liveness
+//! analyses; the back ends' support checks measure nesting and expression depth and find a
+//! global's uses with it. This is the one file that knows which expressions have which
+//! operands and which statements hold which blocks; a new statement or expression in naga is
+//! a change here only. Emit ranges are not operands: they are handled where statements are
+//! rebuilt.
 
-use naga::{Block, Expression, Handle, Statement};
+use naga::valid::{FunctionInfo, ModuleInfo};
+use naga::{Block, Expression, Function, Handle, Module, Span, Statement};
+
+/// Every function of `module`, the entry points' last (the order naga's validator numbers
+/// them in).
+pub fn functions(module: &Module) -> impl Iterator<Item = &Function> {
+    module
+        .functions
+        .iter()
+        .map(|(_, f)| f)
+        .chain(module.entry_points.iter().map(|ep| &ep.function))
+}
+
+/// Every function of `module` with its validation result in `info`, in [`functions`]' order.
+pub fn functions_with_info<'a>(
+    module: &'a Module,
+    info: &'a ModuleInfo,
+) -> impl Iterator<Item = (&'a Function, &'a FunctionInfo)> {
+    let own = module.functions.iter().map(|(h, f)| (f, &info[h]));
+    let entries = (module.entry_points.iter().enumerate())
+        .map(|(i, ep)| (&ep.function, info.get_entry_point(i)));
+    own.chain(entries)
+}
 
 /// Calls `f` on every expression handle `expr` refers to.
 pub fn expression_operands_mut(expr: &mut Expression, f: &mut dyn FnMut(&mut Handle<Expression>)) {
@@ -258,7 +283,41 @@ pub fn statement_operands_mut(stmt: &mut Statement, f: &mut dyn FnMut(&mut Handl
     }
 }
 
-/// The blocks nested directly in `stmt`.
+/// Which of its statement's blocks a nested block is: walks whose meaning depends on it (how
+/// deep the WGSL writer puts a block, whether a `break` leaves a `switch`) read it here rather
+/// than match the statements themselves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Nested {
+    /// The block of a `Statement::Block` (`{ ... }`).
+    Block,
+    /// An `if`'s block taken when the condition holds.
+    Accept,
+    /// An `if`'s `else` block.
+    Reject,
+    /// The body of one `switch` case.
+    Case,
+    /// A loop's body.
+    Body,
+    /// A loop's `continuing` block.
+    Continuing,
+}
+
+/// The blocks nested directly in `stmt`, in the order they are written, each with its place.
+pub fn child_blocks(stmt: &Statement) -> Vec<(Nested, &Block)> {
+    match stmt {
+        Statement::Block(block) => vec![(Nested::Block, block)],
+        Statement::If { accept, reject, .. } => {
+            vec![(Nested::Accept, accept), (Nested::Reject, reject)]
+        }
+        Statement::Switch { cases, .. } => cases.iter().map(|c| (Nested::Case, &c.body)).collect(),
+        Statement::Loop {
+            body, continuing, ..
+        } => vec![(Nested::Body, body), (Nested::Continuing, continuing)],
+        _ => Vec::new(),
+    }
+}
+
+/// The blocks nested directly in `stmt`, as [`child_blocks`] orders them.
 pub fn child_blocks_mut(stmt: &mut Statement) -> Vec<&mut Block> {
     match stmt {
         Statement::Block(block) => vec![block],
@@ -271,26 +330,63 @@ pub fn child_blocks_mut(stmt: &mut Statement) -> Vec<&mut Block> {
     }
 }
 
-/// Calls `f` on every statement of `block` and of the blocks nested in it, outermost first.
-pub fn each_statement(block: &Block, f: &mut dyn FnMut(&Statement)) {
-    for stmt in block.iter() {
-        f(stmt);
-        match stmt {
-            Statement::Block(b) => each_statement(b, f),
-            Statement::If { accept, reject, .. } => {
-                each_statement(accept, f);
-                each_statement(reject, f);
+/// A statement around the one [`find_statement`] visits, and which of its blocks holds it.
+#[derive(Clone, Copy, Debug)]
+pub struct Enclosing {
+    /// The enclosing statement's span.
+    pub span: Span,
+    /// The block of it that the visited statement is in.
+    pub nested: Nested,
+}
+
+/// The first `Some` that `f` gives for a statement of `block` or of the blocks nested in it,
+/// visited outermost first and in the order they are written (a statement before the blocks
+/// it holds). `f` gets each statement's span and the statements around it, outermost first.
+pub fn find_statement<'a, R>(
+    block: &'a Block,
+    mut f: impl FnMut(&'a Statement, Span, &[Enclosing]) -> Option<R>,
+) -> Option<R> {
+    fn visit<'a, R>(
+        block: &'a Block,
+        around: &mut Vec<Enclosing>,
+        f: &mut impl FnMut(&'a Statement, Span, &[Enclosing]) -> Option<R>,
+    ) -> Option<R> {
+        for (statement, &span) in block.span_iter() {
+            if let Some(found) = f(statement, span, around) {
+                return Some(found);
             }
-            Statement::Switch { cases, .. } => {
-                cases.iter().for_each(|c| each_statement(&c.body, f))
+            for (nested, child) in child_blocks(statement) {
+                around.push(Enclosing { span, nested });
+                let found = visit(child, around, f);
+                around.pop();
+                if found.is_some() {
+                    return found;
+                }
             }
-            Statement::Loop {
-                body, continuing, ..
-            } => {
-                each_statement(body, f);
-                each_statement(continuing, f);
-            }
-            _ => {}
         }
+        None
+    }
+    visit(block, &mut Vec::new(), &mut f)
+}
+
+/// Calls `f` on every statement of `block` and of the blocks nested in it, in
+/// [`find_statement`]'s order.
+pub fn each_statement(block: &Block, f: &mut dyn FnMut(&Statement)) {
+    find_statement::<()>(block, |statement, _, _| {
+        f(statement);
+        None
+    });
+}
+
+/// The statement `block` ends with, with its span: its last one that is not an Emit, or, where
+/// that is a bare block (`{ ... }`), the one that block ends with. `None` for an empty block.
+pub fn final_statement(block: &Block) -> Option<(&Statement, Span)> {
+    let (statement, &span) = block
+        .span_iter()
+        .filter(|(s, _)| !matches!(s, Statement::Emit(_)))
+        .last()?;
+    match statement {
+        Statement::Block(inner) => final_statement(inner),
+        _ => Some((statement, span)),
     }
 }

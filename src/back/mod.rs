@@ -157,7 +157,7 @@ impl Output {
     /// The bytes a file of this output holds (SPIR-V little-endian).
     pub fn to_bytes(&self) -> Vec<u8> {
         match self {
-            Output::SpirV(words) => crate::front::spirv::words_to_bytes(words),
+            Output::SpirV(words) => crate::spirv_words::words_to_bytes(words),
             Output::Text(text) => text.clone().into_bytes(),
         }
     }

@@ -2,8 +2,8 @@
 
 use naga::FastHashMap;
 
-use crate::diagnostic::{Diagnostic, Diagnostics};
-use crate::front::{check_define, locate, SpanMap};
+use crate::diagnostic::{Diagnostic, Diagnostics, SpanMap};
+use crate::front::{check_define, locate};
 use crate::guard;
 use crate::source::Stage;
 

@@ -18,17 +18,7 @@ pub(crate) mod locate;
 pub mod spirv;
 pub(crate) mod wgsl;
 
-use std::ops::Range;
-
 use crate::diagnostic::Diagnostic;
-
-/// Maps a span in the text a parser saw to a span in the user's file.
-pub type SpanMap<'a> = &'a (dyn Fn(Range<usize>) -> Option<Range<usize>> + Sync);
-
-/// The identity [`SpanMap`], for parsers that read the user's file as written.
-pub fn same_span(span: Range<usize>) -> Option<Range<usize>> {
-    Some(span)
-}
 
 /// Checks a `-D NAME=VALUE` definition before any preprocessor sees it: naga's GLSL lexer
 /// panics on some values (upstream issue 5445), and glslang and pp-rs take the text as a

@@ -21,17 +21,17 @@ use naga::{
     Statement, Type, TypeInner,
 };
 
-use crate::diagnostic::Diagnostic;
+use crate::diagnostic::{self, Diagnostic};
 use crate::translate::Parsed;
 use crate::walk;
-use crate::{front, guard, valid};
+use crate::{guard, valid};
 
 /// `parsed` with its arithmetic in `f16`, validated again.
 pub fn transform(parsed: &Parsed) -> Result<Parsed, Diagnostic> {
     let file = &parsed.file;
     let module = guard::isolate(file, "the f16 transform", || to_f16(&parsed.module))?
         .map_err(|message| Diagnostic::error(file, format!("the f16 transform: {message}")))?;
-    let info = valid::validate(file, &module, &front::same_span).map_err(|d| {
+    let info = valid::validate(file, &module, &diagnostic::same_span).map_err(|d| {
         Diagnostic::error(
             file,
             format!(

@@ -7,10 +7,10 @@
 //! - [`relaxed`]: `mediump`, a SPIR-V post-pass after `back::spv`: the fragment stage's float
 //!   results decorated `RelaxedPrecision`, as glslang writes `mediump` code.
 //!
-//! - [`spirv`]: the instructions of SPIR-V words, which `relaxed` rewrites and the Vulkan
-//!   runner reads (does a shader declare `Float16`?).
+//! - [`spirv`]: whether SPIR-V words declare a capability (the Vulkan runner asks whether a
+//!   shader declares `Float16`).
 //!
-//! `crate::run::variant` applies them to a variant's program.
+//! `halfway_run::variant_program` applies them to a variant's program.
 pub mod f16;
 pub mod relaxed;
 pub mod spirv;

@@ -34,8 +34,8 @@ pub fn decorate(words: &[u32]) -> Result<(Vec<u32>, usize), Error> {
     let mut relaxed = Vec::new();
     let mut first_type = None;
     let mut in_function = false;
-    for i in super::spirv::instructions(words).map_err(Error)? {
-        let operand = |n: usize| i.words.get(n).copied();
+    for i in crate::spirv_words::module_instructions(words).map_err(Error)? {
+        let operand = |n: usize| i.word(n);
         if TYPES.contains(&i.opcode) && first_type.is_none() {
             first_type = Some(i.at);
         }

@@ -36,9 +36,9 @@ use std::ops::Range;
 
 use naga::compact::KeepUnused;
 
-use crate::diagnostic::{Diagnostic, Diagnostics};
+use crate::diagnostic::{self, Diagnostic, Diagnostics};
 use crate::translate::Parsed;
-use crate::{front, guard, valid};
+use crate::{guard, valid};
 
 /// Where a value came from, for located errors: a scene file's span, or the command line.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -175,7 +175,7 @@ pub fn specialize_pair_reported(
                 naga::compact::compact(module, KeepUnused::No)
             })?;
             parsed.info =
-                valid::validate(&file, &parsed.module, &front::same_span).map_err(|d| {
+                valid::validate(&file, &parsed.module, &diagnostic::same_span).map_err(|d| {
                     Diagnostic::error(
                         &file,
                         format!(
@@ -367,7 +367,7 @@ fn specialize_unguarded(
         })
     });
     // 6. Validation, as for every module.
-    let info = valid::validate(&parsed.file, &module, &front::same_span)
+    let info = valid::validate(&parsed.file, &module, &diagnostic::same_span)
         .map_err(|d| bug("validation", d.message))?;
     Ok((
         // Kept statements keep their spans, so errors a back end finds still point into the

@@ -95,12 +95,18 @@ fn constant_int(arena: &Arena<Expression>, h: Handle<Expression>) -> Option<i64>
 /// Whether `block` holds a `break` that would leave an enclosing switch (one not inside a
 /// nested loop or switch).
 fn breaks_out(block: &Block) -> bool {
-    block.iter().any(|s| match s {
-        Statement::Break => true,
-        Statement::Block(b) => breaks_out(b),
-        Statement::If { accept, reject, .. } => breaks_out(accept) || breaks_out(reject),
-        _ => false,
+    let leaves = |around: &[walk::Enclosing]| {
+        around.iter().all(|e| {
+            matches!(
+                e.nested,
+                walk::Nested::Block | walk::Nested::Accept | walk::Nested::Reject
+            )
+        })
+    };
+    walk::find_statement(block, |statement, _, around| {
+        (matches!(statement, Statement::Break) && leaves(around)).then_some(())
     })
+    .is_some()
 }
 
 /// Replaces `if`/`switch` on constants by the taken branch and drops loops whose body starts
@@ -361,12 +367,7 @@ fn stored_private(
 pub fn drop_unread_privates(module: &mut naga::Module) -> usize {
     let globals = &module.global_variables;
     let mut read = HashSet::new();
-    let functions = module
-        .functions
-        .iter()
-        .map(|(_, f)| f)
-        .chain(module.entry_points.iter().map(|ep| &ep.function));
-    for function in functions {
+    for function in walk::functions(module) {
         let arena = &function.expressions;
         let mut roots = Vec::new();
         walk::each_statement(&function.body, &mut |stmt| match stmt {

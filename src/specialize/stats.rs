@@ -6,6 +6,7 @@ use std::process::Command;
 use serde::Serialize;
 
 use crate::diagnostic::Diagnostics;
+use crate::spirv_words;
 use crate::translate::{self, Output, Parsed, Target};
 
 /// The sizes of one module.
@@ -26,16 +27,10 @@ pub struct Counts {
     pub attributes: usize,
 }
 
-/// The instruction count of a SPIR-V module (each instruction's first word holds its length).
+/// The instruction count of a SPIR-V module (a malformed instruction, which ends what can be
+/// read, counted as one).
 pub fn spirv_instructions(words: &[u32]) -> usize {
-    let mut count = 0;
-    let mut at = 5;
-    while at < words.len() {
-        let len = (words[at] >> 16) as usize;
-        count += 1;
-        at += len.max(1);
-    }
-    count
+    spirv_words::instructions(words).count()
 }
 
 /// The instruction count of `words` after `spirv-opt -O` (spirv-tools).
@@ -55,7 +50,7 @@ pub fn optimized_instructions(words: &[u32]) -> Result<usize, String> {
 
 fn optimize_in(dir: &std::path::Path, words: &[u32]) -> Result<usize, String> {
     let (input, output) = (dir.join("in.spv"), dir.join("out.spv"));
-    std::fs::write(&input, crate::front::spirv::words_to_bytes(words))
+    std::fs::write(&input, spirv_words::words_to_bytes(words))
         .map_err(|e| format!("cannot write {}: {e}", input.display()))?;
     let status = Command::new("spirv-opt")
         .arg("-O")
@@ -69,11 +64,7 @@ fn optimize_in(dir: &std::path::Path, words: &[u32]) -> Result<usize, String> {
     }
     let bytes =
         std::fs::read(&output).map_err(|e| format!("cannot read {}: {e}", output.display()))?;
-    let words: Vec<u32> = bytes
-        .chunks_exact(4)
-        .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
-        .collect();
-    Ok(spirv_instructions(&words))
+    Ok(spirv_instructions(&spirv_words::bytes_to_words(&bytes)))
 }
 
 /// Counts `parsed`.
@@ -85,13 +76,8 @@ pub fn counts(parsed: &Parsed) -> Result<Counts, Diagnostics> {
         Err(e) => return Err(e),
     };
     let module = &parsed.module;
-    let functions = module
-        .functions
-        .iter()
-        .map(|(_, f)| f)
-        .chain(module.entry_points.iter().map(|ep| &ep.function));
     let (mut expressions, mut statements) = (0, 0);
-    for f in functions {
+    for f in crate::walk::functions(module) {
         expressions += f.expressions.len();
         crate::walk::each_statement(&f.body, &mut |_| statements += 1);
     }

@@ -74,12 +74,7 @@ pub fn components(module: &Module, ty: Handle<Type>) -> Option<(usize, bool)> {
 pub fn shrink(module: &mut Module, interface: &mut InterfaceMap) -> Vec<String> {
     // Which top-level members each uniform struct global still has read.
     let mut used: HashMap<Handle<GlobalVariable>, Option<BTreeSet<u32>>> = HashMap::new();
-    let functions = module
-        .functions
-        .iter()
-        .map(|(_, f)| f)
-        .chain(module.entry_points.iter().map(|ep| &ep.function));
-    for function in functions {
+    for function in crate::walk::functions(module) {
         let arena = &function.expressions;
         let mut member_bases = BTreeSet::new();
         for (_, expr) in arena.iter() {

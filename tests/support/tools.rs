@@ -29,7 +29,7 @@ fn run_tool(program: &str, package: &str, args: &[&str], stdin: Option<&[u8]>) -
 
 /// Checks a SPIR-V module with `spirv-val` (Vulkan 1.0 rules); panics with its report.
 pub fn spirv_val(words: &[u32]) {
-    let bytes = halfway::front::spirv::words_to_bytes(words);
+    let bytes = halfway::spirv_words::words_to_bytes(words);
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("module.spv");
     std::fs::write(&path, bytes).unwrap();
@@ -44,7 +44,7 @@ pub fn spirv_val(words: &[u32]) {
 
 /// Disassembles SPIR-V with `spirv-dis`, for snapshots a reviewer can read.
 pub fn spirv_dis(words: &[u32]) -> String {
-    let bytes = halfway::front::spirv::words_to_bytes(words);
+    let bytes = halfway::spirv_words::words_to_bytes(words);
     let (ok, text) = run_tool(
         "spirv-dis",
         "spirv-tools",

@@ -15,6 +15,8 @@
 
 use std::ops::Range;
 
+use crate::spirv_words::{instructions, Malformed, HEADER_WORDS};
+
 const OP_SOURCE: u32 = 3;
 const OP_LINE: u32 = 8;
 const OP_FUNCTION_END: u32 = 56;
@@ -81,45 +83,39 @@ fn line_range(text: &str, starts: &[usize], line: usize) -> Option<Range<usize>>
 /// of lines. Lines of files other than the one `OpSource` names (an `#include`d file) are not
 /// kept. Malformed words are returned as they are, for naga to report.
 pub fn strip(words: &[u32]) -> (Vec<u32>, Lines) {
-    if words.len() < 5 {
+    if words.len() < HEADER_WORDS {
         return (words.to_vec(), Lines::default());
     }
-    let mut out = words[..5].to_vec();
+    let mut out = words[..HEADER_WORDS].to_vec();
     let mut marks = Vec::new();
     let mut main_file = None;
-    let mut at = 5;
-    while at < words.len() {
-        let count = (words[at] >> 16) as usize;
-        let opcode = words[at] & 0xffff;
-        if count == 0 || at + count > words.len() {
-            out.extend_from_slice(&words[at..]);
-            return (
-                out,
-                Lines {
-                    marks,
-                    ranges: Vec::new(),
-                },
-            );
-        }
+    for read in instructions(words) {
+        let i = match read {
+            Ok(i) => i,
+            Err(Malformed { at }) => {
+                out.extend_from_slice(&words[at..]);
+                break;
+            }
+        };
         let offset = out.len() * 4;
-        match opcode {
+        let count = i.words.len();
+        match i.opcode {
             OP_LINE if count == 4 => {
-                let (file, line) = (words[at + 1], words[at + 2]);
+                let (file, line) = (i.words[1], i.words[2]);
                 let ours = main_file.is_none_or(|main| main == file);
                 marks.push((offset, ours.then_some(line).filter(|&l| l > 0)));
             }
             OP_NO_LINE => marks.push((offset, None)),
-            _ => {
+            opcode => {
                 if opcode == OP_SOURCE && count >= 4 && main_file.is_none() {
-                    main_file = Some(words[at + 3]);
+                    main_file = Some(i.words[3]);
                 }
-                out.extend_from_slice(&words[at..at + count]);
+                out.extend_from_slice(i.words);
                 if opcode == OP_FUNCTION_END || TERMINATORS.contains(&opcode) {
                     marks.push((out.len() * 4, None));
                 }
             }
         }
-        at += count;
     }
     (
         out,
@@ -134,7 +130,7 @@ pub fn strip(words: &[u32]) -> (Vec<u32>, Lines) {
 mod tests {
     use super::*;
 
-    const HEADER: [u32; 5] = [0x0723_0203, 0x0001_0000, 0, 100, 0];
+    const HEADER: [u32; 5] = [crate::spirv_words::MAGIC, 0x0001_0000, 0, 100, 0];
 
     fn inst(opcode: u32, operands: &[u32]) -> Vec<u32> {
         let mut words = vec![((operands.len() as u32 + 1) << 16) | opcode];
@@ -154,14 +150,9 @@ mod tests {
         words.extend(inst(OP_FUNCTION_END, &[]));
         let (stripped, lines) = strip(&words);
         assert_eq!(stripped.len(), words.len() - 8, "both OpLines removed");
-        let mut at = 5;
-        while at < stripped.len() {
-            assert_ne!(
-                stripped[at] & 0xffff,
-                OP_LINE,
-                "an OpLine left at word {at}"
-            );
-            at += (stripped[at] >> 16) as usize;
+        for i in instructions(&stripped) {
+            let i = i.unwrap();
+            assert_ne!(i.opcode, OP_LINE, "an OpLine left at word {}", i.at);
         }
         assert_eq!(lines.line_at(20), None, "before the first OpLine");
         assert_eq!(lines.line_at(36), Some(12), "OpFunction");

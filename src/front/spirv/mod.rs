@@ -43,11 +43,7 @@ pub fn parse_with_lines(
         strict_capabilities: false,
         block_ctx_dump_prefix: None,
     };
-    let words: Vec<u32> = bytes
-        .chunks_exact(4)
-        .map(|w| u32::from_le_bytes([w[0], w[1], w[2], w[3]]))
-        .collect();
-    let (words, lines) = lines::strip(&words);
+    let (words, lines) = lines::strip(&crate::spirv_words::bytes_to_words(bytes));
     let result = guard::isolate(file, "naga's SPIR-V front end", || {
         naga::front::spv::Frontend::new(words.iter().copied(), &options).parse()
     })?;
@@ -62,9 +58,4 @@ pub fn parse_with_lines(
         );
     }
     Ok((module, lines))
-}
-
-/// SPIR-V words as little-endian bytes, the form `.spv` files hold.
-pub fn words_to_bytes(words: &[u32]) -> Vec<u8> {
-    words.iter().flat_map(|w| w.to_le_bytes()).collect()
 }
