@@ -105,7 +105,7 @@ pub fn precision_of(word: &str) -> Option<Precision> {
 pub fn globals(file: &str, toks: &[Tok], dialect: Dialect) -> Result<Globals, Diagnostic> {
     let mut globals = Globals::default();
     // Array sizes may name a `const int` or a built-in constant (`gl_MaxVaryingVectors`).
-    let mut consts: BTreeMap<String, u32> = super::rewrite::builtin_constants(dialect)
+    let mut consts: BTreeMap<String, u32> = super::limits::builtin_constants(dialect)
         .iter()
         .map(|&(name, value)| (name.to_owned(), value))
         .collect();

@@ -6,6 +6,8 @@
 //! The passes, in the order they run (this file is the driver):
 //!
 //! - `tokens`: pp-rs preprocessing, dialect, byte spans (also for macro-expanded tokens).
+//! - `limits`: the dialects' built-in constants (`gl_MaxVaryingVectors`), which `decl` reads in
+//!   array sizes and `rewrite` writes as values.
 //! - `decl`: the global declarations to rewrite (`attribute`, `varying`, `uniform`, ...).
 //! - `analysis`: one stage read: its globals, the built-in outputs and inputs it uses.
 //! - `checks`: stage and type rules of interface declarations.
@@ -16,10 +18,13 @@
 //! - `stage`: one stage written: outputs, block, items, the generated `main`.
 //! - `functions`: prototypes dropped, definitions after their callees (naga's order).
 //! - `io`: attribute/varying/sampler declarations with locations and bindings.
-//! - `rewrite`: function bodies and other globals, token by token.
+//! - `rewrite`: function bodies and other globals, token by token (texture lookups, uniforms
+//!   stored under another type and the `gl_` names in files of their own).
 //! - `builtins`: stand-ins for built-in functions naga lacks on some argument types.
 //! - `equality`: struct `==` / `!=` as calls of per-struct stand-ins.
 //! - `emit`: the output text and its source map.
+//! - `lowered`: what the lowering returns ([`Lowered`], [`SourceMap`]) and the names it gives
+//!   what it adds.
 //!
 //! One `Program` holds every choice that must agree between the stages of a pair (varying
 //! locations, the uniform block, sampler bindings, renames); [`lower`] builds it from one
@@ -34,6 +39,8 @@ mod equality;
 mod functions;
 mod io;
 mod layout;
+mod limits;
+mod lowered;
 mod names;
 mod program;
 mod rewrite;
@@ -42,51 +49,14 @@ pub(crate) mod tokens;
 mod two_row;
 mod uniforms;
 
-use std::ops::Range;
-
 use crate::diagnostic::Diagnostics;
-use crate::interface::InterfaceMap;
 use crate::source::Stage;
 
 use analysis::analyze;
 use program::Program;
 use stage::emit_stage;
 
-/// Name of the uniform block the loose uniforms are gathered into.
-pub const BLOCK_NAME: &str = "halfway_Uniforms";
-/// Name of the block member the host sets to the framebuffer height (for `gl_FragCoord`).
-pub const VIEWPORT_HEIGHT: &str = "halfway_viewportHeight";
-
-/// The prefix of the uniforms `gl_DepthRange.near`, `.far` and `.diff` become (ESSL 1.00
-/// §7.5: a uniform struct GL sets from `glDepthRange`; Vulkan has none).
-pub const DEPTH_RANGE: &str = "halfway_DepthRange";
-
-/// A legacy shader rewritten as Vulkan-flavoured GLSL 450 that naga's GLSL front end reads.
-#[derive(Clone, Debug)]
-pub struct Lowered {
-    /// The stage the text is for (from the file name or the caller).
-    pub stage: Stage,
-    /// The generated `#version 450` source.
-    pub glsl: String,
-    /// The lowering's choices: locations, bindings, the uniform block's std140 layout, and
-    /// what the host must set that the source did not (e.g. `gl_DepthRange`).
-    pub interface: InterfaceMap,
-    /// From byte ranges of [`Lowered::glsl`] back to the user's file, for located errors.
-    pub source_map: SourceMap,
-}
-
-/// Maps byte ranges of [`Lowered::glsl`] back to the original source.
-#[derive(Clone, Debug, Default)]
-pub struct SourceMap {
-    map: emit::Map,
-}
-
-impl SourceMap {
-    /// The original span that produced the generated text at `lowered`, if any.
-    pub fn original_span(&self, lowered: Range<usize>) -> Option<Range<usize>> {
-        self.map.original_span(lowered)
-    }
-}
+pub use lowered::{Lowered, SourceMap, BLOCK_NAME, DEPTH_RANGE, VIEWPORT_HEIGHT};
 
 /// Lowers one legacy shader of one stage. `file` names the source in diagnostics.
 pub fn lower(

@@ -11,11 +11,11 @@ use super::analysis::{stage_err, Analysis};
 use super::checks::check_decl;
 use super::decl::{ItemKind, Storage, StructDef};
 use super::layout::{self, BlockEntry};
+use super::lowered::{DEPTH_RANGE, VIEWPORT_HEIGHT};
 use super::names::Namer;
 use super::rewrite::{SplitSampler, Wrap};
 use super::tokens::{Dialect, Tok};
 use super::uniforms::{check_block_type, collect_structs, stored, uniform_default};
-use super::{DEPTH_RANGE, VIEWPORT_HEIGHT};
 
 /// A varying's slot, shared by both stages.
 #[derive(Clone, Debug)]

@@ -8,11 +8,12 @@ use crate::source::Stage;
 use super::analysis::Analysis;
 use super::decl::{ItemKind, Storage};
 use super::io::{declare, parts, Copies};
+use super::lowered::{Lowered, SourceMap, BLOCK_NAME};
 use super::program::Program;
 use super::rewrite::{Rewriter, Wrap};
 use super::tokens::Dialect;
 use super::uniforms::{storage, stored};
-use super::{builtins, emit, equality, functions, layout, two_row, Lowered, SourceMap, BLOCK_NAME};
+use super::{builtins, emit, equality, functions, layout, two_row};
 
 pub(super) fn dialect_name(d: Dialect) -> &'static str {
     match d {
