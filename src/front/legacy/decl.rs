@@ -269,7 +269,7 @@ fn classify(
         Some(t) => return Err(expected(file, t, "a type name")),
         None => return Err(end(file, toks, range.end, "a type name")),
     };
-    let mut j = ty_tok + 1;
+    let j = ty_tok + 1;
     if toks.get(j).is_some_and(|t| t.is(Punct::LeftBracket)) && j < range.end {
         return Err(Diagnostic::error(
             file,
@@ -278,29 +278,52 @@ fn classify(
         .with_span(toks[j].span.clone())
         .with_label("write the size after the name: `float x[4]`"));
     }
+    let declarators = declarators(file, toks, j..range.end, storage_tok, consts)?;
+    Ok(item(ItemKind::Interface(InterfaceDecl {
+        storage,
+        storage_tok,
+        invariant,
+        centroid,
+        precision,
+        ty,
+        ty_tok,
+        declarators,
+    })))
+}
+
+/// The declarators (`name[size] = init`, comma-separated, up to the `;`) of the declaration
+/// whose storage qualifier is at `storage_tok`, in `tokens` (from the first name on).
+fn declarators(
+    file: &str,
+    toks: &[Tok],
+    tokens: Range<usize>,
+    storage_tok: usize,
+    consts: &BTreeMap<String, u32>,
+) -> Result<Vec<Declarator>, Diagnostic> {
+    let (mut j, limit) = (tokens.start, tokens.end);
     let mut declarators = Vec::new();
     loop {
         let name_tok = j;
-        let name = match toks.get(j).filter(|_| j < range.end) {
+        let name = match toks.get(j).filter(|_| j < limit) {
             Some(t) if t.kind == Kind::Ident => t.text.clone(),
             Some(t) => return Err(expected(file, t, "a name")),
-            None => return Err(end(file, toks, range.end, "a name")),
+            None => return Err(end(file, toks, limit, "a name")),
         };
         j += 1;
         let mut array = None;
-        if toks.get(j).is_some_and(|t| t.is(Punct::LeftBracket)) && j < range.end {
-            let close = (j..range.end).find(|&c| toks[c].is(Punct::RightBracket));
+        if toks.get(j).is_some_and(|t| t.is(Punct::LeftBracket)) && j < limit {
+            let close = (j..limit).find(|&c| toks[c].is(Punct::RightBracket));
             let Some(close) = close else {
-                return Err(end(file, toks, range.end, "`]`"));
+                return Err(end(file, toks, limit, "`]`"));
             };
             array = Some(array_len(file, toks, j + 1..close, consts)?);
             j = close + 1;
         }
         let mut init = None;
-        if toks.get(j).is_some_and(|t| t.is(Punct::Equal)) && j < range.end {
+        if toks.get(j).is_some_and(|t| t.is(Punct::Equal)) && j < limit {
             let start = j + 1;
             let mut depth = 0i32;
-            while j < range.end {
+            while j < limit {
                 match toks[j].kind {
                     Kind::Punct(Punct::LeftParen | Punct::LeftBracket | Punct::LeftBrace) => {
                         depth += 1
@@ -315,7 +338,7 @@ fn classify(
             }
             init = Some(start..j);
         }
-        match toks.get(j).filter(|_| j < range.end) {
+        match toks.get(j).filter(|_| j < limit) {
             Some(t) if t.is(Punct::Comma) || t.is(Punct::Semicolon) => {
                 let last = t.is(Punct::Semicolon);
                 declarators.push(Declarator {
@@ -338,19 +361,10 @@ fn classify(
                 .with_span(toks[storage_tok].span.clone()))
             }
             Some(t) => return Err(expected(file, t, "`,` or `;`")),
-            None => return Err(end(file, toks, range.end, "`;`")),
+            None => return Err(end(file, toks, limit, "`;`")),
         }
     }
-    Ok(item(ItemKind::Interface(InterfaceDecl {
-        storage,
-        storage_tok,
-        invariant,
-        centroid,
-        precision,
-        ty,
-        ty_tok,
-        declarators,
-    })))
+    Ok(declarators)
 }
 
 /// `struct Name { members }` at `start`, if the construct begins with one.
