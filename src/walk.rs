@@ -173,6 +173,13 @@ pub fn statement_operands_mut(stmt: &mut Statement, f: &mut dyn FnMut(&mut Handl
             coordinate,
             array_index,
             value,
+        }
+        | Statement::ImageAtomic {
+            image,
+            coordinate,
+            array_index,
+            value,
+            ..
         } => {
             f(image);
             f(coordinate);
@@ -194,18 +201,6 @@ pub fn statement_operands_mut(stmt: &mut Statement, f: &mut dyn FnMut(&mut Handl
             {
                 f(compare);
             }
-        }
-        Statement::ImageAtomic {
-            image,
-            coordinate,
-            array_index,
-            value,
-            ..
-        } => {
-            f(image);
-            f(coordinate);
-            array_index.iter_mut().for_each(&mut *f);
-            f(value);
         }
         Statement::WorkGroupUniformLoad { pointer, result } => {
             f(pointer);

@@ -67,7 +67,10 @@ pub fn prune_function(function: &mut Function) -> Removed {
         function.body = body;
         let (live, kept_locals) = liveness(function);
         let mut body = std::mem::take(&mut function.body);
-        removed.stores += drop_dead_stores(&mut body, &function.expressions, &kept_locals);
+        let dead = |arena: &Arena<Expression>, pointer| {
+            local_root(arena, pointer).is_some_and(|l| !kept_locals.contains(&l))
+        };
+        removed.stores += drop_stores(&mut body, &function.expressions, &dead);
         trim(&mut body, &live, &function.expressions);
         function.body = body;
         if removed == before {
@@ -247,28 +250,6 @@ fn liveness(function: &Function) -> (HashSet<Handle<Expression>>, HashSet<Handle
     }
 }
 
-fn drop_dead_stores(
-    block: &mut Block,
-    arena: &Arena<Expression>,
-    kept: &HashSet<Handle<LocalVariable>>,
-) -> usize {
-    let mut count = 0;
-    let original = std::mem::take(block);
-    for (mut stmt, span) in original.span_into_iter() {
-        if let Statement::Store { pointer, .. } = stmt {
-            if local_root(arena, pointer).is_some_and(|l| !kept.contains(&l)) {
-                count += 1;
-                continue;
-            }
-        }
-        for child in walk::child_blocks_mut(&mut stmt) {
-            count += drop_dead_stores(child, arena, kept);
-        }
-        block.push(stmt, span);
-    }
-    count
-}
-
 /// Emit ranges shrink to live expressions; statements with nothing left go.
 fn trim(block: &mut Block, live: &HashSet<Handle<Expression>>, arena: &Arena<Expression>) {
     let original = std::mem::take(block);
@@ -403,6 +384,8 @@ pub fn drop_unread_privates(module: &mut naga::Module) -> usize {
     count
 }
 
+/// Removes the stores (nested ones included) whose pointer `gone` picks; returns how many
+/// went.
 fn drop_stores(
     block: &mut Block,
     arena: &Arena<Expression>,

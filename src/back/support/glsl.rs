@@ -34,35 +34,27 @@ pub(super) fn check(subject: &Subject<'_>, version: GlslVersion) -> Result<(), D
             ));
         }
     }
-    if let Some(span) = one_d_depth_comparison(module) {
-        return Err(subject.refuse(
-            span,
-            "GLSL output cannot hold a depth comparison on a 1D texture yet",
-            "naga's GLSL writer passes the coordinate and reference as a `vec2` where GLSL's `sampler1DShadow` functions take a `vec3` (glslangValidator finds no matching overload); SPIR-V, MSL and HLSL output can hold it",
-        ));
-    }
-    if let Some(span) = ends_in_discard(module) {
-        return Err(subject.refuse(
-            span,
-            "GLSL output cannot hold a function that returns a value but ends in `discard`",
-            "GLSL requires such a function to return a value, and naga writes no `return` after the `discard` (glslangValidator rejects the file); WGSL, MSL, HLSL and SPIR-V output can hold it",
-        ));
-    }
-    if let Some(span) = sample_mask(module) {
-        return Err(subject.refuse(
-            span,
-            "GLSL output cannot carry a `sample_mask` built-in yet",
-            "naga writes it as a scalar `uint`, and GLSL's gl_SampleMask and gl_SampleMaskIn are `int` arrays (glslangValidator rejects the file); GLSL ES has them only from 3.20; WGSL, MSL and HLSL output can hold it",
-        ));
-    }
+    subject.refuse_found(
+        one_d_depth_comparison(module),
+        "GLSL output cannot hold a depth comparison on a 1D texture yet",
+        "naga's GLSL writer passes the coordinate and reference as a `vec2` where GLSL's `sampler1DShadow` functions take a `vec3` (glslangValidator finds no matching overload); SPIR-V, MSL and HLSL output can hold it",
+    )?;
+    subject.refuse_found(
+        ends_in_discard(module),
+        "GLSL output cannot hold a function that returns a value but ends in `discard`",
+        "GLSL requires such a function to return a value, and naga writes no `return` after the `discard` (glslangValidator rejects the file); WGSL, MSL, HLSL and SPIR-V output can hold it",
+    )?;
+    subject.refuse_found(
+        sample_mask(module),
+        "GLSL output cannot carry a `sample_mask` built-in yet",
+        "naga writes it as a scalar `uint`, and GLSL's gl_SampleMask and gl_SampleMaskIn are `int` arrays (glslangValidator rejects the file); GLSL ES has them only from 3.20; WGSL, MSL and HLSL output can hold it",
+    )?;
     if version != GlslVersion::Desktop450 {
-        if let Some(span) = f64_use(module, subject.info) {
-            return Err(subject.refuse(
-                span,
-                "this GLSL version has no 64-bit floating point (`double`)",
-                "GLSL ES has none, and desktop GLSL has it from 4.00: pass --glsl-version 450",
-            ));
-        }
+        subject.refuse_found(
+            f64_use(module, subject.info),
+            "this GLSL version has no 64-bit floating point (`double`)",
+            "GLSL ES has none, and desktop GLSL has it from 4.00: pass --glsl-version 450",
+        )?;
     }
     Ok(())
 }

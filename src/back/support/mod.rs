@@ -65,22 +65,16 @@ pub fn check(
         Target::Wgsl => wgsl::check(&subject),
         Target::SpirV => spirv::check(&subject),
         Target::Glsl(version) => glsl::check(&subject, version),
-        Target::Msl(_) => match f64_use(module, info) {
-            Some(span) => Err(subject.refuse(
-                span,
-                "Metal has no 64-bit floating point (`double`)",
-                "use 32-bit floats; SPIR-V, GLSL 4.50 and HLSL output can hold doubles",
-            )),
-            None => Ok(()),
-        },
-        Target::Hlsl(_) => match one_d_array_store(module) {
-            Some(span) => Err(subject.refuse(
-                span,
-                "HLSL output cannot hold a store to a 1D-array storage texture (`RWTexture1DArray`) yet",
-                "naga's HLSL writer indexes it with a 3-component `int3` built from two values, which no HLSL compiler reads (glslang: \"not enough data provided for construction\"); loads are fine; SPIR-V, MSL and GLSL output can hold it",
-            )),
-            None => Ok(()),
-        },
+        Target::Msl(_) => subject.refuse_found(
+            f64_use(module, info),
+            "Metal has no 64-bit floating point (`double`)",
+            "use 32-bit floats; SPIR-V, GLSL 4.50 and HLSL output can hold doubles",
+        ),
+        Target::Hlsl(_) => subject.refuse_found(
+            one_d_array_store(module),
+            "HLSL output cannot hold a store to a 1D-array storage texture (`RWTexture1DArray`) yet",
+            "naga's HLSL writer indexes it with a 3-component `int3` built from two values, which no HLSL compiler reads (glslang: \"not enough data provided for construction\"); loads are fine; SPIR-V, MSL and GLSL output can hold it",
+        ),
     }
 }
 
@@ -105,6 +99,20 @@ impl Subject<'_> {
         match span.and_then(self.map_span) {
             Some(span) => diag.with_span(span),
             None => diag,
+        }
+    }
+
+    /// The refusal where `found` (the span of what the target cannot hold, itself `None`
+    /// where the module has no span for it) is `Some`, as [`Subject::refuse`] makes it.
+    fn refuse_found(
+        &self,
+        found: Option<Option<Range<usize>>>,
+        message: impl Into<String>,
+        note: &str,
+    ) -> Result<(), Diagnostic> {
+        match found {
+            Some(span) => Err(self.refuse(span, message, note)),
+            None => Ok(()),
         }
     }
 

@@ -12,20 +12,16 @@ use crate::walk;
 /// The first of these that `subject` holds, refused.
 pub(super) fn check(subject: &Subject<'_>) -> Result<(), Diagnostic> {
     let module = subject.module;
-    if let Some(span) = sample_mask(module) {
-        return Err(subject.refuse(
-            span,
-            "SPIR-V output cannot carry a `sample_mask` built-in yet",
-            "naga declares it as a scalar, and Vulkan requires SampleMask to be an array of 32-bit integers (spirv-val rejects the module); WGSL, MSL, GLSL and HLSL output can hold it",
-        ));
-    }
-    if let Some(span) = walk::functions(module).find_map(|f| switches_that_continue(&f.body)) {
-        return Err(subject.refuse(
-            span,
-            "SPIR-V output cannot hold a loop with two `switch` statements that `continue` the loop",
-            "naga writes an invalid case construct for the second one (spirv-val rejects the module); move the `continue` out of one of the switches",
-        ));
-    }
+    subject.refuse_found(
+        sample_mask(module),
+        "SPIR-V output cannot carry a `sample_mask` built-in yet",
+        "naga declares it as a scalar, and Vulkan requires SampleMask to be an array of 32-bit integers (spirv-val rejects the module); WGSL, MSL, GLSL and HLSL output can hold it",
+    )?;
+    subject.refuse_found(
+        walk::functions(module).find_map(|f| switches_that_continue(&f.body)),
+        "SPIR-V output cannot hold a loop with two `switch` statements that `continue` the loop",
+        "naga writes an invalid case construct for the second one (spirv-val rejects the module); move the `continue` out of one of the switches",
+    )?;
     Ok(())
 }
 

@@ -35,34 +35,26 @@ pub(super) fn check(subject: &Subject<'_>) -> Result<(), Diagnostic> {
             "use a 2D texture of height 1 (or a 2D array) in the source, or another target",
         ));
     }
-    if let Some(span) = walk::functions(module).find_map(|f| too_deep(&f.body)) {
-        return Err(subject.refuse(
-            span,
-            format!("WGSL allows at most {WGSL_BRACE_NESTING} nested blocks in a function, and this statement is deeper"),
-            "the limit is the WGSL specification's (section 2.4, Limits); SPIR-V, MSL, GLSL and HLSL output can hold it",
-        ));
-    }
-    if let Some(span) = override_expression(module) {
-        return Err(subject.refuse(
-            span,
-            "naga's WGSL writer cannot write this `override`'s initializer: only a literal or another constant",
-            "naga stops on an operator in an override's initializer (it would panic); give the override a literal default, or make it a `const`",
-        ));
-    }
-    if let Some(span) = deep_expression(module, subject.info) {
-        return Err(subject.refuse(
-            span,
-            format!("WGSL cannot read back expressions nested more than {WGSL_EXPRESSION_NESTING} deep, and this one is deeper"),
-            "naga's WGSL writer puts every operation of a chain in parentheses, and its parser stops at that depth; split the expression with local variables",
-        ));
-    }
-    if let Some(span) = deep_type(module) {
-        return Err(subject.refuse(
-            span,
-            format!("WGSL cannot read back array types nested more than {WGSL_TYPE_NESTING} deep, and this one is deeper"),
-            "naga's WGSL parser stops at that depth; SPIR-V, MSL, GLSL and HLSL output can hold it",
-        ));
-    }
+    subject.refuse_found(
+        walk::functions(module).find_map(|f| too_deep(&f.body)),
+        format!("WGSL allows at most {WGSL_BRACE_NESTING} nested blocks in a function, and this statement is deeper"),
+        "the limit is the WGSL specification's (section 2.4, Limits); SPIR-V, MSL, GLSL and HLSL output can hold it",
+    )?;
+    subject.refuse_found(
+        override_expression(module),
+        "naga's WGSL writer cannot write this `override`'s initializer: only a literal or another constant",
+        "naga stops on an operator in an override's initializer (it would panic); give the override a literal default, or make it a `const`",
+    )?;
+    subject.refuse_found(
+        deep_expression(module, subject.info),
+        format!("WGSL cannot read back expressions nested more than {WGSL_EXPRESSION_NESTING} deep, and this one is deeper"),
+        "naga's WGSL writer puts every operation of a chain in parentheses, and its parser stops at that depth; split the expression with local variables",
+    )?;
+    subject.refuse_found(
+        deep_type(module),
+        format!("WGSL cannot read back array types nested more than {WGSL_TYPE_NESTING} deep, and this one is deeper"),
+        "naga's WGSL parser stops at that depth; SPIR-V, MSL, GLSL and HLSL output can hold it",
+    )?;
     Ok(())
 }
 

@@ -33,13 +33,23 @@ impl Rebuild<'_> {
             path.pop();
             parts.push(part?);
         }
-        Some(self.eval(
+        Some(self.compose(ty, parts, span))
+    }
+
+    /// The composite of type `ty` made of `parts`, folded.
+    fn compose(
+        &mut self,
+        ty: Handle<Type>,
+        parts: Vec<Handle<Expression>>,
+        span: Span,
+    ) -> Handle<Expression> {
+        self.eval(
             Expression::Compose {
                 ty,
                 components: parts,
             },
             span,
-        ))
+        )
     }
 
     /// `components` as a constant of type `ty` (whose inner type is `inner`): a scalar, vector
@@ -63,13 +73,7 @@ impl Rebuild<'_> {
                         Some(self.eval(Expression::Literal(literal), span))
                     })
                     .collect::<Option<Vec<_>>>()?;
-                Some(self.eval(
-                    Expression::Compose {
-                        ty,
-                        components: parts,
-                    },
-                    span,
-                ))
+                Some(self.compose(ty, parts, span))
             }
             TypeInner::Matrix {
                 columns,
@@ -89,13 +93,7 @@ impl Rebuild<'_> {
                         )
                     })
                     .collect::<Option<Vec<_>>>()?;
-                Some(self.eval(
-                    Expression::Compose {
-                        ty,
-                        components: parts,
-                    },
-                    span,
-                ))
+                Some(self.compose(ty, parts, span))
             }
             _ => None,
         }
