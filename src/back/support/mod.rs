@@ -5,7 +5,7 @@
 //! here names one such case, found by fuzzing halfway and confirmed with the target's
 //! independent checker (spirv-val, naga's WGSL parser, glslangValidator), one file per target:
 //!
-//! - [`wgsl`](mod@wgsl): more than [`WGSL_BRACE_NESTING`] nested blocks in a function (the
+//! - `wgsl`: more than [`WGSL_BRACE_NESTING`] nested blocks in a function (the
 //!   WGSL specification's limit, which naga's WGSL parser enforces), array types nested
 //!   deeper than [`WGSL_TYPE_NESTING`] and expressions deeper than [`WGSL_EXPRESSION_NESTING`]
 //!   (naga's parser stops there); an `override` initialised by an operation (the writer
@@ -14,10 +14,10 @@
 //!   read with `SampleCmp`) and SPIR-V have and WGSL does not, though naga writes the names.
 //!   What slips past this list is caught after writing: [`super::wgsl`] parses and validates
 //!   its own text again, so a gap not named here is still never a file.
-//! - [`spirv`]: `SampleMask` built-ins (naga declares a scalar `u32`; Vulkan requires an array
+//! - `spirv`: `SampleMask` built-ins (naga declares a scalar `u32`; Vulkan requires an array
 //!   of 32-bit integers), and a loop whose body holds two `switch` statements that `continue`
 //!   (naga writes an invalid case construct).
-//! - [`glsl`]: arrays of textures or samplers (the writer panics), the sample mask (naga writes
+//! - `glsl`: arrays of textures or samplers (the writer panics), the sample mask (naga writes
 //!   a scalar where GLSL has an `int` array), a function with a result that ends in `discard`
 //!   (naga writes no `return` after it), a depth comparison on a 1D texture (naga passes a
 //!   `vec2` where GLSL takes a `vec3`); for GLSL ES 3.00 the integer bit functions and 4x8
@@ -27,7 +27,7 @@
 //!
 //! This file holds what several targets share: where to point at a global, an expression, a
 //! sample mask, a 64-bit float. Every walk over the module's statements and expressions goes
-//! through [`crate::walk`]. Spans in the module point into the text naga parsed; `map_span`
+//! through `crate::walk`. Spans in the module point into the text naga parsed; `map_span`
 //! takes them to the user's file (the legacy lowering's source map).
 
 mod glsl;
