@@ -22,9 +22,26 @@ pub struct CanonicalStage {
 
 /// Reads every canonical shader with `options` (its `via` and isolation; stage and entry are
 /// set per shader). HLSL is read only where halfway has glslang.
+///
+/// The HLSL file goes through glslang, whose first compile in a process builds its symbol
+/// tables (most of `emit`'s time): it runs on a thread of its own while this one lowers and
+/// validates the legacy pairs with naga, so the two costs overlap instead of adding up.
 pub fn canonical_stages(
     options: &FrontOptions,
 ) -> Result<Vec<CanonicalStage>, (String, Diagnostics)> {
+    std::thread::scope(|scope| {
+        let hlsl = scope.spawn(|| hlsl_stages(options));
+        let mut stages = legacy_stages(options)?;
+        let hlsl = hlsl
+            .join()
+            .unwrap_or_else(|panic| std::panic::resume_unwind(panic))?;
+        stages.extend(hlsl);
+        Ok(stages)
+    })
+}
+
+/// The legacy programs, each read as a vertex/fragment pair so that the stages link.
+fn legacy_stages(options: &FrontOptions) -> Result<Vec<CanonicalStage>, (String, Diagnostics)> {
     let mut stages = Vec::new();
     for &(_, vert, frag) in shaders::PROGRAMS {
         let (v, f) = (source(vert), source(frag));
@@ -40,6 +57,12 @@ pub fn canonical_stages(
             parsed: pf,
         });
     }
+    Ok(stages)
+}
+
+/// The HLSL file once per entry point (none without glslang).
+fn hlsl_stages(options: &FrontOptions) -> Result<Vec<CanonicalStage>, (String, Diagnostics)> {
+    let mut stages = Vec::new();
     if cfg!(feature = "glslang") {
         let hlsl = source("blinn_phong.hlsl");
         for &(entry, stage) in shaders::HLSL_ENTRY_POINTS {

@@ -43,7 +43,13 @@ pub fn run(args: Args) -> i32 {
         via: args.via,
         lang: None,
     };
-    let stages = match emit::canonical_stages(&front.options(false)) {
+    // The canonical shaders are halfway's own, which glslang is known to read: the HLSL file
+    // compiles in this process, not in a crash-isolating worker (a process start and a fresh
+    // glslang per entry point, most of emit's time).
+    let options = front
+        .options(false)
+        .glslang_isolation(halfway::front::glslang::Isolation::InProcess);
+    let stages = match emit::canonical_stages(&options) {
         Ok(stages) => stages,
         Err((file, diagnostics)) => return report(&file, &diagnostics),
     };

@@ -19,7 +19,7 @@ use std::os::fd::{AsFd, OwnedFd};
 use std::os::unix::net::UnixStream;
 use std::path::Path;
 use std::process::{Command, ExitStatus, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use super::ffi;
 use super::job::{Job, Outcome};
@@ -148,7 +148,15 @@ pub fn run(exe: &Path, job: &Job, timeout: Duration) -> Result<Outcome, Failure>
             bytes
         })
     };
-    let answer_reader = read_all(Some(Box::new(ours)));
+    // The answer socket reaches its end when the child exits (or closes it): its reader
+    // says so on a channel, so the wait below wakes at once instead of polling.
+    let (done, finished) = std::sync::mpsc::channel();
+    let answer_reader = std::thread::spawn(move || {
+        let mut bytes = Vec::new();
+        let _ = (&ours).read_to_end(&mut bytes);
+        let _ = done.send(());
+        bytes
+    });
     let out_reader = read_all(
         child
             .stdout
@@ -162,7 +170,7 @@ pub fn run(exe: &Path, job: &Job, timeout: Duration) -> Result<Outcome, Failure>
             .map(|p| Box::new(p) as Box<dyn Read + Send>),
     );
 
-    let status = wait(&mut child, timeout);
+    let status = wait(&mut child, &finished, timeout);
     let _ = writer.join();
     let answer = answer_reader.join().unwrap_or_default();
     let out = out_reader.join().unwrap_or_default();
@@ -192,10 +200,18 @@ pub fn run(exe: &Path, job: &Job, timeout: Duration) -> Result<Outcome, Failure>
     }
 }
 
-/// Waits for `child`, killing it once `timeout` has passed.
-fn wait(child: &mut std::process::Child, timeout: Duration) -> Result<ExitStatus, Failure> {
-    let start = Instant::now();
-    let mut pause = Duration::from_micros(200);
+/// Waits for `child`, killing it once `timeout` has passed. `finished` hears from the answer
+/// reader when the child's socket closed, which happens as the child exits: the wait wakes
+/// then rather than on a polling tick, so a compile of a few milliseconds costs no more. A
+/// child that closed the socket but lives on is still held to the timeout.
+fn wait(
+    child: &mut std::process::Child,
+    finished: &std::sync::mpsc::Receiver<()>,
+    timeout: Duration,
+) -> Result<ExitStatus, Failure> {
+    let start = std::time::Instant::now();
+    let _ = finished.recv_timeout(timeout);
+    let mut pause = Duration::from_micros(50);
     loop {
         match child.try_wait() {
             Ok(Some(status)) => return Ok(status),
@@ -206,7 +222,7 @@ fn wait(child: &mut std::process::Child, timeout: Duration) -> Result<ExitStatus
             }
             Ok(None) => {
                 std::thread::sleep(pause);
-                pause = (pause * 2).min(Duration::from_millis(20));
+                pause = (pause * 2).min(Duration::from_millis(5));
             }
             Err(error) => {
                 let _ = child.kill();
