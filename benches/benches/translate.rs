@@ -2,7 +2,7 @@
 //! headline case, `blinn_phong.frag` to MSL, front end to back end. The whole-process
 //! comparison with naga's CLI and glslang + spirv-cross is `scripts/bench-cli.sh`.
 //!
-//! Run: `cargo bench --bench translate`.
+//! Run: `cargo bench -p halfway-benches --bench translate`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use halfway::back::MslVersion;

@@ -1,7 +1,7 @@
 //! `halfway::build` on one thread against several: the four canonical legacy shaders (two
 //! pairs, two independent jobs) to SPIR-V, WGSL and MSL, side by side in one run.
 //!
-//! Run (the dev profile, near what a build script gets): `cargo bench --profile dev --bench build`.
+//! Run (the dev profile, near what a build script gets): `cargo bench -p halfway-benches --profile dev --bench build`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use halfway::back::MslVersion;
