@@ -52,6 +52,7 @@ mod reflect;
 pub mod shaders;
 mod source;
 pub mod specialize;
+mod spirv_words;
 mod translate;
 mod valid;
 pub mod variant;

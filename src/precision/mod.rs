@@ -7,8 +7,8 @@
 //! - [`relaxed`]: `mediump`, a SPIR-V post-pass after `back::spv`: the fragment stage's float
 //!   results decorated `RelaxedPrecision`, as glslang writes `mediump` code.
 //!
-//! - `spirv.rs`: the instructions of SPIR-V words, which `relaxed` rewrites and the Vulkan
-//!   runner reads ([`declares`]: does a shader declare `Float16`?).
+//! - `spirv.rs`: whether SPIR-V words declare a capability ([`declares`]: the Vulkan runner
+//!   asks whether a shader declares `Float16`).
 //!
 //! `halfway_run::variant_program` applies them to a variant's program.
 pub mod f16;

@@ -67,7 +67,10 @@ pub fn prune_function(function: &mut Function) -> Removed {
         function.body = body;
         let (live, kept_locals) = liveness(function);
         let mut body = std::mem::take(&mut function.body);
-        removed.stores += drop_dead_stores(&mut body, &function.expressions, &kept_locals);
+        let dead = |arena: &Arena<Expression>, pointer| {
+            local_root(arena, pointer).is_some_and(|l| !kept_locals.contains(&l))
+        };
+        removed.stores += drop_stores(&mut body, &function.expressions, &dead);
         trim(&mut body, &live, &function.expressions);
         function.body = body;
         if removed == before {
@@ -95,12 +98,18 @@ fn constant_int(arena: &Arena<Expression>, h: Handle<Expression>) -> Option<i64>
 /// Whether `block` holds a `break` that would leave an enclosing switch (one not inside a
 /// nested loop or switch).
 fn breaks_out(block: &Block) -> bool {
-    block.iter().any(|s| match s {
-        Statement::Break => true,
-        Statement::Block(b) => breaks_out(b),
-        Statement::If { accept, reject, .. } => breaks_out(accept) || breaks_out(reject),
-        _ => false,
+    let leaves = |around: &[walk::Enclosing]| {
+        around.iter().all(|e| {
+            matches!(
+                e.nested,
+                walk::Nested::Block | walk::Nested::Accept | walk::Nested::Reject
+            )
+        })
+    };
+    walk::find_statement(block, |statement, _, around| {
+        (matches!(statement, Statement::Break) && leaves(around)).then_some(())
     })
+    .is_some()
 }
 
 /// Replaces `if`/`switch` on constants by the taken branch and drops loops whose body starts
@@ -241,28 +250,6 @@ fn liveness(function: &Function) -> (HashSet<Handle<Expression>>, HashSet<Handle
     }
 }
 
-fn drop_dead_stores(
-    block: &mut Block,
-    arena: &Arena<Expression>,
-    kept: &HashSet<Handle<LocalVariable>>,
-) -> usize {
-    let mut count = 0;
-    let original = std::mem::take(block);
-    for (mut stmt, span) in original.span_into_iter() {
-        if let Statement::Store { pointer, .. } = stmt {
-            if local_root(arena, pointer).is_some_and(|l| !kept.contains(&l)) {
-                count += 1;
-                continue;
-            }
-        }
-        for child in walk::child_blocks_mut(&mut stmt) {
-            count += drop_dead_stores(child, arena, kept);
-        }
-        block.push(stmt, span);
-    }
-    count
-}
-
 /// Emit ranges shrink to live expressions; statements with nothing left go.
 fn trim(block: &mut Block, live: &HashSet<Handle<Expression>>, arena: &Arena<Expression>) {
     let original = std::mem::take(block);
@@ -361,12 +348,7 @@ fn stored_private(
 pub fn drop_unread_privates(module: &mut naga::Module) -> usize {
     let globals = &module.global_variables;
     let mut read = HashSet::new();
-    let functions = module
-        .functions
-        .iter()
-        .map(|(_, f)| f)
-        .chain(module.entry_points.iter().map(|ep| &ep.function));
-    for function in functions {
+    for function in walk::functions(module) {
         let arena = &function.expressions;
         let mut roots = Vec::new();
         walk::each_statement(&function.body, &mut |stmt| match stmt {
@@ -402,6 +384,8 @@ pub fn drop_unread_privates(module: &mut naga::Module) -> usize {
     count
 }
 
+/// Removes the stores (nested ones included) whose pointer `gone` picks; returns how many
+/// went.
 fn drop_stores(
     block: &mut Block,
     arena: &Arena<Expression>,

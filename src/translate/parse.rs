@@ -66,7 +66,7 @@ fn parse_unguarded(source: &Source, options: &FrontOptions) -> Result<Parsed, Di
                         text,
                         stage,
                         &options.defines,
-                        &front::same_span,
+                        &crate::diagnostic::same_span,
                     )
                     .map_err(|d| with_version_hint(d, text))?,
                     None,

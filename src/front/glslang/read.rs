@@ -5,6 +5,7 @@ use super::{buffers, compile, hlsl, Input, Isolation};
 use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::front::spirv::{self, lines::Lines};
 use crate::source::{Source, Stage};
+use crate::spirv_words::words_to_bytes;
 
 /// Vulkan GLSL (440–460, or the legacy lowering's 450) through glslang to a naga module, with
 /// the source lines of its spans.
@@ -62,6 +63,6 @@ fn read(
 ) -> Result<(naga::Module, Lines), Diagnostics> {
     let words = compile(file, text, stage, input, defines, isolation)?;
     let (module, lines) =
-        spirv::parse_with_lines(file, &spirv::words_to_bytes(&words), spirv::ClipSpace::Naga)?;
+        spirv::parse_with_lines(file, &words_to_bytes(&words), spirv::ClipSpace::Naga)?;
     Ok((module, lines.in_text(text)))
 }
