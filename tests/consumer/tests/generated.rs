@@ -32,13 +32,13 @@ fn uniform_values_land_at_the_interface_maps_offsets() {
     let (_, f) = pair();
     let u = classic_uniforms();
     let bytes = uniform_bytes(&u);
-    let block = &f.interface.uniform_blocks[0];
+    let block = &f.interface().uniform_blocks[0];
     assert_eq!(bytes.len() as u32, block.size);
     assert_eq!(block.set, blinn_phong::HalfwayUniforms::SET);
     assert_eq!(block.binding, blinn_phong::HalfwayUniforms::BINDING);
     let at = |name: &str, n: usize| {
         let (_, m) = f
-            .interface
+            .interface()
             .uniform(name)
             .unwrap_or_else(|| panic!("no {name}"));
         floats(&bytes[m.offset as usize..m.offset as usize + 4 * n])
@@ -62,7 +62,7 @@ fn embedded_spirv_is_the_translators() {
     assert_eq!(blinn_phong::frag::SPIRV, words(&f).as_slice());
     assert_eq!(
         blinn_phong::vert::attribute::INPUT_POSITION,
-        v.interface.attribute("inputPosition").unwrap().location
+        v.interface().attribute("inputPosition").unwrap().location
     );
     assert!(blinn_phong::frag::WGSL.contains("@fragment"));
 }
