@@ -3,10 +3,10 @@
 //! the one halfway draws from the same values by name, so a struct that put one value off
 //! its offset would fail here. Needs lavapipe and the validation layer (fails without them).
 
-use halfway_run::uniforms::{projection, ClipDepth};
+use halfway_consumer::{blinn_phong, classic_uniforms, uniform_bytes};
 use halfway_run::scene::{math, Scene};
 use halfway_run::smoke::Program;
-use halfway_consumer::{blinn_phong, classic_uniforms, uniform_bytes};
+use halfway_run::uniforms::{projection, ClipDepth};
 
 const VERT: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
