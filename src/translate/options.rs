@@ -16,7 +16,8 @@ pub enum Via {
 /// How to read an input.
 ///
 /// `#[non_exhaustive]`: outside this crate, build one with [`FrontOptions::new`] and the
-/// builder methods, so that no code depends on which fields a feature adds.
+/// builder methods, so that a new option breaks no caller. The glslang options exist with or
+/// without the `glslang` feature; without it, a request that needs glslang is refused.
 #[derive(Clone, Debug, Default)]
 #[non_exhaustive]
 pub struct FrontOptions {
