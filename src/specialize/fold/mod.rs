@@ -11,13 +11,15 @@
 //! quantity they meet in a lighting model (a distance, a clamped dot product, a colour).
 //!
 //! One file per job: this one drives the functions in order and says what a fixed value is;
-//! [`arguments`] finds the constants a caller passes down by pointer; [`rebuild`] rebuilds one
-//! function's arena and remaps its statements; [`values`] turns fixed numbers into constant
-//! expressions and reads constants back as numbers; [`identities`] applies the identities.
+//! [`arguments`] finds the constants a caller passes down by pointer; [`function`] rebuilds
+//! one function's arena (held by [`rebuild`]) and remaps its statements; [`values`] turns fixed
+//! numbers into constant expressions and reads constants back as numbers; [`identities`]
+//! applies the identities. They depend on each other in that order, without a cycle.
 //!
 //! [`ConstantEvaluator::try_eval_and_append`]: naga::proc::ConstantEvaluator::try_eval_and_append
 
 mod arguments;
+mod function;
 mod identities;
 mod rebuild;
 mod values;
@@ -62,7 +64,7 @@ pub fn fold_module(
     let mut passed: HashMap<Handle<Function>, Fixed> = HashMap::new();
     let mut entry_points = std::mem::take(&mut module.entry_points);
     for (i, ep) in entry_points.iter_mut().enumerate() {
-        rebuild::fold_function(
+        function::fold_function(
             module,
             &mut ep.function,
             info.get_entry_point(i),
@@ -79,7 +81,7 @@ pub fn fold_module(
         if let Some(args) = passed.remove(&handle) {
             own.leaves.extend(args.leaves);
         }
-        rebuild::fold_function(
+        function::fold_function(
             module,
             &mut functions[handle],
             &info[handle],
