@@ -170,7 +170,7 @@ pub fn finish_report<N: AsRef<str>>(
     text: Result<String, String>,
 ) -> i32 {
     if let Some(dir) = out {
-        if let Err(message) = files().and_then(|f| halfway_run::bench::output::write_all(dir, &f)) {
+        if let Err(message) = files().and_then(|f| halfway_run::report_files::write_all(dir, &f)) {
             eprintln!("error: {message}");
             return 1;
         }

@@ -106,7 +106,7 @@ pub fn run(args: Args) -> i32 {
         }
     };
     let text = if args.json {
-        output::json(&report)
+        halfway_run::report_files::json(&report)
     } else {
         Ok(output::markdown(&report))
     };

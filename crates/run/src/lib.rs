@@ -25,11 +25,14 @@
 //! - [`report`]: one render as `halfway render` asks for it.
 //! - [`specialized`]: a program specialised to its scene ([`halfway::specialize`](mod@halfway::specialize)).
 //! - [`texture`]: the generated textures every runner binds to a sampler of the same name.
+//! - [`stats`] and [`report_files`]: what the instruments share (medians and quantiles; a
+//!   report's JSON and its folder written all or nothing), so that none imports another.
 
 // A `Diagnostic` (message, file, span, notes) is large, and it is the error type of nearly
 // every function here. Errors are the cold path; boxing them all would only add noise.
 #![allow(clippy::result_large_err)]
 #![warn(missing_docs)]
+#![warn(clippy::undocumented_unsafe_blocks, clippy::missing_safety_doc)]
 
 pub mod accuracy;
 pub mod bench;
@@ -40,12 +43,15 @@ pub mod exponent_plot;
 pub mod feed;
 pub mod gl;
 pub mod image;
+mod plot_png;
 pub mod program;
 pub mod reference;
 pub mod report;
+pub mod report_files;
 pub mod scene;
 pub mod smoke;
 pub mod specialized;
+pub mod stats;
 pub mod stress;
 pub mod texture;
 pub mod uniforms;

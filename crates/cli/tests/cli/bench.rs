@@ -275,14 +275,17 @@ fn pareto_front_on_constructed_points() {
 
 #[test]
 fn quantiles_interpolate_between_order_statistics() {
-    assert_eq!(pareto::median(&[3.0, 1.0, 2.0]), Some(2.0));
-    assert_eq!(pareto::median(&[4.0, 1.0, 2.0, 3.0]), Some(2.5));
+    assert_eq!(halfway_run::stats::median(&[3.0, 1.0, 2.0]), Some(2.0));
+    assert_eq!(halfway_run::stats::median(&[4.0, 1.0, 2.0, 3.0]), Some(2.5));
     assert_eq!(
-        pareto::quantile(&[1.0, 2.0, 3.0, 4.0, 5.0], 0.25),
+        halfway_run::stats::quantile(&[1.0, 2.0, 3.0, 4.0, 5.0], 0.25),
         Some(2.0)
     );
-    assert_eq!(pareto::quantile(&[10.0, 20.0], 0.75), Some(17.5));
-    assert_eq!(pareto::median(&[]), None);
+    assert_eq!(
+        halfway_run::stats::quantile(&[10.0, 20.0], 0.75),
+        Some(17.5)
+    );
+    assert_eq!(halfway_run::stats::median(&[]), None);
 }
 
 mod cli {

@@ -13,7 +13,7 @@
 //! given as ratios to the floor's median, which is what carries from one machine to another.
 //!
 //! - [`pareto`]: the front and the budget recommendation, on plain numbers.
-//! - [`output`]: the table, `bench.md`, `bench.csv`, `bench.json`, written all or nothing.
+//! - [`output`]: the table, `bench.md`, `bench.csv`, and the files of `--out`.
 //! - [`plot`]: time ratio against error as a PNG (plotters).
 
 pub mod output;
@@ -28,6 +28,7 @@ use crate::compare::{self, Metrics};
 use crate::image::Image;
 use crate::program::CompiledProgram;
 use crate::scene::{Program, Scene};
+use crate::stats;
 use crate::vulkan::draw::{self, Draw, Format, Shader, Topology};
 use crate::vulkan::render::{scene_inputs, unorm_image};
 use crate::vulkan::{Gpu, GpuOptions};
@@ -395,17 +396,17 @@ pub fn run(options: &Options, progress: &mut dyn FnMut(Step)) -> Result<Report, 
 
         let stats = |i: usize, floor: f64| {
             let t = &times[i];
-            let median = pareto::median(t).unwrap_or(f64::NAN);
+            let median = stats::median(t).unwrap_or(f64::NAN);
             Timing {
                 pipeline_ms: pipeline_ms[i],
                 median_ms: median,
-                q1_ms: pareto::quantile(t, 0.25).unwrap_or(f64::NAN),
-                q3_ms: pareto::quantile(t, 0.75).unwrap_or(f64::NAN),
+                q1_ms: stats::quantile(t, 0.25).unwrap_or(f64::NAN),
+                q3_ms: stats::quantile(t, 0.75).unwrap_or(f64::NAN),
                 frames: t.len() as u32,
                 ratio: median / floor,
             }
         };
-        let floor_median = pareto::median(&times[n - 1]).unwrap_or(f64::NAN);
+        let floor_median = stats::median(&times[n - 1]).unwrap_or(f64::NAN);
         report.floor.push(Floor {
             size,
             timing: stats(n - 1, floor_median),

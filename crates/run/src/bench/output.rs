@@ -1,8 +1,8 @@
 //! A benchmark [`Report`] as text: the Markdown table (also what the terminal shows), CSV,
-//! JSON, and the folder that holds them with the plot, written all or nothing.
+//! and the files of its folder (JSON and the plot beside them), which
+//! [`crate::report_files::write_all`] writes all or nothing.
 
 use std::fmt::Write as _;
-use std::path::Path;
 
 use super::{Report, Row, Timing};
 
@@ -126,46 +126,15 @@ pub fn csv(report: &Report) -> String {
     s
 }
 
-/// The report as JSON, for scripts that compare runs.
-pub fn json(report: &Report) -> Result<String, String> {
-    serde_json::to_string_pretty(report)
-        .map(|s| s + "\n")
-        .map_err(|e| format!("cannot write JSON: {e}"))
-}
-
 /// Every file of a report, by name: `bench.md`, `bench.csv`, `bench.json`, `bench.png`.
 pub fn files(report: &Report) -> Result<Vec<(&'static str, Vec<u8>)>, String> {
     Ok(vec![
         ("bench.md", markdown(report).into_bytes()),
         ("bench.csv", csv(report).into_bytes()),
-        ("bench.json", json(report)?.into_bytes()),
+        (
+            "bench.json",
+            crate::report_files::json(report)?.into_bytes(),
+        ),
         ("bench.png", super::plot::png(report)?),
     ])
-}
-
-/// Writes `files` into `dir` (created if missing): each into a temporary name first, then
-/// all renamed, so that an error leaves no half-written report behind.
-pub fn write_all<N: AsRef<str>>(dir: &Path, files: &[(N, Vec<u8>)]) -> Result<(), String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: cannot create: {e}", dir.display()))?;
-    let temp = |name: &str| dir.join(format!(".{name}.partial"));
-    let cleanup = || {
-        for (name, _) in files {
-            let _ = std::fs::remove_file(temp(name.as_ref()));
-        }
-    };
-    for (name, bytes) in files {
-        let name = name.as_ref();
-        if let Err(e) = std::fs::write(temp(name), bytes) {
-            cleanup();
-            return Err(format!("{}: cannot write: {e}", dir.join(name).display()));
-        }
-    }
-    for (name, _) in files {
-        let name = name.as_ref();
-        if let Err(e) = std::fs::rename(temp(name), dir.join(name)) {
-            cleanup();
-            return Err(format!("{}: cannot write: {e}", dir.join(name).display()));
-        }
-    }
-    Ok(())
 }

@@ -21,9 +21,9 @@
 use crate::scene::SceneVariant;
 use serde::Serialize;
 
-use crate::bench::pareto::{median, quantile};
 use crate::program::{program_name, CompiledProgram};
 use crate::scene::{Program, Scene};
+use crate::stats::{median, quantile};
 use crate::vulkan::draw::{self, Draw, Format, Shader, Topology};
 use crate::vulkan::render::scene_inputs;
 use crate::vulkan::{Gpu, GpuOptions};

@@ -109,19 +109,15 @@ pub fn markdown(report: &Report) -> String {
     s
 }
 
-/// The report as JSON, for scripts that compare runs.
-pub fn json(report: &Report) -> Result<String, String> {
-    serde_json::to_string_pretty(report)
-        .map(|s| s + "\n")
-        .map_err(|e| format!("cannot write JSON: {e}"))
-}
-
 /// `stress.md`, `stress.json` and the error maps' PNGs, for
-/// `crate::bench::output::write_all`.
+/// [`crate::report_files::write_all`].
 pub fn files(report: &Report) -> Result<Vec<(String, Vec<u8>)>, String> {
     let mut files = vec![
         ("stress.md".to_owned(), markdown(report).into_bytes()),
-        ("stress.json".to_owned(), json(report)?.into_bytes()),
+        (
+            "stress.json".to_owned(),
+            crate::report_files::json(report)?.into_bytes(),
+        ),
     ];
     for map in &report.maps {
         files.push((map.name.clone(), super::maps::png(map)?));
