@@ -32,7 +32,11 @@
 // every function here. Errors are the cold path; boxing them all would only add noise.
 #![allow(clippy::result_large_err)]
 #![warn(missing_docs)]
-#![warn(clippy::undocumented_unsafe_blocks, clippy::missing_safety_doc)]
+#![warn(
+    unsafe_op_in_unsafe_fn,
+    clippy::undocumented_unsafe_blocks,
+    clippy::missing_safety_doc
+)]
 
 pub mod accuracy;
 pub mod bench;
@@ -43,6 +47,7 @@ pub mod exponent_plot;
 pub mod feed;
 pub mod gl;
 pub mod image;
+mod locate;
 mod plot_png;
 pub mod program;
 pub mod reference;

@@ -81,6 +81,36 @@ impl Texture {
     pub fn level_size(&self, level: u32) -> u32 {
         (self.size >> level).max(1)
     }
+
+    /// Whether the levels hold what `kind` and `size` say: level 0 at least 1 × 1, at most
+    /// the full chain down to 1 × 1, [`TextureKind::faces`] faces per level, each of
+    /// [`Texture::level_size`]² RGBA8 texels. Both runners hand the driver these bytes with
+    /// the sizes the texture states, so a texture that says otherwise is refused first.
+    pub fn check(&self) -> Result<(), String> {
+        if self.size == 0 || self.levels.is_empty() || self.level_count() > mip_levels(self.size) {
+            return Err(format!(
+                "a {:?} texture of {} × {} cannot have {} mip levels",
+                self.kind,
+                self.size,
+                self.size,
+                self.levels.len()
+            ));
+        }
+        for (level, faces) in self.levels.iter().enumerate() {
+            let side = self.level_size(level as u32) as usize;
+            let faces_ok = faces.len() == self.kind.faces() as usize;
+            if !faces_ok || faces.iter().any(|f| f.len() != side * side * 4) {
+                return Err(format!(
+                    "level {level} of a {:?} texture of {} × {} must hold {} faces of {side} × {side} RGBA8 texels",
+                    self.kind,
+                    self.size,
+                    self.size,
+                    self.kind.faces()
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 /// Levels of a full chain down to 1 × 1.

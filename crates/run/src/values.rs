@@ -63,7 +63,7 @@ fn flatten(
                         file,
                         format!("uniform `{name}`: expected a number, a boolean or a list of them"),
                     );
-                    return Err(match crate::gl::draw::locate(text, key) {
+                    return Err(match crate::locate::first_word(text, key) {
                         Some(span) => diag.with_span(span),
                         None => diag,
                     });

@@ -33,8 +33,8 @@ use std::path::{Path, PathBuf};
 use std::sync::{MutexGuard, OnceLock};
 
 use crate::compare::{self, Stored};
-use crate::gl::draw::locate;
 use crate::image::Image;
+use crate::locate::first_word;
 use crate::scene::{self, Scene};
 use crate::uniforms::{self, ClipDepth, Value};
 use crate::values::UniformsFile;
@@ -236,8 +236,8 @@ fn declared(sources: [&Source; 2], name: &str, message: String) -> halfway::Diag
         .iter()
         .find_map(|s| {
             let text = s.text().ok()?;
-            let mut d =
-                halfway::Diagnostic::error(&s.name, message.clone()).with_span(locate(text, base)?);
+            let mut d = halfway::Diagnostic::error(&s.name, message.clone())
+                .with_span(first_word(text, base)?);
             d.line_col = d.line_col(text);
             Some(d)
         })
