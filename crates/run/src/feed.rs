@@ -15,10 +15,21 @@ use crate::scene::mesh::Mesh;
 use crate::scene::Scene;
 use halfway::interface::Attribute;
 
-use super::gl::Feed;
 use super::texture::{Texture, TextureKind};
 use super::uniforms::{self, ClipDepth, Value, VertexStream};
 use super::Error;
+
+/// What the names in a program mean. GL reports the names; the feed answers with data.
+pub trait Feed {
+    /// Per-vertex data for attribute `name`, `components` f32 per vertex, or why there is
+    /// none.
+    fn attribute(&self, name: &str, components: u32) -> Result<Vec<f32>, String>;
+    /// The value of uniform `name` as the source spells it (`lightPos`, `light.position`,
+    /// `lights[1].color`; an array without its `[0]`).
+    fn uniform(&self, name: &str) -> Option<Value>;
+    /// The texture sampler uniform `name` of `kind` samples.
+    fn texture(&self, name: &str, kind: TextureKind) -> Texture;
+}
 
 /// Per-vertex data by meaning.
 #[derive(Clone, Debug, Default, PartialEq)]

@@ -81,66 +81,164 @@ pub fn render(
         label: Some("fragment"),
         source: wgpu::ShaderSource::Wgsl(fs_text.into()),
     });
-
-    // Bind groups: WGSL's @group is the SPIR-V's descriptor set.
-    let group_count = buffers.iter().map(|b| b.set + 1).max().unwrap_or(0);
-    let visibility = wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT;
-    let mut layouts = Vec::new();
-    let mut groups = Vec::new();
-    let mut uniform_buffers = Vec::new();
-    for b in &buffers {
-        uniform_buffers.push(
+    let bindings = Bindings::new(device, &buffers);
+    let pipeline = pipeline(device, program, [&vs, &fs], &streams, &bindings.layouts);
+    let vertex_buffers: Vec<wgpu::Buffer> = streams
+        .iter()
+        .map(|s| {
+            let bytes: Vec<u8> = s.data.iter().flat_map(|x| x.to_le_bytes()).collect();
             device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some(&b.name),
-                contents: &b.bytes,
-                usage: wgpu::BufferUsages::UNIFORM,
-            }),
-        );
-    }
-    for group in 0..group_count {
-        let members: Vec<(usize, &uniforms::UniformBuffer)> = buffers
-            .iter()
-            .enumerate()
-            .filter(|(_, b)| b.set == group)
-            .collect();
-        let entries: Vec<wgpu::BindGroupLayoutEntry> = members
-            .iter()
-            .map(|(_, b)| wgpu::BindGroupLayoutEntry {
-                binding: b.binding,
-                visibility,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
+                label: None,
+                contents: &bytes,
+                usage: wgpu::BufferUsages::VERTEX,
             })
-            .collect();
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: None,
-            entries: &entries,
-        });
-        let bind: Vec<wgpu::BindGroupEntry> = members
-            .iter()
-            .map(|(i, b)| wgpu::BindGroupEntry {
-                binding: b.binding,
-                resource: uniform_buffers[*i].as_entire_binding(),
-            })
-            .collect();
-        groups.push(device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: None,
-            layout: &layout,
-            entries: &bind,
-        }));
-        layouts.push(layout);
+        })
+        .collect();
+    let index_bytes: Vec<u8> = mesh.indices.iter().flat_map(|x| x.to_le_bytes()).collect();
+    let index_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: None,
+        contents: &index_bytes,
+        usage: wgpu::BufferUsages::INDEX,
+    });
+    let targets = Targets::new(device, scene);
+
+    let mut encoder = device.create_command_encoder(&Default::default());
+    {
+        let mut pass = begin_pass(&mut encoder, &targets, scene.background);
+        pass.set_pipeline(&pipeline);
+        for (i, g) in bindings.groups.iter().enumerate() {
+            pass.set_bind_group(i as u32, g, &[]);
+        }
+        for (i, b) in vertex_buffers.iter().enumerate() {
+            pass.set_vertex_buffer(i as u32, b.slice(..));
+        }
+        pass.set_index_buffer(index_buffer.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(0..mesh.indices.len() as u32, 0, 0..1);
     }
+    encoder.copy_texture_to_buffer(
+        targets.color.as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &targets.readback,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(targets.row),
+                rows_per_image: Some(scene.height),
+            },
+        },
+        targets.size,
+    );
+    let submitted = Instant::now();
+    gpu.queue.submit([encoder.finish()]);
+    targets
+        .readback
+        .slice(..)
+        .map_async(wgpu::MapMode::Read, |_| {});
+    device
+        .poll(wgpu::PollType::Wait {
+            submission_index: None,
+            timeout: None,
+        })
+        .map_err(|e| Error::Wgpu(format!("waiting for the GPU: {e}")))?;
+    let submit_ms = submitted.elapsed().as_secs_f64() * 1e3;
+    if let Some(error) = pollster::block_on(scope.pop()) {
+        return Err(Error::Wgpu(error.to_string()));
+    }
+    let image = targets.read(scene)?;
+    Ok((
+        image,
+        RenderStats {
+            gpu_ms: None,
+            submit_ms,
+            wall_ms: started.elapsed().as_secs_f64() * 1e3,
+        },
+    ))
+}
+
+/// The uniform buffers and one bind group per `@group` (the SPIR-V's descriptor set), each
+/// buffer at its binding.
+struct Bindings {
+    layouts: Vec<wgpu::BindGroupLayout>,
+    groups: Vec<wgpu::BindGroup>,
+    /// Kept beside the groups that bind them, for as long as the draw.
+    _buffers: Vec<wgpu::Buffer>,
+}
+
+impl Bindings {
+    fn new(device: &wgpu::Device, buffers: &[uniforms::UniformBuffer]) -> Bindings {
+        let group_count = buffers.iter().map(|b| b.set + 1).max().unwrap_or(0);
+        let visibility = wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT;
+        let mut layouts = Vec::new();
+        let mut groups = Vec::new();
+        let mut uniform_buffers = Vec::new();
+        for b in buffers {
+            uniform_buffers.push(
+                device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some(&b.name),
+                    contents: &b.bytes,
+                    usage: wgpu::BufferUsages::UNIFORM,
+                }),
+            );
+        }
+        for group in 0..group_count {
+            let members: Vec<(usize, &uniforms::UniformBuffer)> = buffers
+                .iter()
+                .enumerate()
+                .filter(|(_, b)| b.set == group)
+                .collect();
+            let entries: Vec<wgpu::BindGroupLayoutEntry> = members
+                .iter()
+                .map(|(_, b)| wgpu::BindGroupLayoutEntry {
+                    binding: b.binding,
+                    visibility,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                })
+                .collect();
+            let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: None,
+                entries: &entries,
+            });
+            let bind: Vec<wgpu::BindGroupEntry> = members
+                .iter()
+                .map(|(i, b)| wgpu::BindGroupEntry {
+                    binding: b.binding,
+                    resource: uniform_buffers[*i].as_entire_binding(),
+                })
+                .collect();
+            groups.push(device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: None,
+                layout: &layout,
+                entries: &bind,
+            }));
+            layouts.push(layout);
+        }
+        Bindings {
+            layouts,
+            groups,
+            _buffers: uniform_buffers,
+        }
+    }
+}
+
+/// The render pipeline: the streams as tightly packed f32 vertex buffers, one RGBA8 UNORM
+/// target, a Depth32Float LESS test, no culling (as in the ash runner).
+fn pipeline(
+    device: &wgpu::Device,
+    program: &CompiledProgram,
+    [vs, fs]: [&wgpu::ShaderModule; 2],
+    streams: &[uniforms::VertexStream],
+    layouts: &[wgpu::BindGroupLayout],
+) -> wgpu::RenderPipeline {
     let layout_refs: Vec<Option<&wgpu::BindGroupLayout>> = layouts.iter().map(Some).collect();
     let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: None,
         bind_group_layouts: &layout_refs,
         immediate_size: 0,
     });
-
     let attributes: Vec<[wgpu::VertexAttribute; 1]> = streams
         .iter()
         .map(|s| {
@@ -167,17 +265,16 @@ pub fn render(
             })
         })
         .collect();
-    let format = wgpu::TextureFormat::Rgba8Unorm;
     let targets = [Some(wgpu::ColorTargetState {
-        format,
+        format: COLOR_FORMAT,
         blend: None,
         write_mask: wgpu::ColorWrites::ALL,
     })];
-    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(&program.name),
         layout: Some(&pipeline_layout),
         vertex: wgpu::VertexState {
-            module: &vs,
+            module: vs,
             entry_point: Some(&program.vertex.entry),
             compilation_options: Default::default(),
             buffers: &vertex_layouts,
@@ -198,156 +295,133 @@ pub fn render(
         }),
         multisample: Default::default(),
         fragment: Some(wgpu::FragmentState {
-            module: &fs,
+            module: fs,
             entry_point: Some(&program.fragment.entry),
             compilation_options: Default::default(),
             targets: &targets,
         }),
         multiview_mask: None,
         cache: None,
-    });
+    })
+}
 
-    let vertex_buffers: Vec<wgpu::Buffer> = streams
-        .iter()
-        .map(|s| {
-            let bytes: Vec<u8> = s.data.iter().flat_map(|x| x.to_le_bytes()).collect();
-            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+/// The colour target's format: what the other runners' scene renders store.
+const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// The colour and depth targets at the scene's size, and the buffer the colour is copied
+/// back into.
+struct Targets {
+    size: wgpu::Extent3d,
+    color: wgpu::Texture,
+    color_view: wgpu::TextureView,
+    depth_view: wgpu::TextureView,
+    /// Bytes per row of `readback`: wgpu copies rows at a 256-byte pitch.
+    row: u32,
+    readback: wgpu::Buffer,
+}
+
+impl Targets {
+    fn new(device: &wgpu::Device, scene: &Scene) -> Targets {
+        let size = wgpu::Extent3d {
+            width: scene.width,
+            height: scene.height,
+            depth_or_array_layers: 1,
+        };
+        let texture = |format, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
                 label: None,
-                contents: &bytes,
-                usage: wgpu::BufferUsages::VERTEX,
+                size,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
             })
-        })
-        .collect();
-    let index_bytes: Vec<u8> = mesh.indices.iter().flat_map(|x| x.to_le_bytes()).collect();
-    let index_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: None,
-        contents: &index_bytes,
-        usage: wgpu::BufferUsages::INDEX,
-    });
-
-    let size = wgpu::Extent3d {
-        width: scene.width,
-        height: scene.height,
-        depth_or_array_layers: 1,
-    };
-    let texture = |format, usage| {
-        device.create_texture(&wgpu::TextureDescriptor {
+        };
+        let color = texture(
+            COLOR_FORMAT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
+        let depth = texture(
+            wgpu::TextureFormat::Depth32Float,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        );
+        let color_view = color.create_view(&Default::default());
+        let depth_view = depth.create_view(&Default::default());
+        let row = (scene.width * 4).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
             label: None,
-            size,
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format,
-            usage,
-            view_formats: &[],
-        })
-    };
-    let color = texture(
-        format,
-        wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-    );
-    let depth = texture(
-        wgpu::TextureFormat::Depth32Float,
-        wgpu::TextureUsages::RENDER_ATTACHMENT,
-    );
-    let color_view = color.create_view(&Default::default());
-    let depth_view = depth.create_view(&Default::default());
-    // wgpu copies rows at a 256-byte pitch.
-    let row = (scene.width * 4).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
-    let readback = device.create_buffer(&wgpu::BufferDescriptor {
-        label: None,
-        size: row as u64 * scene.height as u64,
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
-
-    let bg = scene.background;
-    let mut encoder = device.create_command_encoder(&Default::default());
-    {
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: None,
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &color_view,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color {
-                        r: bg[0],
-                        g: bg[1],
-                        b: bg[2],
-                        a: bg[3],
-                    }),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &depth_view,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
-                }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
+            size: row as u64 * scene.height as u64,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
         });
-        pass.set_pipeline(&pipeline);
-        for (i, g) in groups.iter().enumerate() {
-            pass.set_bind_group(i as u32, g, &[]);
+        Targets {
+            size,
+            color,
+            color_view,
+            depth_view,
+            row,
+            readback,
         }
-        for (i, b) in vertex_buffers.iter().enumerate() {
-            pass.set_vertex_buffer(i as u32, b.slice(..));
-        }
-        pass.set_index_buffer(index_buffer.slice(..), wgpu::IndexFormat::Uint32);
-        pass.draw_indexed(0..mesh.indices.len() as u32, 0, 0..1);
     }
-    encoder.copy_texture_to_buffer(
-        color.as_image_copy(),
-        wgpu::TexelCopyBufferInfo {
-            buffer: &readback,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(row),
-                rows_per_image: Some(scene.height),
-            },
-        },
-        size,
-    );
-    let submitted = Instant::now();
-    gpu.queue.submit([encoder.finish()]);
-    readback.slice(..).map_async(wgpu::MapMode::Read, |_| {});
-    device
-        .poll(wgpu::PollType::Wait {
-            submission_index: None,
-            timeout: None,
-        })
-        .map_err(|e| Error::Wgpu(format!("waiting for the GPU: {e}")))?;
-    let submit_ms = submitted.elapsed().as_secs_f64() * 1e3;
-    if let Some(error) = pollster::block_on(scope.pop()) {
-        return Err(Error::Wgpu(error.to_string()));
-    }
-    let mut image = Image::new(scene.width, scene.height);
-    {
-        let data = readback
-            .slice(..)
-            .get_mapped_range()
-            .map_err(|e| Error::Wgpu(format!("reading back: {e}")))?;
-        for y in 0..scene.height as usize {
-            for x in 0..scene.width as usize {
-                let at = y * row as usize + 4 * x;
-                image.pixels[y * scene.width as usize + x] =
-                    [data[at], data[at + 1], data[at + 2], data[at + 3]];
+
+    /// The mapped readback as an image, the row padding dropped; unmaps it.
+    fn read(&self, scene: &Scene) -> Result<Image<u8>, Error> {
+        let row = self.row as usize;
+        let mut image = Image::new(scene.width, scene.height);
+        {
+            let data = self
+                .readback
+                .slice(..)
+                .get_mapped_range()
+                .map_err(|e| Error::Wgpu(format!("reading back: {e}")))?;
+            for y in 0..scene.height as usize {
+                for x in 0..scene.width as usize {
+                    let at = y * row + 4 * x;
+                    image.pixels[y * scene.width as usize + x] =
+                        [data[at], data[at + 1], data[at + 2], data[at + 3]];
+                }
             }
         }
+        self.readback.unmap();
+        Ok(image)
     }
-    readback.unmap();
-    Ok((
-        image,
-        RenderStats {
-            gpu_ms: None,
-            submit_ms,
-            wall_ms: started.elapsed().as_secs_f64() * 1e3,
-        },
-    ))
+}
+
+/// The render pass: the colour cleared to `background`, the depth to 1 (and discarded).
+fn begin_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    targets: &Targets,
+    background: [f64; 4],
+) -> wgpu::RenderPass<'e> {
+    let bg = background;
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: None,
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: &targets.color_view,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations {
+                load: wgpu::LoadOp::Clear(wgpu::Color {
+                    r: bg[0],
+                    g: bg[1],
+                    b: bg[2],
+                    a: bg[3],
+                }),
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+            view: &targets.depth_view,
+            depth_ops: Some(wgpu::Operations {
+                load: wgpu::LoadOp::Clear(1.0),
+                store: wgpu::StoreOp::Discard,
+            }),
+            stencil_ops: None,
+        }),
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
 }

@@ -15,26 +15,23 @@
 //! - [`pareto`]: the front and the budget recommendation, on plain numbers.
 //! - [`output`]: the table, `bench.md`, `bench.csv`, and the files of `--out`.
 //! - [`plot`]: time ratio against error as a PNG (plotters).
+//! - `measure`: [`run`] itself, step by step.
 
+mod measure;
 pub mod output;
 pub mod pareto;
 pub mod plot;
 
+pub use measure::run;
+
 use crate::scene::SceneVariant;
 use serde::Serialize;
 
-use crate::accuracy;
-use crate::compare::{self, Metrics};
-use crate::image::Image;
-use crate::program::CompiledProgram;
+use crate::compare::Metrics;
 use crate::scene::{Program, Scene};
-use crate::stats;
-use crate::vulkan::draw::{self, Draw, Format, Shader, Topology};
-use crate::vulkan::render::{scene_inputs, unorm_image};
-use crate::vulkan::{Gpu, GpuOptions};
 use crate::Error;
 use halfway::translate::Via;
-use halfway::variant::{self, Gamma, Variant};
+use halfway::variant::{self, Variant};
 
 /// The error budgets the recommendation answers, in LSB of an 8-bit channel against the
 /// canonical f64 image.
@@ -218,242 +215,6 @@ pub fn check(options: &Options, max_size: u32) -> Result<(), Error> {
         v.defines_for(&scene)?;
     }
     Ok(())
-}
-
-/// Compiled once, drawn at every size.
-struct Candidate {
-    name: String,
-    variant: Option<Variant>,
-    scene: Scene,
-    program: CompiledProgram,
-}
-
-fn compile(variant: &Variant, options: &Options) -> Result<Candidate, Error> {
-    let scene = variant.apply(&options.scene)?;
-    Ok(Candidate {
-        name: variant.name(),
-        variant: Some(*variant),
-        program: crate::variant_program::program(variant, &scene, options.via)?,
-        scene,
-    })
-}
-
-/// Runs the benchmark; `progress` hears of every step.
-pub fn run(options: &Options, progress: &mut dyn FnMut(Step)) -> Result<Report, Error> {
-    let mut gpu = Gpu::new(&GpuOptions {
-        device: options.device.clone(),
-        validation: options.validation,
-    })?;
-    check(options, gpu.max_framebuffer)?;
-    if let Some(v) = options
-        .variants
-        .iter()
-        .find(|v| v.precision == variant::Precision::F16 && !gpu.float16)
-    {
-        return Err(Error::NoDevice(format!(
-            "{} lacks shaderFloat16 (or 16-bit uniform and storage access), which variant `{v}` computes with: choose another device with --device, or drop `f16`",
-            gpu.name
-        )));
-    }
-    if gpu.timestamp_period_ns.is_none() {
-        return Err(Error::NoDevice(format!(
-            "{} has no timestamp queries on its graphics queue: the benchmark times with them",
-            gpu.name
-        )));
-    }
-    let mut candidates = options
-        .variants
-        .iter()
-        .map(|v| compile(v, options))
-        .collect::<Result<Vec<_>, _>>()?;
-    let canonical = compile(&Variant::canonical(), options)?;
-    candidates.push(Candidate {
-        name: "floor".into(),
-        variant: None,
-        scene: canonical.scene.clone(),
-        program: CompiledProgram::canonical_with(
-            Program::BlinnPhong,
-            options.via,
-            &variant::floor_defines(),
-        )?,
-    });
-    let per_size = options.variants.len() as u64 + 1 + options.frames as u64;
-    let total = per_size * options.sizes.len() as u64;
-    let mut done = 0;
-    let mut step = |done: &mut u64, label: String| {
-        *done += 1;
-        progress(Step {
-            done: *done,
-            total,
-            label,
-        })
-    };
-    let mut report = Report {
-        device: gpu.name.clone(),
-        frames: options.frames,
-        warmup: options.warmup,
-        sizes: options.sizes.clone(),
-        floor: Vec::new(),
-        rows: Vec::new(),
-        recommendations: Vec::new(),
-        messages: Vec::new(),
-    };
-    for &size in &options.sizes {
-        let sized = |scene: &Scene| Scene {
-            width: size,
-            height: size,
-            ..scene.clone()
-        };
-        // The references, on identical inputs, before the batch takes the GPU.
-        let canon_scene = sized(&canonical.scene);
-        let canon = accuracy::identical_inputs_reference(
-            &mut gpu,
-            &canonical.program,
-            canon_scene.program,
-            &Default::default(),
-            options.via,
-            &canon_scene,
-        )?;
-        step(&mut done, format!("{size} px, canonical reference"));
-        let mut references = Vec::new();
-        for c in candidates.iter().filter(|c| c.variant.is_some()) {
-            let scene = sized(&c.scene);
-            let forms = c.variant.map(|v| v.forms).unwrap_or_default();
-            references.push(accuracy::identical_inputs_reference(
-                &mut gpu,
-                &c.program,
-                scene.program,
-                &forms,
-                options.via,
-                &scene,
-            )?);
-            step(&mut done, format!("{size} px, {} reference", c.name));
-        }
-        report.messages.extend(gpu.take_messages());
-
-        // The timed draws.
-        let scenes: Vec<Scene> = candidates.iter().map(|c| sized(&c.scene)).collect();
-        let inputs = candidates
-            .iter()
-            .zip(&scenes)
-            .map(|(c, s)| {
-                scene_inputs(
-                    &c.program.vertex,
-                    &c.program.interfaces(),
-                    s,
-                    c.program.clip,
-                )
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        let targets: Vec<[(Format, [f32; 4]); 1]> = candidates
-            .iter()
-            .zip(&scenes)
-            .map(|(c, s)| {
-                let srgb = c.variant.is_some_and(|v| v.forms.gamma == Gamma::Srgb);
-                let format = if srgb {
-                    Format::Rgba8Srgb
-                } else {
-                    Format::Rgba8Unorm
-                };
-                [(format, s.background.map(|x| x as f32))]
-            })
-            .collect();
-        let draws: Vec<Draw<'_>> = candidates
-            .iter()
-            .zip(&inputs)
-            .zip(&targets)
-            .map(|((c, (mesh, streams, buffers)), targets)| Draw {
-                vertex: Shader::from(&c.program.vertex),
-                fragment: Shader::from(&c.program.fragment),
-                streams,
-                vertex_count: mesh.positions.len() as u32,
-                indices: Some(&mesh.indices),
-                topology: Topology::Triangles,
-                uniforms: buffers,
-                textures: &[],
-                width: size,
-                height: size,
-                targets,
-                depth: true,
-            })
-            .collect();
-        let n = draws.len();
-        let times;
-        let mut images = Vec::new();
-        let mut pipeline_ms = Vec::new();
-        {
-            let mut batch = draw::prepare(&mut gpu, &draws)?;
-            times = batch.interleaved(options.warmup, options.frames, |frame| {
-                step(&mut done, format!("{size} px, frame {}", frame + 1))
-            })?;
-            for i in 0..n {
-                let bytes = batch.targets(i)?;
-                images.push(unorm_image(&bytes[0], size, size));
-                pipeline_ms.push(batch.pipeline_ms(i));
-            }
-        }
-        report.messages.extend(gpu.take_messages());
-
-        let stats = |i: usize, floor: f64| {
-            let t = &times[i];
-            let median = stats::median(t).unwrap_or(f64::NAN);
-            Timing {
-                pipeline_ms: pipeline_ms[i],
-                median_ms: median,
-                q1_ms: stats::quantile(t, 0.25).unwrap_or(f64::NAN),
-                q3_ms: stats::quantile(t, 0.75).unwrap_or(f64::NAN),
-                frames: t.len() as u32,
-                ratio: median / floor,
-            }
-        };
-        let floor_median = stats::median(&times[n - 1]).unwrap_or(f64::NAN);
-        report.floor.push(Floor {
-            size,
-            timing: stats(n - 1, floor_median),
-        });
-        let first = report.rows.len();
-        for (i, (c, own)) in candidates.iter().zip(&references).enumerate() {
-            let image = &images[i];
-            let srgb = c.variant.is_some_and(|v| v.forms.gamma == Gamma::Srgb);
-            report.rows.push(Row {
-                variant: c.name.clone(),
-                size,
-                timing: stats(i, floor_median),
-                own: own_metrics(image, own, srgb),
-                canonical: canonical_metrics(image, &canon, own),
-                coverage_mismatch: own.coverage_mismatch,
-                pareto: false,
-            });
-        }
-        mark_front(&mut report.rows[first..]);
-        report
-            .recommendations
-            .extend(recommend(&report.rows[first..], size));
-    }
-    Ok(report)
-}
-
-fn own_metrics(image: &Image<u8>, own: &accuracy::IdenticalInputs, srgb: bool) -> Metrics {
-    if srgb {
-        compare::compare_srgb8(image, &own.reference, Some(&own.covered))
-    } else {
-        compare::compare_unorm8(image, &own.reference, Some(&own.covered))
-    }
-}
-
-/// The stored codes against the canonical f64 image's codes, wherever either program drew.
-fn canonical_metrics(
-    image: &Image<u8>,
-    canon: &accuracy::IdenticalInputs,
-    own: &accuracy::IdenticalInputs,
-) -> Metrics {
-    let mask: Vec<bool> = canon
-        .covered
-        .iter()
-        .zip(&own.covered)
-        .map(|(a, b)| *a || *b)
-        .collect();
-    compare::compare_unorm8(image, &canon.reference, Some(&mask))
 }
 
 fn point(row: &Row) -> pareto::Point {

@@ -14,8 +14,7 @@ pub use crate::values;
 use serde::Serialize;
 
 use crate::compare::{self, Metrics, Stored};
-use crate::feed::{Geometry, SceneFeed};
-use crate::gl::Feed;
+use crate::feed::{Feed, Geometry, SceneFeed};
 use crate::gl::{self, Api, GlShader};
 use crate::image::Image;
 use crate::program::CompiledProgram;

@@ -184,7 +184,7 @@ impl GlContext {
     /// Makes this context the calling thread's current one, if it is not: GL calls go to
     /// whichever context is current, and a `GlContext` made later on the same thread (or
     /// dropped since) leaves another or none. Every draw calls this first, and again after
-    /// anything it does not control (a [`Feed`](super::Feed)) has run, which is what lets
+    /// anything it does not control (a [`Feed`](crate::feed::Feed)) has run, which is what lets
     /// its GL calls assume the objects they name are this context's.
     pub(crate) fn ensure_current(&self) -> Result<(), Error> {
         if self.egl.get_current_context() == Some(self.context) {

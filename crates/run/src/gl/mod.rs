@@ -5,8 +5,9 @@
 //! the translation changed: a second oracle for shaders the f64 reference has no model of.
 //!
 //! - [`context`]: libEGL loaded at run time, the surfaceless display, a no-config context.
-//! - [`draw`](mod@draw): one draw from source: GL's own interface feeds it ([`Feed`]), framebuffer
-//!   objects per target, readback top row first.
+//! - [`draw`](mod@draw): one draw from source: GL's own interface names what a
+//!   [`Feed`](crate::feed::Feed) feeds, framebuffer objects per target, readback top row
+//!   first.
 //! - [`log`]: GL's compile log as located diagnostics.
 //! - [`render`](mod@render): the scene (mesh, camera, light, material) drawn with a pair of sources.
 
@@ -17,5 +18,5 @@ pub mod log;
 pub mod render;
 
 pub use context::{Api, GlContext};
-pub use draw::{draw, Feed, GlDraw, GlOutput, GlShader};
+pub use draw::{draw, GlDraw, GlOutput, GlShader};
 pub use render::{render, GlFrame};

@@ -4,7 +4,8 @@
 use std::time::Instant;
 
 use super::context::{Api, GlContext};
-use super::draw::{draw, Feed, GlDraw, GlShader};
+use super::draw::{draw, GlDraw, GlShader};
+use crate::feed::Feed;
 use crate::feed::Geometry;
 use crate::image::Image;
 use crate::scene::Scene;

@@ -1,9 +1,10 @@
-//! Golden PNGs: compare with one, write a heatmap of the difference on failure, bless a new
-//! one on request.
+//! Golden PNGs: compare with one (by [`max_lsb`], the largest difference in 8-bit codes,
+//! which the other image checks use too), write a heatmap of the difference on failure,
+//! bless a new one on request.
 
 use std::path::{Path, PathBuf};
 
-use crate::compare::{heatmap, Stored};
+use crate::compare::{self, heatmap, Stored};
 use crate::image::Image;
 
 /// Set to `1` to write the rendered image as the new golden instead of comparing.
@@ -44,7 +45,7 @@ pub fn check(image: &Image<u8>, golden: &Path, lsb: u32) -> Result<(), String> {
             .map(|p| p.map(|c| c as f64 / 255.0))
             .collect(),
     };
-    let d = super::max_lsb(image, &expected);
+    let d = max_lsb(image, &expected);
     if d <= lsb {
         return Ok(());
     }
@@ -74,4 +75,21 @@ fn load(path: &Path) -> Result<Image<u8>, String> {
         height: decoded.height(),
         pixels: decoded.pixels().map(|p| p.0).collect(),
     })
+}
+
+/// The largest difference, in 8-bit codes, between two images of one size on any channel.
+///
+/// # Panics
+/// If the sizes differ.
+pub fn max_lsb(a: &Image<u8>, b: &Image<u8>) -> u32 {
+    let as_reference = Image {
+        width: b.width,
+        height: b.height,
+        pixels: b
+            .pixels
+            .iter()
+            .map(|p| p.map(|c| c as f64 / 255.0))
+            .collect(),
+    };
+    compare::compare(Stored::Unorm8(a), &as_reference, None).max_lsb
 }

@@ -27,24 +27,25 @@
 //! where the shader declares it. The assertions panic with the reason, as `assert!` does, and
 //! return `&Self` so that they chain.
 
+mod devices;
 mod golden;
+mod rendered;
 
 use std::path::{Path, PathBuf};
-use std::sync::{MutexGuard, OnceLock};
 
-use crate::compare::{self, Stored};
-use crate::image::Image;
 use crate::locate::first_word;
 use crate::scene::{self, Scene};
 use crate::uniforms::{self, ClipDepth, Value};
 use crate::values::UniformsFile;
-use crate::vulkan::{self, Frame, Gpu};
-use crate::wgpu::{self as wgpu_runner, WgpuGpu};
-use crate::{accuracy, CompiledProgram, Error};
+use crate::vulkan;
+use crate::{CompiledProgram, Error};
 use halfway::source::Source;
 use halfway::translate::{self, FrontOptions, Via};
 
-pub use golden::BLESS_VAR;
+pub use golden::{max_lsb, BLESS_VAR};
+pub use rendered::Rendered;
+
+use devices::gpu;
 
 /// Where a program's sources come from: the user's files, or a canonical program (which has
 /// an f64 model to compare with).
@@ -242,266 +243,6 @@ fn declared(sources: [&Source; 2], name: &str, message: String) -> halfway::Diag
             Some(d)
         })
         .unwrap_or_else(|| halfway::Diagnostic::error(&sources[0].name, message))
-}
-
-/// The process's shared lavapipe device, validation on.
-fn gpu() -> Result<MutexGuard<'static, Gpu>, Error> {
-    Gpu::shared()
-}
-
-fn wgpu_gpu() -> Result<&'static WgpuGpu, Error> {
-    static GPU: OnceLock<WgpuGpu> = OnceLock::new();
-    if GPU.get().is_none() {
-        let _ = GPU.set(WgpuGpu::new(None)?);
-    }
-    GPU.get()
-        .ok_or_else(|| Error::Wgpu("no wgpu adapter".into()))
-}
-
-/// A drawn program, to assert on.
-#[derive(Debug)]
-pub struct Rendered {
-    program: Program,
-    compiled: CompiledProgram,
-    frame: Frame,
-}
-
-impl Rendered {
-    /// The RGBA8 UNORM image (what a PNG shows).
-    pub fn image(&self) -> &Image<u8> {
-        &self.frame.unorm
-    }
-
-    /// The RGBA32F image: the fragment shader's output, unclamped.
-    pub fn float_image(&self) -> &Image<f32> {
-        &self.frame.float
-    }
-
-    /// The validation layer's messages during the render.
-    pub fn validation_messages(&self) -> &[String] {
-        &self.frame.messages
-    }
-
-    /// Panics if the validation layer said anything ([`Rendered::check_no_validation_messages`]).
-    pub fn assert_no_validation_messages(&self) -> &Self {
-        self.or_panic(self.check_no_validation_messages())
-    }
-
-    /// Panics if the float target holds a NaN or an infinity ([`Rendered::check_finite`]).
-    pub fn assert_finite(&self) -> &Self {
-        self.or_panic(self.check_finite())
-    }
-
-    /// Panics unless the image matches the golden PNG within `lsb` codes
-    /// ([`Rendered::check_matches_png`]).
-    pub fn assert_matches_png(&self, golden: impl AsRef<Path>, lsb: u32) -> &Self {
-        self.or_panic(self.check_matches_png(golden, lsb))
-    }
-
-    /// Panics unless the other compile and draw paths agree within 1 LSB
-    /// ([`Rendered::check_paths_agree`]).
-    pub fn assert_paths_agree(&self) -> &Self {
-        self.or_panic(self.check_paths_agree())
-    }
-
-    /// Panics unless a canonical program is within `lsb` codes of the f64 reference
-    /// ([`Rendered::check_matches_reference`]).
-    pub fn assert_matches_reference(&self, lsb: u32) -> &Self {
-        self.or_panic(self.check_matches_reference(lsb))
-    }
-
-    /// Panics unless Mesa's GL draws the original sources within `lsb` codes of lavapipe's
-    /// drawings of halfway's translation ([`Rendered::check_matches_gl`]).
-    pub fn assert_matches_gl(&self, lsb: u32) -> &Self {
-        self.or_panic(self.check_matches_gl(lsb))
-    }
-
-    fn or_panic(&self, result: Result<(), String>) -> &Self {
-        if let Err(why) = result {
-            panic!("{}: {why}", self.name());
-        }
-        self
-    }
-
-    /// Whether the validation layer was silent; the error lists what it said.
-    pub fn check_no_validation_messages(&self) -> Result<(), String> {
-        if self.frame.messages.is_empty() {
-            return Ok(());
-        }
-        Err(format!(
-            "the validation layer reported {} message(s):\n{}",
-            self.frame.messages.len(),
-            self.frame.messages.join("\n")
-        ))
-    }
-
-    /// Whether the float target is free of NaN and infinity; the error names the first pixel.
-    pub fn check_finite(&self) -> Result<(), String> {
-        let float = &self.frame.float;
-        match float
-            .pixels
-            .iter()
-            .position(|p| p.iter().any(|v| !v.is_finite()))
-        {
-            None => Ok(()),
-            Some(i) => {
-                let w = float.width as usize;
-                Err(format!(
-                    "non-finite output {:?} at pixel ({}, {})",
-                    float.pixels[i],
-                    i % w,
-                    i / w
-                ))
-            }
-        }
-    }
-
-    /// Whether the image is within `lsb` codes of the golden PNG at `golden`, on every
-    /// channel of every pixel; on failure a heatmap of the difference is written next to it
-    /// ([`diff_path`]). With `HALFWAY_BLESS=1` the image is written as the new golden.
-    pub fn check_matches_png(&self, golden: impl AsRef<Path>, lsb: u32) -> Result<(), String> {
-        golden::check(&self.frame.unorm, golden.as_ref(), lsb)
-    }
-
-    /// Whether the other compile and draw paths give the same picture within 1 LSB: wgpu
-    /// drawing the translator's WGSL against ash drawing its SPIR-V, and (feature `glslang`,
-    /// GLSL inputs) glslang's GLSL front end against naga's.
-    pub fn check_paths_agree(&self) -> Result<(), String> {
-        let (wgpu_image, _) = wgpu_gpu()
-            .and_then(|gpu| wgpu_runner::render(gpu, &self.compiled, &self.program.scene))
-            .map_err(|e| format!("the wgpu render failed: {e}"))?;
-        let d = max_lsb(&self.frame.unorm, &wgpu_image);
-        if d > 1 {
-            return Err(format!("wgpu and ash images differ by {d} LSB"));
-        }
-        if cfg!(feature = "glslang") && self.reads_glsl() {
-            let glslang = self
-                .program
-                .compile(Via::Glslang)
-                .and_then(|c| vulkan::render(&mut *gpu()?, &c, &self.program.scene, false))
-                .map_err(|e| format!("the glslang path failed: {e}"))?;
-            if !glslang.messages.is_empty() {
-                return Err(format!(
-                    "validation messages on the glslang path: {:?}",
-                    glslang.messages
-                ));
-            }
-            let d = max_lsb(&self.frame.unorm, &glslang.unorm);
-            if d > 1 {
-                return Err(format!("naga and glslang images differ by {d} LSB"));
-            }
-        }
-        Ok(())
-    }
-
-    /// For a canonical program: whether the render is within `lsb` codes of the f64
-    /// reference on identical inputs (the interpolated values the GPU's fragment stage
-    /// received), with no validation message and nothing non-finite.
-    pub fn check_matches_reference(&self, lsb: u32) -> Result<(), String> {
-        let Origin::Canonical(model) = self.program.origin else {
-            return Err("the f64 reference needs a canonical program (Program::canonical): a user's shaders have no f64 model; check the paths or a golden PNG instead".into());
-        };
-        if !self.program.scene.uniforms.is_empty() {
-            return Err("the f64 reference shades the scene's own values: a uniforms file's values are outside its model".into());
-        }
-        let via = if model == scene::Program::Hlsl {
-            Via::Glslang
-        } else {
-            Via::Naga
-        };
-        let measured = gpu()
-            .and_then(|mut gpu| {
-                accuracy::measure(&mut gpu, &self.compiled, model, via, &self.program.scene)
-            })
-            .map_err(|e| e.to_string())?;
-        let a = &measured.accuracy;
-        if !a.messages.is_empty() {
-            return Err(format!("validation messages: {:?}", a.messages));
-        }
-        let m = &a.identical;
-        if (m.nan_count, m.inf_count) != (0, 0) {
-            return Err(format!(
-                "non-finite output: {} NaN, {} Inf",
-                m.nan_count, m.inf_count
-            ));
-        }
-        if m.max_lsb > lsb {
-            return Err(format!(
-                "{} LSB from the f64 reference (allowed {lsb}); {:.4}% of {} pixels within 1 LSB",
-                m.max_lsb,
-                m.share_within_1_lsb * 100.0,
-                m.pixels_compared
-            ));
-        }
-        Ok(())
-    }
-
-    /// For a user's legacy GLSL pair, the check of shaders that have no f64 model: GL
-    /// (Mesa's GL ES on llvmpipe) compiles the original sources and draws the scene, lavapipe
-    /// draws halfway's translation through each front end, and the images must agree within
-    /// `lsb` codes ([`crate::crosscheck`], what `halfway crosscheck` runs), with the same
-    /// scene and uniforms file.
-    pub fn check_matches_gl(&self, lsb: u32) -> Result<(), String> {
-        let Origin::Files { vert, frag } = &self.program.origin else {
-            return Err("the GL check draws a user's own legacy files (Program::from_files); a canonical program has the f64 reference (check_matches_reference)".into());
-        };
-        let request = crate::crosscheck::Request {
-            vertex: Some(vert.clone()),
-            fragment: frag.clone(),
-            scene: self.program.scene.clone(),
-            uniforms: self.program.uniforms.clone().unwrap_or_default(),
-            points: false,
-            tolerance_lsb: lsb,
-            device: None,
-            validation: true,
-        };
-        let report = gpu()
-            .and_then(|mut gpu| crate::crosscheck::crosscheck_on(&mut gpu, &request))
-            .map_err(|e| e.to_string())?;
-        if report.passed {
-            Ok(())
-        } else {
-            Err(report.summary())
-        }
-    }
-
-    /// The program's name in messages: its files, or the canonical program's name.
-    pub fn name(&self) -> String {
-        match &self.program.origin {
-            Origin::Files { vert, frag } => format!("{} + {}", vert.name, frag.name),
-            Origin::Canonical(p) => crate::program::program_name(*p).to_owned(),
-        }
-    }
-
-    /// Whether naga's GLSL front end read the program (the path glslang can stand in for).
-    fn reads_glsl(&self) -> bool {
-        match &self.program.origin {
-            Origin::Canonical(p) => *p != scene::Program::Hlsl,
-            Origin::Files { vert, frag } => [vert, frag].iter().all(|s| {
-                matches!(
-                    s.language(),
-                    Ok(halfway::Language::LegacyGlsl | halfway::Language::Glsl)
-                )
-            }),
-        }
-    }
-}
-
-/// The largest difference, in 8-bit codes, between two images of one size on any channel.
-///
-/// # Panics
-/// If the sizes differ.
-pub fn max_lsb(a: &Image<u8>, b: &Image<u8>) -> u32 {
-    let as_reference = Image {
-        width: b.width,
-        height: b.height,
-        pixels: b
-            .pixels
-            .iter()
-            .map(|p| p.map(|c| c as f64 / 255.0))
-            .collect(),
-    };
-    compare::compare(Stored::Unorm8(a), &as_reference, None).max_lsb
 }
 
 /// Where [`Rendered::assert_matches_png`] writes the difference heatmap for `golden`.

@@ -8,7 +8,8 @@
 //! Nothing here reads halfway's interface map: what a name means is the [`Feed`]'s business,
 //! so that a GL draw is an independent check of the translation.
 //!
-//! One file per step, in the order they run: `program` (compile, link, attributes bound and
+//! One file per step, in the order they run (with `objects`, what a draw made, and `names`,
+//! what GL reports of a name): `program` (compile, link, attributes bound and
 //! fed), `uniforms` (every active uniform from the feed, the default block and uniform
 //! blocks), `textures` (a sampler's texture on its unit), `targets` (a framebuffer per
 //! target, the timed draws, the readback).
@@ -18,6 +19,8 @@
 //! on entry and again after each call into the [`Feed`] (`GlContext::ensure_current`); a
 //! `GlContext` is neither `Send` nor `Sync`, so no other thread holds it meanwhile.
 
+mod names;
+mod objects;
 mod program;
 mod targets;
 mod textures;
@@ -26,11 +29,10 @@ mod uniforms;
 use glow::HasContext;
 
 use super::context::{Api, GlContext};
-use crate::texture::{Texture, TextureKind};
-use crate::uniforms::Value;
+use crate::feed::Feed;
 use crate::vulkan::draw::{Format, Topology};
 use crate::Error;
-use halfway::diagnostic::{Diagnostic, Diagnostics};
+use objects::Objects;
 
 /// A shader as GL compiles it: its file name (for diagnostics) and its text.
 #[derive(Clone, Copy, Debug)]
@@ -39,18 +41,6 @@ pub struct GlShader<'a> {
     pub file: &'a str,
     /// The source as GL compiles it.
     pub text: &'a str,
-}
-
-/// What the names in a program mean. GL reports the names; the feed answers with data.
-pub trait Feed {
-    /// Per-vertex data for attribute `name`, `components` f32 per vertex, or why there is
-    /// none.
-    fn attribute(&self, name: &str, components: u32) -> Result<Vec<f32>, String>;
-    /// The value of uniform `name` as the source spells it (`lightPos`, `light.position`,
-    /// `lights[1].color`; an array without its `[0]`).
-    fn uniform(&self, name: &str) -> Option<Value>;
-    /// The texture sampler uniform `name` of `kind` samples.
-    fn texture(&self, name: &str, kind: TextureKind) -> Texture;
 }
 
 /// Everything one draw needs.
@@ -95,73 +85,6 @@ pub struct GlOutput {
     pub first_ms: f64,
     /// The same draw again, through `glFinish`: the draw alone.
     pub again_ms: f64,
-}
-
-/// A located error about `name`, pointing at it in whichever shader declares it.
-fn located(d: &GlDraw<'_>, name: &str, message: String) -> Error {
-    let base = name.split(['[', '.']).next().unwrap_or(name);
-    let found = [d.vertex, d.fragment]
-        .into_iter()
-        .find_map(|s| crate::locate::first_word(s.text, base).map(|span| (s, span)));
-    let diag = match found {
-        Some((s, span)) => Diagnostic::error(s.file, message).with_span(span),
-        None => Diagnostic::error(d.fragment.file, message),
-    };
-    Error::Shader(Diagnostics(vec![diag]))
-}
-
-/// The GL objects of one draw, deleted on drop.
-struct Objects<'g> {
-    gl: &'g glow::Context,
-    shaders: Vec<glow::Shader>,
-    programs: Vec<glow::Program>,
-    buffers: Vec<glow::Buffer>,
-    renderbuffers: Vec<glow::Renderbuffer>,
-    framebuffers: Vec<glow::Framebuffer>,
-    queries: Vec<glow::Query>,
-    textures: Vec<glow::Texture>,
-}
-
-impl<'g> Objects<'g> {
-    fn new(gl: &'g glow::Context) -> Self {
-        Objects {
-            gl,
-            shaders: Vec::new(),
-            programs: Vec::new(),
-            buffers: Vec::new(),
-            renderbuffers: Vec::new(),
-            framebuffers: Vec::new(),
-            queries: Vec::new(),
-            textures: Vec::new(),
-        }
-    }
-}
-
-impl Drop for Objects<'_> {
-    fn drop(&mut self) {
-        // SAFETY: every object was made by this draw on this context, which is current (the
-        // draw's invariant) and finished with them (`glFinish` or an error came first); each
-        // is deleted once. Deleting takes names, not memory: a name GL did not know would be
-        // a GL error, nothing worse.
-        unsafe {
-            self.gl.bind_framebuffer(glow::FRAMEBUFFER, None);
-            self.shaders.iter().for_each(|o| self.gl.delete_shader(*o));
-            self.programs
-                .iter()
-                .for_each(|o| self.gl.delete_program(*o));
-            self.buffers.iter().for_each(|o| self.gl.delete_buffer(*o));
-            self.renderbuffers
-                .iter()
-                .for_each(|o| self.gl.delete_renderbuffer(*o));
-            self.framebuffers
-                .iter()
-                .for_each(|o| self.gl.delete_framebuffer(*o));
-            self.queries.iter().for_each(|o| self.gl.delete_query(*o));
-            self.textures
-                .iter()
-                .for_each(|o| self.gl.delete_texture(*o));
-        }
-    }
 }
 
 /// Compiles, links, feeds and draws `d`; one draw per target.

@@ -4,8 +4,9 @@
 
 use glow::HasContext;
 
-use super::uniforms::{shape, Kind};
-use super::{located, GlDraw, GlShader, Objects};
+use super::names::{located, shape, Kind};
+use super::objects::Objects;
+use super::{GlDraw, GlShader};
 use crate::gl::context::GlContext;
 use crate::gl::log::compile_log;
 use crate::Error;

@@ -6,7 +6,8 @@ use std::time::Instant;
 
 use glow::HasContext;
 
-use super::{GlDraw, GlOutput, Objects};
+use super::objects::Objects;
+use super::{GlDraw, GlOutput};
 use crate::gl::context::GlContext;
 use crate::vulkan::draw::{Format, Topology};
 use crate::Error;

@@ -3,7 +3,7 @@
 
 use glow::HasContext;
 
-use super::Objects;
+use super::objects::Objects;
 use crate::texture::{Texture, TextureKind};
 use crate::Error;
 

@@ -4,49 +4,14 @@
 
 use glow::HasContext;
 
+use super::names::{located, shape, Kind};
+use super::objects::Objects;
 use super::textures::bind_texture;
-use super::{located, GlDraw, Objects};
+use super::GlDraw;
 use crate::gl::context::GlContext;
 use crate::texture::TextureKind;
 use crate::uniforms::Value;
 use crate::Error;
-
-/// A GL type as `glGetActive*` reports it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(super) enum Kind {
-    Float,
-    Int,
-    Uint,
-    Bool,
-    Sampler,
-}
-
-/// (kind, components per column, columns) of a GL type enum.
-pub(super) fn shape(ty: u32) -> Option<(Kind, u32, u32)> {
-    Some(match ty {
-        glow::FLOAT => (Kind::Float, 1, 1),
-        glow::FLOAT_VEC2 => (Kind::Float, 2, 1),
-        glow::FLOAT_VEC3 => (Kind::Float, 3, 1),
-        glow::FLOAT_VEC4 => (Kind::Float, 4, 1),
-        glow::INT => (Kind::Int, 1, 1),
-        glow::INT_VEC2 => (Kind::Int, 2, 1),
-        glow::INT_VEC3 => (Kind::Int, 3, 1),
-        glow::INT_VEC4 => (Kind::Int, 4, 1),
-        glow::UNSIGNED_INT => (Kind::Uint, 1, 1),
-        glow::UNSIGNED_INT_VEC2 => (Kind::Uint, 2, 1),
-        glow::UNSIGNED_INT_VEC3 => (Kind::Uint, 3, 1),
-        glow::UNSIGNED_INT_VEC4 => (Kind::Uint, 4, 1),
-        glow::BOOL => (Kind::Bool, 1, 1),
-        glow::BOOL_VEC2 => (Kind::Bool, 2, 1),
-        glow::BOOL_VEC3 => (Kind::Bool, 3, 1),
-        glow::BOOL_VEC4 => (Kind::Bool, 4, 1),
-        glow::FLOAT_MAT2 => (Kind::Float, 2, 2),
-        glow::FLOAT_MAT3 => (Kind::Float, 3, 3),
-        glow::FLOAT_MAT4 => (Kind::Float, 4, 4),
-        glow::SAMPLER_2D | glow::SAMPLER_CUBE => (Kind::Sampler, 1, 1),
-        _ => return None,
-    })
-}
 
 /// Flattens a value to `count` numbers in GL's order for a uniform of `columns` columns of
 /// `components` (matrices column-major, taken from the top-left of a 4×4).

@@ -5,9 +5,7 @@ use std::time::Instant;
 
 use ash::vk;
 
-use super::{prepare_one, Draw};
 use crate::vulkan::buffers::Resources;
-use crate::vulkan::Gpu;
 use crate::{vk_check, Error};
 
 /// What one submit of a prepared draw cost.
@@ -20,10 +18,10 @@ pub struct Timing {
 }
 
 /// Draws recorded once and submitted as often as asked, in any order: what a benchmark
-/// needs to interleave the frames of several programs. It holds the [`Gpu`] exclusively
+/// needs to interleave the frames of several programs. It holds the [`Gpu`](crate::vulkan::Gpu) exclusively
 /// (the queue needs external synchronization) until dropped.
 pub struct Batch<'g> {
-    draws: Vec<Prepared<'g>>,
+    pub(super) draws: Vec<Prepared<'g>>,
 }
 
 /// One draw with everything it needs, recorded and ready to submit.
@@ -42,16 +40,6 @@ pub(super) struct Prepared<'g> {
     pub submitted: bool,
     /// Host wall time of `vkCreateGraphicsPipelines`.
     pub pipeline_ms: f64,
-}
-
-/// Creates every resource and pipeline of `draws` and records their command buffers.
-pub fn prepare<'g>(gpu: &'g mut Gpu, draws: &[Draw<'_>]) -> Result<Batch<'g>, Error> {
-    let gpu: &'g Gpu = gpu;
-    let draws = draws
-        .iter()
-        .map(|d| prepare_one(gpu, d))
-        .collect::<Result<_, _>>()?;
-    Ok(Batch { draws })
 }
 
 impl Batch<'_> {

@@ -15,7 +15,7 @@ mod record;
 mod targets;
 mod textures;
 
-pub use batch::{prepare, Batch, Timing};
+pub use batch::{Batch, Timing};
 
 use ash::vk;
 
@@ -149,15 +149,14 @@ pub fn draw(gpu: &mut Gpu, d: &Draw<'_>) -> Result<DrawOutput, Error> {
     })
 }
 
-/// The whole target as one rectangle: the render area and the scissor.
-fn full_area(d: &Draw<'_>) -> vk::Rect2D {
-    vk::Rect2D {
-        offset: vk::Offset2D { x: 0, y: 0 },
-        extent: vk::Extent2D {
-            width: d.width,
-            height: d.height,
-        },
-    }
+/// Creates every resource and pipeline of `draws` and records their command buffers.
+pub fn prepare<'g>(gpu: &'g mut Gpu, draws: &[Draw<'_>]) -> Result<Batch<'g>, Error> {
+    let gpu: &'g Gpu = gpu;
+    let draws = draws
+        .iter()
+        .map(|d| prepare_one(gpu, d))
+        .collect::<Result<_, _>>()?;
+    Ok(Batch { draws })
 }
 
 /// Refuses a description whose draw would read past what it hands over: a stream of other

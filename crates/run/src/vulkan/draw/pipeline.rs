@@ -6,7 +6,8 @@ use std::time::Instant;
 
 use ash::vk;
 
-use super::{full_area, Draw, Topology};
+use super::targets::full_area;
+use super::{Draw, Topology};
 use crate::vulkan::buffers::Resources;
 use crate::{vk_check, Error};
 

@@ -4,8 +4,9 @@
 
 use ash::vk;
 
+use super::targets::full_area;
 use super::textures::{record_upload, Upload};
-use super::{full_area, Draw};
+use super::Draw;
 use crate::vulkan::buffers::Resources;
 use crate::{vk_check, Error};
 

@@ -20,6 +20,17 @@ pub(super) struct Targets {
     pub framebuffer: vk::Framebuffer,
 }
 
+/// The whole target as one rectangle: the render area and the scissor.
+pub(super) fn full_area(d: &Draw<'_>) -> vk::Rect2D {
+    vk::Rect2D {
+        offset: vk::Offset2D { x: 0, y: 0 },
+        extent: vk::Extent2D {
+            width: d.width,
+            height: d.height,
+        },
+    }
+}
+
 /// The colour images and the depth image, the render pass, the framebuffer.
 pub(super) fn targets(r: &mut Resources<'_>, d: &Draw<'_>) -> Result<Targets, Error> {
     let color_usage = vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC;
