@@ -1,5 +1,5 @@
 //! The fitted exponent's error against 4α's and the optimum's, as a PNG (plotters, on
-//! [`crate::plot_png`]'s canvas).
+//! `crate::plot_png`'s canvas).
 
 use plotters::prelude::*;
 

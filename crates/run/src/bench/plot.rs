@@ -1,4 +1,4 @@
-//! Time ratio against error as a PNG (plotters, on [`crate::plot_png`]'s canvas): one point
+//! Time ratio against error as a PNG (plotters, on `crate::plot_png`'s canvas): one point
 //! per variant at the largest size, labelled, with the Pareto front drawn through its points.
 
 use plotters::prelude::*;

@@ -114,7 +114,7 @@ impl Rendered {
 
     /// Whether the image is within `lsb` codes of the golden PNG at `golden`, on every
     /// channel of every pixel; on failure a heatmap of the difference is written next to it
-    /// ([`diff_path`]). With `HALFWAY_BLESS=1` the image is written as the new golden.
+    /// ([`diff_path`](super::diff_path)). With `HALFWAY_BLESS=1` the image is written as the new golden.
     pub fn check_matches_png(&self, golden: impl AsRef<Path>, lsb: u32) -> Result<(), String> {
         golden::check(&self.frame.unorm, golden.as_ref(), lsb)
     }

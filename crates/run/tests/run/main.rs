@@ -1,6 +1,7 @@
 //! halfway-run's integration tests: one binary for the runners, the reference and the GL
 //! oracle, driven as a user's tests drive them (no CLI).
 
+mod bounds;
 mod exponent;
 mod gl;
 mod reference;
