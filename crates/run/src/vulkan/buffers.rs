@@ -9,7 +9,8 @@ use crate::{vk_check, Error};
 /// Everything one draw creates, destroyed in reverse order on drop.
 pub(crate) struct Resources<'g> {
     pub gpu: &'g Gpu,
-    buffers: Vec<(vk::Buffer, vk::DeviceMemory)>,
+    /// Each buffer with its memory and the memory's size in bytes.
+    buffers: Vec<(vk::Buffer, vk::DeviceMemory, u64)>,
     images: Vec<(vk::Image, vk::DeviceMemory, vk::ImageView)>,
     pub modules: Vec<vk::ShaderModule>,
     pub set_layouts: Vec<vk::DescriptorSetLayout>,
@@ -95,7 +96,7 @@ impl<'g> Resources<'g> {
                 });
             }
         };
-        self.buffers.push((buffer, memory));
+        self.buffers.push((buffer, memory, needs.size));
         // SAFETY: fresh memory of a compatible type and sufficient size, offset 0 (aligned).
         vk_check("vkBindBufferMemory", unsafe {
             device.bind_buffer_memory(buffer, memory, 0)
@@ -111,8 +112,10 @@ impl<'g> Resources<'g> {
     ) -> Result<vk::Buffer, Error> {
         let (buffer, memory) = self.buffer(bytes.len() as u64, usage)?;
         let device = &self.gpu.device;
-        // SAFETY: the memory is host-visible, bound, not in use by the device yet, and at
-        // least `bytes.len()` long; coherent, so no flush is needed before the submit.
+        // SAFETY: the memory was just allocated for this buffer: host-visible, bound, not
+        // mapped and not in use by the device yet, and at least `bytes.len()` long (the
+        // buffer's size, within its requirements' size); coherent, so no flush is needed
+        // before the submit; unmapped before anything else can map it.
         unsafe {
             let ptr = vk_check(
                 "vkMapMemory",
@@ -124,12 +127,25 @@ impl<'g> Resources<'g> {
         Ok(buffer)
     }
 
-    /// Reads `len` bytes back from a host-visible buffer's memory.
+    /// Reads `len` bytes back from the memory of one of these buffers; other memory, or
+    /// more bytes than it holds, is an error. What the bytes mean is the caller's to know:
+    /// after the fence of the submit that wrote them, and a TRANSFER_WRITE → HOST_READ
+    /// barrier, the device's writes.
     pub fn read(&self, memory: vk::DeviceMemory, len: usize) -> Result<Vec<u8>, Error> {
         let device = &self.gpu.device;
+        if !self
+            .buffers
+            .iter()
+            .any(|&(_, m, size)| m == memory && len as u64 <= size)
+        {
+            return Err(Error::Interface(format!(
+                "cannot read {len} bytes back: the memory is not one of this draw's buffers, or holds fewer"
+            )));
+        }
         let mut out = vec![0u8; len];
-        // SAFETY: called after the fence of the submit that wrote the memory signalled, and
-        // after a TRANSFER_WRITE → HOST_READ barrier; coherent memory needs no invalidate.
+        // SAFETY: `memory` is one of these buffers' (checked above): host-visible, coherent
+        // (no invalidate needed), bound, not mapped (every map here is undone before it
+        // returns), and at least `len` bytes long, so the copy stays inside the mapping.
         unsafe {
             let ptr = vk_check(
                 "vkMapMemory",
@@ -357,7 +373,7 @@ impl Drop for Resources<'_> {
                 d.destroy_image(image, None);
                 d.free_memory(memory, None);
             }
-            for (buffer, memory) in self.buffers.drain(..) {
+            for (buffer, memory, _) in self.buffers.drain(..) {
                 d.destroy_buffer(buffer, None);
                 d.free_memory(memory, None);
             }
