@@ -30,8 +30,8 @@ use serde::Serialize;
 use crate::compare::Metrics;
 use crate::scene::{Program, Scene};
 use crate::Error;
-use halfway::translate::Via;
 use halfway::variant::{self, Variant};
+use halfway::Via;
 
 /// The error budgets the recommendation answers, in LSB of an 8-bit channel against the
 /// canonical f64 image.

@@ -39,8 +39,8 @@ use crate::uniforms::{self, ClipDepth, Value};
 use crate::values::UniformsFile;
 use crate::vulkan;
 use crate::{CompiledProgram, Error};
-use halfway::source::Source;
-use halfway::translate::{self, FrontOptions, Via};
+use halfway::Source;
+use halfway::{FrontOptions, Via};
 
 pub use golden::{max_lsb, BLESS_VAR};
 pub use rendered::Rendered;
@@ -209,7 +209,7 @@ impl Program {
         match &self.origin {
             Origin::Canonical(program) => CompiledProgram::canonical(*program, via),
             Origin::Files { vert, frag } => {
-                let (v, f) = translate::parse_pair(vert, frag, &FrontOptions::new().via(via))?;
+                let (v, f) = halfway::parse_pair(vert, frag, &FrontOptions::new().via(via))?;
                 CompiledProgram::new(&vert.name, v, f, ClipDepth::MinusOneToOne)
             }
         }

@@ -12,7 +12,7 @@ use crate::scene;
 use crate::vulkan::{self, Frame};
 use crate::wgpu as wgpu_runner;
 use crate::{accuracy, CompiledProgram};
-use halfway::translate::Via;
+use halfway::Via;
 
 /// A drawn program, to assert on.
 #[derive(Debug)]

@@ -3,7 +3,7 @@
 
 use super::GlDraw;
 use crate::Error;
-use halfway::diagnostic::{Diagnostic, Diagnostics};
+use halfway::{Diagnostic, Diagnostics};
 
 /// A GL type as `glGetActive*` reports it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

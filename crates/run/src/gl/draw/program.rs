@@ -10,7 +10,7 @@ use super::{GlDraw, GlShader};
 use crate::gl::context::GlContext;
 use crate::gl::log::compile_log;
 use crate::Error;
-use halfway::diagnostic::{Diagnostic, Diagnostics};
+use halfway::{Diagnostic, Diagnostics};
 
 /// The linked program of `d`, in use, its attributes fed.
 ///

@@ -19,9 +19,7 @@ pub(super) fn shader_modules(
     let gpu = r.gpu;
     let mut modules = [vk::ShaderModule::null(); 2];
     for (slot, shader) in modules.iter_mut().zip([d.vertex, d.fragment]) {
-        if !gpu.float16
-            && halfway::precision::spirv::declares(shader.spirv, halfway::precision::spirv::FLOAT16)
-        {
+        if !gpu.float16 && halfway::precision::declares(shader.spirv, halfway::precision::FLOAT16) {
             return Err(Error::NoDevice(format!(
                 "{} lacks shaderFloat16 (VK_KHR_shader_float16_int8) or 16-bit uniform and storage access, which this shader's f16 arithmetic (SPIR-V capability Float16) needs: choose another device with --device, or a variant without `f16`",
                 gpu.name
