@@ -64,11 +64,6 @@ pub(crate) fn png(
         draw(&root)?;
         root.present().map_err(plot_error)?;
     }
-    let image = image::RgbImage::from_raw(width, height, rgb)
-        .ok_or_else(|| "plot: wrong buffer size".to_string())?;
-    let mut png = Vec::new();
-    image
-        .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
-        .map_err(|e| format!("plot: cannot encode PNG: {e}"))?;
-    Ok(png)
+    crate::image::encode_png(width, height, png::ColorType::Rgb, &rgb)
+        .map_err(|e| format!("plot: {e}"))
 }

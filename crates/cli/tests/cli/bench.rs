@@ -321,8 +321,8 @@ mod cli {
             std::fs::read_to_string(dir.path().join("bench.md")).unwrap(),
             table
         );
-        let png = image::open(dir.path().join("bench.png")).unwrap();
-        assert!(png.width() >= 800 && png.height() >= 600);
+        let png = halfway_run::image::Image::load_png(&dir.path().join("bench.png")).unwrap();
+        assert!(png.width >= 800 && png.height >= 600);
 
         let json: serde_json::Value =
             serde_json::from_slice(&std::fs::read(dir.path().join("bench.json")).unwrap()).unwrap();

@@ -244,8 +244,8 @@ fn render_cli_draws_a_users_pair_and_holds_it_to_a_golden() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let written = image::open(&png).unwrap();
-    assert_eq!((written.width(), written.height()), (32, 32));
+    let written = halfway_run::image::Image::load_png(&png).unwrap();
+    assert_eq!((written.width, written.height), (32, 32));
     // The image it wrote is its own golden; a black one of the same size is not.
     let out = render(&["--golden".as_ref(), png.as_os_str()]);
     assert!(

@@ -270,8 +270,8 @@ fn smoke_uniforms_cli_smoke_and_render_take_the_file() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let written = image::open(&png).unwrap().to_rgba8();
-    let got = written.get_pixel(SIZE / 2, SIZE / 2).0;
+    let written = halfway_run::image::Image::load_png(&png).unwrap();
+    let got = written.get(SIZE / 2, SIZE / 2);
     assert!(near(got, [1.0, 0.5, 0.25]), "{got:?}");
     std::fs::remove_file(&png).unwrap();
 

@@ -62,18 +62,11 @@ pub fn check(image: &Image<u8>, golden: &Path, lsb: u32) -> Result<(), String> {
 }
 
 fn load(path: &Path) -> Result<Image<u8>, String> {
-    let decoded = ::image::open(path)
-        .map_err(|e| {
-            format!(
-                "cannot read the golden {}: {e} (run with {BLESS_VAR}=1 to write it)",
-                path.display()
-            )
-        })?
-        .to_rgba8();
-    Ok(Image {
-        width: decoded.width(),
-        height: decoded.height(),
-        pixels: decoded.pixels().map(|p| p.0).collect(),
+    Image::load_png(path).map_err(|e| {
+        format!(
+            "cannot read the golden {}: {e} (run with {BLESS_VAR}=1 to write it)",
+            path.display()
+        )
     })
 }
 

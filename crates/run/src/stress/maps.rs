@@ -144,16 +144,7 @@ pub fn maps(
 
 /// A map as PNG bytes.
 pub fn png(map: &Map) -> Result<Vec<u8>, String> {
-    let mut bytes = Vec::new();
-    let raw: Vec<u8> = map.image.pixels.iter().flatten().copied().collect();
-    image::write_buffer_with_format(
-        &mut std::io::Cursor::new(&mut bytes),
-        &raw,
-        map.image.width,
-        map.image.height,
-        image::ExtendedColorType::Rgba8,
-        image::ImageFormat::Png,
-    )
-    .map_err(|e| format!("cannot encode {}: {e}", map.name))?;
-    Ok(bytes)
+    map.image
+        .encode_png()
+        .map_err(|e| format!("{}: {e}", map.name))
 }
