@@ -20,15 +20,23 @@ pub struct CanonicalStage {
     pub parsed: Parsed,
 }
 
-/// Reads every canonical shader with `options` (its `via` and isolation; stage and entry are
-/// set per shader). HLSL is read only where halfway has glslang.
+/// Reads every canonical shader with `options` (its `via` and isolation, and a variant's
+/// defines, whose forms the GLSL shaders take into their text; stage and entry are set per
+/// shader). HLSL is read only where halfway has glslang.
 pub fn canonical_stages(
     options: &FrontOptions,
 ) -> Result<Vec<CanonicalStage>, (String, Diagnostics)> {
     let mut stages = Vec::new();
     for &(_, vert, frag) in shaders::PROGRAMS {
-        let (v, f) = (source(vert), source(frag));
-        let (pv, pf) = translate::parse_pair(&v, &f, options).map_err(|d| (v.name.clone(), d))?;
+        // A variant's forms written into the text; the other defines go on.
+        let (v, f, defines) =
+            shaders::pair_with_defines(&source(vert), &source(frag), &options.defines)
+                .map_err(|d| (vert.to_owned(), d.into()))?;
+        let options = FrontOptions {
+            defines,
+            ..options.clone()
+        };
+        let (pv, pf) = translate::parse_pair(&v, &f, &options).map_err(|d| (v.name.clone(), d))?;
         stages.push(CanonicalStage {
             name: vert.into(),
             source_name: source_name(vert),

@@ -3,25 +3,29 @@
 //! One mechanism builds every variant, in two kinds of step, and nothing copies a shader
 //! file:
 //!
-//! - **source defines** in the canonical shaders: each such choice off the canonical one sets
-//!   a `HALFWAY_*` macro that `shaders/blinn_phong.frag` and
-//!   `shaders/blinn_phong_gouraud.vert` test with `#if` (the list is in their headers), or
-//!   changes the scene the host feeds the same shaders (the `mode` uniform, the program, the
-//!   tessellation, the attachment format);
-//! - **module transforms** on the validated module the defines gave, for what a macro cannot
-//!   say: the scene specialisation (`specialized`, [`mod@crate::specialize`]) and explicit `f16`
-//!   arithmetic (`f16`, `crate::precision::f16`), in that order; and one pass on the SPIR-V
-//!   the writer gives (`mediump`: `RelaxedPrecision`, `crate::precision::relaxed`).
-//!   `crate::run::variant` applies every kind; the transforms compose with any define.
+//! - **source forms**: each such choice off the canonical one sets a `HALFWAY_*` define
+//!   ([`Variant::defines`]) that chooses a form written once in `shaders/variants/`, which
+//!   [`forms`] writes into the canonical text of both programs that light
+//!   ([`crate::shaders::Canonical::with_defines`]; the canonical text itself is plain GLSL
+//!   and stays as it is where no form is chosen); or the choice changes the scene the host
+//!   feeds the same shaders (the `mode` uniform, the program, the tessellation, the
+//!   attachment format);
+//! - **module transforms** on the validated module the forms gave, for what a source form
+//!   cannot say: the scene specialisation (`specialized`, [`mod@crate::specialize`]) and
+//!   explicit `f16` arithmetic (`f16`, `crate::precision::f16`), in that order; and one pass on
+//!   the SPIR-V the writer gives (`mediump`: `RelaxedPrecision`, `crate::precision::relaxed`).
+//!   `halfway_run::variant_program` applies every kind; the transforms compose with any form.
 //!
 //! The f64 reference follows each form's arithmetic through [`Forms`]
-//! (`crate::reference::shade_fragment_with`); a transform keeps the model (the specialised
-//! program computes the same lighting, the `f16` one the same in fewer bits), so its own
-//! reference is that of its forms.
+//! (`halfway_run::reference`); a transform keeps the model (the specialised program computes
+//! the same lighting, the `f16` one the same in fewer bits), so its own reference is that of
+//! its forms.
 //!
 //! A variant is written as its choices joined by `+`, one per axis at most, in any order:
 //! `phong+exp2+gamma_sqrt`. [`Variant::name`] spells it in axis order, so a name read back
 //! is the same variant. `canonical` is the canonical program (every axis at its default).
+
+pub(crate) mod forms;
 
 use serde::Serialize;
 
@@ -124,7 +128,7 @@ pub enum Guard {
     /// The canonical code, undefined where GLSL says so.
     #[default]
     Naive,
-    /// `HALFWAY_STABLE`: defined everywhere (see `shaders/blinn_phong.frag`).
+    /// `HALFWAY_STABLE`: defined everywhere (`shaders/variants/robustness/stable.glsl`).
     Stable,
     /// `HALFWAY_STABLE` with `HALFWAY_FP16_SAFE`: the stable code with floors and bounds
     /// sized for 16-bit floats (no intermediate past 65504, none flushed below 2^-14) and
@@ -460,9 +464,10 @@ impl Variant {
         }
     }
 
-    /// The preprocessor definitions that select this variant's forms in the canonical
-    /// shaders. `exponent` is the specular exponent the shader will apply (the scene's
-    /// shininess, a quarter of it for Phong): repeated squaring needs it to be 2^k.
+    /// The defines that choose this variant's forms (`shaders/variants/`) for the canonical
+    /// shaders ([`crate::shaders::Canonical::with_defines`] writes them in). `exponent` is the
+    /// specular exponent the shader will apply (the scene's shininess, a quarter of it for
+    /// Phong): repeated squaring needs it to be 2^k.
     pub fn defines(&self, exponent: f64) -> Result<Vec<(String, String)>, Error> {
         let mut defines = Vec::new();
         let mut set = |name: &str, value: String| defines.push((name.to_owned(), value));
@@ -506,7 +511,7 @@ impl Variant {
 }
 
 /// The defines that turn `blinn_phong.frag` into the benchmark's floor: the same program
-/// writing a constant colour.
+/// writing a constant colour (`shaders/variants/flat.glsl`).
 pub fn floor_defines() -> Vec<(String, String)> {
     vec![("HALFWAY_FLAT".into(), "1".into())]
 }

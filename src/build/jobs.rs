@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use super::choices::Scene;
 use super::EntryPoint;
 use crate::diagnostic::{Diagnostic, Diagnostics};
+use crate::shaders;
 use crate::source::{Source, Stage};
 use crate::specialize::{self, Specialization};
 use crate::translate::{self, FrontOptions, Output, Parsed, Target};
@@ -251,22 +252,23 @@ pub(super) fn run(
 }
 
 fn run_job(job: &Job, settings: &Settings) -> Result<JobOutput, Diagnostics> {
-    let base = settings
-        .defines
-        .iter()
-        .fold(FrontOptions::new(), |o, (n, v)| {
-            o.define(n.clone(), v.clone())
-        });
+    // The canonical shaders take the forms a variant's defines choose into their text; the
+    // other defines go on (every define, to any other file).
     let parsed: Named = match job {
         Job::Pair { vert, frag, .. } => {
-            let (v, f) = translate::parse_pair(vert, frag, &base)?;
+            let (vert, frag, defines) = shaders::pair_with_defines(vert, frag, settings.defines)?;
+            let options = FrontOptions::new().defines(&defines);
+            let (v, f) = translate::parse_pair(&vert, &frag, &options)?;
             vec![("vert".into(), v), ("frag".into(), f)]
         }
         Job::Single {
             source,
             entry_points,
         } if entry_points.is_empty() => {
-            let parsed = translate::parse(source, &base).map_err(|d| with_entry_hint(d, source))?;
+            let (source, defines) = shaders::with_defines(source, settings.defines)?;
+            let source = &source;
+            let parsed = translate::parse(source, &FrontOptions::new().defines(&defines))
+                .map_err(|d| with_entry_hint(d, source))?;
             let name = match parsed.stage {
                 Some(stage) => stage.extension().to_owned(),
                 None => "module".to_owned(),
@@ -277,10 +279,12 @@ fn run_job(job: &Job, settings: &Settings) -> Result<JobOutput, Diagnostics> {
             source,
             entry_points,
         } => {
+            let (source, defines) = shaders::with_defines(source, settings.defines)?;
+            let base = FrontOptions::new().defines(&defines);
             let mut units = Vec::new();
             for (stage, entry) in entry_points {
                 let options = base.clone().stage(*stage).entry(entry.clone());
-                units.push((entry.clone(), translate::parse(source, &options)?));
+                units.push((entry.clone(), translate::parse(&source, &options)?));
             }
             units
         }

@@ -391,17 +391,18 @@ fn an_absolute_pattern_is_read_as_it_is() {
     assert_eq!(compiled.outputs.len(), 2);
 }
 
-/// The canonical pair through the translator itself, with `defines`, then specialised.
+/// The canonical pair through the translator itself, as the variant `defines` writes it, then
+/// specialised.
 fn translated_pair(
     defines: &[(String, String)],
     spec: &halfway::Specialization,
 ) -> (Vec<u32>, Vec<u32>) {
     let (vp, vt) = canonical("blinn_phong.vert");
     let (fp, ft) = canonical("blinn_phong.frag");
-    let options = defines
-        .iter()
-        .fold(FrontOptions::new(), |o, (n, v)| o.define(n, v));
-    let (v, f) = halfway::parse_pair(&Source::new(vp, vt), &Source::new(fp, ft), &options).unwrap();
+    let (vs, fs, defines) =
+        halfway::shaders::pair_with_defines(&Source::new(vp, vt), &Source::new(fp, ft), defines)
+            .unwrap();
+    let (v, f) = halfway::parse_pair(&vs, &fs, &FrontOptions::new().defines(&defines)).unwrap();
     let (v, f) = if spec.constants.is_empty() {
         (v, f)
     } else {

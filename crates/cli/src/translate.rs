@@ -39,7 +39,8 @@ pub struct Args {
     #[arg(long)]
     lowered: bool,
     /// A variant of the canonical shaders (`halfway variants` lists them): its `HALFWAY_*`
-    /// defines are added to -D.
+    /// defines are added to -D, and a canonical shader takes the forms they choose into its
+    /// text.
     #[arg(long)]
     variant: Option<String>,
 }
@@ -117,6 +118,17 @@ pub fn run(mut args: Args) -> i32 {
     let source = match input::read_source(&args.input) {
         Ok(source) => source,
         Err(code) => return code,
+    };
+    // A canonical shader takes the forms its `HALFWAY_*` defines choose into its text.
+    let source = match halfway::shaders::with_defines(&source, &args.front.define) {
+        Ok((written, defines)) => {
+            args.front.define = defines;
+            written
+        }
+        Err(diagnostic) => {
+            input::report(&source, &diagnostic.into());
+            return 1;
+        }
     };
     let parsed = match halfway::parse(&source, &args.front.options(args.reference)) {
         Ok(parsed) => parsed,

@@ -103,8 +103,8 @@ impl CompiledProgram {
         CompiledProgram::canonical_with(program, via, &[])
     }
 
-    /// A canonical program with preprocessor `defines`: how a variant (`halfway::variant`)
-    /// selects its forms in the canonical shaders.
+    /// A canonical program with a variant's `defines` (`halfway::variant`), which choose the
+    /// forms written into the canonical shaders (other defines go to the preprocessor).
     pub fn canonical_with(
         program: Program,
         via: Via,
@@ -143,7 +143,6 @@ pub fn canonical_pair(
     via: Via,
     defines: &[(String, String)],
 ) -> Result<(Parsed, Parsed, ClipDepth), Error> {
-    let options = FrontOptions::new().via(via).defines(defines);
     match program {
         Program::BlinnPhong | Program::BlinnPhongGouraud => {
             let (_, v, f) = halfway::shaders::PROGRAMS
@@ -152,7 +151,11 @@ pub fn canonical_pair(
                 .ok_or_else(|| {
                     Error::Interface(format!("no canonical program {}", program_name(program)))
                 })?;
-            let (vert, frag) = translate::parse_pair(&canonical(v)?, &canonical(f)?, &options)?;
+            // The variant's forms written into the text; the other defines go on.
+            let (vert, frag, defines) =
+                halfway::shaders::pair_with_defines(&canonical(v)?, &canonical(f)?, defines)?;
+            let options = FrontOptions::new().via(via).defines(&defines);
+            let (vert, frag) = translate::parse_pair(&vert, &frag, &options)?;
             Ok((vert, frag, ClipDepth::MinusOneToOne))
         }
         Program::Hlsl => {
