@@ -21,15 +21,16 @@ export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$work}"
 # REV's tree: its shaders on disk (for `translate`) and, unless given, its binary.
 mkdir -p "$work/before-src"
 git archive "$rev" | tar -x -C "$work/before-src"
+# Both binaries are called `halfway` (their messages name themselves).
+mkdir -p "$work/bin-before" "$work/bin-after"
+before="$work/bin-before/halfway" after="$work/bin-after/halfway"
 if [ -n "${HALFWAY_BEFORE_BIN:-}" ]; then
-  before="$HALFWAY_BEFORE_BIN"
+  cp "$HALFWAY_BEFORE_BIN" "$before"
 else
   (cd "$work/before-src" && CARGO_TARGET_DIR="$target" cargo build -q -p halfway-cli)
-  cp "$target/debug/halfway" "$work/halfway-before"
-  before="$work/halfway-before"
+  cp "$target/debug/halfway" "$before"
 fi
 cargo build -q -p halfway-cli
-after="$work/halfway-after"
 cp "$target/debug/halfway" "$after"
 
 # Every choice alone, `--variants all`, and the combinations where two axes' forms meet.
@@ -83,11 +84,21 @@ for v in "${variants[@]}"; do
   check "render --variant $v" "render/$v.png"
 done
 for p in blinn_phong_gouraud hlsl; do
-  both "render/$p.png" render --program "$p" -o OUT
-  check "render --program $p" "render/$p.png"
+  both "render/$p.png" render --shader "$p" -o OUT
+  check "render --shader $p" "render/$p.png"
 done
-both "render/hlsl-stable.png" render --program hlsl --variant stable -o OUT
-check "render --program hlsl --variant stable" "render/hlsl-stable.png"
+both "render/hlsl-stable.png" render --shader hlsl --variant stable -o OUT
+check "render --shader hlsl --variant stable" "render/hlsl-stable.png"
+# The other runners: wgpu draws the WGSL, GL the original legacy text (the canonical
+# programs only) and halfway's GLSL outputs.
+for v in canonical gouraud exp2 stable fp16_safe+squaring gouraud+stable; do
+  both "render-wgpu/$v.png" render --backend wgpu --variant "$v" -o OUT
+  check "render --backend wgpu --variant $v" "render-wgpu/$v.png"
+done
+for p in blinn_phong blinn_phong_gouraud; do
+  both "render-gl/$p.png" render --backend gl --shader "$p" -o OUT
+  check "render --backend gl --shader $p" "render-gl/$p.png"
+done
 
 # The translations: every source-form variant (the passes are refused by emit and translate,
 # before and after alike), both front ends, every stage and target; then the files on disk.
@@ -107,7 +118,7 @@ for d in HALFWAY_FLAT=1 HALFWAY_SPEC_SQUARINGS=3 HALFWAY_STABLE=1; do
   both "translate-D/$d.spv" translate shaders/blinn_phong.frag -D "$d" -o OUT
   check "translate shaders/blinn_phong.frag -D $d" "translate-D/$d.spv"
 done
-echo "$(grep -l '^0$' "$work"/after/render/*.status | wc -l) renders drawn," \
+echo "$(grep -l '^0$' "$work"/after/render*/*.status | wc -l) renders drawn," \
   "$(grep -l '^0$' "$work"/after/emit-*/*.status | wc -l) emits written," \
   "$(grep -rl '^0$' "$work"/after/translate*/ --include=*.status | wc -l) translations written"
 [ "$fail" = 0 ] && echo "every image and every translation is the same, byte for byte"

@@ -38,12 +38,11 @@ impl Canonical {
         if self.name.ends_with(".hlsl") {
             return Ok((self.source(), defines.to_vec()));
         }
-        let (forms, others) = forms::split(defines);
-        let source = match forms::write(self.name, self.text, &forms)? {
+        let source = match forms::write(self.name, self.text, defines)? {
             Some(text) => Source::new(self.path(), text),
             None => self.source(),
         };
-        Ok((source, others))
+        Ok((source, forms::split(defines).1))
     }
 }
 

@@ -1,6 +1,6 @@
-//! What a build script chooses beyond its files: a variant of the canonical shaders (their
-//! `HALFWAY_*` defines, through [`crate::variant`], the one variant mechanism) and a
-//! specialisation scene (values by name, through [`crate::specialize`]).
+//! What a build script chooses beyond its files: a variant of the canonical shaders (the
+//! `HALFWAY_*` defines of its forms, through [`crate::variant`], the one variant mechanism)
+//! and a specialisation scene (values by name, through [`crate::specialize`]).
 //!
 //! Both are read once, before any job runs, so that a bad name or a bad scene file is one
 //! error, not one per shader.

@@ -14,7 +14,8 @@ use crate::translate::{self, FrontOptions, Output, Parsed, Target};
 
 /// What every job is compiled with.
 pub(super) struct Settings<'a> {
-    /// `NAME=VALUE` definitions: the build script's, then the variant's.
+    /// `NAME=VALUE` definitions: the build script's, then the variant's (whose forms the
+    /// canonical shaders take into their text: [`shaders::with_defines`]).
     pub defines: &'a [(String, String)],
     /// The targets, in the order of the outputs.
     pub targets: &'a [Target],
@@ -225,7 +226,11 @@ pub(super) fn run(
     settings: &Settings,
     parallel: bool,
 ) -> Vec<Result<JobOutput, Vec<String>>> {
-    let one = |job: &Job| run_job(job, settings).map_err(|d| render(job, settings.scene, &d));
+    let one = |job: &Job| {
+        let (job, defines) =
+            written(job, settings.defines).map_err(|d| render(job, settings.scene, &d.into()))?;
+        run_job(&job, &defines, settings).map_err(|d| render(&job, settings.scene, &d))
+    };
     let threads = if parallel {
         std::thread::available_parallelism().map_or(1, |n| n.get())
     } else {
@@ -251,24 +256,52 @@ pub(super) fn run(
     })
 }
 
-fn run_job(job: &Job, settings: &Settings) -> Result<JobOutput, Diagnostics> {
-    // The canonical shaders take the forms a variant's defines choose into their text; the
-    // other defines go on (every define, to any other file).
+/// `job` as a variant's defines write it: the canonical shaders among its files with the forms
+/// the defines choose ([`shaders::with_defines`]), and the defines left for the preprocessor
+/// (every define, for any other file). Its diagnostics are then about the text written.
+fn written(
+    job: &Job,
+    defines: &[(String, String)],
+) -> Result<(Job, Vec<(String, String)>), Diagnostic> {
+    Ok(match job {
+        Job::Pair { stem, vert, frag } => {
+            let (vert, frag, defines) = shaders::pair_with_defines(vert, frag, defines)?;
+            let stem = stem.clone();
+            (Job::Pair { stem, vert, frag }, defines)
+        }
+        Job::Single {
+            source,
+            entry_points,
+        } => {
+            let (source, defines) = shaders::with_defines(source, defines)?;
+            let entry_points = entry_points.clone();
+            (
+                Job::Single {
+                    source,
+                    entry_points,
+                },
+                defines,
+            )
+        }
+    })
+}
+
+fn run_job(
+    job: &Job,
+    defines: &[(String, String)],
+    settings: &Settings,
+) -> Result<JobOutput, Diagnostics> {
+    let base = FrontOptions::new().defines(defines);
     let parsed: Named = match job {
         Job::Pair { vert, frag, .. } => {
-            let (vert, frag, defines) = shaders::pair_with_defines(vert, frag, settings.defines)?;
-            let options = FrontOptions::new().defines(&defines);
-            let (v, f) = translate::parse_pair(&vert, &frag, &options)?;
+            let (v, f) = translate::parse_pair(vert, frag, &base)?;
             vec![("vert".into(), v), ("frag".into(), f)]
         }
         Job::Single {
             source,
             entry_points,
         } if entry_points.is_empty() => {
-            let (source, defines) = shaders::with_defines(source, settings.defines)?;
-            let source = &source;
-            let parsed = translate::parse(source, &FrontOptions::new().defines(&defines))
-                .map_err(|d| with_entry_hint(d, source))?;
+            let parsed = translate::parse(source, &base).map_err(|d| with_entry_hint(d, source))?;
             let name = match parsed.stage {
                 Some(stage) => stage.extension().to_owned(),
                 None => "module".to_owned(),
@@ -279,12 +312,10 @@ fn run_job(job: &Job, settings: &Settings) -> Result<JobOutput, Diagnostics> {
             source,
             entry_points,
         } => {
-            let (source, defines) = shaders::with_defines(source, settings.defines)?;
-            let base = FrontOptions::new().defines(&defines);
             let mut units = Vec::new();
             for (stage, entry) in entry_points {
                 let options = base.clone().stage(*stage).entry(entry.clone());
-                units.push((entry.clone(), translate::parse(&source, &options)?));
+                units.push((entry.clone(), translate::parse(source, &options)?));
             }
             units
         }

@@ -136,8 +136,10 @@ impl Shaders {
     }
 
     /// Compiles a variant of the canonical shaders (`halfway variants` lists them; choices
-    /// joined by `+`, as `--variant` takes them): its `HALFWAY_*` defines are added to every
-    /// source. Only choices made in the shader source are accepted: `phong`, `gouraud` and
+    /// joined by `+`, as `--variant` takes them): the canonical shaders among the files
+    /// (known by their file name and text, [`crate::shaders::identify`]) take the forms its
+    /// `HALFWAY_*` defines choose into their text, and any other source gets the defines.
+    /// Only choices made in the shader source are accepted: `phong`, `gouraud` and
     /// the tessellations are the host's (a uniform, a program, a mesh), and are refused
     /// rather than compiled to the same files. `srgb` leaves the gamma to an sRGB attachment
     /// the host must use. The number of squarings of `squaring` follows the scene's

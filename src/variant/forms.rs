@@ -150,23 +150,22 @@ pub(crate) fn split(
         .partition(|(name, _)| FORMS.iter().any(|f| f.define == name))
 }
 
-/// The files a variant's form defines choose, one form per axis, in the order they are
-/// written; `None` where they choose none. `file` names the shader in errors.
-fn files(file: &str, forms: &[(String, String)]) -> Result<Option<Vec<&'static str>>, Diagnostic> {
-    if forms.is_empty() {
-        return Ok(None);
-    }
+/// The files the form defines among `defines` choose, one form per axis, in the order they
+/// are written; `None` where they choose none. `file` names the shader in errors.
+fn files(
+    file: &str,
+    defines: &[(String, String)],
+) -> Result<Option<Vec<&'static str>>, Diagnostic> {
     let mut chosen: Vec<&Form> = Vec::new();
-    for (name, value) in forms {
+    for (name, value) in defines {
+        let Some(form) = FORMS.iter().find(|f| f.define == name) else {
+            continue;
+        };
         check_define(file, name, value)?;
-        let form = FORMS
-            .iter()
-            .find(|f| f.define == name)
-            .expect("split by FORMS");
-        if let Some(other) = chosen
-            .iter()
-            .find(|f| f.axis == form.axis && f.define != name)
-        {
+        if let Some(other) = chosen.iter().find(|f| f.axis == form.axis) {
+            if other.define == form.define {
+                continue;
+            }
             return Err(Diagnostic::error(
                 file,
                 format!(
@@ -176,6 +175,9 @@ fn files(file: &str, forms: &[(String, String)]) -> Result<Option<Vec<&'static s
             ));
         }
         chosen.push(form);
+    }
+    if chosen.is_empty() {
+        return Ok(None);
     }
     let has = |axis: Axis| chosen.iter().any(|f| f.axis == axis);
     if has(Axis::Fp16Sizing) && !has(Axis::Robustness) {
@@ -240,10 +242,10 @@ fn form_error(path: &str, line: usize, message: &str) -> Diagnostic {
 }
 
 fn parse_form<'a>(path: &str, text: &'a str) -> Result<FormText<'a>, Diagnostic> {
-    enum State {
+    enum State<'a> {
         Definitions,
-        Keys,
-        Lines,
+        Keys(Block<'a>),
+        Lines(Block<'a>),
     }
     let mut form = FormText {
         definitions: Vec::new(),
@@ -252,15 +254,12 @@ fn parse_form<'a>(path: &str, text: &'a str) -> Result<FormText<'a>, Diagnostic>
     let mut state = State::Definitions;
     for (n, line) in text.lines().enumerate() {
         let directive = line.trim().strip_prefix("//@").map(str::trim);
-        match (&state, directive) {
-            (State::Definitions, Some("in place of:")) => {
-                form.blocks.push(Block {
-                    line: n,
-                    keys: Vec::new(),
-                    lines: Vec::new(),
-                });
-                state = State::Keys;
-            }
+        state = match (state, directive) {
+            (State::Definitions, Some("in place of:")) => State::Keys(Block {
+                line: n,
+                keys: Vec::new(),
+                lines: Vec::new(),
+            }),
             (State::Definitions, Some(_)) => {
                 return Err(form_error(
                     path,
@@ -268,28 +267,39 @@ fn parse_form<'a>(path: &str, text: &'a str) -> Result<FormText<'a>, Diagnostic>
                     "a `//@` line outside `//@ in place of:`",
                 ))
             }
-            (State::Definitions, None) => form.definitions.push(line),
-            (State::Keys, Some("write:")) => {
-                let keys = &form.blocks.last().expect("opened").keys;
-                if keys.first().is_none_or(|k| *k == "...") {
+            (State::Definitions, None) => {
+                form.definitions.push(line);
+                State::Definitions
+            }
+            (State::Keys(block), Some("write:")) => {
+                if block.keys.first().is_none_or(|k| *k == "...") {
                     return Err(form_error(
                         path,
                         n,
                         "a block must start with a canonical line",
                     ));
                 }
-                state = State::Lines;
+                State::Lines(block)
             }
-            (State::Keys, Some(key)) => form.blocks.last_mut().expect("opened").keys.push(key),
-            (State::Keys, None) => {
+            (State::Keys(mut block), Some(key)) => {
+                block.keys.push(key);
+                State::Keys(block)
+            }
+            (State::Keys(_), None) => {
                 return Err(form_error(path, n, "a canonical line without `//@`"))
             }
-            (State::Lines, Some("end")) => state = State::Definitions,
-            (State::Lines, Some(_)) => {
+            (State::Lines(block), Some("end")) => {
+                form.blocks.push(block);
+                State::Definitions
+            }
+            (State::Lines(_), Some(_)) => {
                 return Err(form_error(path, n, "a `//@` line before `//@ end`"))
             }
-            (State::Lines, None) => form.blocks.last_mut().expect("opened").lines.push(line),
-        }
+            (State::Lines(mut block), None) => {
+                block.lines.push(line);
+                State::Lines(block)
+            }
+        };
     }
     if !matches!(state, State::Definitions) {
         return Err(form_error(path, text.lines().count(), "no `//@ end`"));
@@ -384,18 +394,18 @@ fn check_seams(shader: &str, main: &[&str]) -> Result<(), Diagnostic> {
     Ok(())
 }
 
-/// The text of the canonical shader `name` (`text`) with the forms `forms` choose (form
-/// defines only: [`split`]); `None` where they choose none, or where the shader does not
-/// light.
+/// The text of the canonical shader `name` (`text`) with the forms the form defines among
+/// `defines` choose; `None` where they choose none, or where the shader does not light.
 pub(crate) fn write(
     name: &str,
     text: &str,
-    forms: &[(String, String)],
+    defines: &[(String, String)],
 ) -> Result<Option<String>, Diagnostic> {
     let shader = format!("shaders/{name}");
-    let Some(files) = files(&shader, forms)? else {
+    let Some(files) = files(&shader, defines)? else {
         return Ok(None);
     };
+    let (forms, _) = split(defines);
     if !shaders::LIGHTING.contains(&name) {
         return Ok(None);
     }
@@ -416,8 +426,10 @@ pub(crate) fn write(
     out += "// The forms of this variant (shaders/variants/, written in by halfway's variant\n";
     out += "// mechanism): main calls the hooks they define where the canonical shader calls\n";
     out += "// normalize and pow.\n";
-    for (define, value) in forms {
-        out += &format!("#define {define} {value}\n");
+    for (i, (define, value)) in forms.iter().enumerate() {
+        if !forms[..i].contains(&(define.clone(), value.clone())) {
+            out += &format!("#define {define} {value}\n");
+        }
     }
     for path in files {
         let form_text = shaders::form(path).ok_or_else(|| {

@@ -259,3 +259,23 @@ fn a_canonical_shader_is_known_by_its_file_name_and_its_text() {
         assert_eq!(rest, exp2);
     }
 }
+
+#[test]
+fn a_build_scripts_error_in_a_variants_text_is_shown_in_that_text() {
+    // `HALFWAY_SPEC_SQUARINGS` chooses repeated squaring; `k` is no loop bound. The error is
+    // in the text the form wrote, and its excerpt must come from that text, not the file's.
+    let dir = tempfile::tempdir().unwrap();
+    for name in ["blinn_phong.vert", "blinn_phong.frag"] {
+        let path = dir.path().join("shaders").join(name);
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(path, shader(name).text).unwrap();
+    }
+    let failed = halfway::build::Shaders::new()
+        .glob("shaders/blinn_phong.*")
+        .define("HALFWAY_SPEC_SQUARINGS", "k")
+        .compile_into(dir.path(), &dir.path().join("out"))
+        .expect_err("a loop bound `k` compiled");
+    let error = failed.errors.join("\n");
+    assert!(error.contains("shaders/blinn_phong.frag:"), "{error}");
+    assert!(error.contains("i < HALFWAY_SPEC_SQUARINGS"), "{error}");
+}
