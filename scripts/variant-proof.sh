@@ -32,6 +32,14 @@ else
 fi
 cargo build -q -p halfway-cli
 cp "$target/debug/halfway" "$after"
+# Each binary must embed its own tree's shaders (a build cache shared between checkouts of
+# the same workspace can hand one checkout's artifacts to another).
+for file in blinn_phong.frag blinn_phong_gouraud.vert blinn_phong.hlsl; do
+  "$before" shaders "$file" | cmp -s - "$work/before-src/shaders/$file" ||
+    { echo "$before does not embed $rev's shaders/$file" >&2; exit 2; }
+  "$after" shaders "$file" | cmp -s - "shaders/$file" ||
+    { echo "$after does not embed this tree's shaders/$file (touch src/shaders.rs and rerun)" >&2; exit 2; }
+done
 
 # Every choice alone, `--variants all`, and the combinations where two axes' forms meet.
 mapfile -t choices < <("$after" variants | awk '/^  [a-z0-9_]+ +[a-z]/ { print $1 }')
@@ -55,8 +63,8 @@ check() { # label, run name
   local b="$work/before/$2" a="$work/after/$2" same=1
   if [ -e "$b" ] || [ -e "$a" ]; then diff -r -q "$b" "$a" >/dev/null 2>&1 || same=0; fi
   cmp -s "$b.status" "$a.status" && cmp -s "$b.stderr" "$a.stderr" || same=0
-  local what="drawn"
-  [ "$(cat "$a.status")" = 0 ] || what="refused"
+  local what="exit 0"
+  [ "$(cat "$a.status")" = 0 ] || what="refused, exit $(cat "$a.status")"
   if [ "$same" = 1 ]; then
     echo "same       $1 ($what)"
   else

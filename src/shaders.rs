@@ -42,7 +42,7 @@ impl Canonical {
             Some(text) => Source::new(self.path(), text),
             None => self.source(),
         };
-        Ok((source, forms::split(defines).1))
+        Ok((source, forms::preprocessor_defines(defines)))
     }
 }
 
@@ -60,6 +60,9 @@ canonical!(
     "blinn_phong_gouraud.frag",
     "blinn_phong.hlsl",
 );
+
+/// `NAME=VALUE` definitions, in order (as `FrontOptions::defines` holds them).
+type Defines = Vec<(String, String)>;
 
 /// The canonical shaders that light, into which the variants write their forms; the others
 /// pass positions and colours on.
@@ -153,7 +156,7 @@ pub fn pair_with_defines(
     vert: &Source,
     frag: &Source,
     defines: &[(String, String)],
-) -> Result<(Source, Source, Vec<(String, String)>), Diagnostic> {
+) -> Result<(Source, Source, Defines), Diagnostic> {
     let both = identify(vert).is_some() && identify(frag).is_some();
     let (vert, others) = with_defines(vert, defines)?;
     let (frag, _) = with_defines(frag, defines)?;

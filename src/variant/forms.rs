@@ -140,14 +140,17 @@ pub(crate) const SEAMS: &[(&str, &str)] = &[
     ),
 ];
 
-/// The defines that choose forms, split from the others (which go on to the preprocessor).
-pub(crate) fn split(
-    defines: &[(String, String)],
-) -> (Vec<(String, String)>, Vec<(String, String)>) {
+fn is_form(name: &str) -> bool {
+    FORMS.iter().any(|f| f.define == name)
+}
+
+/// The defines that choose no form, which go on to the preprocessor.
+pub(crate) fn preprocessor_defines(defines: &[(String, String)]) -> Vec<(String, String)> {
     defines
         .iter()
+        .filter(|(name, _)| !is_form(name))
         .cloned()
-        .partition(|(name, _)| FORMS.iter().any(|f| f.define == name))
+        .collect()
 }
 
 /// The files the form defines among `defines` choose, one form per axis, in the order they
@@ -405,7 +408,7 @@ pub(crate) fn write(
     let Some(files) = files(&shader, defines)? else {
         return Ok(None);
     };
-    let (forms, _) = split(defines);
+    let forms: Vec<&(String, String)> = defines.iter().filter(|(name, _)| is_form(name)).collect();
     if !shaders::LIGHTING.contains(&name) {
         return Ok(None);
     }
@@ -427,7 +430,7 @@ pub(crate) fn write(
     out += "// mechanism): main calls the hooks they define where the canonical shader calls\n";
     out += "// normalize and pow.\n";
     for (i, (define, value)) in forms.iter().enumerate() {
-        if !forms[..i].contains(&(define.clone(), value.clone())) {
+        if !forms[..i].contains(&forms[i]) {
             out += &format!("#define {define} {value}\n");
         }
     }

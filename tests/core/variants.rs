@@ -66,7 +66,7 @@ fn lighting(text: &str) -> Vec<&str> {
 
 #[test]
 fn with_no_form_chosen_a_canonical_shader_is_its_file() {
-    let other = vec![("MY_DEFINE".to_owned(), "2".to_owned())];
+    let other = [("MY_DEFINE".to_owned(), "2".to_owned())];
     for c in shaders::ALL {
         for defines in [&[][..], &other[..]] {
             let (text, rest) = written(c, defines);
