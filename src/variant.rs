@@ -5,7 +5,7 @@
 //!
 //! - **source forms**: each such choice off the canonical one sets a `HALFWAY_*` define
 //!   ([`Variant::defines`]) that chooses a form written once in `shaders/variants/`, which
-//!   [`forms`] writes into the canonical text of both programs that light
+//!   `variant::forms` writes into the canonical text of both programs that light
 //!   ([`crate::shaders::Canonical::with_defines`]; the canonical text itself is plain GLSL
 //!   and stays as it is where no form is chosen); or the choice changes the scene the host
 //!   feeds the same shaders (the `mode` uniform, the program, the tessellation, the
