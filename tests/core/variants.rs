@@ -134,7 +134,7 @@ fn a_variants_main_calls_normalize_and_pow_only_through_its_forms() {
 }
 
 #[test]
-fn every_form_file_is_written_by_some_variant() {
+fn every_form_file_is_written_by_some_variant_and_every_form_written_is_a_file() {
     let mut texts = String::new();
     for name in VARIANTS {
         for file in shaders::LIGHTING {
@@ -146,57 +146,64 @@ fn every_form_file_is_written_by_some_variant() {
         &halfway::variant::floor_defines(),
     )
     .0;
-    let root = crate::tools::workspace_root().join("shaders/variants");
-    let mut folders = vec![root.clone()];
-    let mut files = 0;
+    let root = crate::tools::workspace_root();
+    let mut on_disk = Vec::new();
+    let mut folders = vec![root.join("shaders/variants")];
     while let Some(folder) = folders.pop() {
         for entry in std::fs::read_dir(&folder).unwrap() {
             let path = entry.unwrap().path();
             if path.is_dir() {
                 folders.push(path);
-                continue;
+            } else {
+                on_disk.push(path.strip_prefix(root).unwrap().display().to_string());
             }
-            let relative = path
-                .strip_prefix(root.parent().unwrap().parent().unwrap())
-                .unwrap();
-            let marker = format!("// {}\n", relative.display());
-            assert!(
-                texts.contains(&marker),
-                "no variant writes {}",
-                relative.display()
-            );
-            files += 1;
         }
     }
-    assert_eq!(files, 13);
+    for path in &on_disk {
+        assert!(
+            texts.contains(&format!("\n// {path}\n")),
+            "no variant writes {path}"
+        );
+    }
+    for line in texts.lines() {
+        if let Some(path) = line.strip_prefix("// shaders/variants/") {
+            let path = format!("shaders/variants/{path}");
+            assert!(on_disk.contains(&path), "{path} is written but not on disk");
+        }
+    }
+}
+
+/// The SPIR-V of `source` (which carries no spans: two texts that say the same compile to the
+/// same words).
+fn spirv(source: &Source, defines: &[(String, String)]) -> Vec<u32> {
+    let parsed =
+        halfway::parse(source, &FrontOptions::new().defines(defines)).unwrap_or_else(|d| {
+            panic!(
+                "{}: {}",
+                source.name,
+                d.render(source.text().unwrap(), false)
+            )
+        });
+    match halfway::write(&parsed, halfway::Target::SpirV).unwrap() {
+        halfway::Output::SpirV(words) => words,
+        halfway::Output::Text(_) => unreachable!("the SPIR-V writer writes words"),
+    }
 }
 
 #[test]
-fn the_forms_of_a_variant_compile_and_change_the_module() {
-    let canonical = |file: &str| {
-        halfway::parse(&shader(file).source(), &FrontOptions::default())
-            .unwrap()
-            .module
-    };
-    for name in VARIANTS {
-        for file in shaders::LIGHTING {
-            if *name == "no_renorm" && *file == "blinn_phong_gouraud.vert" {
-                // Per fragment only: the Gouraud program normalises per vertex.
-                continue;
-            }
+fn every_variant_compiles_to_other_code_than_the_canonical_shader() {
+    for file in shaders::LIGHTING {
+        let canonical = spirv(&shader(file).source(), &[]);
+        for name in VARIANTS {
             let (source, rest) = shader(file).with_defines(&defines(name)).unwrap();
-            let parsed = halfway::parse(&source, &FrontOptions::new().defines(&rest))
-                .unwrap_or_else(|d| {
-                    panic!(
-                        "{name}, {file}: {}",
-                        d.render(source.text().unwrap(), false)
-                    )
-                });
-            assert_ne!(
-                format!("{:?}", parsed.module),
-                format!("{:?}", canonical(file)),
-                "{name}, {file}"
-            );
+            let words = spirv(&source, &rest);
+            if *name == "no_renorm" && *file == "blinn_phong_gouraud.vert" {
+                // Per fragment only: the Gouraud text takes every hook at its canonical
+                // form, and they compile to the canonical calls' code.
+                assert_eq!(words, canonical, "{name}, {file}");
+            } else {
+                assert_ne!(words, canonical, "{name}, {file}");
+            }
         }
     }
 }
@@ -246,6 +253,18 @@ fn a_canonical_shader_is_known_by_its_file_name_and_its_text() {
         assert!(written.text().unwrap().contains("exp2((s) * log2(x))"));
         assert!(rest.is_empty());
     }
+    // A pair of canonical stages takes the forms' defines out; beside a user's stage, every
+    // define stays (the user's text may test them, and the same `#define` twice is legal).
+    let vert = shader("blinn_phong.vert");
+    let (_, _, rest) = shaders::pair_with_defines(&vert.source(), &frag.source(), &exp2).unwrap();
+    assert!(rest.is_empty());
+    let mine = copy(
+        "shaders/blinn_phong.vert",
+        "void main() { gl_Position = vec4(0.0); }\n",
+    );
+    let (v, f, rest) = shaders::pair_with_defines(&mine, &frag.source(), &exp2).unwrap();
+    assert_eq!((v.bytes, rest), (mine.bytes.clone(), exp2.clone()));
+    assert!(f.text().unwrap().contains("exp2((s) * log2(x))"));
     // An edited copy, or the text under another name, is the user's own: it keeps its text
     // and every define (which its own `#if`s may test).
     let edited = frag.text.replace("shininess)", "shininess * 2.0)");
