@@ -7,13 +7,15 @@ use std::path::{Path, PathBuf};
 use super::choices::Scene;
 use super::EntryPoint;
 use crate::diagnostic::{Diagnostic, Diagnostics};
+use crate::shaders;
 use crate::source::{Source, Stage};
 use crate::specialize::{self, Specialization};
 use crate::translate::{self, FrontOptions, Output, Parsed, Target};
 
 /// What every job is compiled with.
 pub(super) struct Settings<'a> {
-    /// `NAME=VALUE` definitions: the build script's, then the variant's.
+    /// `NAME=VALUE` definitions: the build script's, then the variant's (whose forms the
+    /// canonical shaders take into their text: [`shaders::with_defines`]).
     pub defines: &'a [(String, String)],
     /// The targets, in the order of the outputs.
     pub targets: &'a [Target],
@@ -224,7 +226,11 @@ pub(super) fn run(
     settings: &Settings,
     parallel: bool,
 ) -> Vec<Result<JobOutput, Vec<String>>> {
-    let one = |job: &Job| run_job(job, settings).map_err(|d| render(job, settings.scene, &d));
+    let one = |job: &Job| {
+        let (job, defines) =
+            written(job, settings.defines).map_err(|d| render(job, settings.scene, &d.into()))?;
+        run_job(&job, &defines, settings).map_err(|d| render(&job, settings.scene, &d))
+    };
     let threads = if parallel {
         std::thread::available_parallelism().map_or(1, |n| n.get())
     } else {
@@ -250,13 +256,42 @@ pub(super) fn run(
     })
 }
 
-fn run_job(job: &Job, settings: &Settings) -> Result<JobOutput, Diagnostics> {
-    let base = settings
-        .defines
-        .iter()
-        .fold(FrontOptions::new(), |o, (n, v)| {
-            o.define(n.clone(), v.clone())
-        });
+/// `job` as a variant's defines write it: the canonical shaders among its files with the forms
+/// the defines choose ([`shaders::with_defines`]), and the defines left for the preprocessor
+/// (every define, for any other file). Its diagnostics are then about the text written.
+fn written(
+    job: &Job,
+    defines: &[(String, String)],
+) -> Result<(Job, Vec<(String, String)>), Diagnostic> {
+    Ok(match job {
+        Job::Pair { stem, vert, frag } => {
+            let (vert, frag, defines) = shaders::pair_with_defines(vert, frag, defines)?;
+            let stem = stem.clone();
+            (Job::Pair { stem, vert, frag }, defines)
+        }
+        Job::Single {
+            source,
+            entry_points,
+        } => {
+            let (source, defines) = shaders::with_defines(source, defines)?;
+            let entry_points = entry_points.clone();
+            (
+                Job::Single {
+                    source,
+                    entry_points,
+                },
+                defines,
+            )
+        }
+    })
+}
+
+fn run_job(
+    job: &Job,
+    defines: &[(String, String)],
+    settings: &Settings,
+) -> Result<JobOutput, Diagnostics> {
+    let base = FrontOptions::new().defines(defines);
     let parsed: Named = match job {
         Job::Pair { vert, frag, .. } => {
             let (v, f) = translate::parse_pair(vert, frag, &base)?;
