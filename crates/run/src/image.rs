@@ -137,7 +137,8 @@ mod tests {
     fn png_of_every_8_bit_colour_type_reads_back_as_rgba8() {
         let dir = std::env::temp_dir().join(format!("halfway-png-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
-        let cases: [(png::ColorType, &[u8], [[u8; 4]; 2]); 4] = [
+        type Case = (png::ColorType, &'static [u8], [[u8; 4]; 2]);
+        let cases: [Case; 4] = [
             (
                 png::ColorType::Rgba,
                 &[1, 2, 3, 4, 5, 6, 7, 8],
