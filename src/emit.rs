@@ -104,7 +104,7 @@ pub struct Emitted {
 }
 
 /// Writes each stage to each target; names are `<stage name>.<target extension>`.
-pub fn emit(
+pub fn write_targets(
     stages: &[CanonicalStage],
     targets: &[Target],
 ) -> Result<Vec<Emitted>, (String, Diagnostics)> {

@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 /// naga ignore them) and keeps them here as information.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
-pub enum Precision {
+pub enum QualifierPrecision {
     /// `lowp`: at least 8 bits of fraction in ESSL 1.00 (about 1/256).
     Lowp,
     /// `mediump`: at least 10 bits of fraction in ESSL 1.00, like f16.
@@ -36,7 +36,7 @@ pub struct Attribute {
     pub ty: String,
     /// The precision qualifier the source gave, kept as information (the code drops it).
     #[serde(skip_serializing_if = "Option::is_none", default)]
-    pub precision: Option<Precision>,
+    pub precision: Option<QualifierPrecision>,
 }
 
 /// A value passed from the vertex to the fragment stage (`varying` in legacy GLSL).
@@ -52,7 +52,7 @@ pub struct Varying {
     pub ty: String,
     /// The precision qualifier the source gave, kept as information (the code drops it).
     #[serde(skip_serializing_if = "Option::is_none", default)]
-    pub precision: Option<Precision>,
+    pub precision: Option<QualifierPrecision>,
 }
 
 /// A fragment output (`gl_FragColor`, `gl_FragData[n]`, or a named `out`).
@@ -88,7 +88,7 @@ pub struct UniformMember {
     pub array_stride: Option<u32>,
     /// The precision qualifier the source gave, kept as information (the code drops it).
     #[serde(skip_serializing_if = "Option::is_none", default)]
-    pub precision: Option<Precision>,
+    pub precision: Option<QualifierPrecision>,
     /// The value of a GLSL 1.20 initializer (`uniform float x = 1.0;`), components in order
     /// (matrices column by column), as a JSON array of numbers. A uniform buffer has no
     /// defaults: the host uploads it.
@@ -150,7 +150,7 @@ pub struct InterfaceMap {
     pub samplers: Vec<SamplerBinding>,
     /// The default float precision a `precision` statement set, per stage, if any.
     #[serde(skip_serializing_if = "Option::is_none", default)]
-    pub default_float_precision: Option<Precision>,
+    pub default_float_precision: Option<QualifierPrecision>,
     /// Metal's argument slots for the resources above (the rule in `back/msl/slots.rs`).
     #[serde(skip_serializing_if = "MslSlots::is_empty", default)]
     pub msl: MslSlots,

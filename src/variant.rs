@@ -124,7 +124,7 @@ impl Tessellation {
 /// squared).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "snake_case")]
-pub enum Guard {
+pub enum Robustness {
     /// The canonical code, undefined where GLSL says so.
     #[default]
     Naive,
@@ -137,17 +137,17 @@ pub enum Guard {
     Fp16Safe,
 }
 
-impl Guard {
+impl Robustness {
     /// Whether the `HALFWAY_STABLE` code runs (both guarded forms share it).
     pub fn is_stable(self) -> bool {
-        self != Guard::Naive
+        self != Robustness::Naive
     }
 }
 
 /// The float width of the fragment stage's arithmetic.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "snake_case")]
-pub enum Precision {
+pub enum PrecisionAxis {
     /// 32-bit floats (`highp`), as naga writes every float.
     #[default]
     Highp,
@@ -169,7 +169,7 @@ pub struct Forms {
     /// How the colour is gamma-encoded.
     pub gamma: Gamma,
     /// What happens where the canonical code is undefined.
-    pub guard: Guard,
+    pub robustness: Robustness,
 }
 
 /// One variant: a choice on every axis.
@@ -184,7 +184,7 @@ pub struct Variant {
     /// The sphere's tessellation.
     pub tessellation: Tessellation,
     /// A module transform: the fragment stage's float width.
-    pub precision: Precision,
+    pub precision: PrecisionAxis,
     /// A module transform: the program specialised to the scene it draws
     /// (`crate::run::specialized`: every uniform the scene sets, less its `dynamic` list).
     pub specialized: bool,
@@ -293,29 +293,29 @@ pub const CHOICES: &[Choice] = &[
         name: "stable",
         axis: "robustness",
         about: "defined everywhere: zero-safe scaled normalisation, guarded pow, clamped falloff and radiance",
-        apply: |v| v.forms.guard = Guard::Stable,
-        is_set: |v| v.forms.guard == Guard::Stable,
+        apply: |v| v.forms.robustness = Robustness::Stable,
+        is_set: |v| v.forms.robustness == Robustness::Stable,
     },
     Choice {
         name: "fp16_safe",
         axis: "robustness",
         about: "stable, sized for 16-bit floats: nothing past 65504 or below 2^-14, the highlight from |N x H|^2 / (1 + N·H)",
-        apply: |v| v.forms.guard = Guard::Fp16Safe,
-        is_set: |v| v.forms.guard == Guard::Fp16Safe,
+        apply: |v| v.forms.robustness = Robustness::Fp16Safe,
+        is_set: |v| v.forms.robustness == Robustness::Fp16Safe,
     },
     Choice {
         name: "mediump",
         axis: "precision",
         about: "the fragment stage's float results decorated RelaxedPrecision in the SPIR-V, as glslang writes mediump (a pass after the SPIR-V writer)",
-        apply: |v| v.precision = Precision::Mediump,
-        is_set: |v| v.precision == Precision::Mediump,
+        apply: |v| v.precision = PrecisionAxis::Mediump,
+        is_set: |v| v.precision == PrecisionAxis::Mediump,
     },
     Choice {
         name: "f16",
         axis: "precision",
         about: "the fragment stage's arithmetic in explicit 16-bit floats (a module transform; the device needs shaderFloat16)",
-        apply: |v| v.precision = Precision::F16,
-        is_set: |v| v.precision == Precision::F16,
+        apply: |v| v.precision = PrecisionAxis::F16,
+        is_set: |v| v.precision == PrecisionAxis::F16,
     },
     Choice {
         name: "specialized",
@@ -407,13 +407,13 @@ impl Variant {
                 "`no_renorm` skips the renormalisation of the interpolated normal, which only the per-fragment program has; `gouraud` normalises per vertex: drop one of them".into(),
             ));
         }
-        if self.forms.guard.is_stable() && self.forms.normalize != Normalize::Normalize {
+        if self.forms.robustness.is_stable() && self.forms.normalize != Normalize::Normalize {
             return Err(Error(format!(
                 "`{}` brings its own zero-safe normalisation, which `rsqrt` and `no_renorm` would replace: drop one of them",
-                if self.forms.guard == Guard::Stable { "stable" } else { "fp16_safe" }
+                if self.forms.robustness == Robustness::Stable { "stable" } else { "fp16_safe" }
             )));
         }
-        if self.rate == Rate::Gouraud && self.precision != Precision::Highp {
+        if self.rate == Rate::Gouraud && self.precision != PrecisionAxis::Highp {
             return Err(Error(format!(
                 "`{}` lowers the precision of the fragment stage's lighting; `gouraud` lights per vertex and its fragment stage only passes the colour on: drop one of them",
                 self.passes().join("+")
@@ -430,9 +430,9 @@ impl Variant {
             passes.push("specialized");
         }
         match self.precision {
-            Precision::Highp => {}
-            Precision::Mediump => passes.push("mediump"),
-            Precision::F16 => passes.push("f16"),
+            PrecisionAxis::Highp => {}
+            PrecisionAxis::Mediump => passes.push("mediump"),
+            PrecisionAxis::F16 => passes.push("f16"),
         }
         passes
     }
@@ -489,10 +489,10 @@ impl Variant {
             Gamma::Sqrt => set("HALFWAY_GAMMA_SQRT", "1".into()),
             Gamma::Srgb => set("HALFWAY_GAMMA_LINEAR", "1".into()),
         }
-        if self.forms.guard.is_stable() {
+        if self.forms.robustness.is_stable() {
             set("HALFWAY_STABLE", "1".into());
         }
-        if self.forms.guard == Guard::Fp16Safe {
+        if self.forms.robustness == Robustness::Fp16Safe {
             set("HALFWAY_FP16_SAFE", "1".into());
         }
         Ok(defines)

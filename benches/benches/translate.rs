@@ -18,7 +18,7 @@ fn canonical_to_three_targets(c: &mut Criterion) {
     c.bench_function("all canonical shaders -> spv+wgsl+msl", |b| {
         b.iter(|| {
             let stages = emit::canonical_stages(&options).unwrap();
-            emit::emit(&stages, &targets).unwrap()
+            emit::write_targets(&stages, &targets).unwrap()
         })
     });
     let frag = shaders::find("blinn_phong.frag").unwrap().source();

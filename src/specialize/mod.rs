@@ -93,11 +93,11 @@ impl Specialization {
 }
 
 /// A specialised module and what the pass did to it.
-pub type Specialized = (Parsed, Report);
+pub type Specialized = (Parsed, SpecializationReport);
 
 /// What one specialisation did.
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
-pub struct Report {
+pub struct SpecializationReport {
     /// Uniform members that became constants.
     pub folded_uniforms: Vec<String>,
     /// `override`s / spec constants that took a value.
@@ -129,7 +129,7 @@ pub fn specialize_pair(
     Ok((v, f))
 }
 
-/// [`specialize_pair`] with each stage's [`Report`].
+/// [`specialize_pair`] with each stage's [`SpecializationReport`].
 pub fn specialize_pair_reported(
     vert: &Parsed,
     frag: &Parsed,
@@ -227,13 +227,13 @@ fn located(c: &Constant, message: String) -> Diagnostic {
     }
 }
 
-/// [`specialize`] with its [`Report`]. With `strict` false, names `parsed` lacks are skipped
+/// [`specialize`] with its [`SpecializationReport`]. With `strict` false, names `parsed` lacks are skipped
 /// (the other stage of a pair has them).
 pub fn specialize_reported(
     parsed: &Parsed,
     spec: &Specialization,
     strict: bool,
-) -> Result<(Parsed, Report), Diagnostics> {
+) -> Result<(Parsed, SpecializationReport), Diagnostics> {
     guard::isolate(parsed.file(), "the specialisation pass", || {
         specialize_unguarded(parsed, spec, strict)
     })?
@@ -243,8 +243,8 @@ fn specialize_unguarded(
     parsed: &Parsed,
     spec: &Specialization,
     strict: bool,
-) -> Result<(Parsed, Report), Diagnostics> {
-    let mut report = Report::default();
+) -> Result<(Parsed, SpecializationReport), Diagnostics> {
+    let mut report = SpecializationReport::default();
     // 1. Overrides.
     let mut constants = naga::back::PipelineConstants::default();
     for c in &spec.constants {

@@ -15,7 +15,8 @@ fn stages() -> Vec<CanonicalStage> {
 #[test]
 fn every_canonical_shader_in_every_target_matches_its_snapshot() {
     let stages = stages();
-    let files = emit::emit(&stages, &Target::ALL).unwrap_or_else(|(file, d)| panic!("{file}: {d}"));
+    let files = emit::write_targets(&stages, &Target::ALL)
+        .unwrap_or_else(|(file, d)| panic!("{file}: {d}"));
     assert_eq!(files.len(), stages.len() * Target::ALL.len());
     for file in files {
         let text = match &file.output {
@@ -30,7 +31,9 @@ fn every_canonical_shader_in_every_target_matches_its_snapshot() {
 #[test]
 fn every_spirv_output_passes_spirv_val() {
     let stages = stages();
-    for file in emit::emit(&stages, &[Target::SpirV]).unwrap_or_else(|(f, d)| panic!("{f}: {d}")) {
+    for file in
+        emit::write_targets(&stages, &[Target::SpirV]).unwrap_or_else(|(f, d)| panic!("{f}: {d}"))
+    {
         let Output::SpirV(words) = &file.output else {
             unreachable!()
         };
@@ -48,7 +51,7 @@ fn every_glsl_output_passes_glslang_validator() {
         GlslVersion::Desktop450,
     ];
     for version in versions {
-        for file in emit::emit(&stages, &[Target::Glsl(version)])
+        for file in emit::write_targets(&stages, &[Target::Glsl(version)])
             .unwrap_or_else(|(f, d)| panic!("{f}: {d}"))
         {
             let stage = file.stage.expect("canonical shaders have one stage each");
@@ -60,7 +63,9 @@ fn every_glsl_output_passes_glslang_validator() {
 #[test]
 fn every_wgsl_output_parses_and_validates_again() {
     let stages = stages();
-    for file in emit::emit(&stages, &[Target::Wgsl]).unwrap_or_else(|(f, d)| panic!("{f}: {d}")) {
+    for file in
+        emit::write_targets(&stages, &[Target::Wgsl]).unwrap_or_else(|(f, d)| panic!("{f}: {d}"))
+    {
         tools::wgsl_roundtrip(file.output.as_text().unwrap());
     }
 }
@@ -114,7 +119,7 @@ fn no_output_has_a_placeholder_binding() {
     let stages = stages();
     let mut targets = Target::ALL.to_vec();
     targets.extend([MslVersion(1, 2), MslVersion(2, 3)].map(Target::Msl));
-    for file in emit::emit(&stages, &targets).unwrap_or_else(|(f, d)| panic!("{f}: {d}")) {
+    for file in emit::write_targets(&stages, &targets).unwrap_or_else(|(f, d)| panic!("{f}: {d}")) {
         if let Output::Text(text) = &file.output {
             tools::assert_no_placeholder_bindings(&file.file_name, text);
         }

@@ -53,7 +53,7 @@ pub fn run(args: Args) -> i32 {
         Ok(stages) => stages,
         Err((file, diagnostics)) => return report(&file, &diagnostics),
     };
-    let files = match emit::emit(&stages, &targets) {
+    let files = match emit::write_targets(&stages, &targets) {
         Ok(files) => files,
         Err((file, diagnostics)) => return report(&file, &diagnostics),
     };

@@ -5,7 +5,7 @@
 
 use std::path::Path;
 
-use halfway::specialize::{stats, Report, Specialization};
+use halfway::specialize::{stats, Specialization, SpecializationReport};
 use halfway::{Diagnostics, Language, Parsed, Source, Target};
 use halfway_run::scene::Scene;
 use halfway_run::specialized;
@@ -49,7 +49,7 @@ struct StageReport {
     input: String,
     output: String,
     #[serde(flatten)]
-    report: Report,
+    report: SpecializationReport,
     generic: stats::Counts,
     specialized: stats::Counts,
 }
@@ -193,7 +193,7 @@ fn specialize_all(
     spec.constants
         .retain(|c| !args.constants.iter().any(|a| a.name == c.name));
     spec.constants.extend(args.constants.iter().cloned());
-    let done: Vec<(Parsed, Report)> = match refs.as_slice() {
+    let done: Vec<(Parsed, SpecializationReport)> = match refs.as_slice() {
         [one] => vec![halfway::specialize::specialize_reported(one, &spec, true)?],
         [vert, frag] => {
             let (v, f) = halfway::specialize::specialize_pair_reported(vert, frag, &spec)?;

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use halfway::variant::Variant;
 use halfway::Via;
-use halfway_run::reference::Precision;
+use halfway_run::reference::FloatWidth;
 use halfway_run::stress::{self, output, Domain, Options};
 
 use crate::input::{self, ViaArg};
@@ -77,8 +77,8 @@ fn options(args: &Args) -> Result<Options, String> {
             .map_err(|d| d.render(&text, false))?;
     }
     options.precision = match args.precision {
-        PrecisionArg::F32 => Precision::F32,
-        PrecisionArg::F16 => Precision::F16,
+        PrecisionArg::F32 => FloatWidth::F32,
+        PrecisionArg::F16 => FloatWidth::F16,
     };
     options.via = match args.via {
         ViaArg::Naga => Via::Naga,

@@ -56,7 +56,7 @@ pub struct Request {
 
 /// What came out.
 #[derive(Clone, Debug, Serialize)]
-pub struct Report {
+pub struct RenderReport {
     /// The program's command-line name, with the variant where it is not the canonical one.
     pub program: String,
     /// Where it was drawn.
@@ -107,7 +107,7 @@ fn analytic_mask(truth: &AnalyticRender) -> Vec<bool> {
 }
 
 /// Renders as asked.
-pub fn render(request: &Request) -> Result<Report, Error> {
+pub fn render(request: &Request) -> Result<RenderReport, Error> {
     let variant = &request.variant;
     let scene = &variant.apply(&request.scene)?;
     scene.check("scene")?;
@@ -118,7 +118,9 @@ pub fn render(request: &Request) -> Result<Report, Error> {
             "the cpu backend renders the canonical model only; variant `{variant}` needs --backend vulkan"
         )));
     }
-    if variant.precision != halfway::variant::Precision::Highp && request.backend == Backend::Wgpu {
+    if variant.precision != halfway::variant::PrecisionAxis::Highp
+        && request.backend == Backend::Wgpu
+    {
         return Err(Error::Request(format!(
             "variant `{variant}` changes the precision of the SPIR-V (f16 arithmetic or RelaxedPrecision), which the wgpu runner does not draw: it needs --backend vulkan"
         )));
@@ -133,7 +135,7 @@ pub fn render(request: &Request) -> Result<Report, Error> {
     } else {
         format!("{} ({variant})", program_name(scene.program))
     };
-    let base = |device: String, image: Image<u8>| Report {
+    let base = |device: String, image: Image<u8>| RenderReport {
         program: name.clone(),
         backend: request.backend,
         device,
@@ -280,7 +282,7 @@ fn metrics_line(label: &str, m: &Metrics) -> String {
     )
 }
 
-impl Report {
+impl RenderReport {
     /// The human-readable comparison summary `--compare` prints.
     pub fn summary(&self) -> String {
         let mut s = format!(

@@ -8,7 +8,7 @@
 use std::collections::HashSet;
 
 use crate::scene::{Encoding, Scene};
-use halfway::specialize::{self, Constant, Origin, Report, Specialization};
+use halfway::specialize::{self, Constant, Origin, Specialization, SpecializationReport};
 use halfway::{Diagnostic, Diagnostics};
 use halfway::{Parsed, Via};
 
@@ -118,7 +118,7 @@ pub struct Pair {
     /// The program specialised to the scene.
     pub specialized: CompiledProgram,
     /// What the pass did to each stage (vertex, fragment).
-    pub reports: [Report; 2],
+    pub reports: [SpecializationReport; 2],
 }
 
 /// Compiles the scene's program twice: as written, and specialised to `scene`.

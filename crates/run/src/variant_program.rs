@@ -8,7 +8,7 @@ use super::program::{canonical_pair, program_name, CompiledProgram};
 use super::{specialized, Error};
 use crate::scene::Scene;
 use crate::scene::SceneVariant;
-use halfway::variant::{Precision, Variant};
+use halfway::variant::{PrecisionAxis, Variant};
 use halfway::Via;
 
 /// `variant`'s program for `scene`, which the variant was applied to
@@ -23,11 +23,11 @@ pub fn program(variant: &Variant, scene: &Scene, via: Via) -> Result<CompiledPro
         (vert, frag)
     };
     let frag = match variant.precision {
-        Precision::F16 => halfway::precision::f16::transform(&frag)?,
-        Precision::Highp | Precision::Mediump => frag,
+        PrecisionAxis::F16 => halfway::precision::f16::transform(&frag)?,
+        PrecisionAxis::Highp | PrecisionAxis::Mediump => frag,
     };
     let mut program = CompiledProgram::new(program_name(scene.program), vert, frag, clip)?;
-    if variant.precision == Precision::Mediump {
+    if variant.precision == PrecisionAxis::Mediump {
         let (words, _) = halfway::precision::relaxed::decorate(&program.fragment.spirv)
             .map_err(|e| Error::Interface(e.to_string()))?;
         program.fragment.spirv = words;

@@ -10,7 +10,7 @@ use std::ops::Range;
 use pp_rs::token::Punct;
 
 use crate::diagnostic::Diagnostic;
-use crate::interface::Precision;
+use crate::interface::QualifierPrecision;
 
 use super::tokens::{Dialect, Kind, Tok};
 
@@ -43,7 +43,7 @@ pub struct InterfaceDecl {
     #[allow(dead_code)]
     pub invariant: bool,
     pub centroid: bool,
-    pub precision: Option<Precision>,
+    pub precision: Option<QualifierPrecision>,
     pub ty: String,
     pub ty_tok: usize,
     pub declarators: Vec<Declarator>,
@@ -89,14 +89,14 @@ pub struct Item {
 pub struct Globals {
     pub items: Vec<Item>,
     pub structs: BTreeMap<String, StructDef>,
-    pub default_float_precision: Option<Precision>,
+    pub default_float_precision: Option<QualifierPrecision>,
 }
 
-pub fn precision_of(word: &str) -> Option<Precision> {
+pub fn precision_of(word: &str) -> Option<QualifierPrecision> {
     match word {
-        "lowp" => Some(Precision::Lowp),
-        "mediump" => Some(Precision::Mediump),
-        "highp" => Some(Precision::Highp),
+        "lowp" => Some(QualifierPrecision::Lowp),
+        "mediump" => Some(QualifierPrecision::Mediump),
+        "highp" => Some(QualifierPrecision::Highp),
         _ => None,
     }
 }

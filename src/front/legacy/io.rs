@@ -6,9 +6,9 @@ use crate::source::Stage;
 
 use super::analysis::Analysis;
 use super::decl::{InterfaceDecl, Storage};
-use super::emit;
 use super::layout;
 use super::program::Program;
+use super::text_out;
 
 /// Statements of the generated `main` that move split inputs and outputs.
 #[derive(Default)]
@@ -54,7 +54,7 @@ pub(super) fn declare(
     a: &Analysis<'_>,
     p: &Program,
     d: &InterfaceDecl,
-    out: &mut emit::Out<'_>,
+    out: &mut text_out::Out<'_>,
     interface: &mut InterfaceMap,
     attribute_location: &mut u32,
     copies: &mut Copies,

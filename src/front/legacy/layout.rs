@@ -143,7 +143,7 @@ pub struct BlockEntry {
     pub name: String,
     pub ty: String,
     pub array: Option<u32>,
-    pub precision: Option<crate::interface::Precision>,
+    pub precision: Option<crate::interface::QualifierPrecision>,
     pub default: Option<Vec<f64>>,
     pub note: Option<String>,
 }

@@ -4,7 +4,7 @@
 
 use std::ops::Range;
 
-use super::emit;
+use super::text_out;
 use crate::interface::InterfaceMap;
 use crate::source::Stage;
 
@@ -34,7 +34,7 @@ pub struct Lowered {
 /// Maps byte ranges of [`Lowered::glsl`] back to the original source.
 #[derive(Clone, Debug, Default)]
 pub struct SourceMap {
-    pub(super) map: emit::Map,
+    pub(super) map: text_out::Map,
 }
 
 impl SourceMap {

@@ -22,7 +22,7 @@
 //!   stored under another type and the `gl_` names in files of their own).
 //! - `builtins`: stand-ins for built-in functions naga lacks on some argument types.
 //! - `equality`: struct `==` / `!=` as calls of per-struct stand-ins.
-//! - `emit`: the output text and its source map.
+//! - `text_out`: the output text and its source map.
 //! - `lowered`: what the lowering returns ([`Lowered`], [`SourceMap`]) and the names it gives
 //!   what it adds.
 //!
@@ -34,7 +34,6 @@ mod analysis;
 mod builtins;
 mod checks;
 mod decl;
-mod emit;
 mod equality;
 mod functions;
 mod io;
@@ -45,6 +44,7 @@ mod names;
 mod program;
 mod rewrite;
 mod stage;
+mod text_out;
 pub(crate) mod tokens;
 mod two_row;
 mod uniforms;

@@ -13,7 +13,7 @@ use super::program::Program;
 use super::rewrite::{Rewriter, Wrap};
 use super::tokens::Dialect;
 use super::uniforms::{storage, stored};
-use super::{builtins, emit, equality, functions, layout, two_row};
+use super::{builtins, equality, functions, layout, text_out, two_row};
 
 pub(super) fn dialect_name(d: Dialect) -> &'static str {
     match d {
@@ -31,7 +31,7 @@ pub(super) fn emit_stage(
     stand_ins: bool,
 ) -> Result<Lowered, Diagnostics> {
     let toks = &a.pre.tokens;
-    let mut out = emit::Out::new(a.text, &a.pre.lines);
+    let mut out = text_out::Out::new(a.text, &a.pre.lines);
     let mut interface = InterfaceMap {
         default_float_precision: a.globals.default_float_precision,
         ..InterfaceMap::default()
@@ -139,7 +139,7 @@ pub(super) fn emit_stage(
 }
 
 /// The `#version` line, where the file came from, and the fragment stage's outputs.
-fn emit_header(a: &Analysis<'_>, out: &mut emit::Out<'_>, interface: &mut InterfaceMap) {
+fn emit_header(a: &Analysis<'_>, out: &mut text_out::Out<'_>, interface: &mut InterfaceMap) {
     out.gen("#version 450\n", None);
     out.gen(
         &format!(
@@ -258,7 +258,7 @@ fn generated_main(a: &Analysis<'_>, copies: &Copies) -> String {
 }
 
 /// The gathered uniform block (after copies of the structs it needs that this stage lacks).
-pub(super) fn emit_block(a: &Analysis<'_>, si: usize, p: &Program, out: &mut emit::Out<'_>) {
+pub(super) fn emit_block(a: &Analysis<'_>, si: usize, p: &Program, out: &mut text_out::Out<'_>) {
     out.break_line();
     for (name, _) in &p.block_structs {
         if a.globals.structs.contains_key(name) {

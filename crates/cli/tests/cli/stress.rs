@@ -1,13 +1,13 @@
 //! `halfway stress` and the stable variant: the detector on lavapipe (validation on), the
 //! stable variant's guarantees as properties of the reference, the CLI's refusals.
 
-use halfway::variant::{Forms, Guard, Variant};
+use halfway::variant::{Forms, Robustness, Variant};
 use halfway::Via;
 use halfway_run::program::CompiledProgram;
 use halfway_run::reference::{shade_fragment_with, ShadingInputs};
 use halfway_run::scene::SceneVariant;
 use halfway_run::scene::{Light, Material, Program, Scene, Specular};
-use halfway_run::stress::{self, Domain, Options, Report, VariantReport, MODELS};
+use halfway_run::stress::{self, Domain, Options, StressReport, VariantReport, MODELS};
 use proptest::prelude::*;
 use proptest::test_runner::{FileFailurePersistence, RngSeed};
 
@@ -26,7 +26,7 @@ fn small_domain() -> Domain {
     }
 }
 
-fn run_small() -> Report {
+fn run_small() -> StressReport {
     let mut options = Options::new(vec![
         Variant::canonical(),
         Variant::parse("stable").unwrap(),
@@ -120,8 +120,8 @@ fn stress_names_the_naive_failures_and_finds_none_in_stable() {
     assert!(text.contains("| zero normal: normalize(0) |"), "{text}");
     assert!(text.contains("| f32 NaN/Inf |") && !text.contains("| f16 NaN/Inf |"));
     // --precision f16 shows the f16 model beside the GPU and f64.
-    let f16 = Report {
-        precision: halfway_run::reference::Precision::F16,
+    let f16 = StressReport {
+        precision: halfway_run::reference::FloatWidth::F16,
         ..report.clone()
     };
     let text = stress::output::markdown(&f16);
@@ -390,7 +390,7 @@ fn builtin_domain_covers_every_region() {
 
 fn stable_forms() -> Forms {
     Forms {
-        guard: Guard::Stable,
+        robustness: Robustness::Stable,
         ..Forms::default()
     }
 }

@@ -4,7 +4,7 @@
 
 use crate::scene::SceneVariant;
 
-use super::{check, mark_front, recommend, Floor, Options, Report, Row, Step, Timing};
+use super::{check, mark_front, recommend, BenchReport, Floor, Options, Row, Step, Timing};
 use crate::accuracy;
 use crate::compare::{self, Metrics};
 use crate::image::Image;
@@ -61,7 +61,7 @@ impl Progress<'_> {
 }
 
 /// Runs the benchmark; `progress` hears of every step.
-pub fn run(options: &Options, progress: &mut dyn FnMut(Step)) -> Result<Report, Error> {
+pub fn run(options: &Options, progress: &mut dyn FnMut(Step)) -> Result<BenchReport, Error> {
     let mut gpu = open_gpu(options)?;
     let mut candidates = options
         .variants
@@ -85,7 +85,7 @@ pub fn run(options: &Options, progress: &mut dyn FnMut(Step)) -> Result<Report, 
         total: per_size * options.sizes.len() as u64,
         report: progress,
     };
-    let mut report = Report {
+    let mut report = BenchReport {
         device: gpu.name.clone(),
         frames: options.frames,
         warmup: options.warmup,
@@ -121,7 +121,7 @@ fn open_gpu(options: &Options) -> Result<Gpu, Error> {
     if let Some(v) = options
         .variants
         .iter()
-        .find(|v| v.precision == variant::Precision::F16 && !gpu.float16)
+        .find(|v| v.precision == variant::PrecisionAxis::F16 && !gpu.float16)
     {
         return Err(Error::NoDevice(format!(
             "{} lacks shaderFloat16 (or 16-bit uniform and storage access), which variant `{v}` computes with: choose another device with --device, or drop `f16`",
@@ -146,7 +146,7 @@ fn measure_size(
     canonical: &Candidate,
     size: u32,
     progress: &mut Progress<'_>,
-    report: &mut Report,
+    report: &mut BenchReport,
 ) -> Result<(), Error> {
     let sized = |scene: &Scene| Scene {
         width: size,

@@ -151,7 +151,7 @@ pub struct Recommendation {
 
 /// A whole benchmark.
 #[derive(Clone, Debug, Serialize)]
-pub struct Report {
+pub struct BenchReport {
     /// The device the timings come from (they hold for it only).
     pub device: String,
     /// Timed frames per variant and size.

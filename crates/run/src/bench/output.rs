@@ -1,10 +1,10 @@
-//! A benchmark [`Report`] as text: the Markdown table (also what the terminal shows), CSV,
+//! A benchmark [`BenchReport`] as text: the Markdown table (also what the terminal shows), CSV,
 //! and the files of its folder (JSON and the plot beside them), which
 //! [`crate::report_files::write_all`] writes all or nothing.
 
 use std::fmt::Write as _;
 
-use super::{Report, Row, Timing};
+use super::{BenchReport, Row, Timing};
 
 fn pct(x: f64) -> String {
     format!("{:.2}%", 100.0 * x)
@@ -12,7 +12,7 @@ fn pct(x: f64) -> String {
 
 /// The report as Markdown: per size, one table row per variant and the floor, then the
 /// recommendations.
-pub fn markdown(report: &Report) -> String {
+pub fn markdown(report: &BenchReport) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -108,7 +108,7 @@ fn row_line(row: &Row) -> String {
 }
 
 /// One line per variant and size, the floor's lines with empty error cells.
-pub fn csv(report: &Report) -> String {
+pub fn csv(report: &BenchReport) -> String {
     let mut s = String::from(CSV_HEADER);
     s += "\n";
     for floor in &report.floor {
@@ -127,7 +127,7 @@ pub fn csv(report: &Report) -> String {
 }
 
 /// Every file of a report, by name: `bench.md`, `bench.csv`, `bench.json`, `bench.png`.
-pub fn files(report: &Report) -> Result<Vec<(&'static str, Vec<u8>)>, String> {
+pub fn files(report: &BenchReport) -> Result<Vec<(&'static str, Vec<u8>)>, String> {
     Ok(vec![
         ("bench.md", markdown(report).into_bytes()),
         ("bench.csv", csv(report).into_bytes()),

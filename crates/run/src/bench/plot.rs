@@ -3,7 +3,7 @@
 
 use plotters::prelude::*;
 
-use super::Report;
+use super::BenchReport;
 use crate::plot_png::{plot_error, FONT};
 
 /// A row's x: 1 + its max LSB from the canonical image, so that 0 has a place on a log axis.
@@ -15,7 +15,7 @@ const WIDTH: u32 = 1000;
 const HEIGHT: u32 = 700;
 
 /// The plot of `report`'s largest size, PNG-encoded.
-pub fn png(report: &Report) -> Result<Vec<u8>, String> {
+pub fn png(report: &BenchReport) -> Result<Vec<u8>, String> {
     let size = report.sizes.iter().copied().max().unwrap_or(0);
     let rows: Vec<_> = report.rows.iter().filter(|r| r.size == size).collect();
     crate::plot_png::png(WIDTH, HEIGHT, |root| {

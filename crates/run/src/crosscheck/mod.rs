@@ -76,7 +76,7 @@ pub struct PathReport {
 
 /// The outcome.
 #[derive(Clone, Debug, Serialize)]
-pub struct Report {
+pub struct CrosscheckReport {
     /// The vertex shader's name (or the quad's).
     pub vertex: String,
     /// The fragment shader's name.
@@ -153,7 +153,7 @@ fn program_textures(
 }
 
 /// Draws the pair in GL and on lavapipe (once per front end) and compares.
-pub fn crosscheck(request: &Request) -> Result<Report, Error> {
+pub fn crosscheck(request: &Request) -> Result<CrosscheckReport, Error> {
     let mut gpu = Gpu::new(&GpuOptions {
         device: request.device.clone(),
         validation: request.validation,
@@ -163,7 +163,7 @@ pub fn crosscheck(request: &Request) -> Result<Report, Error> {
 
 /// [`crosscheck`] on an open Vulkan device (`request.device` and `validation` are the
 /// caller's business then): for callers that check many shaders.
-pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> {
+pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<CrosscheckReport, Error> {
     let scene = &request.scene;
     scene.check("scene")?;
     let fragment = &request.fragment;
@@ -273,7 +273,7 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> 
             && p.metrics.inf_count == 0
             && p.messages.is_empty()
     });
-    Ok(Report {
+    Ok(CrosscheckReport {
         vertex: vertex.name.clone(),
         fragment: fragment.name.clone(),
         gl_renderer: frame.renderer.clone(),
@@ -291,7 +291,7 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<Report, Error> 
     })
 }
 
-impl Report {
+impl CrosscheckReport {
     /// The lines `halfway crosscheck` prints.
     pub fn summary(&self) -> String {
         let mut s = format!(

@@ -22,6 +22,6 @@ pub use analytic::{render_analytic, render_analytic_with, trace_pixel, AnalyticR
 pub use model::{
     shade_fragment, shade_fragment_detail, shade_fragment_linear, shade_fragment_with, shade_hlsl,
     shade_hlsl_detail, shade_hlsl_with, shade_records, shade_records_hlsl, shade_vertex_gouraud,
-    shade_vertex_gouraud_with, vertex_stage, Precision, Shade, ShadingInputs,
+    shade_vertex_gouraud_with, vertex_stage, FloatWidth, Shade, ShadingInputs,
 };
 pub use real::Real;

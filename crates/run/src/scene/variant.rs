@@ -1,7 +1,7 @@
 //! What a variant changes in the scene the host feeds the shaders, and the defines it
 //! needs for that scene.
 
-use halfway::variant::{Error, Forms, Guard, Model, Normalize, Rate, Variant};
+use halfway::variant::{Error, Forms, Model, Normalize, Rate, Robustness, Variant};
 
 use crate::scene::{Program, Scene, Specular};
 
@@ -22,7 +22,7 @@ impl SceneVariant for Variant {
     fn apply(&self, scene: &Scene) -> Result<Scene, Error> {
         let hlsl_stable = Variant {
             forms: Forms {
-                guard: Guard::Stable,
+                robustness: Robustness::Stable,
                 ..Forms::default()
             },
             ..Variant::canonical()

@@ -101,7 +101,7 @@ pub struct Cost {
 
 /// What one measurement found, with what it ran on.
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Report {
+pub struct CostReport {
     /// The device's name as Vulkan reports it.
     pub device: String,
     /// The program measured (`blinn_phong` or `hlsl`).
@@ -115,7 +115,7 @@ pub struct Report {
 }
 
 /// Measures every variant against canonical.
-pub fn run(options: &Options) -> Result<Report, Error> {
+pub fn run(options: &Options) -> Result<CostReport, Error> {
     if options.rounds == 0 {
         return Err(Error::Request("rounds must be at least 1".into()));
     }
@@ -197,7 +197,7 @@ pub fn run(options: &Options) -> Result<Report, Error> {
             spirv_opt: optimized_instructions(words).map_err(Error::Request)?,
         });
     }
-    Ok(Report {
+    Ok(CostReport {
         device: gpu.name.clone(),
         program: program_name(options.program).into(),
         size: options.size,
@@ -223,7 +223,7 @@ pub fn median_interval(values: &[f64]) -> [f64; 2] {
 }
 
 /// The report as a Markdown table, with the command's settings.
-pub fn markdown(report: &Report) -> String {
+pub fn markdown(report: &CostReport) -> String {
     let mut s = String::from(
         "| variant | GPU median ms | paired ratio to canonical: median | 95% interval of the median | quartiles | SPIR-V instructions | after spirv-opt -O |\n| --- | --- | --- | --- | --- | --- | --- |\n",
     );

@@ -24,7 +24,7 @@ use serde::Serialize;
 
 use crate::compare::unorm8;
 use crate::program::CompiledProgram;
-use crate::reference::{shade_fragment_with, shade_hlsl_with, Precision, ShadingInputs};
+use crate::reference::{shade_fragment_with, shade_hlsl_with, FloatWidth, ShadingInputs};
 use crate::scene::{Light, Material, Program, Scene};
 use crate::vulkan::probe::{as_uploaded, probe};
 use crate::vulkan::{Gpu, GpuOptions};
@@ -46,7 +46,7 @@ pub struct Options {
     pub domain: Domain,
     /// The reduced-precision reference model the tables show beside the GPU (f32 or f16);
     /// the JSON has all of them.
-    pub precision: Precision,
+    pub precision: FloatWidth,
     /// The front end the shaders go through.
     pub via: Via,
     /// The Vulkan device by name (default: lavapipe).
@@ -64,7 +64,7 @@ impl Options {
             variants,
             program: Program::BlinnPhong,
             domain: Domain::builtin(),
-            precision: Precision::F32,
+            precision: FloatWidth::F32,
             via: Via::Naga,
             device: None,
             validation: false,
@@ -155,11 +155,11 @@ pub struct VariantReport {
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
 /// A whole stress run.
-pub struct Report {
+pub struct StressReport {
     /// The device the GPU results come from.
     pub device: String,
     /// The reduced-precision model shown in the tables.
-    pub precision: Precision,
+    pub precision: FloatWidth,
     /// Records per variant.
     pub records: usize,
     /// One entry per variant.
@@ -175,7 +175,7 @@ pub struct Report {
 type Outputs = [[f64; 3]; 4];
 
 /// Runs every variant over the domain.
-pub fn run(options: &Options) -> Result<Report, Error> {
+pub fn run(options: &Options) -> Result<StressReport, Error> {
     let records = options.domain.records();
     let mut gpu = Gpu::new(&GpuOptions {
         device: options.device.clone(),
@@ -218,7 +218,7 @@ pub fn run(options: &Options) -> Result<Report, Error> {
         }
     }
     messages.extend(gpu.take_messages());
-    Ok(Report {
+    Ok(StressReport {
         device: gpu.name.clone(),
         precision: options.precision,
         records: records.len(),

@@ -1,12 +1,12 @@
 //! The stress report as text: the tables (`stress.md`, what the CLI prints) and the JSON
 //! (`stress.json`, with every record in full).
 
-use super::{Counts, Point, RegionStats, Report, MODELS};
-use crate::reference::Precision;
+use super::{Counts, Point, RegionStats, StressReport, MODELS};
+use crate::reference::FloatWidth;
 
 /// The columns a table shows: the GPU, the f64 model and the chosen reduced precision.
-fn shown(precision: Precision) -> [usize; 3] {
-    let reduced = if precision == Precision::F16 { 3 } else { 2 };
+fn shown(precision: FloatWidth) -> [usize; 3] {
+    let reduced = if precision == FloatWidth::F16 { 3 } else { 2 };
     [0, 1, reduced]
 }
 
@@ -45,7 +45,7 @@ fn rgb(v: &[f64; 3]) -> String {
 }
 
 /// The report as Markdown: per variant, the regions, the failure modes and the points.
-pub fn markdown(report: &Report) -> String {
+pub fn markdown(report: &StressReport) -> String {
     let cols = shown(report.precision);
     let names = cols.map(|c| MODELS[c]);
     let mut s = format!(
@@ -111,7 +111,7 @@ pub fn markdown(report: &Report) -> String {
 
 /// `stress.md`, `stress.json` and the error maps' PNGs, for
 /// [`crate::report_files::write_all`].
-pub fn files(report: &Report) -> Result<Vec<(String, Vec<u8>)>, String> {
+pub fn files(report: &StressReport) -> Result<Vec<(String, Vec<u8>)>, String> {
     let mut files = vec![
         ("stress.md".to_owned(), markdown(report).into_bytes()),
         (

@@ -8,7 +8,7 @@ use std::sync::MutexGuard;
 
 use halfway::{Source, Via};
 use halfway_run::accuracy;
-use halfway_run::crosscheck::{self, values, Report, Request};
+use halfway_run::crosscheck::{self, values, CrosscheckReport, Request};
 use halfway_run::gl::{canonical, Api, GlContext};
 use halfway_run::scene::{Program, Scene};
 use halfway_run::texture::{Texture, TextureKind};
@@ -29,7 +29,7 @@ fn small_scene(width: u32, height: u32) -> Scene {
 }
 
 /// Cross-checks `frag` (on the full-screen quad, or with `vert`) with `uniforms` (TOML).
-fn check(vert: Option<&str>, frag: &str, uniforms: &str, scene: Scene) -> Report {
+fn check(vert: Option<&str>, frag: &str, uniforms: &str, scene: Scene) -> CrosscheckReport {
     check_drawn(vert, frag, uniforms, scene, false)
 }
 
@@ -39,7 +39,7 @@ fn check_drawn(
     uniforms: &str,
     scene: Scene,
     points: bool,
-) -> Report {
+) -> CrosscheckReport {
     check_within(vert, frag, uniforms, scene, points, 1)
 }
 
@@ -51,7 +51,7 @@ fn check_within(
     scene: Scene,
     points: bool,
     tolerance_lsb: u32,
-) -> Report {
+) -> CrosscheckReport {
     let request = Request {
         vertex: vert.map(|v| Source::new("test.vert", v)),
         fragment: Source::new("test.frag", frag),
@@ -67,7 +67,7 @@ fn check_within(
 
 /// The report must pass, and GL's image must show more than one colour (a blank image on
 /// both sides would match vacuously).
-fn assert_match(report: &Report) {
+fn assert_match(report: &CrosscheckReport) {
     // `cargo test -p halfway-run --test run gl:: -- --nocapture` prints the README's construct table rows.
     eprintln!("{}", report.summary());
     let mut colours: Vec<[u8; 4]> = report.gl_image.pixels.clone();
@@ -529,7 +529,7 @@ fn sampler_array_is_a_located_refusal() {
 /// The generated textures code each mip level in blue (20, 60, 100, ...): GL's image of the
 /// original must show at least `levels` of them blended, or a lost bias or `Lod` could not
 /// show in the comparison.
-fn assert_mip_levels_seen(report: &Report, levels: usize) {
+fn assert_mip_levels_seen(report: &CrosscheckReport, levels: usize) {
     let mut blues: Vec<u8> = report.gl_image.pixels.iter().map(|p| p[2]).collect();
     blues.sort_unstable();
     blues.dedup();

@@ -274,16 +274,16 @@ fn precision_dispatch_matches_generic() {
     };
     let (l, m) = (Light::default(), Material::default());
     assert_eq!(
-        reference::Precision::F16.shade_fragment(&inputs, &l, &m),
+        reference::FloatWidth::F16.shade_fragment(&inputs, &l, &m),
         reference::shade_fragment::<half::f16>(&inputs, &l, &m)
     );
     assert_eq!(
-        reference::Precision::F32.shade_hlsl(&inputs, &l, &m),
+        reference::FloatWidth::F32.shade_hlsl(&inputs, &l, &m),
         reference::shade_hlsl::<f32>(&inputs, &l, &m)
     );
     assert_ne!(
-        reference::Precision::F16.shade_fragment(&inputs, &l, &m),
-        reference::Precision::F64.shade_fragment(&inputs, &l, &m)
+        reference::FloatWidth::F16.shade_fragment(&inputs, &l, &m),
+        reference::FloatWidth::F64.shade_fragment(&inputs, &l, &m)
     );
     let records = [
         inputs,

@@ -7,9 +7,9 @@ use pp_rs::token::Punct;
 
 use super::Rewriter;
 use crate::diagnostic::Diagnostic;
-use crate::front::legacy::emit::Out;
 use crate::front::legacy::limits::builtin_constant;
 use crate::front::legacy::lowered::DEPTH_RANGE;
+use crate::front::legacy::text_out::Out;
 use crate::front::legacy::tokens::Dialect;
 use crate::source::Stage;
 

@@ -18,8 +18,8 @@ use pp_rs::token::Punct;
 use crate::diagnostic::Diagnostic;
 use crate::source::Stage;
 
-use super::emit::Out;
 use super::names::Namer;
+use super::text_out::Out;
 use super::tokens::{Dialect, Kind, Tok};
 use textures::{lookup, SAMPLER_TYPES};
 

@@ -6,7 +6,7 @@ use pp_rs::token::Punct;
 
 use super::Rewriter;
 use crate::diagnostic::Diagnostic;
-use crate::front::legacy::emit::Out;
+use crate::front::legacy::text_out::Out;
 use crate::front::legacy::tokens::Tok;
 
 /// Legacy lookup → (GLSL 450 function, sampler dimension it takes).

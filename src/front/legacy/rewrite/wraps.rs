@@ -5,7 +5,7 @@ use pp_rs::token::Punct;
 
 use super::{Rewriter, Wrap};
 use crate::diagnostic::Diagnostic;
-use crate::front::legacy::emit::Out;
+use crate::front::legacy::text_out::Out;
 
 impl Rewriter<'_> {
     /// Uniform stored under another type: wrap the read (with its index, if any).

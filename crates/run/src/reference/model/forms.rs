@@ -5,7 +5,7 @@
 
 use crate::reference::real::Real;
 use crate::reference::vec3::{self, V3};
-use halfway::variant::{Forms, Guard, Normalize, SpecularPower};
+use halfway::variant::{Forms, Normalize, Robustness, SpecularPower};
 
 /// The shaders' `SAFE_*` floors and bounds (`HALFWAY_STABLE`, sized for f16 with
 /// `HALFWAY_FP16_SAFE`).
@@ -21,9 +21,9 @@ pub(super) struct Safe<R> {
 }
 
 impl<R: Real> Safe<R> {
-    pub(super) fn new(guard: Guard) -> Safe<R> {
+    pub(super) fn new(robustness: Robustness) -> Safe<R> {
         let r = R::from_f64;
-        if guard == Guard::Fp16Safe {
+        if robustness == Robustness::Fp16Safe {
             let tiny = r(2f64.powi(-14));
             Safe {
                 tiny,
@@ -69,8 +69,8 @@ pub(super) fn guarded_power<R: Real>(x: R, s: R, forms: &Forms) -> R {
 /// The GLSL shaders' `INVERSE_LENGTH(q)`, 1 / √q for a length² q: f32 floors q at 2^-126
 /// (a zero vector stays zero without a comparison); `HALFWAY_FP16_SAFE` gives 0 at or below
 /// the largest f32 subnormal, which f16 rounds to 0.
-pub(super) fn inverse_length<R: Real>(q: R, guard: Guard) -> R {
-    if guard == Guard::Fp16Safe {
+pub(super) fn inverse_length<R: Real>(q: R, robustness: Robustness) -> R {
+    if robustness == Robustness::Fp16Safe {
         if q > largest_subnormal() {
             q.inverse_sqrt()
         } else {
@@ -139,11 +139,11 @@ pub(super) fn max_abs<R: Real>(v: V3<R>) -> R {
 /// `HALFWAY_STABLE`'s `safeUnit(v)`: scaled by 4 / the largest component; at or below
 /// `SAFE_TINY` (2^-125, or f16's 2^-14 with `HALFWAY_FP16_SAFE`) it is the zero vector, and
 /// zero stays zero.
-pub(super) fn safe_unit<R: Real>(v: V3<R>, guard: Guard) -> V3<R> {
+pub(super) fn safe_unit<R: Real>(v: V3<R>, robustness: Robustness) -> V3<R> {
     let m = max_abs(v);
     // Branch-free in the shaders: the scale is 0 for a small vector, and |w|² is floored at 1
     // (a scaled vector's is at least 16).
-    let k = if m > Safe::<R>::new(guard).tiny {
+    let k = if m > Safe::<R>::new(robustness).tiny {
         R::from_f64(4.0) / m
     } else {
         R::zero()
@@ -156,8 +156,8 @@ pub(super) fn safe_unit<R: Real>(v: V3<R>, guard: Guard) -> V3<R> {
 /// `HALFWAY_NORM_RSQRT`. (The two agree here: [`vec3::normalize`] already follows the
 /// inverse-square-root form that Mesa lowers `normalize` to.)
 pub(super) fn unit<R: Real>(v: V3<R>, forms: &Forms) -> V3<R> {
-    if forms.guard.is_stable() {
-        return safe_unit(v, forms.guard);
+    if forms.robustness.is_stable() {
+        return safe_unit(v, forms.robustness);
     }
     match forms.normalize {
         Normalize::InverseSqrt => vec3::scale(v, vec3::dot(v, v).inverse_sqrt()),

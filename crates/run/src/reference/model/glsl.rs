@@ -21,7 +21,7 @@ pub(super) fn glsl_lighting<R: Real>(
     u: &Uniforms<R>,
     forms: &Forms,
 ) -> Shade {
-    if forms.guard.is_stable() {
+    if forms.robustness.is_stable() {
         return glsl_lighting_stable(normal, vert_pos, u, forms);
     }
     let light_dir = vec3::sub(u.light_pos, vert_pos);

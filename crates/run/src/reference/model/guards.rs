@@ -6,7 +6,7 @@ use super::forms::{bounded, guarded_power, half_lobe, inverse_length, max_abs, u
 use super::io::{Shade, Uniforms};
 use crate::reference::real::Real;
 use crate::reference::vec3::{self, V3};
-use halfway::variant::{Forms, Gamma, Guard};
+use halfway::variant::{Forms, Gamma, Robustness};
 
 /// The same body under `HALFWAY_STABLE`: the falloff from the largest component (at least
 /// 0.01) without squaring the distance, the light vector normalised from its scaled form, the
@@ -19,7 +19,7 @@ pub(super) fn glsl_lighting_stable<R: Real>(
     u: &Uniforms<R>,
     forms: &Forms,
 ) -> Shade {
-    let safe = Safe::<R>::new(forms.guard);
+    let safe = Safe::<R>::new(forms.robustness);
     let big = R::from_f64(65504.0);
     let light_dir = vec3::sub(u.light_pos, vert_pos);
     let reach = max_abs(light_dir).max(R::from_f64(0.01));
@@ -27,7 +27,7 @@ pub(super) fn glsl_lighting_stable<R: Real>(
     let scaled = vec3::scale(light_dir, inverse_reach);
     let scaled2 = vec3::dot(scaled, scaled);
     // One inverse length for the light vector and the falloff's 1 / max(|scaled|², 1).
-    let inverse_length = inverse_length(scaled2, forms.guard);
+    let inverse_length = inverse_length(scaled2, forms.robustness);
     let falloff = bounded(
         bounded(u.light_power.min(big) * inverse_reach, safe.clamp) * inverse_reach,
         safe.clamp,
@@ -42,7 +42,7 @@ pub(super) fn glsl_lighting_stable<R: Real>(
             let reflect_dir = vec3::reflect(vec3::neg(light_dir), normal);
             let spec_angle = vec3::dot(reflect_dir, view_dir).max(R::zero());
             guarded_power(spec_angle, u.shininess / R::from_f64(4.0), forms)
-        } else if forms.guard == Guard::Fp16Safe {
+        } else if forms.robustness == Robustness::Fp16Safe {
             // halfUnit: no half vector at or below the floor.
             let h = vec3::add(light_dir, view_dir);
             let h2 = vec3::dot(h, h);

@@ -6,7 +6,7 @@ use super::io::{Shade, ShadingInputs, Uniforms};
 use crate::reference::real::Real;
 use crate::reference::vec3::{self, V3};
 use crate::scene::{Light, Material};
-use halfway::variant::{Forms, Guard};
+use halfway::variant::{Forms, Robustness};
 
 /// `blinn_phong.hlsl`'s `PSMain` (with `GetPointLight` inlined), evaluated in `R`, with its
 /// intermediate terms. The host's mapping of the scene onto the HLSL constant buffer:
@@ -23,7 +23,7 @@ pub fn shade_hlsl_detail<R: Real>(
 }
 
 /// `blinn_phong.hlsl`'s `PSMain` as a variant's defines make it, in `R`. The HLSL shader
-/// takes one form off the canonical code, `HALFWAY_STABLE` (`Guard::Stable`); the host
+/// takes one form off the canonical code, `HALFWAY_STABLE` (`Robustness::Stable`); the host
 /// refuses every other variant for it (`Variant::apply`), so the other forms are not read.
 pub fn shade_hlsl_with<R: Real>(
     inputs: &ShadingInputs,
@@ -31,7 +31,7 @@ pub fn shade_hlsl_with<R: Real>(
     material: &Material,
     forms: &Forms,
 ) -> Shade {
-    if forms.guard.is_stable() {
+    if forms.robustness.is_stable() {
         return shade_hlsl_stable::<R>(inputs, light, material);
     }
     let u = Uniforms::<R>::new(light, material);
@@ -161,7 +161,7 @@ fn shade_hlsl_stable<R: Real>(inputs: &ShadingInputs, light: &Light, material: &
 /// below 2^-125.
 fn hlsl_safe_unit<R: Real>(v: V3<R>) -> V3<R> {
     let m = max_abs(v);
-    let k = if m > Safe::<R>::new(Guard::Stable).tiny {
+    let k = if m > Safe::<R>::new(Robustness::Stable).tiny {
         // m.to_f64() is exact; its binary exponent is the f32's.
         let e = ((m.to_f64().to_bits() >> 52) & 0x7ff) as i32 - 1023;
         R::from_f64(2f64.powi(2 - e))

@@ -65,7 +65,7 @@ pub fn shade_records_hlsl(
 /// A float type chosen at run time (e.g. from a CLI flag), for callers that cannot name `R`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
-pub enum Precision {
+pub enum FloatWidth {
     /// The truth.
     #[default]
     F64,
@@ -75,16 +75,16 @@ pub enum Precision {
     F16,
 }
 
-impl Precision {
+impl FloatWidth {
     /// Every precision, in reporting order.
-    pub const ALL: [Precision; 3] = [Precision::F64, Precision::F32, Precision::F16];
+    pub const ALL: [FloatWidth; 3] = [FloatWidth::F64, FloatWidth::F32, FloatWidth::F16];
 
     /// The precision's name in reports (`f64`, `f32`, `f16`).
     pub fn name(self) -> &'static str {
         match self {
-            Precision::F64 => f64::NAME,
-            Precision::F32 => f32::NAME,
-            Precision::F16 => half::f16::NAME,
+            FloatWidth::F64 => f64::NAME,
+            FloatWidth::F32 => f32::NAME,
+            FloatWidth::F16 => half::f16::NAME,
         }
     }
 
@@ -96,9 +96,9 @@ impl Precision {
         material: &Material,
     ) -> [f64; 3] {
         match self {
-            Precision::F64 => shade_fragment::<f64>(inputs, light, material),
-            Precision::F32 => shade_fragment::<f32>(inputs, light, material),
-            Precision::F16 => shade_fragment::<half::f16>(inputs, light, material),
+            FloatWidth::F64 => shade_fragment::<f64>(inputs, light, material),
+            FloatWidth::F32 => shade_fragment::<f32>(inputs, light, material),
+            FloatWidth::F16 => shade_fragment::<half::f16>(inputs, light, material),
         }
     }
 
@@ -110,14 +110,14 @@ impl Precision {
         material: &Material,
     ) -> [f64; 3] {
         match self {
-            Precision::F64 => shade_hlsl::<f64>(inputs, light, material),
-            Precision::F32 => shade_hlsl::<f32>(inputs, light, material),
-            Precision::F16 => shade_hlsl::<half::f16>(inputs, light, material),
+            FloatWidth::F64 => shade_hlsl::<f64>(inputs, light, material),
+            FloatWidth::F32 => shade_hlsl::<f32>(inputs, light, material),
+            FloatWidth::F16 => shade_hlsl::<half::f16>(inputs, light, material),
         }
     }
 }
 
-impl std::fmt::Display for Precision {
+impl std::fmt::Display for FloatWidth {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.name())
     }
