@@ -4,7 +4,9 @@
 #   1. halfway (legacy GLSL → halfway's lowering → naga → MSL),
 #   2. naga's CLI (naga-cli 30.0.1) on the equivalent GLSL 450 (halfway's lowered source),
 #   3. glslangValidator -V, then spirv-cross --msl, on that GLSL 450.
-# hyperfine runs each without a shell (-N), after warm-up runs, and prints the ratios.
+# hyperfine runs each without a shell (-N), after warm-up runs, and prints the ratios. Then
+# halfway and naga run again interleaved, pair by pair (a slow stretch of the machine lands
+# on both), with the median of the pairs' ratios; and `halfway emit` (all 30 outputs).
 # Needs: `cargo install naga-cli --version 30.0.1`, `apt-get install hyperfine`, and
 # scripts/setup.sh (glslang, spirv-cross). Usage: scripts/bench-cli.sh [RUNS]
 set -euo pipefail
@@ -35,4 +37,24 @@ print(f"  naga (naga-cli 30.0.1):         {n:7.2f} ms")
 print(f"  glslangValidator + spirv-cross: {g:7.2f} ms")
 print(f"  halfway / naga:                 {h / n:7.2f}   (goal: <= 1.5)")
 print(f"  glslang+spirv-cross / halfway:  {g / h:7.2f}   (goal: >= 20)")
+PY
+python3 - "$halfway" "$runs" <<'PY'
+import statistics, subprocess, sys, time
+halfway, runs = sys.argv[1], int(sys.argv[2])
+ours = [halfway, "translate", "blinn_phong.frag", "-o", "h.metal"]
+naga = ["naga", "--input-kind", "glsl", "--shader-stage", "frag", "--metal-version", "2.1", "lowered.frag", "n.metal"]
+emit = [halfway, "emit", "-o", "emitted"]
+def seconds(command):
+    start = time.perf_counter()
+    subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+    return time.perf_counter() - start
+for _ in range(20):
+    seconds(ours), seconds(naga)
+pairs = [(seconds(ours), seconds(naga)) for _ in range(runs)]
+ratios = [h / n for h, n in pairs]
+q1, _, q3 = statistics.quantiles(ratios, n=4)
+print(f"interleaved, {runs} pairs: halfway / naga median {statistics.median(ratios):.2f} (quartiles {q1:.2f}, {q3:.2f}; goal: <= 1.25)")
+print("  (each time includes Python's process spawn, the same on both sides, which narrows the ratio)")
+emits = [seconds(emit) for _ in range(30)]
+print(f"halfway emit (30 outputs), median of 30: {statistics.median(emits) * 1e3:.1f} ms (goal: <= 25)")
 PY
