@@ -87,6 +87,7 @@ forms!(
     "robustness/stable.glsl",
     "gamma/pow.glsl",
     "gamma/gamma_sqrt.glsl",
+    "gamma/gamma_fit.glsl",
     "gamma/srgb.glsl",
     "flat.glsl",
 );

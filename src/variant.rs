@@ -26,6 +26,7 @@
 //! is the same variant. `canonical` is the canonical program (every axis at its default).
 
 pub(crate) mod forms;
+pub mod gamma_fit;
 
 use serde::Serialize;
 
@@ -91,6 +92,9 @@ pub enum Gamma {
     Pow,
     /// `sqrt(c)` (gamma 2.0) into a UNORM attachment.
     Sqrt,
+    /// `pow(c, 1/2.2)` as a fitted cubic in `c^(1/4)` ([`gamma_fit`]) into a UNORM
+    /// attachment: within 0.314 of an 8-bit code.
+    Fit,
     /// The linear colour into an sRGB attachment, which encodes on store.
     Srgb,
 }
@@ -269,6 +273,13 @@ pub const CHOICES: &[Choice] = &[
         is_set: |v| v.forms.gamma == Gamma::Sqrt,
     },
     Choice {
+        name: "gamma_fit",
+        axis: "gamma",
+        about: "pow(c, 1/2.2) as a fitted cubic in sqrt(sqrt(c)): within 0.314 of an 8-bit code on all of [0, 1]; needs screenGamma 2.2",
+        apply: |v| v.forms.gamma = Gamma::Fit,
+        is_set: |v| v.forms.gamma == Gamma::Fit,
+    },
+    Choice {
         name: "srgb",
         axis: "gamma",
         about: "linear colour into an sRGB attachment, which encodes on store",
@@ -341,10 +352,12 @@ pub const ALL: &[&str] = &[
     "rsqrt",
     "no_renorm",
     "gamma_sqrt",
+    "gamma_fit",
     "srgb",
     "coarse",
     "fine",
     "squaring+gamma_sqrt",
+    "squaring+gamma_fit",
     "squaring+no_renorm+gamma_sqrt",
     "schlick+no_renorm+gamma_sqrt",
     "gouraud+squaring+gamma_sqrt",
@@ -487,6 +500,7 @@ impl Variant {
         match self.forms.gamma {
             Gamma::Pow => {}
             Gamma::Sqrt => set("HALFWAY_GAMMA_SQRT", "1".into()),
+            Gamma::Fit => set("HALFWAY_GAMMA_FIT", "1".into()),
             Gamma::Srgb => set("HALFWAY_GAMMA_LINEAR", "1".into()),
         }
         if self.forms.robustness.is_stable() {

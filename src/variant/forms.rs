@@ -97,6 +97,11 @@ const FORMS: &[Form] = &[
         files: &["gamma/gamma_sqrt.glsl"],
     },
     Form {
+        define: "HALFWAY_GAMMA_FIT",
+        axis: Axis::Gamma,
+        files: &["gamma/gamma_fit.glsl"],
+    },
+    Form {
         define: "HALFWAY_GAMMA_LINEAR",
         axis: Axis::Gamma,
         files: &["gamma/srgb.glsl"],

@@ -19,6 +19,7 @@ const VARIANTS: &[&str] = &[
     "rsqrt",
     "no_renorm",
     "gamma_sqrt",
+    "gamma_fit",
     "srgb",
     "stable",
     "fp16_safe",

@@ -1,7 +1,9 @@
 //! What a variant changes in the scene the host feeds the shaders, and the defines it
 //! needs for that scene.
 
-use halfway::variant::{Error, Forms, Model, Normalize, Rate, Robustness, Variant};
+use halfway::variant::{
+    gamma_fit, Error, Forms, Gamma, Model, Normalize, Rate, Robustness, Variant,
+};
 
 use crate::scene::{Program, Scene, Specular};
 
@@ -30,6 +32,13 @@ impl SceneVariant for Variant {
         if scene.program == Program::Hlsl && *self != Variant::canonical() && *self != hlsl_stable {
             return Err(Error(format!(
                 "variant `{self}` applies to the GLSL programs (blinn_phong, blinn_phong_gouraud); the HLSL program has `canonical` and `stable`"
+            )));
+        }
+        if self.forms.gamma == Gamma::Fit && scene.material.screen_gamma != gamma_fit::GAMMA {
+            return Err(Error(format!(
+                "`gamma_fit` is fitted to screenGamma {}; this scene's is {}: use `pow` (the canonical form) or `gamma_sqrt` for 2.0",
+                gamma_fit::GAMMA,
+                scene.material.screen_gamma
             )));
         }
         let mut scene = scene.clone();

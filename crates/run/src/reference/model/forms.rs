@@ -1,11 +1,11 @@
 //! The shaders' helper functions in every form a variant picks: `unit` (`normalize`,
 //! `HALFWAY_NORM_RSQRT`'s inverse square root, `HALFWAY_STABLE`'s `safeUnit`), the
 //! specular power (`pow`, `exp2`, Schlick, squarings), and the guarded forms'
-//! `GUARDED_POWER`, `INVERSE_LENGTH`, `halfLobe` and `SAFE_*` bounds.
+//! `GUARDED_POWER`, `INVERSE_LENGTH`, `halfLobe` and `SAFE_*` bounds, and `ENCODE_GAMMA`.
 
 use crate::reference::real::Real;
 use crate::reference::vec3::{self, V3};
-use halfway::variant::{Forms, Normalize, Robustness, SpecularPower};
+use halfway::variant::{gamma_fit, Forms, Gamma, Normalize, Robustness, SpecularPower};
 
 /// The shaders' `SAFE_*` floors and bounds (`HALFWAY_STABLE`, sized for f16 with
 /// `HALFWAY_FP16_SAFE`).
@@ -177,5 +177,22 @@ pub(super) fn specular_power<R: Real>(x: R, s: R, forms: &Forms) -> R {
             let k = s.to_f64().log2().round().max(0.0) as u32;
             (0..k).fold(x, |p, _| p * p)
         }
+    }
+}
+
+/// `ENCODE_GAMMA(c)` of the chosen gamma form, per channel.
+pub(super) fn encode_gamma<R: Real>(linear: V3<R>, screen_gamma: R, forms: &Forms) -> V3<R> {
+    match forms.gamma {
+        Gamma::Pow => vec3::pow(linear, R::one() / screen_gamma),
+        Gamma::Sqrt => linear.map(R::sqrt),
+        // `gammaFit`: the cubic in sqrt(sqrt(clamp(c, 0, 1))), in R's arithmetic.
+        Gamma::Fit => linear.map(|c| {
+            let x = c.max(R::zero()).min(R::one()).sqrt().sqrt();
+            let [a1, a2, a3] = gamma_fit::COEFFICIENTS.map(R::from_f64);
+            x * (a1 + x * (a2 + x * a3))
+        }),
+        // HALFWAY_GAMMA_LINEAR: the shader writes the linear colour; the sRGB attachment
+        // encodes it (the comparison applies the encoding to this reference).
+        Gamma::Srgb => linear,
     }
 }

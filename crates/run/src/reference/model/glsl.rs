@@ -1,14 +1,14 @@
 //! `blinn_phong.vert` and `blinn_phong.frag`: the vertex stage's transform and the
 //! fragment stage's lighting, whose body `blinn_phong_gouraud.vert` shares.
 
-use super::forms::{specular_power, unit};
+use super::forms::{encode_gamma, specular_power, unit};
 use super::guards::glsl_lighting_stable;
 use super::io::{Shade, ShadingInputs, Uniforms};
 use crate::reference::real::Real;
 use crate::reference::vec3::{self, V3};
 use crate::scene::math::Mat4;
 use crate::scene::{Light, Material};
-use halfway::variant::{Forms, Gamma, Normalize};
+use halfway::variant::{Forms, Normalize};
 
 /// The body shared by `blinn_phong.frag` (from `vec3 lightDir = ...` on) and
 /// `blinn_phong_gouraud.vert` (from its `vec3 lightDir = ...` on): the two shaders carry the
@@ -54,13 +54,7 @@ pub(super) fn glsl_lighting<R: Real>(
         vec3::add(u.ambient, term(u.diffuse, lambertian)),
         term(u.specular, specular),
     );
-    let color = match forms.gamma {
-        Gamma::Pow => vec3::pow(linear, R::one() / u.screen_gamma),
-        Gamma::Sqrt => linear.map(R::sqrt),
-        // HALFWAY_GAMMA_LINEAR: the shader writes the linear colour; the sRGB attachment
-        // encodes it (the comparison applies the encoding to this reference).
-        Gamma::Srgb => linear,
-    };
+    let color = encode_gamma(linear, u.screen_gamma, forms);
     Shade {
         lambertian: lambertian.to_f64(),
         specular: specular.to_f64(),

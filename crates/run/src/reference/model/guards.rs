@@ -2,11 +2,13 @@
 //! body as [`super::glsl`]'s, with every step that can overflow, divide by zero or take a
 //! NaN replaced by its guarded form.
 
-use super::forms::{bounded, guarded_power, half_lobe, inverse_length, max_abs, unit, Safe};
+use super::forms::{
+    bounded, encode_gamma, guarded_power, half_lobe, inverse_length, max_abs, unit, Safe,
+};
 use super::io::{Shade, Uniforms};
 use crate::reference::real::Real;
 use crate::reference::vec3::{self, V3};
-use halfway::variant::{Forms, Gamma, Robustness};
+use halfway::variant::{Forms, Robustness};
 
 /// The same body under `HALFWAY_STABLE`: the falloff from the largest component (at least
 /// 0.01) without squaring the distance, the light vector normalised from its scaled form, the
@@ -72,11 +74,7 @@ pub(super) fn glsl_lighting_stable<R: Real>(
         term(u.specular, specular),
     )
     .map(|x| x.max(R::zero()).min(big));
-    let color = match forms.gamma {
-        Gamma::Pow => vec3::pow(linear, R::one() / u.screen_gamma),
-        Gamma::Sqrt => linear.map(R::sqrt),
-        Gamma::Srgb => linear,
-    };
+    let color = encode_gamma(linear, u.screen_gamma, forms);
     Shade {
         lambertian: lambertian.to_f64(),
         specular: specular.to_f64(),
