@@ -113,3 +113,36 @@ pub(super) fn variant_defines(
         .defines(variant.exponent(shininess))
         .map_err(|e| fail(e.0))
 }
+
+/// The winner of a `halfway tune` report (`tune.json`) for `budget`.
+pub(super) fn tuned_variant(
+    manifest_dir: &Path,
+    path: &str,
+    budget: u32,
+    has_scene: bool,
+) -> Result<String, String> {
+    let fail = |message: String| format!("{path}: error: {message}\n");
+    let text = std::fs::read_to_string(manifest_dir.join(path))
+        .map_err(|e| fail(format!("cannot read the tuning report: {e} (make it with `halfway tune --budget {budget} -o DIR`)")))?;
+    #[derive(serde::Deserialize)]
+    struct Report {
+        budget_lsb: u32,
+        winner: String,
+    }
+    let report: Report = serde_json::from_str(&text)
+        .map_err(|e| fail(format!("not a `halfway tune` report: {e}")))?;
+    if report.budget_lsb != budget {
+        return Err(fail(format!(
+            "the report was tuned for a budget of {} LSB, the build asks for {budget}: run `halfway tune --budget {budget}` again",
+            report.budget_lsb
+        )));
+    }
+    let variant = Variant::parse(&report.winner).map_err(|e| fail(e.0))?;
+    if variant.specialized && !has_scene {
+        return Err(fail(format!(
+            "the winner `{}` is specialised to the scene it was tuned on: add `.scene(...)` with that scene",
+            report.winner
+        )));
+    }
+    Ok(report.winner)
+}

@@ -63,6 +63,7 @@ pub struct Shaders {
     entry_points: Vec<EntryPoint>,
     defines: Vec<(String, String)>,
     variant: Option<String>,
+    tuned: Option<(String, u32)>,
     scene: Option<String>,
     parallel: bool,
 }
@@ -94,6 +95,7 @@ impl Shaders {
             entry_points: Vec::new(),
             defines: Vec::new(),
             variant: None,
+            tuned: None,
             scene: None,
             parallel: true,
         }
@@ -146,6 +148,18 @@ impl Shaders {
     /// `shininess` constant when [`Shaders::scene`] fixes it, else the canonical 16.
     pub fn variant(mut self, name: impl Into<String>) -> Self {
         self.variant = Some(name.into());
+        self
+    }
+
+    /// Compiles the variant that `halfway tune --budget B -o DIR` chose for `budget_lsb`, read
+    /// from its report (`DIR/tune.json`, relative to the manifest), as [`Shaders::variant`]
+    /// would compile it. A build script must not time a GPU, so the tuning is a cached report:
+    /// made by `halfway tune` on the device the shaders are for, committed beside them, and
+    /// watched (a new report reruns the build script). A report made for another budget is an
+    /// error, as is a specialised winner without [`Shaders::scene`] (give the scene it was
+    /// tuned on) and a call beside [`Shaders::variant`].
+    pub fn tune(mut self, report: impl Into<String>, budget_lsb: u32) -> Self {
+        self.tuned = Some((report.into(), budget_lsb));
         self
     }
 
@@ -209,7 +223,17 @@ impl Shaders {
                 .ok()
         });
         let mut defines = self.defines.clone();
-        if let Some(name) = &self.variant {
+        let tuned = self.tuned.as_ref().and_then(|(path, budget)| {
+            watch.push(manifest_dir.join(path));
+            let chosen = match &self.variant {
+                Some(v) => Err(format!(
+                    "error: `tune` and `variant` (`{v}`) both choose the variant: keep one\n"
+                )),
+                None => choices::tuned_variant(manifest_dir, path, *budget, scene.is_some()),
+            };
+            chosen.map_err(|e| errors.push(e)).ok()
+        });
+        if let Some(name) = self.variant.as_ref().or(tuned.as_ref()) {
             match choices::variant_defines(name, scene.as_ref()) {
                 Ok(d) => defines.extend(d),
                 Err(e) => errors.push(e),

@@ -649,3 +649,58 @@ fn a_scene_without_the_build_scene_feature_says_how_to_enable_it() {
     );
     assert!(failed.watch.contains(&dir.path().join("scene.toml")));
 }
+
+#[test]
+fn a_tuning_report_compiles_its_winner_and_refuses_another_budget() {
+    let dir = canonical_package();
+    let report = |budget: u32, winner: &str| {
+        format!("{{\"budget_lsb\": {budget}, \"winner\": \"{winner}\", \"tried\": []}}")
+    };
+    std::fs::write(
+        dir.path().join("tune.json"),
+        report(1, "squaring+gamma_fit"),
+    )
+    .unwrap();
+    let module = compile_pair(dir.path(), Shaders::new().tune("tune.json", 1))
+        .unwrap_or_else(|f| panic!("{f}"));
+    // The winner's forms, as `.variant("squaring+gamma_fit")` compiles them.
+    let defines = vec![
+        ("HALFWAY_SPEC_SQUARINGS".to_owned(), "4".to_owned()),
+        ("HALFWAY_GAMMA_FIT".to_owned(), "1".to_owned()),
+    ];
+    let expected = translated_pair(&defines, &halfway::Specialization::default());
+    assert_eq!(built_pair(&module), expected);
+    tools::spirv_val(&expected.1);
+
+    // A report for another budget, a specialised winner without its scene, and a call beside
+    // `variant` are errors, and the report stays watched so that a new one is seen.
+    for (text, budget, extra, expected) in [
+        (
+            report(4, "squaring"),
+            1,
+            None,
+            "tuned for a budget of 4 LSB",
+        ),
+        (report(0, "specialized"), 0, None, "add `.scene(...)`"),
+        (report(1, "squaring"), 1, Some("exp2"), "keep one"),
+        (
+            "{\"winner\": 3}".to_owned(),
+            1,
+            None,
+            "not a `halfway tune` report",
+        ),
+    ] {
+        std::fs::write(dir.path().join("tune.json"), text).unwrap();
+        let mut shaders = Shaders::new().tune("tune.json", budget);
+        if let Some(v) = extra {
+            shaders = shaders.variant(v);
+        }
+        let failed = compile_pair(dir.path(), shaders).expect_err(expected);
+        assert!(failed.errors[0].contains(expected), "{:#?}", failed.errors);
+        assert!(
+            failed.watch.iter().any(|p| p.ends_with("tune.json")),
+            "the report is watched: {:?}",
+            failed.watch
+        );
+    }
+}

@@ -6,7 +6,6 @@ use std::path::PathBuf;
 
 use halfway::Via;
 use halfway_run::bench::{self, output, Options};
-use halfway_run::scene::Scene;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::input::{self, ViaArg};
@@ -46,6 +45,10 @@ pub struct Args {
     /// Turn on the Vulkan validation layer (slows every frame: not for figures).
     #[arg(long)]
     validation: bool,
+    /// A program compiled elsewhere, timed and measured beside the variants (repeatable):
+    /// `NAME=VERT.spv,FRAG.spv`, with the canonical program's interface.
+    #[arg(long = "spv", value_name = "NAME=VERT.spv,FRAG.spv")]
+    spv: Vec<String>,
 }
 
 fn parse_sizes(text: &str) -> Result<Vec<u32>, String> {
@@ -79,11 +82,9 @@ fn options(args: &Args) -> Result<Options, String> {
         options.warmup = warmup;
     }
     if let Some(path) = &args.scene {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("{}: error: cannot read the scene: {e}", path.display()))?;
-        options.scene = Scene::from_toml(&path.display().to_string(), &text)
-            .map_err(|d| d.render(&text, false))?;
+        options.scene = input::scene_file(path)?;
     }
+    options.external = input::external_programs(&args.spv)?;
     options.via = match args.via {
         ViaArg::Naga => Via::Naga,
         ViaArg::Glslang => Via::Glslang,

@@ -183,3 +183,28 @@ pub fn finish_report<N: AsRef<str>>(
         }
     }
 }
+
+/// Every `--spv NAME=VERT.spv,FRAG.spv` of `bench` and `tune`.
+pub fn external_programs(texts: &[String]) -> Result<Vec<halfway_run::bench::External>, String> {
+    texts.iter().map(|t| external_program(t)).collect()
+}
+
+/// `NAME=VERT.spv,FRAG.spv` (`--spv` of `bench` and `tune`), both files read.
+fn external_program(text: &str) -> Result<halfway_run::bench::External, String> {
+    let usage = || format!("error: --spv `{text}`: expected NAME=VERT.spv,FRAG.spv");
+    let (name, files) = text.split_once('=').ok_or_else(usage)?;
+    let (vertex, fragment) = files.split_once(',').ok_or_else(usage)?;
+    if name.trim().is_empty() {
+        return Err(usage());
+    }
+    let read = |path: &str| {
+        std::fs::read(path)
+            .map(|bytes| halfway::Source::new(path, bytes))
+            .map_err(|e| format!("{path}: error: cannot read the file: {e}"))
+    };
+    Ok(halfway_run::bench::External {
+        name: name.trim().to_owned(),
+        vertex: read(vertex.trim())?,
+        fragment: read(fragment.trim())?,
+    })
+}

@@ -13,6 +13,7 @@ mod smoke;
 mod specialize;
 mod stress;
 mod translate;
+mod tune;
 mod validate;
 mod variants;
 
@@ -50,6 +51,8 @@ enum Command {
     Variants(variants::Args),
     /// Run time against error for every variant, with the flat-colour floor.
     Bench(bench::Args),
+    /// The fastest program within an error budget of the canonical image: searches the variants, checks them on the scene and the stress domain, times the survivors, writes the winner in every target.
+    Tune(tune::Args),
     /// Specialise shaders to a scene: fixed uniforms and overrides folded, dead code removed.
     Specialize(specialize::Args),
     /// Draw a vertex/fragment pair on lavapipe with validation on and check it (validation
@@ -75,6 +78,7 @@ fn main() -> ExitCode {
         Command::Crosscheck(args) => crosscheck::run(args),
         Command::Variants(args) => variants::run(args),
         Command::Bench(args) => bench::run(args),
+        Command::Tune(args) => tune::run(args),
         Command::Specialize(args) => specialize::run(args),
         Command::Smoke(args) => smoke::run(args),
         Command::Stress(args) => stress::run(args),

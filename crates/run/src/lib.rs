@@ -8,7 +8,7 @@
 //! [`program`] (sources through `halfway::parse`) → [`uniforms`]/[`values`]/[`feed`]
 //! (what each input gets) → runners ([`vulkan`], [`wgpu`], [`gl`]) → [`image`] →
 //! [`reference`](mod@reference) and [`compare`] (the f64 truth and the error metrics). Above the runners sit
-//! the instruments ([`bench`](mod@bench), [`stress`]) and the harnesses ([`smoke`], [`crosscheck`]).
+//! the instruments ([`bench`](mod@bench), [`stress`], [`tune`] on top of both) and the harnesses ([`smoke`], [`crosscheck`]).
 //!
 //! - [`program`]: a canonical program (or any vertex/fragment pair) through the translator to
 //!   SPIR-V, with the interface maps that say how to feed it.
@@ -59,6 +59,7 @@ pub mod specialized;
 pub mod stats;
 pub mod stress;
 pub mod texture;
+pub mod tune;
 pub mod uniforms;
 pub mod values;
 pub mod variant_program;

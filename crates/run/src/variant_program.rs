@@ -5,15 +5,34 @@
 //! fragment SPIR-V decorated `RelaxedPrecision`.
 
 use super::program::{canonical_pair, program_name, CompiledProgram};
+use super::uniforms::ClipDepth;
 use super::{specialized, Error};
 use crate::scene::Scene;
 use crate::scene::SceneVariant;
 use halfway::variant::{PrecisionAxis, Variant};
-use halfway::Via;
+use halfway::{Parsed, Via};
 
 /// `variant`'s program for `scene`, which the variant was applied to
 /// ([`Variant::apply`]: its program, shininess and tessellation are the variant's).
 pub fn program(variant: &Variant, scene: &Scene, via: Via) -> Result<CompiledProgram, Error> {
+    let (vert, frag, clip) = stages(variant, scene, via)?;
+    let mut program = CompiledProgram::new(program_name(scene.program), vert, frag, clip)?;
+    if variant.precision == PrecisionAxis::Mediump {
+        let (words, _) = halfway::precision::relaxed::decorate(&program.fragment.spirv)
+            .map_err(|e| Error::Interface(e.to_string()))?;
+        program.fragment.spirv = words;
+    }
+    Ok(program)
+}
+
+/// `variant`'s two stages as validated modules, before any writer: its defines, then its
+/// module transforms (what a writer of any target takes; `mediump` is a pass on the SPIR-V
+/// and has no part here).
+pub fn stages(
+    variant: &Variant,
+    scene: &Scene,
+    via: Via,
+) -> Result<(Parsed, Parsed, ClipDepth), Error> {
     let defines = variant.defines_for(scene)?;
     let (vert, frag, clip) = canonical_pair(scene.program, via, &defines)?;
     let (vert, frag) = if variant.specialized {
@@ -26,11 +45,5 @@ pub fn program(variant: &Variant, scene: &Scene, via: Via) -> Result<CompiledPro
         PrecisionAxis::F16 => halfway::precision::f16::transform(&frag)?,
         PrecisionAxis::Highp | PrecisionAxis::Mediump => frag,
     };
-    let mut program = CompiledProgram::new(program_name(scene.program), vert, frag, clip)?;
-    if variant.precision == PrecisionAxis::Mediump {
-        let (words, _) = halfway::precision::relaxed::decorate(&program.fragment.spirv)
-            .map_err(|e| Error::Interface(e.to_string()))?;
-        program.fragment.spirv = words;
-    }
-    Ok(program)
+    Ok((vert, frag, clip))
 }

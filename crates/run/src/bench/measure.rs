@@ -4,7 +4,9 @@
 
 use crate::scene::SceneVariant;
 
-use super::{check, mark_front, recommend, BenchReport, Floor, Options, Row, Step, Timing};
+use super::{
+    check, mark_front, recommend, BenchReport, External, Floor, Options, Row, Step, Timing,
+};
 use crate::accuracy;
 use crate::compare::{self, Metrics};
 use crate::image::Image;
@@ -20,7 +22,10 @@ use halfway::variant::{self, Gamma, Variant};
 /// Compiled once, drawn at every size.
 struct Candidate {
     name: String,
+    /// The forms its reference follows (`None`: the floor, which has no reference).
     variant: Option<Variant>,
+    /// Compiled elsewhere ([`super::External`]).
+    external: bool,
     scene: Scene,
     program: CompiledProgram,
 }
@@ -37,8 +42,37 @@ fn compile(variant: &Variant, options: &Options) -> Result<Candidate, Error> {
     Ok(Candidate {
         name: variant.name(),
         variant: Some(*variant),
+        external: false,
         program: crate::variant_program::program(variant, &scene, options.via)?,
         scene,
+    })
+}
+
+/// An external program: read (so that a bad file is a located error, and its interface map
+/// comes from its own module), then drawn with its own words, not naga's rewrite of them.
+fn compile_external(external: &External, canonical: &Candidate) -> Result<Candidate, Error> {
+    let options = halfway::FrontOptions::new();
+    let read = |source: &halfway::Source| -> Result<(halfway::Parsed, Vec<u32>), Error> {
+        let parsed = halfway::parse(source, &options)?;
+        let words = source
+            .bytes
+            .chunks_exact(4)
+            .map(|w| u32::from_le_bytes([w[0], w[1], w[2], w[3]]))
+            .collect();
+        Ok((parsed, words))
+    };
+    let (vertex, vertex_words) = read(&external.vertex)?;
+    let (fragment, fragment_words) = read(&external.fragment)?;
+    let mut program =
+        CompiledProgram::new(&external.name, vertex, fragment, canonical.program.clip)?;
+    program.vertex.spirv = vertex_words;
+    program.fragment.spirv = fragment_words;
+    Ok(Candidate {
+        name: external.name.clone(),
+        variant: Some(Variant::canonical()),
+        external: true,
+        scene: canonical.scene.clone(),
+        program,
     })
 }
 
@@ -69,9 +103,13 @@ pub fn run(options: &Options, progress: &mut dyn FnMut(Step)) -> Result<BenchRep
         .map(|v| compile(v, options))
         .collect::<Result<Vec<_>, _>>()?;
     let canonical = compile(&Variant::canonical(), options)?;
+    for external in &options.external {
+        candidates.push(compile_external(external, &canonical)?);
+    }
     candidates.push(Candidate {
         name: "floor".into(),
         variant: None,
+        external: false,
         scene: canonical.scene.clone(),
         program: CompiledProgram::canonical_with(
             Program::BlinnPhong,
@@ -79,7 +117,8 @@ pub fn run(options: &Options, progress: &mut dyn FnMut(Step)) -> Result<BenchRep
             &variant::floor_defines(),
         )?,
     });
-    let per_size = options.variants.len() as u64 + 1 + options.frames as u64;
+    let per_size =
+        (options.variants.len() + options.external.len()) as u64 + 1 + options.frames as u64;
     let mut progress = Progress {
         done: 0,
         total: per_size * options.sizes.len() as u64,
@@ -201,6 +240,7 @@ fn measure_size(
             canonical: canonical_metrics(image, &canon, own),
             coverage_mismatch: own.coverage_mismatch,
             pareto: false,
+            external: c.external,
         });
     }
     mark_front(&mut report.rows[first..]);

@@ -56,6 +56,23 @@ pub struct Options {
     pub device: Option<String>,
     /// Runs with the validation layer on: slower, but a message makes the timings suspect.
     pub validation: bool,
+    /// Programs compiled elsewhere, timed and measured beside the variants.
+    pub external: Vec<External>,
+}
+
+/// A program compiled elsewhere, timed and measured in the same interleaved run as the
+/// variants: the anchor a user would otherwise ship, such as the canonical shaders through
+/// `glslangValidator -V` and `spirv-opt -O`. Its SPIR-V is drawn exactly as given; halfway
+/// only reads it (to check it and to learn its interface), so it must keep the canonical
+/// program's interface, and its error is measured against the canonical reference.
+#[derive(Clone, Debug)]
+pub struct External {
+    /// Its name in the table.
+    pub name: String,
+    /// The vertex stage's SPIR-V file.
+    pub vertex: halfway::Source,
+    /// The fragment stage's SPIR-V file.
+    pub fragment: halfway::Source,
 }
 
 impl Options {
@@ -70,6 +87,7 @@ impl Options {
             via: Via::Naga,
             device: None,
             validation: false,
+            external: Vec::new(),
         }
     }
 
@@ -125,6 +143,9 @@ pub struct Row {
     pub coverage_mismatch: u64,
     /// On the Pareto front of its size (time ratio against max LSB from the canonical image).
     pub pareto: bool,
+    /// A program compiled elsewhere ([`External`]): in the table and on the front, never
+    /// recommended.
+    pub external: bool,
 }
 
 /// The flat-colour floor at one size.
@@ -232,9 +253,20 @@ pub fn mark_front(rows: &mut [Row]) {
     }
 }
 
-/// The fastest row (of one size) within each of [`BUDGETS_LSB`] of the canonical image.
+/// The fastest variant (of one size) within each of [`BUDGETS_LSB`] of the canonical image;
+/// external programs are measured, not recommended (their time stands as infinite here).
 pub fn recommend(rows: &[Row], size: u32) -> Vec<Recommendation> {
-    let points: Vec<pareto::Point> = rows.iter().map(point).collect();
+    let points: Vec<pareto::Point> = rows
+        .iter()
+        .map(|r| pareto::Point {
+            time: if r.external {
+                f64::INFINITY
+            } else {
+                r.timing.ratio
+            },
+            ..point(r)
+        })
+        .collect();
     BUDGETS_LSB
         .iter()
         .map(|&budget| {

@@ -271,7 +271,7 @@ pub fn reference(record: &Record, program: Program, forms: &Forms) -> [[f64; 3];
 
 /// Probes the variant on every record (one draw per run of records that share a light and
 /// material) and evaluates the reference on each.
-fn evaluate(
+pub(crate) fn evaluate(
     gpu: &mut Gpu,
     variant: &Variant,
     program: Program,

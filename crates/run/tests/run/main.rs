@@ -8,3 +8,4 @@ mod reference;
 #[path = "../../../../tests/support/tools.rs"]
 #[allow(dead_code)] // each crate's suite uses its own part of the shared checkers
 mod tools;
+mod tune;
