@@ -80,6 +80,7 @@ forms!(
     "specular_power/exp2.glsl",
     "specular_power/schlick.glsl",
     "specular_power/squaring.glsl",
+    "specular_power/powi.glsl",
     "normalize/normalize.glsl",
     "normalize/rsqrt.glsl",
     "normalize/no_renorm.glsl",

@@ -68,6 +68,9 @@ pub enum SpecularPower {
     Schlick,
     /// `x` squared k times, where the exponent is 2^k: exact arithmetic, no transcendental.
     Squaring,
+    /// `x^n` for a whole exponent n by binary powering (squarings, and a multiply per set
+    /// bit of n): no transcendental, any whole n from 1 to 65536.
+    WholePower,
 }
 
 /// How vectors are brought to unit length.
@@ -252,6 +255,13 @@ pub const CHOICES: &[Choice] = &[
         is_set: |v| v.forms.specular_power == SpecularPower::Squaring,
     },
     Choice {
+        name: "powi",
+        about: "x^n by squaring and multiplying (binary powering); needs a whole exponent 1..=65536 (shininess 20: 4 squarings and 2 multiplies)",
+        axis: "specular power",
+        apply: |v| v.forms.specular_power = SpecularPower::WholePower,
+        is_set: |v| v.forms.specular_power == SpecularPower::WholePower,
+    },
+    Choice {
         name: "rsqrt",
         axis: "normalisation",
         about: "v * inversesqrt(dot(v, v)) in place of normalize(v)",
@@ -349,6 +359,7 @@ pub const ALL: &[&str] = &[
     "exp2",
     "schlick",
     "squaring",
+    "powi",
     "rsqrt",
     "no_renorm",
     "gamma_sqrt",
@@ -491,6 +502,9 @@ impl Variant {
             SpecularPower::Squaring => {
                 set("HALFWAY_SPEC_SQUARINGS", squarings(exponent)?.to_string())
             }
+            SpecularPower::WholePower => {
+                set("HALFWAY_SPEC_POWI", whole_exponent(exponent)?.to_string())
+            }
         }
         match self.forms.normalize {
             Normalize::Normalize => {}
@@ -538,6 +552,17 @@ pub fn squarings(exponent: f64) -> Result<u32, Error> {
     } else {
         Err(Error(format!(
             "`squaring` computes x^(2^k) and needs a specular exponent of 1, 2, 4, ... 65536; this scene's is {exponent} (shininess, or shininess/4 for Phong): use `pow`, `exp2` or `schlick`"
+        )))
+    }
+}
+
+/// The exponent as a whole number, for binary powering (`powi`).
+pub fn whole_exponent(exponent: f64) -> Result<u32, Error> {
+    if (1.0..=65536.0).contains(&exponent) && exponent.fract() == 0.0 {
+        Ok(exponent as u32)
+    } else {
+        Err(Error(format!(
+            "`powi` computes x^n for a whole n from 1 to 65536; this scene's specular exponent is {exponent} (shininess, or shininess/4 for Phong): use `pow`, `exp2` or `schlick`"
         )))
     }
 }

@@ -72,6 +72,11 @@ const FORMS: &[Form] = &[
         files: &["specular_power/squaring.glsl"],
     },
     Form {
+        define: "HALFWAY_SPEC_POWI",
+        axis: Axis::SpecularPower,
+        files: &["specular_power/powi.glsl"],
+    },
+    Form {
         define: "HALFWAY_NORM_RSQRT",
         axis: Axis::Normalize,
         files: &["normalize/rsqrt.glsl"],

@@ -16,6 +16,7 @@ const VARIANTS: &[&str] = &[
     "exp2",
     "schlick",
     "squaring",
+    "powi",
     "rsqrt",
     "no_renorm",
     "gamma_sqrt",

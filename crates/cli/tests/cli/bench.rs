@@ -205,6 +205,7 @@ fn every_variant_matches_its_own_reference_on_lavapipe() {
         "exp2",
         "schlick",
         "squaring",
+        "powi",
         "rsqrt",
         "no_renorm",
         "gamma_sqrt",
@@ -247,6 +248,47 @@ fn every_variant_matches_its_own_reference_on_lavapipe() {
         if v.forms.gamma == Gamma::Srgb {
             assert_eq!(a.identical.encoding, halfway_run::compare::Encoding::Srgb8);
         }
+    }
+}
+
+/// `powi` at a shininess that is no power of two (20 = 16 + 4: four squarings, two multiplies)
+/// renders within 1 LSB of its own reference, which raises to the 20th power: a shader that
+/// skipped the multiplies (x^16) would miss by many codes on the highlight.
+#[test]
+fn powi_matches_its_reference_at_a_shininess_no_power_of_two() {
+    let v = Variant::parse("powi").unwrap();
+    let mut base = Scene {
+        width: 96,
+        height: 96,
+        ..Scene::default()
+    };
+    base.material.shininess = 20.0;
+    let scene = v.apply(&base).unwrap();
+    assert_eq!(
+        v.defines_for(&scene).unwrap(),
+        [("HALFWAY_SPEC_POWI".to_owned(), "20".to_owned())]
+    );
+    let program = halfway_run::variant_program::program(&v, &scene, Via::Naga).unwrap();
+    let m = accuracy::measure_with(
+        &mut gpu(),
+        &program,
+        scene.program,
+        &v.forms,
+        Via::Naga,
+        &scene,
+    )
+    .unwrap();
+    assert!(m.accuracy.covered_pixels > 1000);
+    assert_eq!(
+        m.accuracy.identical.share_within_1_lsb, 1.0,
+        "{:?}",
+        m.accuracy.identical
+    );
+    // 20.5 is not whole, 0 is below 1: refused by name.
+    for s in [20.5, 0.0] {
+        base.material.shininess = s;
+        let e = v.defines_for(&v.apply(&base).unwrap()).unwrap_err();
+        assert!(e.0.contains("`powi`"), "{e}");
     }
 }
 

@@ -102,7 +102,8 @@ pub(super) fn half_lobe<R: Real>(n: V3<R>, h: V3<R>, s: R, forms: &Forms) -> R {
             let k = s.to_f64().log2().round().max(0.0) as u32;
             R::one() - (0..k).fold(t, |u, _| u * (r(2.0) - u))
         }
-        SpecularPower::Pow | SpecularPower::Exp2 => {
+        // `powi` has no lobe of its own: stable.glsl's `#else`, the series, then its power.
+        SpecularPower::Pow | SpecularPower::Exp2 | SpecularPower::WholePower => {
             if t < r(0.5) {
                 // log(1 − t) = −2 atanh(u), u = t / (2 − t), by four terms of its series.
                 let u = t / (r(2.0) - t);
@@ -176,6 +177,20 @@ pub(super) fn specular_power<R: Real>(x: R, s: R, forms: &Forms) -> R {
             // (`halfway::variant::squarings`); the same k here.
             let k = s.to_f64().log2().round().max(0.0) as u32;
             (0..k).fold(x, |p, _| p * p)
+        }
+        SpecularPower::WholePower => {
+            // `wholePower`: HALFWAY_SPEC_POWI = s, a whole number (`variant::whole_exponent`),
+            // its bits from the lowest; the same products in the same order.
+            let mut n = s.to_f64().round().max(0.0) as u32;
+            let (mut result, mut base) = (R::one(), x);
+            for _ in 0..17 {
+                if n % 2 == 1 {
+                    result = result * base;
+                }
+                n /= 2;
+                base = base * base;
+            }
+            result
         }
     }
 }
