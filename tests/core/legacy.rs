@@ -736,16 +736,17 @@ fn hostile_input_never_panics() {
         deep,
     ];
     // Every outcome is a translation or diagnostics that say what is wrong: never a caught
-    // panic (`internal error`), never an empty message.
+    // panic (in either form, `tools::caught_panic`), never an empty message.
     let clean = |what: &str, text: &str, result: Result<(), halfway::Diagnostics>| {
         if let Err(errors) = result {
             assert!(!errors.0.is_empty(), "{what}: no diagnostic");
             for d in &errors.0 {
                 assert!(
-                    !d.message.is_empty() && !d.message.contains("internal error"),
-                    "{what} on {:?}: {}",
+                    !d.message.is_empty() && !crate::tools::caught_panic(d),
+                    "{what} on {:?}: {} ({})",
                     &text[..text.len().min(60)],
-                    d.message
+                    d.message,
+                    d.notes.join("; ")
                 );
             }
         }

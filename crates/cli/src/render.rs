@@ -63,8 +63,8 @@ pub struct Args {
     /// The fragment stage that goes with --vert.
     #[arg(long, requires = "vert")]
     frag: Option<PathBuf>,
-    /// With --vert/--frag: a golden PNG the image must match within 1 LSB (HALFWAY_BLESS=1
-    /// writes it).
+    /// With --vert/--frag: a golden PNG the image must match within 1 LSB on every channel
+    /// (HALFWAY_BLESS=1 writes it and fails: blessing is a run of its own).
     #[arg(long, requires = "vert")]
     golden: Option<PathBuf>,
     /// With --vert/--frag: uniform values by name (TOML, as `crosscheck --uniforms` reads it).

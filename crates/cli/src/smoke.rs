@@ -23,7 +23,8 @@ pub struct Args {
     /// Scene file (TOML); absent fields keep the canonical defaults.
     #[arg(long)]
     scene: Option<PathBuf>,
-    /// Golden PNG to compare the image with (HALFWAY_BLESS=1 writes it).
+    /// Golden PNG to compare the image with, every channel (HALFWAY_BLESS=1 writes it and fails:
+    /// blessing is a run of its own).
     #[arg(long)]
     golden: Option<PathBuf>,
     /// Codes per channel the image may differ from the golden by.

@@ -270,15 +270,14 @@ fn program_for(
 
 fn metrics_line(label: &str, m: &Metrics) -> String {
     format!(
-        "{label}: {} pixels, {:.4}% within 1 LSB, {:.4}% exact, max {} LSB, max |error| {:.3e}, PSNR {:.1} dB, NaN {}, Inf {}\n",
+        "{label}: {} pixels, {:.4}% within 1 LSB, {:.4}% exact, max {} LSB, max |error| {:.3e}, PSNR {:.1} dB, NaN/Inf {}\n",
         m.pixels_compared,
         100.0 * m.share_within_1_lsb,
         100.0 * m.share_exact,
         m.max_lsb,
         m.max_abs,
         m.psnr_db,
-        m.nan_count,
-        m.inf_count
+        m.nan_inf()
     )
 }
 

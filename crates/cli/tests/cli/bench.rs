@@ -364,25 +364,39 @@ mod cli {
                 } else {
                     assert_eq!(r["own"]["share_within_1_lsb"].as_f64(), Some(1.0), "{r}");
                 }
+                // NaN and Inf are counted on the row's RGBA32F draw (8-bit targets hold none).
+                let float = &r["float"];
+                assert_eq!(
+                    (float["nan_count"].as_u64(), float["inf_count"].as_u64()),
+                    (Some(0), Some(0)),
+                    "{r}"
+                );
                 assert!(r["timing"]["median_ms"].as_f64().unwrap() > 0.0);
                 assert_eq!(r["timing"]["frames"].as_u64(), Some(3));
                 let line = format!("| {} |", r["variant"].as_str().unwrap());
                 assert!(table.contains(&line), "{line} not in the table");
             }
             let canonical = at.iter().find(|r| r["variant"] == "canonical").unwrap();
-            assert!(canonical["canonical"]["max_lsb"].as_u64().unwrap() <= 1);
             let recs: Vec<&serde_json::Value> = json["recommendations"]
                 .as_array()
                 .unwrap()
                 .iter()
                 .filter(|r| r["size"] == size)
                 .collect();
-            assert_eq!(recs.len(), 3);
+            let budgets: Vec<u64> = recs
+                .iter()
+                .map(|r| r["budget_lsb"].as_u64().unwrap())
+                .collect();
+            assert_eq!(budgets, [0, 1, 4]);
+            // Canonical is within every budget of itself (0 LSB at these sizes), so every
+            // budget has a recommendation: a missing one is a bug, not a lean result.
+            let canonical_lsb = canonical["canonical"]["max_lsb"].as_u64().unwrap();
+            assert_eq!(canonical_lsb, 0, "{canonical}");
             for rec in recs {
                 let budget = rec["budget_lsb"].as_u64().unwrap();
-                let Some(name) = rec["variant"].as_str() else {
-                    continue;
-                };
+                let name = rec["variant"]
+                    .as_str()
+                    .unwrap_or_else(|| panic!("no variant within {budget} LSB: {rec}"));
                 let row = at.iter().find(|r| r["variant"] == name).unwrap();
                 assert!(row["canonical"]["max_lsb"].as_u64().unwrap() <= budget);
                 // No row within the budget is faster.

@@ -526,8 +526,26 @@ mod crosscheck {
     }
 }
 
+/// The number printed between `before` and `after` on `line`.
+fn figure(line: &str, before: &str, after: &str) -> f64 {
+    let start = line
+        .find(before)
+        .unwrap_or_else(|| panic!("no `{before}` in {line}"))
+        + before.len();
+    let rest = &line[start..];
+    let end = rest
+        .find(after)
+        .unwrap_or_else(|| panic!("no `{after}` in {line}"));
+    rest[..end]
+        .trim()
+        .parse()
+        .unwrap_or_else(|e| panic!("{e}: {line}"))
+}
+
 /// `halfway render --backend gl`: the original and every GLSL output drawn by GL, each
-/// compared with lavapipe's render and the reference.
+/// compared with lavapipe's render and the reference, and each printed comparison holds:
+/// within 1 LSB of the f64 reference on identical inputs (every covered pixel), and of
+/// lavapipe's image on every pixel of the 64×64 target.
 #[test]
 fn render_backend_gl_prints_every_gl_row() {
     let out = halfway()
@@ -543,6 +561,12 @@ fn render_backend_gl_prints_every_gl_row() {
         .assert()
         .code(0);
     let stdout = String::from_utf8_lossy(&out.get_output().stdout).into_owned();
+    let line = |prefix: &str| {
+        stdout
+            .lines()
+            .find(|l| l.starts_with(prefix))
+            .unwrap_or_else(|| panic!("no `{prefix}` line: {stdout}"))
+    };
     for row in [
         "original",
         "glsl es 3.00 output",
@@ -550,10 +574,13 @@ fn render_backend_gl_prints_every_gl_row() {
         "glsl 3.30 output",
         "glsl 4.50 output",
     ] {
-        assert!(
-            stdout.contains(&format!("GL {row} vs lavapipe")),
-            "{row}: {stdout}"
-        );
+        for (against, min_pixels) in [("f64 (identical inputs)", 1000.0), ("lavapipe", 4096.0)] {
+            let l = line(&format!("GL {row} vs {against}: "));
+            let pixels = figure(l, ": ", " pixels");
+            assert!(pixels >= min_pixels, "{l}");
+            assert_eq!(figure(l, "pixels, ", "% within 1 LSB"), 100.0, "{l}");
+            assert!(figure(l, "max ", " LSB") <= 1.0, "{l}");
+        }
     }
 }
 

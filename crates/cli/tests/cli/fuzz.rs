@@ -11,7 +11,10 @@
 //!
 //! Each mutant is translated to every target; it must end as valid outputs (spirv-val, naga's
 //! WGSL parser, glslangValidator for GLSL, glslang's HLSL front end for HLSL) or as diagnostics
-//! that are not caught panics. HLSL that holds one of the idioms glslang does not read but
+//! that are not caught panics, in either form (`tools::caught_panic`: an "internal error", or
+//! a located error with the panic in a note). The run counts the mutants that reached a back
+//! end and fails where too few did, or where none ran: "everything refused" must not pass
+//! as "every output valid". HLSL that holds one of the idioms glslang does not read but
 //! FXC and DXC take (`tools::hlsl_idiom_glslang_cannot_read`, the README's known gaps) is not
 //! checked; MSL is not checked: no Metal compiler runs on Linux. A process abort fails the
 //! test binary. The seed and the budget are fixed for CI
@@ -25,10 +28,13 @@ use std::path::{Path, PathBuf};
 
 use halfway::glslang::Isolation;
 use halfway::{FrontOptions, Output, Source, Stage, Target};
-use proptest::prelude::Rng;
 use proptest::test_runner::{RngAlgorithm, TestRng};
 
 use crate::tools;
+
+mod mutate;
+
+use mutate::{below, mutate};
 
 /// Mutants per CI run, and the seed: a fixed budget, so that CI is deterministic.
 const FUZZ_CASES: usize = 300;
@@ -101,266 +107,62 @@ fn seeds() -> Vec<Seed> {
     seeds
 }
 
-/// Replacement tokens: keywords, types, operators, and literals at and past the limits.
-const DICTIONARY: &[&str] = &[
-    "if",
-    "else",
-    "for",
-    "while",
-    "do",
-    "switch",
-    "case",
-    "default:",
-    "break;",
-    "continue;",
-    "return",
-    "discard;",
-    "struct",
-    "uniform",
-    "varying",
-    "attribute",
-    "in",
-    "out",
-    "inout",
-    "const",
-    "precision",
-    "highp",
-    "float",
-    "int",
-    "uint",
-    "bool",
-    "double",
-    "vec2",
-    "vec4",
-    "dvec4",
-    "mat2",
-    "mat4",
-    "sampler2D",
-    "f32",
-    "i32",
-    "u32",
-    "vec4<f32>",
-    "array<f32, 4>",
-    "var",
-    "let",
-    "fn",
-    "@builtin(sample_mask)",
-    "@location(0)",
-    "gl_FragColor",
-    "gl_FragCoord",
-    "gl_Position",
-    "main",
-    "(",
-    ")",
-    "[",
-    "]",
-    "{",
-    "}",
-    ";",
-    ",",
-    ".",
-    "?",
-    ":",
-    "=",
-    "+",
-    "-",
-    "*",
-    "/",
-    "%",
-    "!",
-    "~",
-    "&",
-    "|",
-    "^",
-    "<<",
-    ">>",
-    "==",
-    "<",
-    ">",
-    "++",
-    "--",
-    "0",
-    "1",
-    "-1",
-    "2147483648",
-    "4294967296",
-    "99999999999999999999",
-    "0x",
-    "1e",
-    "1e99999",
-    "1.0lf",
-    "0.5",
-    "1.0h",
-    "-0.0",
-    "\u{e9}",
-    "$",
-    "\\",
-    "\"",
-    "'",
-    "\0",
-    "#",
-];
-
-/// Text from `rng` in `0..n`.
-fn below(rng: &mut TestRng, n: usize) -> usize {
-    (rng.next_u64() % n.max(1) as u64) as usize
+/// How far a mutant got: refused with diagnostics (none a caught panic), or parsed and
+/// written by at least one back end, every output accepted by its checker.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Reached {
+    Refused,
+    BackEnd,
+    /// Refused by one of `tools::KNOWN_NAGA_PANICS`: counted apart, never as clean.
+    KnownPanic,
 }
 
-/// Splits `text` into tokens (identifiers and numbers, single punctuation, whitespace runs)
-/// so that mutations respect token boundaries.
-fn tokens(text: &str) -> Vec<&str> {
-    let mut out = Vec::new();
-    let mut start = 0;
-    let mut chars = text.char_indices().peekable();
-    while let Some((i, c)) = chars.next() {
-        let class = |c: char| {
-            if c.is_alphanumeric() || c == '_' || c == '.' {
-                0
-            } else if c.is_whitespace() {
-                1
-            } else {
-                2
-            }
-        };
-        let k = class(c);
-        let end = match chars.peek() {
-            Some(&(_, next)) if k != 2 && class(next) == k => continue,
-            Some(&(j, _)) => j,
-            None => text.len(),
-        };
-        out.push(&text[start.min(i)..end]);
-        start = end;
-    }
-    out
-}
-
-/// One structured mutation of `text`.
-fn mutate(rng: &mut TestRng, text: &str) -> String {
-    let toks = tokens(text);
-    let lines: Vec<&str> = text.lines().collect();
-    let pick = |rng: &mut TestRng, n: usize| below(rng, n);
-    match below(rng, 12) {
-        // Tokens.
-        0 => {
-            let i = pick(rng, toks.len());
-            let mut t = toks.clone();
-            if i < t.len() {
-                t.remove(i);
-            }
-            t.concat()
-        }
-        1 => {
-            let i = pick(rng, toks.len());
-            let mut t = toks.clone();
-            if let Some(&tok) = t.get(i) {
-                t.insert(i, tok);
-            }
-            t.concat()
-        }
-        2 => {
-            let i = pick(rng, toks.len().saturating_sub(1));
-            let mut t = toks.clone();
-            if i + 1 < t.len() {
-                t.swap(i, i + 1);
-            }
-            t.concat()
-        }
-        3 | 4 => {
-            let i = pick(rng, toks.len());
-            let word = DICTIONARY[pick(rng, DICTIONARY.len())];
-            let mut t = toks.clone();
-            if i < t.len() {
-                t[i] = word;
-            }
-            t.concat()
-        }
-        // Statements (lines).
-        5 => {
-            let mut l = lines.clone();
-            if !l.is_empty() {
-                l.remove(pick(rng, l.len()));
-            }
-            l.join("\n")
-        }
-        6 => {
-            let mut l = lines.clone();
-            if !l.is_empty() {
-                let line = l[pick(rng, l.len())];
-                let at = pick(rng, l.len() + 1);
-                l.insert(at, line);
-            }
-            l.join("\n")
-        }
-        // Nesting: statement chains, blocks, brackets and prefix operators, up to 600 deep.
-        7 | 8 => {
-            let depth = 1 + pick(rng, 600);
-            let wraps = [
-                ("if (true) ", ""),
-                ("while (false) ", ""),
-                ("{", "}"),
-                ("(", ")"),
-                ("-", ""),
-                ("!", ""),
-                ("true ? ", " : 0.0"),
-                ("if true { ", "}"),
-            ];
-            let (open, close) = wraps[pick(rng, wraps.len())];
-            let i = pick(rng, toks.len());
-            let mut t: Vec<String> = toks.iter().map(|s| (*s).to_owned()).collect();
-            if i < t.len() {
-                t[i] = format!("{}{}{}", open.repeat(depth), t[i], close.repeat(depth));
-            }
-            t.concat()
-        }
-        // The preprocessor.
-        _ => {
-            let directives = [
-                "#define X if (true)",
-                "#define main X",
-                "#ifdef X",
-                "#endif",
-                "#version 450",
-                "#version 100",
-                "#line 99999",
-                "#if 1",
-                "#else",
-                "#undef main",
-                "#extension GL_EXT_foo : require",
-                "#pragma optimize(off)",
-            ];
-            let mut l = lines.clone();
-            let at = pick(rng, l.len() + 1);
-            l.insert(at, directives[pick(rng, directives.len())]);
-            l.join("\n")
-        }
+/// A finding when `errors` holds a caught panic, in either form halfway reports one
+/// (`tools::caught_panic`), unless it is a known one; `Ok(true)` for a known one.
+fn no_panic(errors: &halfway::Diagnostics) -> Result<bool, String> {
+    match errors.0.iter().find(|d| tools::caught_panic(d)) {
+        Some(d) if tools::known_naga_panic(d) => Ok(true),
+        Some(d) => Err(format!(
+            "caught panic: {} ({})",
+            d.message,
+            d.notes.join("; ")
+        )),
+        None => Ok(false),
     }
 }
 
-/// What a mutant did wrong, if anything.
-fn run_case(seed: &Seed, text: &str, worker: &Path) -> Result<(), String> {
+/// How far a refused mutant got.
+fn refused(known_panic: bool) -> Reached {
+    if known_panic {
+        Reached::KnownPanic
+    } else {
+        Reached::Refused
+    }
+}
+
+/// What a mutant did wrong, if anything, and else how far it got.
+fn run_case(seed: &Seed, text: &str, worker: &Path) -> Result<Reached, String> {
     let mut options = FrontOptions::new().glslang_isolation(Isolation::Worker(worker.to_owned()));
     options.stage = seed.stage;
     options.entry = seed.entry.clone();
-    let no_panic = |errors: &halfway::Diagnostics| match errors
-        .0
-        .iter()
-        .find(|d| d.message.contains("internal error"))
-    {
-        Some(d) => Err(format!("caught panic: {}", d.message)),
-        None => Ok(()),
-    };
     let parsed = match halfway::parse(&Source::new(seed.name.as_str(), text), &options) {
         Ok(parsed) => parsed,
-        Err(errors) => return no_panic(&errors),
+        Err(errors) => return no_panic(&errors).map(refused),
     };
     let single = parsed
         .entry_point(parsed.stage())
         .ok()
         .map(|ep| (stage_of(ep.stage), ep.name.clone()));
+    let mut reached = Reached::Refused;
     for target in Target::ALL {
         match halfway::write(&parsed, target) {
-            Err(errors) => no_panic(&errors)?,
+            Err(errors) => {
+                if no_panic(&errors)? {
+                    return Ok(Reached::KnownPanic);
+                }
+            }
             Ok(output) => {
+                reached = Reached::BackEnd;
                 let checked = std::panic::catch_unwind(|| match (&output, target, &single) {
                     (Output::SpirV(words), _, _) => tools::spirv_val(words),
                     (Output::Text(t), Target::Wgsl, _) => tools::wgsl_roundtrip(t),
@@ -380,7 +182,7 @@ fn run_case(seed: &Seed, text: &str, worker: &Path) -> Result<(), String> {
             }
         }
     }
-    Ok(())
+    Ok(reached)
 }
 
 fn stage_of(stage: naga::ShaderStage) -> Stage {
@@ -398,17 +200,57 @@ fn env_number(name: &str, default: u64) -> u64 {
         .unwrap_or(default)
 }
 
-#[test]
-fn fuzz_the_pipeline_with_structured_mutations() {
-    let cases = env_number("HALFWAY_FUZZ_CASES", FUZZ_CASES as u64) as usize;
-    let seed_value = env_number("HALFWAY_FUZZ_SEED", FUZZ_SEED);
+/// The outcome of a run of mutants.
+#[derive(Debug, Default)]
+struct Tally {
+    cases: usize,
+    /// Mutants that at least one back end wrote, every output accepted by its checker.
+    reached_back_end: usize,
+    /// Mutants refused with diagnostics, none of them a caught panic.
+    refused: usize,
+    /// Mutants that hit one of `tools::KNOWN_NAGA_PANICS`.
+    known_panics: usize,
+    findings: Vec<String>,
+}
+
+impl Tally {
+    /// What the run proves, or why it proves nothing: a finding fails it, and so do a run
+    /// of no mutants and a run in which no mutant reached a back end (then "every output
+    /// valid" was never put to the test: everything was refused).
+    fn verdict(&self) -> Result<(), String> {
+        if !self.findings.is_empty() {
+            return Err(format!(
+                "{} findings:\n{}",
+                self.findings.len(),
+                self.findings.join("\n\n")
+            ));
+        }
+        if self.cases == 0 {
+            return Err("no mutant was run (HALFWAY_FUZZ_CASES=0): nothing was tested".into());
+        }
+        // Measured on the fixed seed: 32 of 300 mutants reach a back end; a fuzzer whose
+        // mutants nearly all fail to parse checks no writer (at least 1 in 20 must).
+        if self.reached_back_end * 20 < self.cases {
+            return Err(format!(
+                "only {} of {} mutants reached a back end: the writers and their checkers were hardly tested",
+                self.reached_back_end, self.cases
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Runs `cases` mutants from the seed `seed_value`.
+fn fuzz(cases: usize, seed_value: u64) -> Tally {
     let mut key = [0u8; 32];
     key[..8].copy_from_slice(&seed_value.to_le_bytes());
     let mut rng = TestRng::from_seed(RngAlgorithm::ChaCha, &key);
     let worker = assert_cmd::cargo::cargo_bin("halfway");
     let seeds = seeds();
-    let mut findings = Vec::new();
-    let mut clean = 0;
+    let mut tally = Tally {
+        cases,
+        ..Tally::default()
+    };
     for case in 0..cases {
         let seed = &seeds[below(&mut rng, seeds.len())];
         let mut text = seed.text.clone();
@@ -416,8 +258,10 @@ fn fuzz_the_pipeline_with_structured_mutations() {
             text = mutate(&mut rng, &text);
         }
         match run_case(seed, &text, &worker) {
-            Ok(()) => clean += 1,
-            Err(what) => findings.push(format!(
+            Ok(Reached::BackEnd) => tally.reached_back_end += 1,
+            Ok(Reached::Refused) => tally.refused += 1,
+            Ok(Reached::KnownPanic) => tally.known_panics += 1,
+            Err(what) => tally.findings.push(format!(
                 "case {case} (seed {}): {what}\n--- input ---\n{}",
                 seed.name,
                 text.chars().take(2_000).collect::<String>()
@@ -425,13 +269,56 @@ fn fuzz_the_pipeline_with_structured_mutations() {
         }
     }
     println!(
-        "{cases} mutants of {} seeds: {clean} without findings",
-        seeds.len()
+        "{cases} mutants of {} seeds: {} reached a back end with every output valid, {} refused without a caught panic, {} refused by a known naga panic (tools::KNOWN_NAGA_PANICS), {} findings",
+        seeds.len(),
+        tally.reached_back_end,
+        tally.refused,
+        tally.known_panics,
+        tally.findings.len()
     );
-    assert!(
-        findings.is_empty(),
-        "{} findings:\n{}",
-        findings.len(),
-        findings.join("\n\n")
+    tally
+}
+
+#[test]
+fn fuzz_the_pipeline_with_structured_mutations() {
+    let cases = env_number("HALFWAY_FUZZ_CASES", FUZZ_CASES as u64) as usize;
+    let seed_value = env_number("HALFWAY_FUZZ_SEED", FUZZ_SEED);
+    if let Err(why) = fuzz(cases, seed_value).verdict() {
+        panic!("{why}");
+    }
+}
+
+/// The verdict cannot pass on a run that tested nothing: no mutants, or mutants that were
+/// all refused; and a caught panic, located or not, is a finding.
+#[test]
+fn fuzz_verdict_fails_a_run_that_proves_nothing() {
+    let none = fuzz(0, FUZZ_SEED).verdict().unwrap_err();
+    assert!(none.contains("HALFWAY_FUZZ_CASES=0"), "{none}");
+    let all_refused = Tally {
+        cases: 100,
+        refused: 100,
+        ..Tally::default()
+    };
+    let why = all_refused.verdict().unwrap_err();
+    assert!(why.contains("0 of 100 mutants reached a back end"), "{why}");
+    let located_panic =
+        halfway::Diagnostic::error("f.frag", "naga's GLSL front end cannot read the code here")
+            .with_span(0..1)
+            .with_note("naga stopped with a panic: attempt to subtract with overflow");
+    let why = no_panic(&located_panic.into()).unwrap_err();
+    assert!(why.starts_with("caught panic: naga's GLSL"), "{why}");
+    let internal = halfway::Diagnostic::error(
+        "f.wgsl",
+        "naga failed on this input (internal error: unreachable)",
     );
+    assert!(no_panic(&internal.into()).is_err());
+    let known =
+        halfway::Diagnostic::error("f.frag", "naga's GLSL front end cannot read the code here")
+            .with_span(0..1)
+            .with_note(
+                "naga stopped with a panic: index out of bounds: the len is 1 but the index is 1",
+            );
+    assert_eq!(no_panic(&known.into()), Ok(true));
+    let plain = halfway::Diagnostic::error("f.frag", "Unknown variable: x").with_span(0..1);
+    assert_eq!(no_panic(&plain.into()), Ok(false));
 }

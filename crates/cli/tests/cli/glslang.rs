@@ -758,25 +758,78 @@ fn a_worker_killed_by_a_signal_becomes_a_located_diagnostic() {
     assert_eq!(error.0[0].line_col(text), Some((1, 1)));
 }
 
+/// A worker that would sleep for an hour: `run` reports the timeout and the process is gone
+/// when it returns, which only a kill explains. No wall time is asserted; a watchdog thread
+/// kills the sleeper itself (and fails the test) if `run` has not returned after two
+/// minutes, so that a worker halfway fails to kill makes a failure, not a hang.
 #[test]
 fn a_hanging_worker_is_killed_after_the_timeout() {
     let dir = tempfile::tempdir().unwrap();
-    let exe = script(dir.path(), "hang", "exec sleep 30");
-    let start = std::time::Instant::now();
-    let failure = worker::run(
-        &exe,
-        &job(Dialect::Glsl, Stage::Fragment, GLSL_450_FRAG, None),
-        Duration::from_millis(300),
-    )
-    .unwrap_err();
+    let pid_file = dir.path().join("pid");
+    let exe = script(
+        dir.path(),
+        "hang",
+        &format!("echo $$ > {}\nexec sleep 3600", pid_file.display()),
+    );
+    let (done, finished) = std::sync::mpsc::channel();
+    let runner = std::thread::spawn(move || {
+        let outcome = worker::run(
+            &exe,
+            &job(Dialect::Glsl, Stage::Fragment, GLSL_450_FRAG, None),
+            Duration::from_millis(300),
+        );
+        let _ = done.send(());
+        outcome
+    });
+    let watchdog_fired = finished.recv_timeout(Duration::from_secs(120)).is_err();
+    let pid: u32 = std::fs::read_to_string(&pid_file)
+        .expect("the worker started")
+        .trim()
+        .parse()
+        .unwrap();
+    if watchdog_fired {
+        let _ = std::process::Command::new("kill")
+            .args(["-9", &pid.to_string()])
+            .status();
+    }
+    let failure = runner.join().unwrap().unwrap_err();
+    assert!(!watchdog_fired, "halfway did not kill the hanging worker");
     assert!(
-        matches!(failure, worker::Failure::Timeout(_)),
+        matches!(failure, worker::Failure::Timeout(t) if t == Duration::from_millis(300)),
         "{failure:?}"
     );
     assert!(
-        start.elapsed() < Duration::from_secs(5),
-        "the worker was not killed"
+        !Path::new(&format!("/proc/{pid}")).exists(),
+        "the worker {pid} still runs"
     );
+}
+
+/// A worker stopped at the timeout is an error located at the file, through the CLI: exit 1,
+/// `path:1:1:` and what to set to allow longer. The timeout of 1 ms ends every compile
+/// (starting the worker alone takes longer).
+#[test]
+fn a_worker_past_the_timeout_is_a_located_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let frag = dir.path().join("slow.frag");
+    std::fs::write(&frag, GLSL_450_FRAG).unwrap();
+    let out = crate::halfway()
+        .env(worker::TIMEOUT_ENV, "1")
+        .arg("translate")
+        .arg(&frag)
+        .args(["--via", "glslang", "--to", "wgsl"])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.starts_with(&format!(
+            "{}:1:1: error: glslang did not finish on this input within 1 ms; it was stopped",
+            frag.display()
+        )),
+        "{stderr}"
+    );
+    assert!(stderr.contains(worker::TIMEOUT_ENV), "{stderr}");
+    assert!(out.stdout.is_empty());
 }
 
 #[test]

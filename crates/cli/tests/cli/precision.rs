@@ -165,7 +165,7 @@ fn f16_render_on_lavapipe_stays_within_the_f16_models_bound() {
     let frame = vulkan::render(&mut gpu, &program, &scene, false).unwrap();
     let varyings = &program.fragment.interface().varyings;
     let cap = vulkan::capture(&mut gpu, &program.vertex, varyings, &scene, program.clip).unwrap();
-    assert!(gpu.take_messages().is_empty(), "validation messages");
+    assert_silent(&[&frame.messages, &cap.messages]);
     drop(gpu);
     let forms = v.forms;
     let against = |image: &halfway_run::image::Image<f64>, covered: &[bool]| {
@@ -211,6 +211,13 @@ fn f16_render_on_lavapipe_stays_within_the_f16_models_bound() {
     // almost everywhere, misses more than a tenth of the pixels (measured 87% exact).
     assert!(f32_vs_f64.share_exact > 0.999, "{f32_vs_f64:?}");
     assert!(e32.share_exact < 0.95, "{e32:?}");
+}
+
+/// Panics on any validation message: the runners drain the layer's messages into what they
+/// return (`Frame::messages`, `Capture::messages`), so those are the ones to read.
+fn assert_silent(messages: &[&Vec<String>]) {
+    let all: Vec<&String> = messages.iter().flat_map(|m| m.iter()).collect();
+    assert!(all.is_empty(), "validation messages: {all:#?}");
 }
 
 /// The largest difference measured between lavapipe's f16 render and the reference's f16
@@ -264,7 +271,7 @@ fn mediump_render_on_lavapipe_equals_the_highp_render() {
     let mut gpu = gpu();
     let a = vulkan::render(&mut gpu, &mediump, &scene, false).unwrap();
     let b = vulkan::render(&mut gpu, &highp, &scene, false).unwrap();
-    assert!(gpu.take_messages().is_empty(), "validation messages");
+    assert_silent(&[&a.messages, &b.messages]);
     assert_eq!(a.float.pixels, b.float.pixels);
 }
 
@@ -342,13 +349,16 @@ fn fp16_safe_in_f16_on_lavapipe_is_within_2_lsb_where_the_canonical_code_is_not(
         let varyings = &program.fragment.interface().varyings;
         let cap =
             vulkan::capture(&mut gpu, &program.vertex, varyings, &scene, program.clip).unwrap();
-        assert!(gpu.take_messages().is_empty(), "validation messages");
+        assert_silent(&[&frame.messages, &cap.messages]);
         drop(gpu);
         let (truth, covered) =
             accuracy::shade_capture_in::<f64>(&cap, &scene, scene.program, &v.forms).unwrap();
         let error = halfway_run::compare::compare_unorm8(&frame.unorm, &truth, Some(&covered));
         eprintln!("{name} on lavapipe vs its f64 model: {error:?}");
-        assert_eq!(error.nan_count + error.inf_count, 0, "{name}: {error:?}");
+        // NaN and Inf on the RGBA32F target: the 8-bit one cannot hold them.
+        let float = halfway_run::compare::compare_f32(&frame.float, &truth, Some(&covered));
+        assert_eq!(float.non_finite(), Some(0), "{name}: {float:?}");
+        assert!(error.pixels_compared > 10_000, "{name}: {error:?}");
         error.max_lsb
     };
     assert!(

@@ -9,7 +9,6 @@ use std::sync::MutexGuard;
 
 use halfway::Via;
 use halfway_run::accuracy::{self, Measured};
-use halfway_run::image::Image;
 use halfway_run::reference::{self, ShadingInputs};
 use halfway_run::scene::{Program, Scene};
 use halfway_run::uniforms::{self, ClipDepth};
@@ -59,16 +58,10 @@ fn assert_identical_inputs(m: &Measured) {
     );
     assert!(a.covered_pixels > 1000, "too few covered pixels for {what}");
     assert_eq!(a.coverage_mismatch, 0, "{what}");
+    // NaN and Inf are counted where a target can hold them: the RGBA32F one.
+    assert_eq!(a.identical_f32.non_finite(), Some(0), "{what}");
     for metrics in [&a.identical, &a.identical_f32] {
-        assert_eq!(
-            (
-                metrics.nan_count,
-                metrics.inf_count,
-                metrics.reference_nonfinite
-            ),
-            (0, 0, 0),
-            "{what}"
-        );
+        assert_eq!(metrics.reference_nonfinite, 0, "{what}");
         assert_eq!(metrics.pixels_compared, a.covered_pixels, "{what}");
         assert_eq!(metrics.share_within_1_lsb, 1.0, "{what}");
     }
@@ -169,26 +162,32 @@ fn render_orientation_is_gl() {
 // `halfway_run::smoke`'s `assert_paths_agree`.
 
 /// The framebuffer's sRGB encoding on top of the shader's own gamma: the shader's output
-/// treated as linear, as `compare_srgb8` models it.
+/// treated as linear, as `compare_srgb8` models it, held to the f64 reference on identical
+/// inputs (what the fragment stage received), encoded with the sRGB curve: every covered
+/// pixel within 1 LSB (Vulkan lets an sRGB store round either way).
 #[test]
 fn render_srgb_attachment_encodes() {
     let program = compile(Program::BlinnPhong, Via::Naga);
     let s = scene(Program::BlinnPhong, 64);
-    let frame = vulkan::render(&mut gpu(), &program, &s, true).unwrap_or_else(|e| panic!("{e}"));
+    let mut gpu = gpu();
+    let frame = vulkan::render(&mut gpu, &program, &s, true).unwrap_or_else(|e| panic!("{e}"));
+    let varyings = &program.fragment.interface().varyings;
+    let cap = vulkan::capture(&mut gpu, &program.vertex, varyings, &s, program.clip)
+        .unwrap_or_else(|e| panic!("{e}"));
+    drop(gpu);
     assert!(frame.messages.is_empty(), "{:#?}", frame.messages);
+    assert!(cap.messages.is_empty(), "{:#?}", cap.messages);
     let srgb = frame.srgb.as_ref().expect("asked for sRGB");
-    let reference = Image {
-        width: 64,
-        height: 64,
-        pixels: frame
-            .float
-            .pixels
-            .iter()
-            .map(|p| p.map(f64::from))
-            .collect(),
-    };
-    let m = halfway_run::compare::compare_srgb8(srgb, &reference, None);
-    assert!(m.share_within_1_lsb >= 0.999 && m.max_lsb <= 1, "{m:?}");
+    let (truth, covered) =
+        accuracy::shade_capture_in::<f64>(&cap, &s, Program::BlinnPhong, &Default::default())
+            .unwrap_or_else(|e| panic!("{e}"));
+    let m = halfway_run::compare::compare_srgb8(srgb, &truth, Some(&covered));
+    assert!(m.pixels_compared > 1000, "{m:?}");
+    assert_eq!(m.reference_nonfinite, 0, "{m:?}");
+    assert!(m.share_within_1_lsb == 1.0 && m.max_lsb <= 1, "{m:?}");
+    // The same codes read as UNORM are far from the truth: the encoding was applied.
+    let as_unorm = halfway_run::compare::compare_unorm8(srgb, &truth, Some(&covered));
+    assert!(as_unorm.max_lsb > 20, "{as_unorm:?}");
 }
 
 fn record(n: [f64; 3], p: [f64; 3]) -> ShadingInputs {

@@ -47,15 +47,16 @@ fn check_output(output: &Output, target: Target, stage: Stage) {
     }
 }
 
-/// Asserts that every diagnostic is located and none is a caught panic; returns the first's
-/// line and column and message.
+/// Asserts that every diagnostic is located and none is a caught panic, in either form
+/// (`tools::caught_panic`); returns the first's line and column and message.
 fn located(name: &str, text: &[u8], errors: &Diagnostics) -> ((usize, usize), String) {
     let text = String::from_utf8_lossy(text);
     for d in &errors.0 {
         assert!(
-            !d.message.contains("internal error"),
-            "{name}: a caught panic, not a diagnostic: {}",
-            d.message
+            !tools::caught_panic(d),
+            "{name}: a caught panic, not a diagnostic: {} ({})",
+            d.message,
+            d.notes.join("; ")
         );
         assert!(
             d.line_col(&text).is_some(),
@@ -90,8 +91,6 @@ fn each_stored_input_is_a_located_error_or_a_valid_file() {
     let cases: &[(&str, Target, Expected)] = &[
         ("contained_hlsl_immediates.vert", HLSL, None),
         ("contained_msl_f64.frag", MSL, Some(((4, 18), "Metal has no 64-bit floating point"))),
-        ("contained_naga_index_oob.frag", WGSL, Some(((4, 24), "naga's GLSL front end cannot read the code here"))),
-        ("contained_naga_layout_unwrap.frag", WGSL, Some(((1, 25), "naga's GLSL front end cannot read the code here"))),
         ("contained_wgsl_unreachable.wgsl", WGSL, Some(((2, 11), "cannot write this `override`'s initializer"))),
         ("contained_wgsl_unreachable.wgsl", SPV, Some(((1, 11), "the file declares no entry point, and SPIR-V output needs one"))),
         ("glsl_out_bitcount.frag", ES300, Some(((5, 9), "GLSL ES 3.00 has no `bitCount`"))),
@@ -132,6 +131,58 @@ fn each_stored_input_is_a_located_error_or_a_valid_file() {
             (Err(e), None) => panic!("{name}: refused, but should translate: {e}"),
         }
     }
+}
+
+/// The naga panics halfway catches and locates but does not refuse on its own
+/// (`tools::KNOWN_NAGA_PANICS`): each stored input still gives exactly its panic, located, for
+/// every target, so that the list cannot outlive the gap; any other caught panic fails the
+/// test above and the fuzzer.
+#[test]
+fn known_naga_panics_are_still_the_only_caught_ones() {
+    let at = [
+        ("contained_naga_index_oob.frag", (4, 24)),
+        ("contained_naga_layout_unwrap.frag", (1, 25)),
+    ];
+    assert_eq!(at.len(), tools::KNOWN_NAGA_PANICS.len());
+    for ((name, panic), (listed, place)) in tools::KNOWN_NAGA_PANICS.iter().zip(at) {
+        assert_eq!(*name, listed);
+        let text = read(name);
+        for target in [WGSL, SPV, MSL] {
+            let errors = translate(name, &text, target, &FrontOptions::default())
+                .expect_err("the known panic is gone: remove it from tools::KNOWN_NAGA_PANICS");
+            let first = &errors.0[0];
+            assert!(
+                tools::caught_panic(first) && tools::known_naga_panic(first),
+                "{name}: {first:?}"
+            );
+            assert!(
+                first.notes.iter().any(|n| n.starts_with(panic)),
+                "{name}: {first:?}"
+            );
+            let line_col = first.line_col(&String::from_utf8_lossy(&text));
+            assert_eq!(line_col, Some(place), "{name}: {first:?}");
+        }
+    }
+}
+
+/// glslang rejects a file that is only `}` as HLSL; the error names line 1, column 1 (the
+/// stored input was reported without a location once).
+#[test]
+fn glslang_rejecting_hlsl_is_located() {
+    let name = "unlocated_hlsl_glslang_rejected.hlsl";
+    let out = halfway_cli()
+        .args(["translate", &format!("{DIR}/{name}")])
+        .args(["--stage", "frag", "--entry", "PSMain", "--to", "wgsl"])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.starts_with(&format!("{DIR}/{name}:1:1: error: HLSL parsing failed\n")),
+        "{stderr}"
+    );
+    assert!(stderr.contains("1 │ }"), "no excerpt: {stderr}");
+    assert!(out.stdout.is_empty(), "wrote output");
 }
 
 /// glslang segfaults on these HLSL inputs (Debian's glslangValidator too): the worker process

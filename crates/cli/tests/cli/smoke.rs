@@ -135,6 +135,62 @@ fn smoke_a_missing_golden_says_how_to_bless_it() {
     assert!(message.contains("HALFWAY_BLESS=1"), "{message}");
 }
 
+/// Blessing is a run of its own: with `HALFWAY_BLESS=1`, `halfway smoke --golden` writes the
+/// golden and exits 1 saying it blessed (it compared nothing); the next run, without the
+/// variable, compares with the file written and passes. In a child process, since the
+/// variable would make this process's other golden checks bless too.
+#[test]
+fn smoke_blessing_writes_the_golden_and_fails_the_run() {
+    let (dir, vert, frag) = user_pair();
+    let golden = dir.path().join("new.png");
+    let size = dir.path().join("small.toml");
+    std::fs::write(&size, "width = 16\nheight = 16\n").unwrap();
+    let run = |bless: bool| {
+        let mut cmd = crate::halfway();
+        cmd.env("XDG_RUNTIME_DIR", std::env::temp_dir())
+            .env_remove(smoke::BLESS_VAR)
+            .arg("smoke")
+            .args([&vert, &frag])
+            .arg("--scene")
+            .arg(&size)
+            .arg("--golden")
+            .arg(&golden);
+        if bless {
+            cmd.env(smoke::BLESS_VAR, "1");
+        }
+        cmd.output().unwrap()
+    };
+    let blessed = run(true);
+    let stderr = String::from_utf8_lossy(&blessed.stderr);
+    assert_eq!(blessed.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("blessed: wrote the image as the golden"),
+        "{stderr}"
+    );
+    assert!(golden.is_file(), "{stderr}");
+    let checked = run(false);
+    assert!(
+        checked.status.success(),
+        "{}",
+        String::from_utf8_lossy(&checked.stderr)
+    );
+}
+
+/// The image checks compare alpha as well as RGB: two images that differ in alpha alone
+/// differ.
+#[test]
+fn smoke_max_lsb_sees_alpha() {
+    let a = halfway_run::image::Image {
+        width: 2,
+        height: 1,
+        pixels: vec![[10, 20, 30, 255], [40, 50, 60, 255]],
+    };
+    let mut b = a.clone();
+    b.pixels[1][3] = 250;
+    assert_eq!(smoke::max_lsb(&a, &b), 5);
+    assert_eq!(smoke::max_lsb(&a, &a), 0);
+}
+
 #[test]
 fn smoke_the_reference_is_for_canonical_programs_only() {
     let (_dir, vert, frag) = user_pair();
@@ -152,6 +208,22 @@ fn smoke_the_reference_is_for_canonical_programs_only() {
         .cloned()
         .unwrap_or_default();
     assert!(message.contains("canonical"), "{message}");
+}
+
+/// A scene that shows nothing of the program (the far plane before the geometry) compares
+/// no pixel with the reference: the check fails instead of passing on nothing.
+#[test]
+fn smoke_the_reference_check_fails_when_no_pixel_is_compared() {
+    let mut empty = scene(16);
+    empty.camera.far = 0.5;
+    let rendered = Program::canonical(Canonical::BlinnPhong)
+        .scene(empty)
+        .render()
+        .unwrap_or_else(|e| panic!("{e}"));
+    let why = rendered
+        .check_matches_reference(1)
+        .expect_err("an empty comparison passed");
+    assert!(why.contains("no pixel was compared"), "{why}");
 }
 
 #[test]

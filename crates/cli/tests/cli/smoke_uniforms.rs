@@ -219,18 +219,17 @@ fn halfway(args: &[&std::ffi::OsStr]) -> std::process::Output {
 #[test]
 fn smoke_uniforms_cli_smoke_and_render_take_the_file() {
     let dir = tempfile::tempdir().unwrap();
-    // A vec4 array and no struct: `smoke` also draws the translator's WGSL on wgpu, and
-    // naga's WGSL for a lowered `float weights[3]` or struct uniform has strides that WGSL's
-    // uniform address space rejects (a gap of the WGSL path, not of the uniforms file).
+    // The float array of the library tests (the lowering stores its elements as `vec4`s, so
+    // the WGSL that `smoke` draws on wgpu holds it), without their struct: a uniform struct
+    // is lowered as an array of one whose stride (4 for `Gain`) WGSL's uniform address space
+    // rejects, a gap of the WGSL path, not of the uniforms file.
     let (vert, frag) = pair_with(
         dir.path(),
-        "uniform vec4 weights[2];\n",
-        "dot(weights[0] + weights[1], vec4(1.0))",
+        "uniform float weights[3];\n",
+        "(weights[0] + weights[1] + weights[2])",
     );
     let size = write(dir.path(), "small.toml", "width = 32\nheight = 32\n");
-    let text = "tint = [1.0, 0.5, 0.25]\n\
-                weights = [[0.25, 0.0, 0.0, 0.0], [0.25, 0.5, 0.0, 0.0]]\n\
-                flip = 0\n";
+    let text = "tint = [1.0, 0.5, 0.25]\nweights = [0.25, 0.25, 0.5]\nflip = 0\n";
     let good = write(dir.path(), "good.toml", text);
     let out = halfway(&[
         "smoke".as_ref(),

@@ -89,10 +89,14 @@ fn overrides_take_values_and_leave_no_override() {
         !wgsl.contains("override") && !wgsl.contains("if "),
         "{wgsl}"
     );
+    // `vec4(0.5) * gain` with gain = 2 folds to ones: the value taken, not the default 1
+    // (which gives 0.5) or the override left for later.
+    assert!(wgsl.contains("const gain: f32 = 2f;"), "{wgsl}");
     assert!(
-        wgsl.contains("vec4<f32>(1f, 1f, 1f, 1f)") || wgsl.contains("1f"),
+        wgsl.contains("var c: vec4<f32> = vec4<f32>(1f, 1f, 1f, 1f);"),
         "{wgsl}"
     );
+    assert!(!wgsl.contains("0.5f"), "{wgsl}");
     tools::wgsl_roundtrip(&wgsl);
     // Without a value for `use_fog` (it has no default) the error says what to do.
     let err = specialize::specialize(&parsed, &Specialization::default()).unwrap_err();

@@ -307,10 +307,11 @@ fn stable_hlsl_keeps_the_canonical_accuracy() {
     }
 }
 
-/// The cost instrument on a few small rounds: canonical's paired ratio to itself is exactly
-/// 1, the control's (canonical drawn again) and every variant's a finite positive number
-/// inside its interval, and the stable forms add instructions to
-/// the optimised fragment stage (`fp16_safe` more than `stable`: the cross-product lobe).
+/// The cost instrument on a few small rounds: a row for canonical, the control (canonical
+/// drawn again: the same SPIR-V) and each variant, every ratio a finite positive number (no
+/// timestamp missing), and the stable forms add instructions to the optimised fragment
+/// stage (`fp16_safe` more than `stable`: the cross-product lobe). The pairing itself is
+/// `cost_ratios_pair_the_frames_of_one_round`.
 #[test]
 fn cost_pairs_every_round_with_canonical() {
     use halfway_run::stress::cost::{self, Options};
@@ -326,19 +327,11 @@ fn cost_pairs_every_round_with_canonical() {
     let [canonical, control, stable, fp16_safe] = &report.rows[..] else {
         unreachable!()
     };
-    assert_eq!(
-        (canonical.ratio, canonical.ratio_q1, canonical.ratio_q3),
-        (1.0, 1.0, 1.0)
-    );
     // The control is the same code as canonical, drawn apart.
     assert_eq!(control.spirv, canonical.spirv);
     for r in [control, stable, fp16_safe] {
         assert!(r.ratio.is_finite() && r.ratio > 0.0, "{r:?}");
-        assert!(r.ratio_q1 <= r.ratio && r.ratio <= r.ratio_q3, "{r:?}");
-        assert!(
-            r.ratio_ci[0] <= r.ratio && r.ratio <= r.ratio_ci[1],
-            "{r:?}"
-        );
+        assert!(r.median_ms.is_finite() && r.median_ms > 0.0, "{r:?}");
     }
     assert!(canonical.spirv_opt < stable.spirv_opt, "{report:?}");
     assert!(stable.spirv_opt < fp16_safe.spirv_opt, "{report:?}");
@@ -350,6 +343,27 @@ fn cost_pairs_every_round_with_canonical() {
     })
     .unwrap();
     assert!(hlsl.rows[0].spirv_opt < hlsl.rows[2].spirv_opt, "{hlsl:?}");
+}
+
+/// The ratio is taken within each round: a variant exactly twice as slow as canonical in
+/// every round, on a machine whose speed swings a hundredfold from round to round, reads 2
+/// with no spread. Frames paired across rounds would spread it, and the ratio of the two
+/// medians is thrown by one odd round.
+#[test]
+fn cost_ratios_pair_the_frames_of_one_round() {
+    use halfway_run::stress::cost::paired_ratios;
+    let canonical = [1.0, 100.0, 10.0, 50.0, 2.0];
+    let variant = canonical.map(|t| 2.0 * t);
+    let paired = paired_ratios(&variant, &canonical);
+    assert_eq!((paired.median, paired.q1, paired.q3), (2.0, 2.0, 2.0));
+    assert_eq!(paired.ci, [2.0, 2.0]);
+    // The variant fast in one round only (0.5×): the paired median keeps the typical round,
+    // where the ratio of the two medians would read 5 / 10 = 0.5.
+    let mut one_off = variant;
+    one_off[2] = 5.0;
+    let paired = paired_ratios(&one_off, &canonical);
+    assert_eq!((paired.median, paired.q1, paired.q3), (2.0, 2.0, 2.0));
+    assert!(paired_ratios(&[], &[]).median.is_nan());
 }
 
 /// The median's interval: for 100 values 0..99 the ranks 50 ∓ 9.8, i.e. 40 and 60.

@@ -13,7 +13,7 @@ use crate::scene::{Program, Scene};
 use crate::stats;
 use crate::vulkan::draw::{self, Draw, Format, Shader, Topology};
 use crate::vulkan::render::{scene_inputs, unorm_image};
-use crate::vulkan::{Gpu, GpuOptions};
+use crate::vulkan::{self, Gpu, GpuOptions};
 use crate::Error;
 use halfway::variant::{self, Gamma, Variant};
 
@@ -193,12 +193,16 @@ fn measure_size(
     let first = report.rows.len();
     for (i, (c, own)) in candidates.iter().zip(&references).enumerate() {
         let image = &timed.images[i];
+        // The timed targets are 8-bit, which hold no NaN or Inf: one float draw counts them.
+        let frame = vulkan::render(gpu, &c.program, &scenes[i], false)?;
+        report.messages.extend(frame.messages);
         report.rows.push(Row {
             variant: c.name.clone(),
             size,
             timing: timed.timing(i, floor_median),
             own: own_metrics(image, own, c.srgb()),
             canonical: canonical_metrics(image, &canon, own),
+            float: compare::compare_f32(&frame.float, &own.reference, Some(&own.covered)),
             coverage_mismatch: own.coverage_mismatch,
             pareto: false,
         });

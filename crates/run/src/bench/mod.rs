@@ -121,6 +121,9 @@ pub struct Row {
     pub own: Metrics,
     /// Against the canonical program's f64 image (pixels covered by either).
     pub canonical: Metrics,
+    /// An untimed RGBA32F draw against the variant's own reference: where NaN and Inf are
+    /// counted, since the timed 8-bit targets above cannot hold them.
+    pub float: Metrics,
     /// Gouraud only: pixels left out of `own` because two rasterizations disagreed.
     pub coverage_mismatch: u64,
     /// On the Pareto front of its size (time ratio against max LSB from the canonical image).

@@ -36,7 +36,7 @@ pub fn markdown(report: &BenchReport) -> String {
         for row in report.rows.iter().filter(|r| r.size == size) {
             let _ = writeln!(
                 s,
-                "| {} | {:.1} | {:.3} | {} | {:.2} | {} | {} | {} | {} | {:.2e} | {:.1} | {}/{} | {} |",
+                "| {} | {:.1} | {:.3} | {} | {:.2} | {} | {} | {} | {} | {:.2e} | {:.1} | {} | {} |",
                 row.variant,
                 row.timing.pipeline_ms,
                 row.timing.median_ms,
@@ -48,8 +48,7 @@ pub fn markdown(report: &BenchReport) -> String {
                 pct(row.canonical.share_within_1_lsb),
                 row.canonical.rmse,
                 row.canonical.psnr_db,
-                row.own.nan_count + row.canonical.nan_count,
-                row.own.inf_count + row.canonical.inf_count,
+                row.float.nan_inf(),
                 if row.pareto { "◆" } else { "" }
             );
         }
@@ -85,6 +84,11 @@ fn timing_cells(t: &Timing) -> String {
     )
 }
 
+/// An empty cell where nothing was counted.
+fn count(n: Option<u64>) -> String {
+    n.map(|n| n.to_string()).unwrap_or_default()
+}
+
 fn row_line(row: &Row) -> String {
     format!(
         "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
@@ -101,8 +105,8 @@ fn row_line(row: &Row) -> String {
         row.canonical.share_within_1_lsb,
         row.canonical.rmse,
         row.canonical.psnr_db,
-        row.own.nan_count + row.canonical.nan_count,
-        row.own.inf_count + row.canonical.inf_count,
+        count(row.float.nan_count),
+        count(row.float.inf_count),
         row.pareto
     )
 }

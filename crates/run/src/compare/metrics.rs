@@ -28,10 +28,14 @@
 //!
 //! ## Non-finite values
 //!
-//! A NaN or ±Inf the GPU stored is counted (per channel) in `nan_count` / `inf_count`, makes
-//! its pixel neither exact nor within 1 LSB, and is left out of `max_abs`, `rmse` and
-//! `max_lsb` (which would otherwise be NaN or infinite and hide everything else). A pixel
-//! whose *reference* is not finite is skipped and counted in `reference_nonfinite`.
+//! Only a float target can hold a NaN or ±Inf: an 8-bit attachment stores *some* code for
+//! one (Vulkan leaves which undefined), so an 8-bit image cannot show whether the shader
+//! produced one, and its `nan_count` / `inf_count` are `None` ("n/a" in reports), never a 0
+//! that nothing counted. Whoever claims "no NaN" must draw a float target and compare that.
+//! On an `f32` image a NaN or ±Inf is counted (per channel), makes its pixel neither exact
+//! nor within 1 LSB, and is left out of `max_abs`, `rmse` and `max_lsb` (which would
+//! otherwise be NaN or infinite and hide everything else). A pixel whose *reference* is not
+//! finite is skipped and counted in `reference_nonfinite`.
 
 use crate::image::Image;
 use serde::Serialize;
@@ -129,10 +133,11 @@ pub struct Metrics {
     pub share_exact: f64,
     /// Share of compared pixels whose three codes are within 1 of the correctly rounded ones.
     pub share_within_1_lsb: f64,
-    /// RGB channel values the GPU stored as NaN.
-    pub nan_count: u64,
-    /// RGB channel values the GPU stored as ±Inf.
-    pub inf_count: u64,
+    /// RGB channel values the GPU stored as NaN; `None` for an 8-bit image, which cannot hold
+    /// one (see the module documentation).
+    pub nan_count: Option<u64>,
+    /// RGB channel values the GPU stored as ±Inf; `None` for an 8-bit image.
+    pub inf_count: Option<u64>,
     /// Pixels in the mask skipped because the reference itself is not finite.
     pub reference_nonfinite: u64,
 }
@@ -244,10 +249,11 @@ pub fn compare(gpu: Stored<'_>, reference: &Image<f64>, mask: Option<&[bool]>) -
         max_lsb: 0,
         share_exact: 0.0,
         share_within_1_lsb: 0.0,
-        nan_count: 0,
-        inf_count: 0,
+        nan_count: None,
+        inf_count: None,
         reference_nonfinite: 0,
     };
+    let (mut nan, mut inf) = (0u64, 0u64);
     let (mut sum_sq, mut finite_channels, mut exact, mut within1) = (0.0f64, 0u64, 0u64, 0u64);
     for i in 0..reference.pixels.len() {
         let channels = match pixel_error(&gpu, reference, mask, i) {
@@ -262,11 +268,11 @@ pub fn compare(gpu: Stored<'_>, reference: &Image<f64>, mask: Option<&[bool]>) -
         let mut worst = 0u32;
         for ch in &channels {
             match *ch {
-                Channel::NonFinite { nan } => {
-                    if nan {
-                        m.nan_count += 1;
+                Channel::NonFinite { nan: is_nan } => {
+                    if is_nan {
+                        nan += 1;
                     } else {
-                        m.inf_count += 1;
+                        inf += 1;
                     }
                     worst = u32::MAX;
                 }
@@ -281,6 +287,9 @@ pub fn compare(gpu: Stored<'_>, reference: &Image<f64>, mask: Option<&[bool]>) -
         }
         exact += (worst == 0) as u64;
         within1 += (worst <= 1) as u64;
+    }
+    if m.encoding == Encoding::Float32 {
+        (m.nan_count, m.inf_count) = (Some(nan), Some(inf));
     }
     if finite_channels > 0 {
         m.rmse = (sum_sq / finite_channels as f64).sqrt();
@@ -313,6 +322,22 @@ pub fn compare_f32(gpu: &Image<f32>, reference: &Image<f64>, mask: Option<&[bool
     compare(Stored::Float32(gpu), reference, mask)
 }
 
+impl Metrics {
+    /// NaN and Inf values the GPU stored, together; `None` for an 8-bit image.
+    pub fn non_finite(&self) -> Option<u64> {
+        Some(self.nan_count? + self.inf_count?)
+    }
+
+    /// `NaN/Inf` as reports print it: `3/0`, or `n/a` for an 8-bit image, which cannot hold
+    /// either (so that an uncounted 0 is never printed as a finding).
+    pub fn nan_inf(&self) -> String {
+        match (self.nan_count, self.inf_count) {
+            (Some(nan), Some(inf)) => format!("{nan}/{inf}"),
+            _ => "n/a".to_owned(),
+        }
+    }
+}
+
 impl fmt::Display for Metrics {
     /// A small two-column table, one figure a line.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -340,11 +365,7 @@ impl fmt::Display for Metrics {
         writeln!(f, "{:<20} {}", "max 8-bit error", self.max_lsb)?;
         writeln!(f, "{:<20} {}", "exact (8-bit)", pct(self.share_exact))?;
         writeln!(f, "{:<20} {}", "within 1 LSB", pct(self.share_within_1_lsb))?;
-        write!(
-            f,
-            "{:<20} {} / {}",
-            "NaN / Inf values", self.nan_count, self.inf_count
-        )?;
+        write!(f, "{:<20} {}", "NaN / Inf values", self.nan_inf())?;
         if self.reference_nonfinite > 0 {
             write!(
                 f,

@@ -267,12 +267,11 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<CrosscheckRepor
         .max_by_key(|p| p.metrics.max_lsb)
         .ok_or_else(|| Error::Interface("no front end drew anything".into()))?;
     let heatmap = compare::heatmap(Stored::Unorm8(&worst.image), &truth, None, 4);
-    let passed = paths.iter().all(|p| {
-        p.metrics.max_lsb <= request.tolerance_lsb
-            && p.metrics.nan_count == 0
-            && p.metrics.inf_count == 0
-            && p.messages.is_empty()
-    });
+    // Both sides draw 8-bit targets, which cannot hold a NaN or an Inf (`compare`'s module
+    // documentation): the match is the codes and the validation layer's silence.
+    let passed = paths
+        .iter()
+        .all(|p| p.metrics.max_lsb <= request.tolerance_lsb && p.messages.is_empty());
     Ok(CrosscheckReport {
         vertex: vertex.name.clone(),
         fragment: fragment.name.clone(),
@@ -308,15 +307,14 @@ impl CrosscheckReport {
         for p in &self.paths {
             let m = &p.metrics;
             s += &format!(
-                "via {}: {} pixels, {:.4}% within 1 LSB, {:.4}% exact, max {} LSB, PSNR {:.1} dB, NaN {}, Inf {}{}\n",
+                "via {}: {} pixels, {:.4}% within 1 LSB, {:.4}% exact, max {} LSB, PSNR {:.1} dB, NaN/Inf {} (8-bit targets){}\n",
                 p.via,
                 m.pixels_compared,
                 100.0 * m.share_within_1_lsb,
                 100.0 * m.share_exact,
                 m.max_lsb,
                 m.psnr_db,
-                m.nan_count,
-                m.inf_count,
+                m.nan_inf(),
                 if p.messages.is_empty() { String::new() } else { format!(", {} validation messages", p.messages.len()) }
             );
         }

@@ -1,13 +1,18 @@
-//! Golden PNGs: compare with one (by [`max_lsb`], the largest difference in 8-bit codes,
-//! which the other image checks use too), write a heatmap of the difference on failure,
-//! bless a new one on request.
+//! Golden PNGs: compare with one (by [`max_lsb`], the largest difference in 8-bit codes on
+//! any of the four channels, which the other image checks use too), write a heatmap of the
+//! difference on failure, bless a new one on request.
+//!
+//! Blessing is a step of its own: with [`BLESS_VAR`] set the check writes the image as the
+//! golden and *fails*, saying so, so that a run that blessed can never pass as a run that
+//! compared (the next run, without the variable, compares with what was written).
 
 use std::path::{Path, PathBuf};
 
-use crate::compare::{self, heatmap, Stored};
+use crate::compare::{heatmap, Stored};
 use crate::image::Image;
 
-/// Set to `1` to write the rendered image as the new golden instead of comparing.
+/// Set to `1` to write the rendered image as the new golden instead of comparing; the check
+/// then fails, naming the file it wrote.
 pub const BLESS_VAR: &str = "HALFWAY_BLESS";
 
 /// `golden.png` → `golden.diff.png`.
@@ -15,15 +20,12 @@ pub fn diff_path(golden: &Path) -> PathBuf {
     golden.with_extension("diff.png")
 }
 
-/// Compares `image` with the golden PNG at `golden` (every channel within `lsb` codes), or
-/// blesses it. The error says what differs and where the heatmap went.
+/// Compares `image` with the golden PNG at `golden` (every channel, alpha included, within
+/// `lsb` codes), or blesses it, which is an error too. The error says what differs and where
+/// the heatmap went.
 pub fn check(image: &Image<u8>, golden: &Path, lsb: u32) -> Result<(), String> {
     if std::env::var(BLESS_VAR).is_ok_and(|v| v == "1") {
-        if let Some(dir) = golden.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir)
-                .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-        }
-        return image.save_png(golden);
+        return bless(image, golden);
     }
     let expected = load(golden)?;
     if (expected.width, expected.height) != (image.width, image.height) {
@@ -56,7 +58,20 @@ pub fn check(image: &Image<u8>, golden: &Path, lsb: u32) -> Result<(), String> {
         Err(e) => format!("no heatmap: {e}"),
     };
     Err(format!(
-        "differs from the golden {} by {d} LSB (allowed {lsb}); {saved}; {BLESS_VAR}=1 writes the new image as the golden",
+        "differs from the golden {} by {d} LSB (allowed {lsb}); {saved}; if the new picture is right, bless it in a run of its own with {BLESS_VAR}=1 (that run writes the golden and fails)",
+        golden.display()
+    ))
+}
+
+/// Writes `image` as the golden, and fails: a blessed image was compared with nothing.
+fn bless(image: &Image<u8>, golden: &Path) -> Result<(), String> {
+    if let Some(dir) = golden.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    image.save_png(golden)?;
+    Err(format!(
+        "blessed: wrote the image as the golden {} ({BLESS_VAR}=1); nothing was compared, so this run fails: run again without {BLESS_VAR} to check against it",
         golden.display()
     ))
 }
@@ -64,25 +79,27 @@ pub fn check(image: &Image<u8>, golden: &Path, lsb: u32) -> Result<(), String> {
 fn load(path: &Path) -> Result<Image<u8>, String> {
     Image::load_png(path).map_err(|e| {
         format!(
-            "cannot read the golden {}: {e} (run with {BLESS_VAR}=1 to write it)",
+            "cannot read the golden {}: {e} (bless it in a run of its own with {BLESS_VAR}=1, which writes it and fails)",
             path.display()
         )
     })
 }
 
-/// The largest difference, in 8-bit codes, between two images of one size on any channel.
+/// The largest difference, in 8-bit codes, between two images of one size on any channel,
+/// alpha included.
 ///
 /// # Panics
 /// If the sizes differ.
 pub fn max_lsb(a: &Image<u8>, b: &Image<u8>) -> u32 {
-    let as_reference = Image {
-        width: b.width,
-        height: b.height,
-        pixels: b
-            .pixels
-            .iter()
-            .map(|p| p.map(|c| c as f64 / 255.0))
-            .collect(),
-    };
-    compare::compare(Stored::Unorm8(a), &as_reference, None).max_lsb
+    assert_eq!(
+        (a.width, a.height),
+        (b.width, b.height),
+        "the images differ in size"
+    );
+    a.pixels
+        .iter()
+        .zip(&b.pixels)
+        .flat_map(|(p, q)| p.iter().zip(q).map(|(x, y)| u32::from(x.abs_diff(*y))))
+        .max()
+        .unwrap_or(0)
 }

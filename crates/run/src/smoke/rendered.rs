@@ -54,7 +54,7 @@ impl Rendered {
         self.or_panic(self.check_matches_png(golden, lsb))
     }
 
-    /// Panics unless the other compile and draw paths agree within 1 LSB
+    /// Panics unless the other compile and draw paths agree within 1 LSB on every channel
     /// ([`Rendered::check_paths_agree`]).
     pub fn assert_paths_agree(&self) -> &Self {
         self.or_panic(self.check_paths_agree())
@@ -114,12 +114,14 @@ impl Rendered {
 
     /// Whether the image is within `lsb` codes of the golden PNG at `golden`, on every
     /// channel of every pixel; on failure a heatmap of the difference is written next to it
-    /// ([`diff_path`](super::diff_path)). With `HALFWAY_BLESS=1` the image is written as the new golden.
+    /// ([`diff_path`](super::diff_path)). With `HALFWAY_BLESS=1` the image is written as the
+    /// new golden and the check fails, saying so: blessing is a step of its own.
     pub fn check_matches_png(&self, golden: impl AsRef<Path>, lsb: u32) -> Result<(), String> {
         golden::check(&self.frame.unorm, golden.as_ref(), lsb)
     }
 
-    /// Whether the other compile and draw paths give the same picture within 1 LSB: wgpu
+    /// Whether the other compile and draw paths give the same picture within 1 LSB on every
+    /// channel, alpha included: wgpu
     /// drawing the translator's WGSL against ash drawing its SPIR-V, and (feature `glslang`,
     /// GLSL inputs) glslang's GLSL front end against naga's.
     pub fn check_paths_agree(&self) -> Result<(), String> {
@@ -152,7 +154,9 @@ impl Rendered {
 
     /// For a canonical program: whether the render is within `lsb` codes of the f64
     /// reference on identical inputs (the interpolated values the GPU's fragment stage
-    /// received), with no validation message and nothing non-finite.
+    /// received), with no validation message, no NaN or Inf in the RGBA32F target, a finite
+    /// reference everywhere, and at least one pixel compared (a scene that shows nothing
+    /// proves nothing).
     pub fn check_matches_reference(&self, lsb: u32) -> Result<(), String> {
         let Origin::Canonical(model) = self.program.origin else {
             return Err("the f64 reference needs a canonical program (Program::canonical): a user's shaders have no f64 model; check the paths or a golden PNG instead".into());
@@ -170,26 +174,7 @@ impl Rendered {
                 accuracy::measure(&mut gpu, &self.compiled, model, via, &self.program.scene)
             })
             .map_err(|e| e.to_string())?;
-        let a = &measured.accuracy;
-        if !a.messages.is_empty() {
-            return Err(format!("validation messages: {:?}", a.messages));
-        }
-        let m = &a.identical;
-        if (m.nan_count, m.inf_count) != (0, 0) {
-            return Err(format!(
-                "non-finite output: {} NaN, {} Inf",
-                m.nan_count, m.inf_count
-            ));
-        }
-        if m.max_lsb > lsb {
-            return Err(format!(
-                "{} LSB from the f64 reference (allowed {lsb}); {:.4}% of {} pixels within 1 LSB",
-                m.max_lsb,
-                m.share_within_1_lsb * 100.0,
-                m.pixels_compared
-            ));
-        }
-        Ok(())
+        judge_reference(&measured.accuracy, lsb)
     }
 
     /// For a user's legacy GLSL pair, the check of shaders that have no f64 model: GL
@@ -241,4 +226,41 @@ impl Rendered {
             }),
         }
     }
+}
+
+/// What [`Rendered::check_matches_reference`] requires of a measurement. NaN and Inf are
+/// counted on the RGBA32F target, since the 8-bit one cannot hold them.
+fn judge_reference(a: &accuracy::Accuracy, lsb: u32) -> Result<(), String> {
+    if !a.messages.is_empty() {
+        return Err(format!("validation messages: {:?}", a.messages));
+    }
+    let m = &a.identical;
+    if m.pixels_compared == 0 {
+        return Err(
+            "no pixel was compared with the f64 reference: the scene shows nothing of the program"
+                .into(),
+        );
+    }
+    if m.reference_nonfinite > 0 {
+        return Err(format!(
+            "the f64 reference is not finite at {} pixels: the scene is outside the model's domain",
+            m.reference_nonfinite
+        ));
+    }
+    let float = &a.identical_f32;
+    if float.non_finite() != Some(0) {
+        return Err(format!(
+            "non-finite output in the RGBA32F target: NaN/Inf {}",
+            float.nan_inf()
+        ));
+    }
+    if m.max_lsb > lsb {
+        return Err(format!(
+            "{} LSB from the f64 reference (allowed {lsb}); {:.4}% of {} pixels within 1 LSB",
+            m.max_lsb,
+            m.share_within_1_lsb * 100.0,
+            m.pixels_compared
+        ));
+    }
+    Ok(())
 }

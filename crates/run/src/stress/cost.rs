@@ -184,15 +184,15 @@ pub fn run(options: &Options) -> Result<CostReport, Error> {
     };
     let mut rows = Vec::new();
     for (i, (v, (_, program))) in variants.iter().zip(&compiled).enumerate() {
-        let ratios: Vec<f64> = times[i].iter().zip(&times[0]).map(|(t, c)| t / c).collect();
+        let paired = paired_ratios(&times[i], &times[0]);
         let words = &program.fragment.spirv;
         rows.push(Cost {
             variant: if i == 1 { CONTROL.into() } else { v.name() },
             median_ms: median(&times[i]).unwrap_or(f64::NAN),
-            ratio: median(&ratios).unwrap_or(f64::NAN),
-            ratio_q1: quantile(&ratios, 0.25).unwrap_or(f64::NAN),
-            ratio_q3: quantile(&ratios, 0.75).unwrap_or(f64::NAN),
-            ratio_ci: median_interval(&ratios),
+            ratio: paired.median,
+            ratio_q1: paired.q1,
+            ratio_q3: paired.q3,
+            ratio_ci: paired.ci,
             spirv: spirv_instructions(words),
             spirv_opt: optimized_instructions(words).map_err(Error::Request)?,
         });
@@ -204,6 +204,32 @@ pub fn run(options: &Options) -> Result<CostReport, Error> {
         rounds: options.rounds,
         rows,
     })
+}
+
+/// The paired ratios' figures: [`paired_ratios`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PairedRatios {
+    /// The median of the round-by-round ratios.
+    pub median: f64,
+    /// Their first quartile.
+    pub q1: f64,
+    /// Their third quartile.
+    pub q3: f64,
+    /// The 95% interval of the median ([`median_interval`]).
+    pub ci: [f64; 2],
+}
+
+/// The figures of t(variant) / t(canonical) taken round by round: `variant[r]` over
+/// `canonical[r]`, the two frames of one round, so that what slowed the machine during a
+/// round cancels (the module documentation). NaN where there are no rounds.
+pub fn paired_ratios(variant: &[f64], canonical: &[f64]) -> PairedRatios {
+    let ratios: Vec<f64> = variant.iter().zip(canonical).map(|(t, c)| t / c).collect();
+    PairedRatios {
+        median: median(&ratios).unwrap_or(f64::NAN),
+        q1: quantile(&ratios, 0.25).unwrap_or(f64::NAN),
+        q3: quantile(&ratios, 0.75).unwrap_or(f64::NAN),
+        ci: median_interval(&ratios),
+    }
 }
 
 /// The 95% distribution-free confidence interval of the median of `values`: the sorted

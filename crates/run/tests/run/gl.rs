@@ -11,6 +11,7 @@ use halfway_run::accuracy;
 use halfway_run::crosscheck::{self, values, CrosscheckReport, Request};
 use halfway_run::gl::{canonical, Api, GlContext};
 use halfway_run::scene::{Program, Scene};
+use halfway_run::smoke::max_lsb;
 use halfway_run::texture::{Texture, TextureKind};
 use halfway_run::vulkan::Gpu;
 use halfway_run::CompiledProgram;
@@ -615,17 +616,6 @@ fn texture_2d_proj_vec4() {
     );
     assert_match(&report);
     assert_mip_levels_seen(&report, 2);
-}
-
-/// Largest RGB difference between two images of one size.
-fn max_lsb(a: &halfway_run::image::Image<u8>, b: &halfway_run::image::Image<u8>) -> u8 {
-    assert_eq!((a.width, a.height), (b.width, b.height));
-    a.pixels
-        .iter()
-        .zip(&b.pixels)
-        .flat_map(|(p, q)| (0..3).map(move |i| p[i].abs_diff(q[i])))
-        .max()
-        .unwrap_or(0)
 }
 
 /// `texture2DProj(tex, p)` is `texture2D(tex, p.xy / p.z)` (vec3) and

@@ -483,7 +483,7 @@ fn identical_images_are_exact() {
     assert_eq!(json["encoding"], "unorm8");
     assert_eq!(json["share_exact"], 1.0);
     let f = compare::compare_f32(&to_f32(&reference), &reference, None);
-    assert_eq!((f.max_lsb, f.share_exact, f.nan_count), (0, 1.0, 0));
+    assert_eq!((f.max_lsb, f.share_exact, f.nan_count), (0, 1.0, Some(0)));
     assert!(f.max_abs < 1e-7);
     assert!(m.to_string().contains("psnr"), "{m}");
 }
@@ -570,7 +570,8 @@ fn nan_and_inf_are_counted_not_averaged() {
     gpu.pixels[2][2] = f32::INFINITY;
     gpu.pixels[3][3] = f32::NAN; // alpha: not compared
     let m = compare::compare_f32(&gpu, &reference, None);
-    assert_eq!((m.nan_count, m.inf_count), (2, 1));
+    assert_eq!((m.nan_count, m.inf_count), (Some(2), Some(1)));
+    assert_eq!((m.non_finite(), m.nan_inf()), (Some(3), "2/1".to_owned()));
     assert!(m.max_abs.is_finite() && m.max_abs < 1e-7 && m.rmse.is_finite());
     assert_eq!(m.max_lsb, 0);
     assert!((m.share_exact - 253.0 / 256.0).abs() < 1e-12);
@@ -579,6 +580,26 @@ fn nan_and_inf_are_counted_not_averaged() {
     bad_ref.pixels[9][0] = f64::NAN;
     let m = compare::compare_f32(&to_f32(&reference), &bad_ref, None);
     assert_eq!((m.reference_nonfinite, m.pixels_compared), (1, 255));
+}
+
+/// An 8-bit image cannot hold a NaN or an Inf, so its count is "n/a", never a 0 that
+/// nothing counted: a check of finiteness must draw a float target.
+#[test]
+fn an_8_bit_image_reports_no_nan_count() {
+    let (reference, gpu) = exact_pair();
+    for m in [
+        compare::compare_unorm8(&gpu, &reference, None),
+        compare::compare_srgb8(&gpu, &reference, None),
+    ] {
+        assert_eq!(
+            (m.nan_count, m.inf_count, m.non_finite()),
+            (None, None, None)
+        );
+        assert_eq!(m.nan_inf(), "n/a");
+        assert!(m.to_string().contains("NaN / Inf values     n/a"), "{m}");
+        let json = serde_json::to_value(&m).unwrap();
+        assert_eq!(json["nan_count"], serde_json::Value::Null);
+    }
 }
 
 #[test]
