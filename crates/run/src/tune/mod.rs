@@ -147,18 +147,18 @@ fn draw(options: &Options, variants: Vec<Variant>) -> Result<Vec<Tried>, Error> 
         .rows
         .iter()
         .map(|row| {
-            let nonfinite = row.canonical.nan_count + row.canonical.inf_count;
+            // NaN/Inf from the bench's untimed RGBA32F draw: the 8-bit image cannot hold them.
+            let nonfinite = row.float.non_finite();
             Tried {
                 variant: row.variant.clone(),
                 scene_max_lsb: Some(row.canonical.max_lsb),
-                scene_nonfinite: Some(nonfinite),
+                scene_nonfinite: nonfinite,
                 stress: None,
                 ratio: None,
-                rejected: choose::scene_verdict(
-                    row.canonical.max_lsb,
-                    nonfinite,
-                    options.budget_lsb,
-                ),
+                rejected: match nonfinite {
+                    Some(n) => choose::scene_verdict(row.canonical.max_lsb, n, options.budget_lsb),
+                    None => Some("no float draw counted its NaN/Inf".into()),
+                },
             }
         })
         .collect())
