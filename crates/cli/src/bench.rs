@@ -43,6 +43,10 @@ pub struct Args {
     /// Vulkan device: an index or a name substring (default: lavapipe).
     #[arg(long)]
     device: Option<String>,
+    /// The feed file (TOML): values for the canonical programs' uniforms by name, over the
+    /// scene's.
+    #[arg(long, visible_alias = "uniforms")]
+    feed: Option<PathBuf>,
     /// Turn on the Vulkan validation layer (slows every frame: not for figures).
     #[arg(long)]
     validation: bool,
@@ -88,6 +92,22 @@ fn options(args: &Args) -> Result<Options, String> {
         ViaArg::Naga => Via::Naga,
         ViaArg::Glslang => Via::Glslang,
     };
+    if let Some(path) = &args.feed {
+        options.scene.feed = input::feed_file(path, false)?;
+        // Checked against the program the scene draws, so that a name it lacks is an error
+        // at the file's key, not a value silently unused.
+        let program = halfway_run::CompiledProgram::canonical(options.scene.program, options.via)
+            .map_err(|e| format!("error: {e}"))?;
+        let blocks = halfway_run::uniforms::program_blocks(&program.interfaces())
+            .map_err(|e| format!("error: {e}"))?;
+        let text = std::fs::read_to_string(path).unwrap_or_default();
+        let warnings = options
+            .scene
+            .feed
+            .check(&blocks, &program.vertex.interface().attributes)
+            .map_err(|d| d.render(&text, false))?;
+        input::print_diagnostics(&warnings);
+    }
     options.device = args.device.clone();
     options.validation = args.validation;
     Ok(options)

@@ -1,11 +1,11 @@
-//! `halfway crosscheck [VERT] FRAG [--uniforms U] [--scene S] [--heatmap H]`: parses
-//! arguments, calls `halfway_run::crosscheck`, prints and writes what it returns. Exit 1 on bad
-//! input or when the images differ past the tolerance.
+//! `halfway crosscheck [VERT] FRAG [--feed F] [--strict] [--scene S] [--heatmap H]`: parses
+//! arguments, calls `halfway_run::crosscheck`, prints and writes what it returns (the feed's
+//! notes on stderr). Exit 1 on bad input or when the images differ past the tolerance.
 
 use std::path::PathBuf;
 
 use halfway::{Diagnostics, Source};
-use halfway_run::crosscheck::{self, values, Request};
+use halfway_run::crosscheck::{self, Request};
 use halfway_run::scene::Scene;
 use halfway_run::Error;
 
@@ -17,9 +17,13 @@ pub struct Args {
     /// quad whose varyings carry its texture coordinate).
     #[arg(required = true, num_args = 1..=2, value_names = ["VERT", "FRAG"])]
     inputs: Vec<String>,
-    /// Uniform values by name (TOML); canonical names not given come from the scene.
+    /// The feed file (TOML): uniform values and roles, attribute streams; what it does not
+    /// give comes from the scene and the names' spellings.
+    #[arg(long, visible_alias = "uniforms")]
+    feed: Option<PathBuf>,
+    /// A uniform the feed gives no value is an error, not GL's initial 0 with a note.
     #[arg(long)]
-    uniforms: Option<PathBuf>,
+    strict: bool,
     /// Scene file (TOML): image size, background, mesh, camera, light, material.
     #[arg(long)]
     scene: Option<PathBuf>,
@@ -94,22 +98,22 @@ pub fn run(args: Args) -> i32 {
         },
         None => Scene::default(),
     };
-    let uniforms = match &args.uniforms {
-        Some(path) => match read_text(path, "uniforms file") {
-            Ok((name, text)) => match values::UniformsFile::from_toml(&name, &text) {
-                Ok(v) => {
-                    files.push((name, text));
-                    v
-                }
-                Err(d) => {
-                    eprint!("{}", d.render(&text, false));
-                    return 1;
-                }
-            },
-            Err(code) => return code,
-        },
-        None => Default::default(),
+    let mut feed = halfway_run::feed::FeedFile {
+        strict: args.strict,
+        ..Default::default()
     };
+    if let Some(path) = &args.feed {
+        match input::feed_file(path, args.strict) {
+            Ok(f) => feed = f,
+            Err(message) => {
+                eprint!("{message}");
+                return 1;
+            }
+        }
+        if let Ok((name, text)) = read_text(path, "feed file") {
+            files.push((name, text));
+        }
+    }
     let Some(fragment) = sources.pop() else {
         eprintln!("error: crosscheck needs a fragment shader");
         return 2;
@@ -118,7 +122,7 @@ pub fn run(args: Args) -> i32 {
         vertex: sources.pop(),
         fragment,
         scene,
-        uniforms,
+        feed,
         points: args.points,
         tolerance_lsb: args.tolerance,
         device: args.device.clone(),
@@ -135,6 +139,7 @@ pub fn run(args: Args) -> i32 {
             return 1;
         }
     };
+    report(&Diagnostics(outcome.notes.clone()), &files);
     for (path, image) in [
         (&args.output, &outcome.gl_image),
         (&args.heatmap, &outcome.heatmap),

@@ -183,3 +183,23 @@ pub fn finish_report<N: AsRef<str>>(
         }
     }
 }
+
+/// Reads a feed file (`--feed`, alias `--uniforms`); a malformed one is the located error,
+/// rendered, as the message. `strict` makes a uniform left at GL's initial 0 an error.
+pub fn feed_file(path: &Path, strict: bool) -> Result<halfway_run::feed::FeedFile, String> {
+    let name = path.display().to_string();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("{name}: error: cannot read the feed file: {e}"))?;
+    let feed =
+        halfway_run::feed::FeedFile::from_toml(&name, &text).map_err(|d| d.render(&text, false))?;
+    Ok(halfway_run::feed::FeedFile { strict, ..feed })
+}
+
+/// Prints diagnostics (the feed's notes and warnings, an error's located messages) on
+/// stderr, each with an excerpt of the file it names, read again from disk.
+pub fn print_diagnostics(diagnostics: &[halfway::Diagnostic]) {
+    for d in diagnostics {
+        let text = std::fs::read_to_string(&d.file).unwrap_or_default();
+        eprint!("{}", d.render(&text, false));
+    }
+}

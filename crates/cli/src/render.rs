@@ -67,9 +67,13 @@ pub struct Args {
     /// writes it).
     #[arg(long, requires = "vert")]
     golden: Option<PathBuf>,
-    /// With --vert/--frag: uniform values by name (TOML, as `crosscheck --uniforms` reads it).
+    /// With --vert/--frag: the feed file (TOML, as `crosscheck --feed` reads it): uniform
+    /// values and roles, attribute streams.
+    #[arg(long, visible_alias = "uniforms", requires = "vert")]
+    feed: Option<PathBuf>,
+    /// With --vert/--frag: a uniform the feed gives no value is an error, not GL's initial 0.
     #[arg(long, requires = "vert")]
-    uniforms: Option<PathBuf>,
+    strict: bool,
 }
 
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -212,7 +216,8 @@ fn render_pair(args: &Args, scene: Scene, vert: &Path, frag: &Path) -> i32 {
         eprintln!("error: --vert/--frag draw on Vulkan (ash); `halfway smoke` also checks wgpu");
         return 2;
     }
-    let rendered = match crate::smoke::render(vert, frag, args.uniforms.as_deref(), scene) {
+    let rendered = match crate::smoke::render(vert, frag, args.feed.as_deref(), args.strict, scene)
+    {
         Ok(r) => r,
         Err(code) => return code,
     };

@@ -1,6 +1,7 @@
-//! `halfway smoke a.vert a.frag [--uniforms u.toml] [--scene FILE] [--golden g.png] [--lsb N]
-//! [--gl [LSB]]`: a user's pair drawn on lavapipe with the validation layer on, held to
-//! `halfway_run::smoke`'s checks. Exit 1 with the reason on the first failure.
+//! `halfway smoke a.vert a.frag [--feed f.toml] [--strict] [--scene FILE] [--golden g.png]
+//! [--lsb N] [--gl [LSB]]`: a user's pair drawn on lavapipe with the validation layer on, held
+//! to `halfway_run::smoke`'s checks. The feed's notes go to stderr. Exit 1 with the reason on
+//! the first failure.
 
 use std::path::{Path, PathBuf};
 
@@ -16,10 +17,13 @@ pub struct Args {
     vert: PathBuf,
     /// The fragment stage.
     frag: PathBuf,
-    /// Uniform values by name (TOML, as `crosscheck --uniforms` reads it); every uniform the
-    /// scene has no value for must be there, and every name must be one of the program's.
+    /// The feed file (TOML, as `crosscheck --feed` reads it): uniform values and roles,
+    /// attribute streams; every name must be one of the program's.
+    #[arg(long, visible_alias = "uniforms")]
+    feed: Option<PathBuf>,
+    /// A uniform the feed gives no value is an error, not GL's initial 0 with a note.
     #[arg(long)]
-    uniforms: Option<PathBuf>,
+    strict: bool,
     /// Scene file (TOML); absent fields keep the canonical defaults.
     #[arg(long)]
     scene: Option<PathBuf>,
@@ -47,7 +51,13 @@ pub fn run(args: Args) -> i32 {
         },
         None => Scene::default(),
     };
-    let rendered = match render(&args.vert, &args.frag, args.uniforms.as_deref(), scene) {
+    let rendered = match render(
+        &args.vert,
+        &args.frag,
+        args.feed.as_deref(),
+        args.strict,
+        scene,
+    ) {
         Ok(r) => r,
         Err(code) => return code,
     };
@@ -88,25 +98,26 @@ pub fn run(args: Args) -> i32 {
     input::print(&report).err().unwrap_or(0)
 }
 
-/// Draws a user's pair with the values of an optional uniforms file; on failure prints the
-/// reason (diagnostics with their excerpts) and gives the exit status.
+/// Draws a user's pair fed by an optional feed file; prints the feed's notes; on failure
+/// prints the reason (diagnostics with their excerpts) and gives the exit status.
 pub fn render(
     vert: &Path,
     frag: &Path,
-    uniforms: Option<&Path>,
+    feed: Option<&Path>,
+    strict: bool,
     scene: Scene,
 ) -> Result<Rendered, i32> {
-    let program = Program::from_files(vert, frag).and_then(|p| match uniforms {
-        Some(path) => p.uniforms(path),
+    let program = Program::from_files(vert, frag).and_then(|p| match feed {
+        Some(path) => p.feed(path),
         None => Ok(p),
     });
-    match program.and_then(|p| p.scene(scene).render()) {
-        Ok(r) => Ok(r),
+    match program.and_then(|p| p.scene(scene).strict(strict).render()) {
+        Ok(r) => {
+            input::print_diagnostics(r.notes());
+            Ok(r)
+        }
         Err(Error::Shader(diagnostics)) => {
-            for d in &diagnostics.0 {
-                let text = std::fs::read_to_string(&d.file).unwrap_or_default();
-                eprint!("{}", d.render(&text, false));
-            }
+            input::print_diagnostics(&diagnostics.0);
             Err(1)
         }
         Err(e) => {

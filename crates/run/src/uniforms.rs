@@ -1,15 +1,15 @@
-//! Scene + [`InterfaceMap`] → the bytes a runner uploads: uniform buffers and vertex streams.
+//! Scene + [`InterfaceMap`] → the bytes a runner uploads: uniform buffers laid out at the
+//! interface map's offsets.
 //!
 //! The interface map is the only source of layout: offsets, sizes, types, sets, bindings and
 //! attribute locations all come from it, so that a change in the lowering (or a shader with
-//! another layout, like the HLSL cbuffers) needs no change here. What this module knows is
-//! the *meaning* of a name: which scene value `lightPos` or `light.diffusePower` stands for.
-//! A member with no meaning is an error, never a silent zero.
+//! another layout, like the HLSL cbuffers) needs no change here. What a name *means* is the
+//! feed's business ([`crate::feed`]); this module holds the canonical programs' names
+//! ([`value`]) that the feed asks, and the writer of the values it gives.
 
 use crate::scene::math::{self, Mat4};
-use crate::scene::mesh::Mesh;
 use crate::scene::Scene;
-use halfway::interface::{Attribute, InterfaceMap, UniformBlock, UniformMember};
+use halfway::interface::{InterfaceMap, UniformBlock, UniformMember};
 
 use super::Error;
 
@@ -47,7 +47,7 @@ pub struct UniformBuffer {
     pub bytes: Vec<u8>,
 }
 
-/// Which mesh stream feeds a vertex attribute.
+/// Which stream a canonical program's varying carries (the capture and probe passes).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stream {
     /// The mesh's positions (w = 1 for a vec4 attribute).
@@ -110,6 +110,9 @@ pub fn value(scene: &Scene, name: &str, clip: ClipDepth) -> Option<Value> {
         "screenGamma" => floats(&[material.screen_gamma]),
         "mode" => Some(Value::Int(material.specular_model.mode())),
         "halfway_viewportHeight" => floats(&[scene.height as f64]),
+        // gl_DepthRange as GL starts it (glDepthRange(0, 1)); the lowering's own uniforms.
+        "halfway_DepthRange_near" => floats(&[0.0]),
+        "halfway_DepthRange_far" | "halfway_DepthRange_diff" => floats(&[1.0]),
         _ => None,
     }
 }
@@ -147,40 +150,56 @@ pub fn program_blocks(stages: &[&InterfaceMap]) -> Result<Vec<UniformBlock>, Err
     Ok(blocks)
 }
 
-/// Lays out every block's members from the scene.
+/// Lays out every block's members from the scene's values for the canonical programs'
+/// names ([`value`]): for the programs halfway ships, where a member with no value is a bug
+/// of the runner, an error, never a silent zero. A user's program goes through the feed
+/// ([`crate::feed::SceneFeed::uniform_buffers`]).
 pub fn uniform_buffers(
     scene: &Scene,
     blocks: &[UniformBlock],
     clip: ClipDepth,
 ) -> Result<Vec<UniformBuffer>, Error> {
-    uniform_buffers_with(blocks, &|name| value(scene, name, clip))
+    uniform_buffers_with(blocks, &|member| match value(scene, &member.name, clip) {
+        Some(v) => Ok(Some(v)),
+        None if initializer(member).is_some() => Ok(None),
+        None => {
+            let note = member
+                .note
+                .as_deref()
+                .map(|n| format!(" ({n})"))
+                .unwrap_or_default();
+            Err(Error::Interface(format!(
+                "uniform `{}`{note} has no value in the scene: the runner knows the canonical shaders' uniforms only",
+                member.name
+            )))
+        }
+    })
 }
 
-/// Lays out every block's members with the values `lookup` gives by source name (a GLSL 1.20
-/// initializer where it gives none); a member with neither is an error.
+/// Lays out every block's members with the values `lookup` gives; where it gives none, a
+/// member takes its GLSL 1.20 initializer, else stays 0 (GL's initial value).
 pub fn uniform_buffers_with(
     blocks: &[UniformBlock],
-    lookup: &dyn Fn(&str) -> Option<Value>,
+    lookup: &dyn Fn(&UniformMember) -> Result<Option<Value>, Error>,
 ) -> Result<Vec<UniformBuffer>, Error> {
     blocks
         .iter()
         .map(|block| {
             let mut bytes = vec![0u8; block.size as usize];
             for member in &block.members {
-                let value = match (lookup(&member.name), initializer(member)) {
+                let value = match (lookup(member)?, initializer(member)) {
                     (Some(v), _) => v,
                     (None, Some(default)) => Value::Floats(default),
-                    (None, None) => {
-                        let note = member.note.as_deref().map(|n| format!(" ({n})")).unwrap_or_default();
-                        return Err(Error::Interface(format!(
-                            "uniform `{}` of block `{}`{note} has no value in the scene: the runner knows the canonical shaders' uniforms only",
-                            member.name, block.name
-                        )));
-                    }
+                    (None, None) => continue,
                 };
                 write_member(&mut bytes, member, &value)?;
             }
-            Ok(UniformBuffer { name: block.name.clone(), set: block.set, binding: block.binding, bytes })
+            Ok(UniformBuffer {
+                name: block.name.clone(),
+                set: block.set,
+                binding: block.binding,
+                bytes,
+            })
         })
         .collect()
 }
@@ -383,76 +402,13 @@ pub(crate) fn matrix_shape(ty: &str) -> Option<(u32, u32)> {
     Some((c.parse().ok()?, r.parse().ok()?))
 }
 
-/// Which stream an attribute name means: a name containing `normal` takes normals, one
-/// containing `pos` positions (`inputPosition`, `position`, HLSL's `input.position`,
-/// WGSL's `pos`); case does not matter.
+/// Which stream a canonical program's varying carries (`normalInterp`, HLSL's `normal` → the
+/// normal; `vertPos`, `viewPos` → the position), by the feed's spellings
+/// ([`crate::feed::Stream::guess`]).
 pub fn stream_of(name: &str) -> Option<Stream> {
-    let lower = name.to_ascii_lowercase();
-    if lower.contains("normal") {
-        Some(Stream::Normal)
-    } else if lower.contains("pos") {
-        Some(Stream::Position)
-    } else {
-        None
+    match crate::feed::Stream::guess(name)? {
+        crate::feed::Stream::Position => Some(Stream::Position),
+        crate::feed::Stream::Normal => Some(Stream::Normal),
+        _ => None,
     }
-}
-
-/// The vertex streams for `attributes`, from `mesh`.
-pub fn vertex_streams(mesh: &Mesh, attributes: &[Attribute]) -> Result<Vec<VertexStream>, Error> {
-    attributes
-        .iter()
-        .map(|a| {
-            let stream = stream_of(&a.name).ok_or_else(|| {
-                Error::Interface(format!(
-                    "vertex attribute `{}` is neither a position nor a normal",
-                    a.name
-                ))
-            })?;
-            let components = match a.ty.as_str() {
-                "vec3" => 3,
-                "vec4" => 4,
-                other => {
-                    return Err(Error::Interface(format!(
-                        "vertex attribute `{}` has type {other}; expected vec3 or vec4",
-                        a.name
-                    )))
-                }
-            };
-            let source = match stream {
-                Stream::Position => &mesh.positions,
-                Stream::Normal => &mesh.normals,
-            };
-            // A vec4 position gets w = 1, a vec4 normal w = 0, as the canonical shaders'
-            // vec4(p, 1.0) / vec4(n, 0.0) would.
-            let w = if stream == Stream::Position { 1.0 } else { 0.0 };
-            let data = source
-                .iter()
-                .flat_map(|v| {
-                    let mut x = v.to_vec();
-                    if components == 4 {
-                        x.push(w);
-                    }
-                    x
-                })
-                .collect();
-            Ok(VertexStream {
-                location: a.location,
-                components,
-                data,
-            })
-        })
-        .collect()
-}
-
-/// The members of `blocks` that neither `lookup` nor a GLSL 1.20 initializer gives a value:
-/// those a draw would refuse, for an error that names them all where they are declared.
-pub fn unset<'b>(
-    blocks: &'b [UniformBlock],
-    lookup: &dyn Fn(&str) -> Option<Value>,
-) -> Vec<&'b UniformMember> {
-    blocks
-        .iter()
-        .flat_map(|b| &b.members)
-        .filter(|m| lookup(&m.name).is_none() && initializer(m).is_none())
-        .collect()
 }

@@ -10,6 +10,9 @@
 //! color = [1.0, 0.0, 0.0]
 //! ```
 //!
+//! This is the values part of the feed file ([`crate::feed`]): its `[attributes]` table and
+//! its roles (string values) are read by `feed::file`.
+//!
 //! [`UniformsFile`] keeps where each name stands in the file, so that a name the program does
 //! not declare, or a value of the wrong length or kind for its member, is an error pointing at
 //! the line of the file that says it (the interface map knows the names and types; the file
@@ -45,7 +48,13 @@ fn flatten(
 ) -> Result<(), Diagnostic> {
     for (key, value) in table {
         let name = format!("{prefix}{key}");
+        if prefix.is_empty() && key == crate::feed::ATTRIBUTES {
+            // The attributes' table: the feed's (`feed::file`), not uniforms.
+            continue;
+        }
         match value {
+            // A role (`u_mvp = "model_view_projection"`): the feed's too.
+            toml::Value::String(_) => {}
             toml::Value::Table(t) => flatten(file, text, &format!("{name}."), t, out)?,
             toml::Value::Array(items)
                 if !items.is_empty() && items.iter().all(toml::Value::is_table) =>
@@ -201,7 +210,7 @@ impl UniformsFile {
     }
 
     /// An error about `name`, pointing at its key in the file where the file has it.
-    fn located(&self, name: &str, message: String) -> Diagnostic {
+    pub(crate) fn located(&self, name: &str, message: String) -> Diagnostic {
         let mut diag = Diagnostic::error(&self.file, message);
         if let Some(span) = self.spans.get(name) {
             diag = diag.with_span(span.clone());

@@ -67,6 +67,11 @@ pub fn render(
     let started = Instant::now();
     scene.check("scene")?;
     let device = &gpu.device;
+    if program.interfaces().iter().any(|m| !m.samplers.is_empty()) {
+        return Err(Error::Interface(
+            "the wgpu runner binds no textures; the ash runner (`vulkan::render`) does".into(),
+        ));
+    }
     let (mesh, streams, buffers) =
         scene_inputs(&program.vertex, &program.interfaces(), scene, program.clip)?;
     let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);

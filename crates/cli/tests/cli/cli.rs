@@ -453,7 +453,7 @@ mod crosscheck {
     }
 
     #[test]
-    fn unfed_uniform_is_a_located_error_and_nothing_is_written() {
+    fn unfed_uniform_is_a_located_error_when_strict_and_nothing_is_written() {
         let dir = tempfile::tempdir().unwrap();
         let frag = dir.path().join("g.frag");
         std::fs::write(&frag, GRADIENT).unwrap();
@@ -461,14 +461,33 @@ mod crosscheck {
         halfway()
             .arg("crosscheck")
             .arg(&frag)
+            .arg("--strict")
             .arg("-o")
             .arg(&png)
             .assert()
             .code(1)
             .stderr(predicate::str::contains(
-                "g.frag:3:14: error: uniform `tint` has no value",
+                "g.frag:3:14: error: uniform `tint` (vec3) has no value",
             ));
         assert!(!png.exists());
+    }
+
+    /// Without `--strict`, an unfed uniform keeps GL's initial 0 on both sides: the pictures
+    /// match, and a note located at its declaration names it.
+    #[test]
+    fn unfed_uniform_is_zero_on_both_sides_with_a_note() {
+        let dir = tempfile::tempdir().unwrap();
+        let frag = dir.path().join("g.frag");
+        std::fs::write(&frag, GRADIENT).unwrap();
+        halfway()
+            .arg("crosscheck")
+            .arg(&frag)
+            .assert()
+            .success()
+            .stdout(predicate::str::contains("match"))
+            .stderr(predicate::str::contains(
+                "g.frag:3:14: note: uniform `tint` (vec3) has no value in the feed",
+            ));
     }
 
     #[test]

@@ -1,8 +1,9 @@
-//! A user's uniforms from a `--uniforms` file in `halfway_run::smoke`, `halfway smoke` and
-//! `halfway render --vert/--frag`: the values reach the std140 block through the interface
-//! map (the picture shows them), and a name the program lacks, a value of the wrong length or
-//! kind, or a uniform with no value is an error located in the file that says it (exit 1,
-//! nothing written). These draw on lavapipe and fail without it.
+//! A user's uniforms from a feed file (`--feed`, alias `--uniforms`) in `halfway_run::smoke`,
+//! `halfway smoke` and `halfway render --vert/--frag`: the values reach the std140 block
+//! through the interface map (the picture shows them), and a name the program lacks, a value
+//! of the wrong length or kind is an error located in the file that says it (exit 1, nothing
+//! written); a uniform with no value keeps GL's initial 0 with a note, or with `strict` is an
+//! error at its declaration. These draw on lavapipe and fail without it.
 
 use std::path::{Path, PathBuf};
 
@@ -75,7 +76,7 @@ fn centre(dir: &Path, text: &str) -> [u8; 4] {
     let uniforms = write(dir, "u.toml", text);
     let rendered = Program::from_files(&vert, &frag)
         .unwrap()
-        .uniforms(&uniforms)
+        .feed(&uniforms)
         .unwrap()
         .scene(scene())
         .render()
@@ -109,14 +110,19 @@ fn smoke_uniforms_file_values_reach_the_picture() {
     assert!(near(got, [0.0, 0.0, 0.0]), "{got:?}");
 }
 
-/// The error a render with the uniforms file `text` stops with, rendered as the CLI prints it.
+/// The error a render with the feed file `text` stops with, rendered as the CLI prints it.
 fn failure(dir: &Path, text: &str) -> (halfway::Diagnostic, String) {
+    failure_strict(dir, text, false)
+}
+
+/// [`failure`], with `strict` on or off.
+fn failure_strict(dir: &Path, text: &str, strict: bool) -> (halfway::Diagnostic, String) {
     let (vert, frag) = user_pair(dir);
     let uniforms = write(dir, "u.toml", text);
     let err = Program::from_files(&vert, &frag)
         .unwrap()
-        .uniforms(&uniforms)
-        .and_then(|p| p.scene(scene()).render())
+        .feed(&uniforms)
+        .and_then(|p| p.scene(scene()).strict(strict).render())
         .expect_err("the file is wrong");
     let Error::Shader(diagnostics) = err else {
         panic!("not a located error: {err}");
@@ -166,6 +172,9 @@ fn smoke_uniforms_a_wrong_length_or_kind_is_located_in_the_file() {
     );
     let (d, shown) = failure(dir.path(), &GOOD.replace("flip = 0", "flip = \"zero\""));
     assert_eq!(d.line_col, Some((3, 1)), "{shown}");
+    assert!(shown.contains("no role is called `zero`"), "{shown}");
+    let (d, shown) = failure(dir.path(), &GOOD.replace("flip = 0", "flip = { x = [] }"));
+    assert_eq!(d.line_col, Some((3, 10)), "{shown}");
     assert!(shown.contains("expected a number"), "{shown}");
 }
 
@@ -181,9 +190,9 @@ fn smoke_uniforms_malformed_toml_is_located_in_the_file() {
 }
 
 #[test]
-fn smoke_uniforms_a_uniform_with_no_value_is_located_at_its_declaration() {
+fn smoke_uniforms_a_uniform_with_no_value_is_located_at_its_declaration_when_strict() {
     let dir = tempfile::tempdir().unwrap();
-    let (d, shown) = failure(dir.path(), &GOOD.replace("flip = 0\n", ""));
+    let (d, shown) = failure_strict(dir.path(), &GOOD.replace("flip = 0\n", ""), true);
     assert!(d.file.ends_with("flat.frag"), "{shown}");
     assert_eq!(d.line_col, Some((5, 13)), "{shown}");
     assert!(
@@ -192,12 +201,54 @@ fn smoke_uniforms_a_uniform_with_no_value_is_located_at_its_declaration() {
     );
 }
 
+/// Without `strict`, a uniform the feed has no value for keeps GL's initial 0 (`flip` = 0
+/// draws the tint, not black) and a note located at its declaration names it.
+#[test]
+fn smoke_uniforms_a_uniform_with_no_value_is_zero_with_a_note() {
+    let dir = tempfile::tempdir().unwrap();
+    let (vert, frag) = user_pair(dir.path());
+    let with = |text: &str| {
+        let uniforms = write(dir.path(), "u.toml", text);
+        Program::from_files(&vert, &frag)
+            .unwrap()
+            .feed(&uniforms)
+            .unwrap()
+            .scene(scene())
+            .render()
+            .unwrap_or_else(|e| panic!("{e}"))
+    };
+    let unset = with(&GOOD.replace("flip = 0\n", ""));
+    let zero = with(GOOD);
+    let centre = |r: &halfway_run::smoke::Rendered| r.image().get(SIZE / 2, SIZE / 2);
+    assert_eq!(centre(&unset), centre(&zero));
+    assert!(
+        near(centre(&unset), [1.0, 0.5, 0.25]),
+        "{:?}",
+        centre(&unset)
+    );
+    let note = unset
+        .notes()
+        .iter()
+        .find(|n| n.message.contains("`flip`"))
+        .unwrap_or_else(|| panic!("no note names flip: {:?}", unset.notes()));
+    assert_eq!(note.severity, halfway::Severity::Note);
+    assert!(
+        note.file.ends_with("flat.frag") && note.line_col == Some((5, 13)),
+        "{note:?}"
+    );
+    assert!(
+        zero.notes().iter().all(|n| !n.message.contains("`flip`")),
+        "{:?}",
+        zero.notes()
+    );
+}
+
 #[test]
 fn smoke_uniforms_are_outside_the_f64_reference() {
     let dir = tempfile::tempdir().unwrap();
     let uniforms = write(dir.path(), "u.toml", "shininess = 8.0\n");
     let rendered = Program::canonical(halfway_run::scene::Program::BlinnPhong)
-        .uniforms(&uniforms)
+        .feed(&uniforms)
         .unwrap()
         .scene(scene())
         .render()
@@ -205,7 +256,7 @@ fn smoke_uniforms_are_outside_the_f64_reference() {
     let why = rendered
         .check_matches_reference(1)
         .expect_err("the model does not know the file's values");
-    assert!(why.contains("uniforms file"), "{why}");
+    assert!(why.contains("feed file"), "{why}");
 }
 
 fn halfway(args: &[&std::ffi::OsStr]) -> std::process::Output {

@@ -5,32 +5,29 @@
 //! llvmpipe's rasteriser and LLVM code generator, so the difference is what the translation
 //! changed. This is the test of the lowering for shaders the f64 reference has no model of.
 //!
-//! - [`values`]: the `--uniforms` file (shared with `render --vert/--frag` and `smoke`).
+//! Both sides are fed by the one feed ([`crate::feed`]) from the same scene, geometry and
+//! feed file (`--feed`, shared with `render --vert/--frag`, `smoke` and `bench`).
+//!
 //! - [`quad`]: the vertex shader a lone fragment shader is drawn with.
 
 pub mod quad;
-pub use crate::values;
 
 use serde::Serialize;
 
 use crate::compare::{self, Metrics, Stored};
-use crate::feed::{Feed, Geometry, SceneFeed};
+use crate::feed::{FeedFile, Geometry, SceneFeed};
 use crate::gl::{self, Api, GlShader};
 use crate::image::Image;
 use crate::program::CompiledProgram;
 use crate::scene::mesh::scene_mesh;
 use crate::scene::Scene;
-use crate::texture::{Texture, TextureKind};
 use crate::uniforms::{self, ClipDepth};
 use crate::vulkan::draw::{self as vk_draw, Draw, Format, Shader, TextureBinding};
 use crate::vulkan::render::unorm_image;
 use crate::vulkan::{Gpu, GpuOptions};
 use crate::{Error, RenderStats};
-use halfway::interface::SamplerBinding;
-use halfway::{FrontOptions, Via};
+use halfway::{Diagnostic, FrontOptions, Via};
 use halfway::{Source, Stage};
-
-pub use values::{UniformsFile, Values};
 
 /// What to cross-check.
 #[derive(Clone, Debug)]
@@ -42,10 +39,11 @@ pub struct Request {
     /// Image size, background, and for a vertex shader the mesh, camera, light and material
     /// behind the canonical uniform names.
     pub scene: Scene,
-    /// Uniform values by name (the `--uniforms` file); they win over the scene's. Each name
-    /// is checked against the program's uniforms: a name it does not have is an error at
-    /// the file's key, not a value silently dropped.
-    pub uniforms: UniformsFile,
+    /// The feed file (`--feed`): uniform values and roles, attribute streams; its values win
+    /// over the scene's. It is checked against the program's interface before anything is
+    /// drawn: a name the program does not have is an error at the file's key, not a value
+    /// silently dropped.
+    pub feed: FeedFile,
     /// Draw points (a 4 × 4 grid in clip space, `gl_PointSize` from the vertex shader; the
     /// full-screen quad's shader writes 16) instead of triangles.
     pub points: bool,
@@ -101,6 +99,9 @@ pub struct CrosscheckReport {
     pub paths: Vec<PathReport>,
     /// Every path within the tolerance, no NaN or Inf, no validation message.
     pub passed: bool,
+    /// What the feed guessed or left at its initial value, and the feed file's warnings,
+    /// located in the shaders or the file.
+    pub notes: Vec<Diagnostic>,
     /// GL's image of the original.
     #[serde(skip)]
     pub gl_image: Image<u8>,
@@ -123,33 +124,6 @@ fn via_name(via: Via) -> &'static str {
         Via::Naga => "naga",
         Via::Glslang => "glslang",
     }
-}
-
-/// Every sampler of the program's stages once (a sampler both stages read is one binding),
-/// with the texture the GL side binds to the same name (the feed's).
-fn program_textures(
-    program: &CompiledProgram,
-    feed: &dyn Feed,
-) -> Result<Vec<(SamplerBinding, Texture)>, Error> {
-    let mut out: Vec<(SamplerBinding, Texture)> = Vec::new();
-    for map in program.interfaces() {
-        for s in &map.samplers {
-            if out
-                .iter()
-                .any(|(o, _)| (o.set, o.texture_binding) == (s.set, s.texture_binding))
-            {
-                continue;
-            }
-            let kind = TextureKind::from_glsl(&s.ty).ok_or_else(|| {
-                Error::Interface(format!(
-                    "sampler `{}` is a {}: the cross-check binds sampler2D and samplerCube only",
-                    s.name, s.ty
-                ))
-            })?;
-            out.push((s.clone(), feed.texture(&s.name, kind)));
-        }
-    }
-    Ok(out)
 }
 
 /// Draws the pair in GL and on lavapipe (once per front end) and compares.
@@ -188,13 +162,29 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<CrosscheckRepor
         }
     };
     let vertex_text = vertex.text()?;
-    let feed = SceneFeed {
-        scene,
-        geometry: &geometry,
-        clip: ClipDepth::MinusOneToOne,
-        values: &request.uniforms.values,
-        aliases: Default::default(),
+    // Every translation first: the feed file is checked against the program's interface
+    // before either side draws.
+    let mut programs = Vec::new();
+    for via in front_ends() {
+        let started = std::time::Instant::now();
+        let (v, f) = halfway::parse_pair(&vertex, fragment, &FrontOptions::new().via(via))?;
+        let program = CompiledProgram::new(&fragment.name, v, f, ClipDepth::MinusOneToOne)?;
+        programs.push((via, program, started.elapsed()));
+    }
+    let mut notes = Vec::new();
+    if let Some((_, program, _)) = programs.first() {
+        let blocks = uniforms::program_blocks(&program.interfaces())?;
+        notes = request
+            .feed
+            .check(&blocks, &program.vertex.interface().attributes)?;
+    }
+    let scene = &Scene {
+        feed: request.feed.clone(),
+        ..scene.clone()
     };
+    let feed = SceneFeed::new(scene, ClipDepth::MinusOneToOne)
+        .with_geometry(&geometry)
+        .with_sources(&[&vertex, fragment]);
     let frame = gl::render(
         GlShader {
             file: &vertex.name,
@@ -213,53 +203,22 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<CrosscheckRepor
 
     let clear = scene.background.map(|c| c as f32);
     let mut paths = Vec::new();
-    for via in front_ends() {
-        let started = std::time::Instant::now();
-        let options = FrontOptions::new().via(via);
-        let (v, f) = halfway::parse_pair(&vertex, fragment, &options)?;
-        let program = CompiledProgram::new(&fragment.name, v, f, ClipDepth::MinusOneToOne)?;
-        let textures = program_textures(&program, &feed)?;
-        let bindings: Vec<TextureBinding<'_>> = textures
-            .iter()
-            .map(|(s, texture)| TextureBinding {
-                set: s.set,
-                texture_binding: s.texture_binding,
-                sampler_binding: s.sampler_binding,
-                texture,
-            })
-            .collect();
-        let streams = feed.vertex_streams(&program.vertex.interface().attributes)?;
-        let blocks = uniforms::program_blocks(&program.interfaces())?;
-        request.uniforms.check(&blocks)?;
-        let buffers = uniforms::uniform_buffers_with(&blocks, &|name| feed.value(name))?;
-        let out = vk_draw::draw(
+    for (via, program, translated) in programs {
+        let path = draw_translation(
             gpu,
-            &Draw {
-                vertex: Shader::from(&program.vertex),
-                fragment: Shader::from(&program.fragment),
-                streams: &streams,
-                vertex_count: geometry.vertex_count(),
-                indices: (!geometry.mesh.indices.is_empty()).then_some(&geometry.mesh.indices[..]),
-                topology: gl::render::topology(&geometry),
-                uniforms: &buffers,
-                textures: &bindings,
-                width: scene.width,
-                height: scene.height,
-                targets: &[(Format::Rgba8Unorm, clear)],
-                depth: true,
-            },
+            request,
+            &feed,
+            &geometry,
+            (via, &program),
+            clear,
+            &truth,
         )?;
-        let image = unorm_image(&out.targets[0], scene.width, scene.height);
         paths.push(PathReport {
-            via: via_name(via),
-            metrics: compare::compare_unorm8(&image, &truth, None),
             stats: RenderStats {
-                gpu_ms: out.gpu_ms,
-                submit_ms: out.submit_ms,
-                wall_ms: started.elapsed().as_secs_f64() * 1e3,
+                wall_ms: path.stats.wall_ms + translated.as_secs_f64() * 1e3,
+                ..path.stats
             },
-            messages: gpu.take_messages(),
-            image,
+            ..path
         });
     }
     let worst = paths
@@ -286,8 +245,66 @@ pub fn crosscheck_on(gpu: &mut Gpu, request: &Request) -> Result<CrosscheckRepor
         tolerance_lsb: request.tolerance_lsb,
         paths,
         passed,
+        notes: [notes, feed.notes()].concat(),
         gl_image: frame.unorm,
         heatmap,
+    })
+}
+
+/// One translation drawn on lavapipe with the feed, against GL's image `truth`; its wall
+/// time is the draw's.
+fn draw_translation(
+    gpu: &mut Gpu,
+    request: &Request,
+    feed: &SceneFeed<'_>,
+    geometry: &Geometry,
+    (via, program): (Via, &CompiledProgram),
+    clear: [f32; 4],
+    truth: &Image<f64>,
+) -> Result<PathReport, Error> {
+    let started = std::time::Instant::now();
+    let scene = &request.scene;
+    let textures = feed.textures(&program.interfaces())?;
+    let bindings: Vec<TextureBinding<'_>> = textures
+        .iter()
+        .map(|(s, texture)| TextureBinding {
+            set: s.set,
+            texture_binding: s.texture_binding,
+            sampler_binding: s.sampler_binding,
+            texture,
+        })
+        .collect();
+    let streams = feed.vertex_streams(&program.vertex.interface().attributes)?;
+    let blocks = uniforms::program_blocks(&program.interfaces())?;
+    let buffers = feed.uniform_buffers(&blocks)?;
+    let out = vk_draw::draw(
+        gpu,
+        &Draw {
+            vertex: Shader::from(&program.vertex),
+            fragment: Shader::from(&program.fragment),
+            streams: &streams,
+            vertex_count: geometry.vertex_count(),
+            indices: (!geometry.mesh.indices.is_empty()).then_some(&geometry.mesh.indices[..]),
+            topology: gl::render::topology(geometry),
+            uniforms: &buffers,
+            textures: &bindings,
+            width: scene.width,
+            height: scene.height,
+            targets: &[(Format::Rgba8Unorm, clear)],
+            depth: true,
+        },
+    )?;
+    let image = unorm_image(&out.targets[0], scene.width, scene.height);
+    Ok(PathReport {
+        via: via_name(via),
+        metrics: compare::compare_unorm8(&image, truth, None),
+        stats: RenderStats {
+            gpu_ms: out.gpu_ms,
+            submit_ms: out.submit_ms,
+            wall_ms: started.elapsed().as_secs_f64() * 1e3,
+        },
+        messages: gpu.take_messages(),
+        image,
     })
 }
 

@@ -80,14 +80,7 @@ pub fn measure(
     scene: &Scene,
 ) -> Result<GlReport, Error> {
     let geometry = Geometry::new(scene_mesh(scene));
-    let values = Default::default();
-    let feed = SceneFeed {
-        scene,
-        geometry: &geometry,
-        clip: program.clip,
-        values: &values,
-        aliases: Default::default(),
-    };
+    let feed = SceneFeed::new(scene, program.clip).with_geometry(&geometry);
     let lavapipe = measured.frame.unorm.to_unit();
     let row = |source: &str, frame: GlFrame| GlRow {
         source: source.to_owned(),

@@ -117,3 +117,43 @@ pub fn perspective_gl(fov_y: f64, aspect: f64, near: f64, far: f64) -> Mat4 {
         [0.0, 0.0, 2.0 * far * near / (near - far), 0.0],
     ]
 }
+
+/// The inverse of any invertible matrix (Gauss–Jordan with partial pivoting, in f64): for
+/// the projections, whose inverse [`inverse_similarity`] cannot give. A singular matrix
+/// gives non-finite numbers.
+pub fn inverse(m: &Mat4) -> Mat4 {
+    // Rows of [m | I], m read row by row from its columns.
+    let mut a = [[0.0f64; 8]; 4];
+    for (r, row) in a.iter_mut().enumerate() {
+        for c in 0..4 {
+            row[c] = m[c][r];
+        }
+        row[4 + r] = 1.0;
+    }
+    for col in 0..4 {
+        let pivot = (col..4)
+            .max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))
+            .unwrap_or(col);
+        a.swap(col, pivot);
+        let p = a[col][col];
+        for x in a[col].iter_mut() {
+            *x /= p;
+        }
+        for r in 0..4 {
+            if r != col {
+                let f = a[r][col];
+                let pivot_row = a[col];
+                for (x, y) in a[r].iter_mut().zip(pivot_row) {
+                    *x -= f * y;
+                }
+            }
+        }
+    }
+    let mut out = [[0.0; 4]; 4];
+    for (c, column) in out.iter_mut().enumerate() {
+        for (r, x) in column.iter_mut().enumerate() {
+            *x = a[r][4 + c];
+        }
+    }
+    out
+}

@@ -1,6 +1,6 @@
 //! The scene's triangles: a UV sphere with analytic normals and a plane, in world space.
 
-use super::Scene;
+use super::{Scene, Shape};
 
 /// Indexed triangles with per-vertex position and normal (world space, f32 as the GPU gets
 /// them).
@@ -14,9 +14,14 @@ pub struct Mesh {
     pub indices: Vec<u32>,
 }
 
-/// The sphere (and plane, when on) of `scene`.
+/// The sphere (and plane, when on) of `scene`, its square, or its grid of points.
 pub fn scene_mesh(scene: &Scene) -> Mesh {
     let g = &scene.geometry;
+    match g.shape {
+        Shape::Points => return point_grid(4),
+        Shape::Quad => return quad(),
+        Shape::Sphere => {}
+    }
     let mut mesh = uv_sphere(g.sphere_radius, g.sphere_stacks, g.sphere_slices);
     if g.plane {
         append_plane(&mut mesh, g.plane_y, g.plane_half_size);
@@ -64,4 +69,33 @@ fn append_plane(mesh: &mut Mesh, y: f64, half: f64) {
     }
     mesh.indices
         .extend([base, base + 1, base + 2, base, base + 2, base + 3]);
+}
+
+/// A `side` × `side` grid of points in clip space (x, y in [−0.75, 0.75], z = 0), normals
+/// along +z, no indices (drawn as points).
+pub fn point_grid(side: u32) -> Mesh {
+    let step = |i: u32| -0.75 + 1.5 * i as f32 / (side.max(2) - 1) as f32;
+    let positions = (0..side * side)
+        .map(|k| [step(k % side), step(k / side), 0.0])
+        .collect::<Vec<_>>();
+    Mesh {
+        normals: vec![[0.0, 0.0, 1.0]; positions.len()],
+        positions,
+        indices: Vec::new(),
+    }
+}
+
+/// The square x, y in [−1, 1] at z = 0, facing +z, counter-clockwise: in world space the
+/// scene's quad, in clip space the full-screen one.
+pub fn quad() -> Mesh {
+    Mesh {
+        positions: vec![
+            [-1.0, -1.0, 0.0],
+            [1.0, -1.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [-1.0, 1.0, 0.0],
+        ],
+        normals: vec![[0.0, 0.0, 1.0]; 4],
+        indices: vec![0, 1, 2, 0, 2, 3],
+    }
 }

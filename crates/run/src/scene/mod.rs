@@ -131,10 +131,28 @@ impl Default for Material {
     }
 }
 
-/// The geometry: a UV sphere at the world origin, and a plane under it for grazing angles.
+/// What the scene draws.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Shape {
+    /// The sphere (and the plane, when on), as triangles.
+    #[default]
+    Sphere,
+    /// A square of side 2 at z = 0 facing the camera (+z), as two triangles: a surface
+    /// without silhouettes, where a texture's level of detail is well conditioned.
+    Quad,
+    /// A 4 × 4 grid of points in clip space (x, y in [−0.75, 0.75], z = 0), for point
+    /// sprites: the vertex shader writes `gl_PointSize`.
+    Points,
+}
+
+/// The geometry: a UV sphere at the world origin, and a plane under it for grazing angles;
+/// or a grid of points.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Geometry {
+    /// The sphere and plane, a square (`shape = "quad"`) or points (`shape = "points"`).
+    pub shape: Shape,
     /// Sphere radius.
     pub sphere_radius: f64,
     /// Rings from pole to pole.
@@ -152,6 +170,7 @@ pub struct Geometry {
 impl Default for Geometry {
     fn default() -> Self {
         Geometry {
+            shape: Shape::Sphere,
             sphere_radius: 1.0,
             sphere_stacks: 32,
             sphere_slices: 64,
@@ -204,12 +223,17 @@ pub struct Scene {
     pub constants: std::collections::BTreeMap<String, toml::Spanned<toml::Value>>,
     /// The colour attachment's encoding, for the specialised pair (`render --specialize`).
     pub encoding: Encoding,
-    /// A user's values for uniforms by source name (`light.position`, `lamps[1].color`),
+    /// Values a host laid out itself, by source name (`light.position`, `lamps[1].color`),
     /// components in order; they win over the scene's own. Never read from a scene file:
-    /// `halfway_run::smoke` fills it from a `--uniforms` file after checking the file against the
-    /// program it goes with (`run::values::UniformsFile::check`).
+    /// `halfway_run::smoke` fills it from a host's uniform block bytes
+    /// (`smoke::Program::uniform_block`).
     #[serde(skip)]
     pub uniforms: std::collections::BTreeMap<String, Vec<f64>>,
+    /// The user's feed file (`--feed`): uniform values and roles, attribute streams, and
+    /// whether a uniform left unfed is an error. Never read from a scene file: every runner
+    /// that draws the scene feeds the program through it ([`crate::feed`]).
+    #[serde(skip)]
+    pub feed: crate::feed::FeedFile,
 }
 
 impl Default for Scene {
@@ -227,6 +251,7 @@ impl Default for Scene {
             constants: std::collections::BTreeMap::new(),
             encoding: Encoding::Unorm,
             uniforms: std::collections::BTreeMap::new(),
+            feed: crate::feed::FeedFile::default(),
         }
     }
 }

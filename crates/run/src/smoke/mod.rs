@@ -20,12 +20,13 @@
 //!
 //! It sits on top of `translate` and `run`: the program is parsed with [`halfway::parse_pair`]
 //! (so a legacy pair is lowered together) and drawn by the ash runner ([`crate::vulkan`]);
-//! uniforms and vertex streams come from the interface map and the scene, as in the runners.
-//! A user's uniforms take their values from a uniforms file ([`Program::uniforms`], the TOML
-//! that `crosscheck --uniforms` reads): a name the program lacks or a value of the wrong shape
-//! is an error located in that file, and a uniform with no value anywhere is one located
-//! where the shader declares it. The assertions panic with the reason, as `assert!` does, and
-//! return `&Self` so that they chain.
+//! attributes, uniforms and textures come from the one feed ([`crate::feed`]), as in every
+//! runner. A user's names take their values, roles and streams from a feed file
+//! ([`Program::feed`], the TOML that `crosscheck --feed` reads): a name the program lacks or
+//! a value of the wrong shape is an error located in that file; a uniform with no value
+//! anywhere keeps GL's initial 0, with a note ([`Rendered::notes`]), or with
+//! [`Program::strict`] is an error located where the shader declares it. The assertions
+//! panic with the reason, as `assert!` does, and return `&Self` so that they chain.
 
 mod devices;
 mod golden;
@@ -33,10 +34,10 @@ mod rendered;
 
 use std::path::{Path, PathBuf};
 
-use crate::locate::first_word;
+use crate::feed::{FeedFile, Geometry, SceneFeed};
+use crate::scene::mesh::scene_mesh;
 use crate::scene::{self, Scene};
-use crate::uniforms::{self, ClipDepth, Value};
-use crate::values::UniformsFile;
+use crate::uniforms::{self, ClipDepth};
 use crate::vulkan;
 use crate::{CompiledProgram, Error};
 use halfway::Source;
@@ -60,7 +61,8 @@ enum Origin {
 pub struct Program {
     origin: Origin,
     scene: Scene,
-    uniforms: Option<UniformsFile>,
+    /// Whether the user gave a feed file (its contents are `scene.feed`).
+    fed: bool,
     /// Whole uniform blocks the host laid out itself: (set, binding, bytes).
     blocks: Vec<(u32, u32, Vec<u8>)>,
 }
@@ -81,7 +83,7 @@ impl Program {
                 frag: read(frag.as_ref())?,
             },
             scene: Scene::default(),
-            uniforms: None,
+            fed: false,
             blocks: Vec::new(),
         })
     }
@@ -95,7 +97,7 @@ impl Program {
                 program,
                 ..Scene::default()
             },
-            uniforms: None,
+            fed: false,
             blocks: Vec::new(),
         }
     }
@@ -103,25 +105,42 @@ impl Program {
     /// The scene to draw (size, camera, light, material, geometry); default the canonical one.
     /// For a canonical program, the scene's `program` is set to it.
     pub fn scene(mut self, scene: Scene) -> Program {
+        let feed = std::mem::take(&mut self.scene.feed);
         self.scene = match self.origin {
-            Origin::Canonical(program) => Scene { program, ..scene },
-            Origin::Files { .. } => scene,
+            Origin::Canonical(program) => Scene {
+                program,
+                feed,
+                ..scene
+            },
+            Origin::Files { .. } => Scene { feed, ..scene },
         };
         self
     }
 
-    /// Uniform values by name from a TOML uniforms file (format: [`crate::values`]);
-    /// they win over the scene's. The file is read now (an unreadable or malformed one is a
-    /// located error); its names and value shapes are checked against the program's
-    /// interface map when it is drawn.
-    pub fn uniforms(mut self, file: impl AsRef<Path>) -> Result<Program, Error> {
+    /// Uniform values and roles, attribute streams, from a TOML feed file (format:
+    /// [`crate::feed`]); its values win over the scene's. The file is read now (an
+    /// unreadable or malformed one is a located error); its names, value shapes and roles
+    /// are checked against the program's interface map when it is drawn.
+    pub fn feed(mut self, file: impl AsRef<Path>) -> Result<Program, Error> {
         let path = file.as_ref();
         let name = path.to_string_lossy().into_owned();
         let text = std::fs::read_to_string(path).map_err(|e| {
-            halfway::Diagnostic::error(&name, format!("cannot read the uniforms file: {e}"))
+            halfway::Diagnostic::error(&name, format!("cannot read the feed file: {e}"))
         })?;
-        self.uniforms = Some(UniformsFile::from_toml(&name, &text)?);
+        let strict = self.scene.feed.strict;
+        self.scene.feed = FeedFile {
+            strict,
+            ..FeedFile::from_toml(&name, &text)?
+        };
+        self.fed = true;
         Ok(self)
+    }
+
+    /// Every uniform must get a value from the feed file, the scene or a role: one left at
+    /// GL's initial 0 is an error at its declaration, not a note (`--strict`).
+    pub fn strict(mut self, strict: bool) -> Program {
+        self.scene.feed.strict = strict;
+        self
     }
 
     /// The uniform block at `set`, `binding` as the host lays it out: its bytes, e.g.
@@ -135,22 +154,18 @@ impl Program {
         self
     }
 
-    /// Checks the uniforms file against the compiled program's uniform blocks and puts its
-    /// values in the scene the runners read; for a user's pair, a uniform that neither the
-    /// file, the scene nor an initializer gives a value is an error at its declaration.
-    fn feed_uniforms(&mut self, compiled: &CompiledProgram) -> Result<(), Error> {
+    /// Checks the feed file against the compiled program's interface and puts a host's
+    /// uniform block bytes in the scene the runners read; returns the feed's notes (what it
+    /// guessed or left at 0, the file's warnings), located in the shaders or the file. A
+    /// draw's errors (an attribute no stream feeds, with `strict` a uniform with no value)
+    /// come here, before any runner, located where the shader declares the name.
+    fn feed_program(
+        &mut self,
+        compiled: &CompiledProgram,
+    ) -> Result<Vec<halfway::Diagnostic>, Error> {
         let blocks = uniforms::program_blocks(&compiled.interfaces())?;
-        if let Some(file) = &self.uniforms {
-            file.check(&blocks)?;
-            self.scene.uniforms = file
-                .values
-                .iter()
-                .filter_map(|(name, value)| match value {
-                    Value::Floats(f) => Some((name.clone(), f.clone())),
-                    _ => None,
-                })
-                .collect();
-        }
+        let attributes = &compiled.vertex.interface().attributes;
+        let mut notes = self.scene.feed.check(&blocks, attributes)?;
         for (set, binding, bytes) in &self.blocks {
             let block = blocks
                 .iter()
@@ -178,30 +193,15 @@ impl Program {
                 self.scene.uniforms.insert(member.name.clone(), value);
             }
         }
-        let Origin::Files { vert, frag } = &self.origin else {
-            return Ok(());
-        };
-        let missing = uniforms::unset(&blocks, &|name| {
-            uniforms::value(&self.scene, name, compiled.clip)
-        });
-        if missing.is_empty() {
-            return Ok(());
+        let geometry = Geometry::new(scene_mesh(&self.scene));
+        let mut feed = SceneFeed::new(&self.scene, compiled.clip).with_geometry(&geometry);
+        if let Origin::Files { vert, frag } = &self.origin {
+            feed = feed.with_sources(&[vert, frag]);
         }
-        Err(Error::Shader(halfway::Diagnostics(
-            missing
-                .iter()
-                .map(|m| {
-                    declared(
-                        [vert, frag],
-                        &m.name,
-                        format!(
-                            "uniform `{}` ({}) has no value: give it in a uniforms file (`--uniforms FILE`); the scene knows only the canonical programs' uniforms",
-                            m.name, m.ty
-                        ),
-                    )
-                })
-                .collect(),
-        )))
+        feed.vertex_streams(attributes)?;
+        feed.uniform_buffers(&blocks)?;
+        notes.extend(feed.notes());
+        Ok(notes)
     }
 
     /// Translates the pair through `via`.
@@ -219,30 +219,15 @@ impl Program {
     /// the validation layer on.
     pub fn render(mut self) -> Result<Rendered, Error> {
         let compiled = self.compile(Via::Naga)?;
-        self.feed_uniforms(&compiled)?;
+        let notes = self.feed_program(&compiled)?;
         let frame = vulkan::render(&mut *gpu()?, &compiled, &self.scene, false)?;
         Ok(Rendered {
             program: self,
             compiled,
             frame,
+            notes,
         })
     }
-}
-
-/// An error about uniform `name`, at its declaration in whichever of `sources` declares it
-/// (the first word of `light.position` or `lamps[1].color`); unlocated for SPIR-V input.
-fn declared(sources: [&Source; 2], name: &str, message: String) -> halfway::Diagnostic {
-    let base = name.split(['[', '.']).next().unwrap_or(name);
-    sources
-        .iter()
-        .find_map(|s| {
-            let text = s.text().ok()?;
-            let mut d = halfway::Diagnostic::error(&s.name, message.clone())
-                .with_span(first_word(text, base)?);
-            d.line_col = d.line_col(text);
-            Some(d)
-        })
-        .unwrap_or_else(|| halfway::Diagnostic::error(&sources[0].name, message))
 }
 
 /// Where [`Rendered::assert_matches_png`] writes the difference heatmap for `golden`.

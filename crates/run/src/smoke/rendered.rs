@@ -20,6 +20,7 @@ pub struct Rendered {
     pub(super) program: Program,
     pub(super) compiled: CompiledProgram,
     pub(super) frame: Frame,
+    pub(super) notes: Vec<halfway::Diagnostic>,
 }
 
 impl Rendered {
@@ -31,6 +32,12 @@ impl Rendered {
     /// The RGBA32F image: the fragment shader's output, unclamped.
     pub fn float_image(&self) -> &Image<f32> {
         &self.frame.float
+    }
+
+    /// What the feed guessed (an attribute's stream, a uniform's role from its name) or left
+    /// at GL's initial 0, and the feed file's warnings, located in the shaders or the file.
+    pub fn notes(&self) -> &[halfway::Diagnostic] {
+        &self.notes
     }
 
     /// The validation layer's messages during the render.
@@ -157,8 +164,8 @@ impl Rendered {
         let Origin::Canonical(model) = self.program.origin else {
             return Err("the f64 reference needs a canonical program (Program::canonical): a user's shaders have no f64 model; check the paths or a golden PNG instead".into());
         };
-        if !self.program.scene.uniforms.is_empty() {
-            return Err("the f64 reference shades the scene's own values: a uniforms file's values are outside its model".into());
+        if !self.program.scene.uniforms.is_empty() || self.program.fed {
+            return Err("the f64 reference shades the scene's own values: a feed file's or a host block's values are outside its model".into());
         }
         let via = if model == scene::Program::Hlsl {
             Via::Glslang
@@ -205,7 +212,7 @@ impl Rendered {
             vertex: Some(vert.clone()),
             fragment: frag.clone(),
             scene: self.program.scene.clone(),
-            uniforms: self.program.uniforms.clone().unwrap_or_default(),
+            feed: self.program.scene.feed.clone(),
             points: false,
             tolerance_lsb: lsb,
             device: None,

@@ -3,9 +3,10 @@
 
 use std::time::Instant;
 
-use super::draw::{draw, Draw, Format, Shader, Topology};
+use super::draw::{draw, Draw, Format, Shader, TextureBinding, Topology};
 use super::Gpu;
 use crate::capture;
+use crate::feed::{Geometry, SceneFeed};
 use crate::image::Image;
 use crate::program::{CompiledProgram, CompiledStage};
 use crate::scene::mesh::{scene_mesh, Mesh};
@@ -31,25 +32,20 @@ pub struct Frame {
 }
 
 /// The vertex streams and uniform buffers of a scene draw with `vertex`, the uniforms laid
-/// out for every interface in `interfaces`.
+/// out for every interface in `interfaces`: the scene's feed ([`crate::feed`]), so that the
+/// ash and wgpu runners, bench, stress and `smoke::Program` feed a program alike.
 pub(crate) fn scene_inputs(
     vertex: &CompiledStage,
     interfaces: &[&halfway::InterfaceMap],
     scene: &Scene,
     clip: ClipDepth,
 ) -> Result<(Mesh, Vec<VertexStream>, Vec<UniformBuffer>), Error> {
-    for map in interfaces {
-        if !map.samplers.is_empty() {
-            return Err(Error::Interface(
-                "the runner binds no textures; the scene has none to give".into(),
-            ));
-        }
-    }
-    let mesh = scene_mesh(scene);
-    let streams = uniforms::vertex_streams(&mesh, &vertex.interface().attributes)?;
+    let geometry = Geometry::new(scene_mesh(scene));
+    let feed = SceneFeed::new(scene, clip).with_geometry(&geometry);
+    let streams = feed.vertex_streams(&vertex.interface().attributes)?;
     let blocks = uniforms::program_blocks(interfaces)?;
-    let buffers = uniforms::uniform_buffers(scene, &blocks, clip)?;
-    Ok((mesh, streams, buffers))
+    let buffers = feed.uniform_buffers(&blocks)?;
+    Ok((geometry.mesh, streams, buffers))
 }
 
 fn clear(scene: &Scene) -> [f32; 4] {
@@ -72,6 +68,16 @@ pub fn render(
     scene.check("scene")?;
     let (mesh, streams, buffers) =
         scene_inputs(&program.vertex, &program.interfaces(), scene, program.clip)?;
+    let textures = SceneFeed::new(scene, program.clip).textures(&program.interfaces())?;
+    let bindings: Vec<TextureBinding<'_>> = textures
+        .iter()
+        .map(|(s, texture)| TextureBinding {
+            set: s.set,
+            texture_binding: s.texture_binding,
+            sampler_binding: s.sampler_binding,
+            texture,
+        })
+        .collect();
     let mut formats = vec![Format::Rgba8Unorm, Format::Rgba32Float];
     if srgb {
         formats.push(Format::Rgba8Srgb);
@@ -87,10 +93,14 @@ pub fn render(
                 fragment: Shader::from(&program.fragment),
                 streams: &streams,
                 vertex_count: mesh.positions.len() as u32,
-                indices: Some(&mesh.indices),
-                topology: Topology::Triangles,
+                indices: (!mesh.indices.is_empty()).then_some(&mesh.indices[..]),
+                topology: if mesh.indices.is_empty() {
+                    Topology::Points
+                } else {
+                    Topology::Triangles
+                },
                 uniforms: &buffers,
-                textures: &[],
+                textures: &bindings,
                 width: scene.width,
                 height: scene.height,
                 targets: &targets,

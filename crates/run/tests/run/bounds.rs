@@ -83,10 +83,10 @@ fn a_vulkan_stream_shorter_than_the_draw_is_refused() {
 struct Unasked;
 
 impl Feed for Unasked {
-    fn attribute(&self, name: &str, _: u32) -> Result<Vec<f32>, String> {
+    fn attribute(&self, name: &str, _: &str) -> Result<Vec<f32>, Error> {
         panic!("attribute `{name}` asked for")
     }
-    fn uniform(&self, name: &str) -> Option<Value> {
+    fn uniform(&self, name: &str, _: &str) -> Result<Option<Value>, Error> {
         panic!("uniform `{name}` asked for")
     }
     fn texture(&self, name: &str, _: TextureKind) -> Texture {

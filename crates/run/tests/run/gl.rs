@@ -8,7 +8,8 @@ use std::sync::MutexGuard;
 
 use halfway::{Source, Via};
 use halfway_run::accuracy;
-use halfway_run::crosscheck::{self, values, CrosscheckReport, Request};
+use halfway_run::crosscheck::{self, CrosscheckReport, Request};
+use halfway_run::feed::FeedFile;
 use halfway_run::gl::{canonical, Api, GlContext};
 use halfway_run::scene::{Program, Scene};
 use halfway_run::texture::{Texture, TextureKind};
@@ -56,7 +57,7 @@ fn check_within(
         vertex: vert.map(|v| Source::new("test.vert", v)),
         fragment: Source::new("test.frag", frag),
         scene,
-        uniforms: values::UniformsFile::from_toml("uniforms.toml", uniforms).unwrap(),
+        feed: FeedFile::from_toml("uniforms.toml", uniforms).unwrap(),
         points,
         tolerance_lsb,
         device: None,
@@ -357,7 +358,7 @@ fn attribute_that_means_no_stream_is_a_located_error() {
         vertex: Some(Source::new("test.vert", vert)),
         fragment: Source::new("test.frag", frag),
         scene: small_scene(16, 16),
-        uniforms: Default::default(),
+        feed: Default::default(),
         points: false,
         tolerance_lsb: 1,
         device: None,
@@ -382,7 +383,7 @@ fn gl_compile_errors_are_located_in_the_source() {
         vertex: None,
         fragment: Source::new("bad.frag", frag),
         scene: small_scene(16, 16),
-        uniforms: Default::default(),
+        feed: Default::default(),
         points: false,
         tolerance_lsb: 1,
         device: None,
@@ -409,14 +410,8 @@ fn gl_compile_log_is_located() {
         "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(undefined_thing);\n}\n";
     let scene = small_scene(8, 8);
     let geometry = Geometry::full_screen_quad();
-    let values = Default::default();
-    let feed = SceneFeed {
-        scene: &scene,
-        geometry: &geometry,
-        clip: halfway_run::ClipDepth::MinusOneToOne,
-        values: &values,
-        aliases: Default::default(),
-    };
+    let feed =
+        SceneFeed::new(&scene, halfway_run::ClipDepth::MinusOneToOne).with_geometry(&geometry);
     let result = gl::render(
         GlShader {
             file: "q.vert",
@@ -500,20 +495,30 @@ fn generated_texture_depends_on_the_name_only() {
 #[test]
 fn sampler_array_is_a_located_refusal() {
     let frag = "precision highp float;\nvarying vec2 uv;\nuniform sampler2D tex[2];\nvoid main() { gl_FragColor = texture2D(tex[0], uv) + texture2D(tex[1], uv); }\n";
-    // With a vertex shader given, GL draws first (halfway's lowering refuses sampler arrays
-    // too, but that is the lowering's test): this is the GL runner's refusal.
+    // The GL runner alone (halfway's lowering refuses sampler arrays too, first, in a
+    // cross-check; that is the lowering's test): this is the GL runner's refusal.
+    use halfway_run::feed::{Geometry, SceneFeed};
+    use halfway_run::gl::GlShader;
     let vert = "attribute vec3 position;\nvarying vec2 uv;\nvoid main() { uv = position.xy; gl_Position = vec4(position, 1.0); }\n";
-    let request = Request {
-        vertex: Some(Source::new("tex.vert", vert)),
-        fragment: Source::new("tex.frag", frag),
-        scene: small_scene(16, 16),
-        uniforms: Default::default(),
-        points: false,
-        tolerance_lsb: 1,
-        device: None,
-        validation: true,
-    };
-    match crosscheck::crosscheck_on(&mut gpu(), &request) {
+    let scene = small_scene(16, 16);
+    let geometry = Geometry::full_screen_quad();
+    let feed =
+        SceneFeed::new(&scene, halfway_run::ClipDepth::MinusOneToOne).with_geometry(&geometry);
+    let drawn = halfway_run::gl::render(
+        GlShader {
+            file: "tex.vert",
+            text: vert,
+        },
+        GlShader {
+            file: "tex.frag",
+            text: frag,
+        },
+        &feed,
+        false,
+        &geometry,
+        &scene,
+    );
+    match drawn {
         Err(halfway_run::Error::Shader(d)) => {
             assert_eq!(d.0[0].line_col(frag), Some((3, 19)), "{}", d.0[0].message);
             assert!(
@@ -710,19 +715,19 @@ fn two_samplers() {
     assert_match(&check(None, frag, "", small_scene(64, 64)));
 }
 
-/// The uniforms file: structs flatten to `s.member`, arrays of tables to `a[i].member`,
-/// nested lists flatten in order, and a value that is no number is located.
+/// The feed file's values: structs flatten to `s.member`, arrays of tables to
+/// `a[i].member`, nested lists flatten in order, and a string that names no role is located.
 #[test]
 fn uniforms_file_names_and_errors() {
     use halfway_run::uniforms::Value;
     let text = "m = [[1, 2], [3, 4]]\nb = true\n[light]\ncolor = [0.5, 0.25, 1.0]\n[[lamps]]\npower = 2.0\n[[lamps]]\npower = 3.0\n";
-    let v = values::from_toml("u.toml", text).unwrap();
+    let v = FeedFile::from_toml("u.toml", text).unwrap().uniforms.values;
     assert_eq!(v["m"], Value::Floats(vec![1.0, 2.0, 3.0, 4.0]));
     assert_eq!(v["b"], Value::Floats(vec![1.0]));
     assert_eq!(v["light.color"], Value::Floats(vec![0.5, 0.25, 1.0]));
     assert_eq!(v["lamps[1].power"], Value::Floats(vec![3.0]));
     let bad = "tint = [1.0, 0.5]\nname = \"red\"\n";
-    let d = values::from_toml("u.toml", bad).unwrap_err();
+    let d = FeedFile::from_toml("u.toml", bad).unwrap_err();
     assert_eq!(d.line_col(bad), Some((2, 1)), "{}", d.message);
     assert!(d.message.contains("`name`"), "{}", d.message);
 }

@@ -4,6 +4,7 @@
 mod bounds;
 mod exponent;
 mod gl;
+mod pairs;
 mod reference;
 #[path = "../../../../tests/support/tools.rs"]
 #[allow(dead_code)] // each crate's suite uses its own part of the shared checkers

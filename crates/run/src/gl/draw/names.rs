@@ -42,6 +42,29 @@ pub(super) fn shape(ty: u32) -> Option<(Kind, u32, u32)> {
     })
 }
 
+/// The GLSL name of a shape ([`shape`]), as the feed and the interface map spell types
+/// (`vec3`, `mat4`, `ivec2`, `bool`); a sampler has none the feed asks about.
+pub(super) fn glsl_type(kind: Kind, components: u32, columns: u32) -> String {
+    let prefix = match kind {
+        Kind::Float => "",
+        Kind::Int => "i",
+        Kind::Uint => "u",
+        Kind::Bool => "b",
+        Kind::Sampler => return "sampler".into(),
+    };
+    match (components, columns) {
+        (1, _) => match kind {
+            Kind::Int => "int".into(),
+            Kind::Uint => "uint".into(),
+            Kind::Bool => "bool".into(),
+            _ => "float".into(),
+        },
+        (n, 1) => format!("{prefix}vec{n}"),
+        (n, c) if n == c => format!("mat{n}"),
+        (n, c) => format!("mat{c}x{n}"),
+    }
+}
+
 /// A located error about `name`, pointing at it in whichever shader declares it.
 pub(super) fn located(d: &GlDraw<'_>, name: &str, message: String) -> Error {
     let base = name.split(['[', '.']).next().unwrap_or(name);

@@ -4,7 +4,7 @@
 
 use glow::HasContext;
 
-use super::names::{located, shape, Kind};
+use super::names::{glsl_type, shape};
 use super::objects::Objects;
 use super::{GlDraw, GlShader};
 use crate::gl::context::GlContext;
@@ -71,28 +71,18 @@ unsafe fn feed_attribute(
     o: &mut Objects<'_>,
 ) -> Result<(), Error> {
     let gl = &ctx.gl;
-    let components = match shape(a.atype) {
-        Some((Kind::Float, n, 1)) if a.size == 1 => n,
-        _ => {
-            return Err(located(
-                d,
-                &a.name,
-                format!(
-                    "attribute `{}`: only float and vecN attributes can be fed",
-                    a.name
-                ),
-            ))
-        }
+    // The feed refuses what it cannot give (an int, a matrix, an array) with its own
+    // message; only float and vecN streams come back.
+    let ty = match shape(a.atype) {
+        Some((kind, n, c)) if a.size == 1 => glsl_type(kind, n, c),
+        Some((kind, n, c)) => format!("{}[{}]", glsl_type(kind, n, c), a.size),
+        None => format!("GL type {:#x}", a.atype),
     };
-    let data = d.feed.attribute(&a.name, components).map_err(|why| {
-        located(
-            d,
-            &a.name,
-            format!("cannot feed attribute `{}`: {why}", a.name),
-        )
-    })?;
+    let data = d.feed.attribute(&a.name, &ty);
     ctx.ensure_current()?;
-    if data.len() != (components * d.vertex_count) as usize {
+    let data = data?;
+    let components = data.len() as u32 / d.vertex_count.max(1);
+    if !(1..=4).contains(&components) || data.len() != (components * d.vertex_count) as usize {
         return Err(Error::Interface(format!(
             "attribute `{}`: {} numbers for {} vertices of {components}",
             a.name,

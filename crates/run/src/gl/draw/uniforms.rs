@@ -4,7 +4,7 @@
 
 use glow::HasContext;
 
-use super::names::{located, shape, Kind};
+use super::names::{glsl_type, located, shape, Kind};
 use super::objects::Objects;
 use super::textures::bind_texture;
 use super::GlDraw;
@@ -128,7 +128,10 @@ pub(super) unsafe fn feed_uniforms(
             units += 1;
             continue;
         }
-        let values = value(ctx, &uniform, d)?;
+        let Some(values) = value(ctx, &uniform, d)? else {
+            // Left at its initial value, as the feed says (it noted why).
+            continue;
+        };
         if block >= 0 {
             let bytes = &mut block_bytes[block as usize];
             write_member(bytes, &layout, i as usize, &uniform, &values)?;
@@ -183,22 +186,32 @@ unsafe fn feed_sampler(
     Ok(())
 }
 
-/// The feed's numbers for a non-sampler uniform, as many as its type and size take; the
-/// context is current again when this returns.
-fn value(ctx: &GlContext, u: &Uniform<'_>, d: &GlDraw<'_>) -> Result<Vec<f64>, Error> {
+/// The feed's numbers for a non-sampler uniform, as many as its type and size take, or
+/// `None` where the feed leaves it at its initial value; the context is current again when
+/// this returns.
+fn value(ctx: &GlContext, u: &Uniform<'_>, d: &GlDraw<'_>) -> Result<Option<Vec<f64>>, Error> {
     let name = &u.name;
     let want = (u.components * u.columns) as usize * u.size;
-    let value = d.feed.uniform(name).ok_or_else(|| {
-        located(d, name, format!("uniform `{name}` has no value: give it one in the uniforms file, or use a canonical name"))
-    });
+    let element = glsl_type(u.kind, u.components, u.columns);
+    let ty = if u.size > 1 {
+        format!("{element}[{}]", u.size)
+    } else {
+        element
+    };
+    let value = d.feed.uniform(name, &ty);
     ctx.ensure_current()?;
-    numbers(&value?, u.components, u.columns, want).ok_or_else(|| {
-        located(
-            d,
-            name,
-            format!("uniform `{name}` needs {want} numbers; the value given does not fit"),
-        )
-    })
+    let Some(value) = value? else {
+        return Ok(None);
+    };
+    numbers(&value, u.components, u.columns, want)
+        .map(Some)
+        .ok_or_else(|| {
+            located(
+                d,
+                name,
+                format!("uniform `{name}` needs {want} numbers; the value given does not fit"),
+            )
+        })
 }
 
 /// Writes a block member's numbers into its block's bytes at the offset and strides GL

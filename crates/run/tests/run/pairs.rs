@@ -1,0 +1,163 @@
+//! `tests/pairs/`: small shader pairs in the styles users write (WebGL1 tutorials, three.js
+//! names, loose matrices, int/bool uniforms, structs and arrays, varyings of every type,
+//! point sprites, textures), each with a feed file only where its names say nothing, and a
+//! scene file where it is drawn on the points or the square rather than the sphere. Every
+//! pair is drawn by the cross-check (GL draws the original, lavapipe halfway's translation)
+//! and by `smoke::Program`, through the one feed: GL and lavapipe agree within 1 LSB where
+//! the pair is `highp` and within the f16 bound where it says `mediump` or `lowp` (Mesa's GL
+//! honours them; halfway computes in f32), and every image has more than one colour.
+//!
+//! One test loops over the pairs (a test per pair would be a build per pair on a small
+//! machine); it names every pair that fails, not just the first.
+
+use std::path::{Path, PathBuf};
+
+use halfway::Source;
+use halfway_run::crosscheck::{self, Request};
+use halfway_run::feed::FeedFile;
+use halfway_run::image::Image;
+use halfway_run::scene::{Scene, Shape};
+use halfway_run::smoke::{self, Program};
+
+/// Mesa's GL computes `mediump` in f16 (NOTES: up to 4 LSB on the canonical pair); halfway's
+/// translation computes in f32.
+const F16_BOUND_LSB: u32 = 4;
+
+/// Pixels per side: small, so that fifty pairs drawn four ways stay quick.
+const SIZE: u32 = 48;
+
+fn pairs_dir() -> PathBuf {
+    crate::tools::workspace_root().join("tests/pairs")
+}
+
+/// Every `NAME.vert` with its `NAME.frag` (and `NAME.toml`, the feed file, and
+/// `NAME.scene.toml`, the scene, if any).
+fn pairs() -> Vec<(String, PathBuf, PathBuf, Option<PathBuf>)> {
+    let dir = pairs_dir();
+    let mut out: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .filter_map(|e| {
+            let path = e.ok()?.path();
+            (path.extension()? == "vert").then_some(path)
+        })
+        .map(|vert| {
+            let name = vert.file_stem().unwrap().to_string_lossy().into_owned();
+            let frag = vert.with_extension("frag");
+            let feed = Some(vert.with_extension("toml")).filter(|p| p.exists());
+            (name, vert, frag, feed)
+        })
+        .collect();
+    out.sort();
+    out
+}
+
+fn colours(image: &Image<u8>) -> usize {
+    let mut c = image.pixels.clone();
+    c.sort_unstable();
+    c.dedup();
+    c.len()
+}
+
+fn read(path: &Path) -> Source {
+    Source::new(path.to_string_lossy(), std::fs::read(path).unwrap())
+}
+
+/// One pair drawn by the cross-check and by smoke; `Err` says what failed.
+fn check_pair(vert: &Path, frag: &Path, feed: Option<&Path>) -> Result<String, String> {
+    let (v, f) = (read(vert), read(frag));
+    let texts = format!("{}{}", v.text().unwrap(), f.text().unwrap());
+    let reduced = texts.contains("mediump") || texts.contains("lowp");
+    let points = v.text().unwrap().contains("gl_PointSize");
+    let tolerance = if reduced { F16_BOUND_LSB } else { 1 };
+    let file = match feed {
+        Some(p) => FeedFile::from_toml(&p.to_string_lossy(), &std::fs::read_to_string(p).unwrap())
+            .map_err(|d| format!("feed file: {}", d.message))?,
+        None => FeedFile::default(),
+    };
+    let scene_file = vert.with_extension("scene.toml");
+    let scene = match std::fs::read_to_string(&scene_file) {
+        Ok(text) => Scene::from_toml(&scene_file.to_string_lossy(), &text)
+            .map_err(|d| format!("scene: {}", d.message))?,
+        Err(_) => Scene::default(),
+    };
+    let scene = Scene {
+        width: SIZE,
+        height: SIZE,
+        ..scene
+    };
+    if points != (scene.geometry.shape == Shape::Points) {
+        return Err("a pair that writes gl_PointSize is drawn on the points (NAME.scene.toml: [geometry] shape = \"points\"), and only such a pair".into());
+    }
+    let request = Request {
+        vertex: Some(v),
+        fragment: f,
+        scene: scene.clone(),
+        feed: file,
+        points: false,
+        tolerance_lsb: tolerance,
+        device: None,
+        validation: true,
+    };
+    let report = crosscheck::crosscheck(&request).map_err(|e| format!("crosscheck: {e}"))?;
+    if !report.passed {
+        return Err(format!("crosscheck:\n{}", report.summary()));
+    }
+    if colours(&report.gl_image) < 2 {
+        return Err("GL drew one colour: nothing was compared".into());
+    }
+    let mut program = Program::from_files(vert, frag).map_err(|e| e.to_string())?;
+    if let Some(p) = feed {
+        program = program.feed(p).map_err(|e| e.to_string())?;
+    }
+    let rendered = program
+        .scene(scene)
+        .render()
+        .map_err(|e| format!("smoke: {e}"))?;
+    rendered
+        .check_no_validation_messages()
+        .and_then(|()| rendered.check_finite())
+        .map_err(|e| format!("smoke: {e}"))?;
+    if colours(rendered.image()) < 2 {
+        return Err("smoke drew one colour".into());
+    }
+    // The same scene through the scene render and through the cross-check's draw: the one
+    // feed gives both the same inputs, so the images are the same.
+    let naga = &report.paths[0];
+    if smoke::max_lsb(rendered.image(), &naga.image) != 0 {
+        return Err(format!(
+            "smoke's image differs from the cross-check's lavapipe image by {} LSB",
+            smoke::max_lsb(rendered.image(), &naga.image)
+        ));
+    }
+    Ok(format!(
+        "{}, max {} LSB (bound {tolerance}), {} notes",
+        if reduced { "mediump" } else { "highp" },
+        report
+            .paths
+            .iter()
+            .map(|p| p.metrics.max_lsb)
+            .max()
+            .unwrap_or(0),
+        report.notes.len()
+    ))
+}
+
+#[test]
+fn every_pair_is_drawn_alike_by_gl_and_lavapipe_and_by_smoke() {
+    let all = pairs();
+    assert!(all.len() >= 40, "only {} pairs in tests/pairs", all.len());
+    let mut failed = Vec::new();
+    for (name, vert, frag, feed) in &all {
+        match check_pair(vert, frag, feed.as_deref()) {
+            Ok(line) => eprintln!("{name}: {line}"),
+            Err(why) => failed.push(format!("{name}: {why}")),
+        }
+    }
+    assert!(
+        failed.is_empty(),
+        "{} of {} pairs failed:\n{}",
+        failed.len(),
+        all.len(),
+        failed.join("\n")
+    );
+}
