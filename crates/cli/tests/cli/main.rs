@@ -4,6 +4,7 @@
 
 mod bench;
 mod cli;
+mod feed;
 mod fuzz;
 mod glslang;
 mod precision;

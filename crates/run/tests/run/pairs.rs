@@ -161,3 +161,130 @@ fn every_pair_is_drawn_alike_by_gl_and_lavapipe_and_by_smoke() {
         failed.join("\n")
     );
 }
+
+/// The WebGL1 pair of the issue, cross-checked with the feed file `text`.
+fn crosscheck_webgl1(
+    vert: &str,
+    text: &str,
+) -> Result<crosscheck::CrosscheckReport, halfway_run::Error> {
+    let dir = pairs_dir();
+    let frag = read(&dir.join("webgl1_position_color_highp.frag"));
+    let feed = FeedFile::from_toml("u.toml", text)?;
+    let request = Request {
+        vertex: Some(Source::new("a.vert", vert)),
+        fragment: frag,
+        scene: Scene {
+            width: 16,
+            height: 16,
+            ..Scene::default()
+        },
+        feed,
+        points: false,
+        tolerance_lsb: 1,
+        device: None,
+        validation: true,
+    };
+    crosscheck::crosscheck(&request)
+}
+
+/// The one diagnostic of a located error.
+fn located(
+    result: Result<crosscheck::CrosscheckReport, halfway_run::Error>,
+) -> halfway::Diagnostic {
+    match result {
+        Err(halfway_run::Error::Shader(d)) if d.0.len() == 1 => d.0[0].clone(),
+        Err(e) => panic!("not one located error: {e:?}"),
+        Ok(r) => panic!("drawn, not refused:\n{}", r.summary()),
+    }
+}
+
+/// Bad feed input is an error located in the feed file (or, for a name the shader gives
+/// and nothing feeds, at its declaration), never a panic or a silent default: an unknown
+/// stream or role, a wrong component count, a role on a uniform of the wrong type, a role
+/// for a uniform the program lacks; an attribute the feed names that the program lacks is a
+/// warning, and the pair is still drawn.
+#[test]
+fn bad_feed_input_is_located() {
+    let vert =
+        std::fs::read_to_string(pairs_dir().join("webgl1_position_color_highp.vert")).unwrap();
+    let cases: [(&str, (usize, usize), &str); 5] = [
+        (
+            "[attributes]\na_color = \"colour\"\n",
+            (2, 1),
+            "no stream is called `colour`",
+        ),
+        ("u_mvp = \"mvp\"\n", (1, 1), "no role is called `mvp`"),
+        (
+            "[attributes]\na_color = [1.0, 0.5]\n",
+            (2, 1),
+            "the constant has 2 numbers; the attribute takes 3",
+        ),
+        (
+            "u_mvp = \"viewport_size\"\n",
+            (1, 1),
+            "the role `viewport_size` takes vec2",
+        ),
+        (
+            "u_model = \"model\"\n",
+            (1, 1),
+            "the program has no uniform `u_model`",
+        ),
+    ];
+    for (text, at, message) in cases {
+        let d = located(crosscheck_webgl1(&vert, text));
+        assert_eq!(
+            (d.file.as_str(), d.line_col),
+            ("u.toml", Some(at)),
+            "{text}: {d:?}"
+        );
+        assert!(d.message.contains(message), "{text}: {}", d.message);
+    }
+    // A name nothing feeds: at its declaration in the shader, with the streams listed.
+    let weighted = vert
+        .replace(
+            "attribute vec3 a_color;",
+            "attribute vec3 a_color;\nattribute float a_weight;",
+        )
+        .replace("v_color = a_color;", "v_color = a_color * a_weight;");
+    let d = located(crosscheck_webgl1(&weighted, ""));
+    assert_eq!(
+        (d.file.as_str(), d.line_col),
+        ("a.vert", Some((3, 17))),
+        "{d:?}"
+    );
+    assert!(
+        d.message.contains("`a_weight`") && d.notes.iter().any(|n| n.contains("`color`")),
+        "{d:?}"
+    );
+    // The same name given a stream is drawn.
+    let report = crosscheck_webgl1(&weighted, "[attributes]\na_weight = 0.5\n").unwrap();
+    assert!(report.passed, "{}", report.summary());
+    // An attribute the program lacks: a warning at the key, and the pair is drawn.
+    let report = crosscheck_webgl1(&vert, "[attributes]\na_uv = \"uv\"\n").unwrap();
+    assert!(report.passed, "{}", report.summary());
+    let warning = report
+        .notes
+        .iter()
+        .find(|n| n.severity == halfway::Severity::Warning)
+        .unwrap_or_else(|| panic!("no warning: {:?}", report.notes));
+    assert_eq!(
+        (warning.file.as_str(), warning.line_col),
+        ("u.toml", Some((2, 1)))
+    );
+    assert!(
+        warning.message.contains("no attribute `a_uv`"),
+        "{}",
+        warning.message
+    );
+    // What the names say was guessed, and each guess is a note at its declaration.
+    let guessed: Vec<&str> = report.notes.iter().map(|n| n.message.as_str()).collect();
+    for name in [
+        "`a_color` is fed the `color` stream",
+        "`u_mvp` is given the scene's `model_view_projection`",
+    ] {
+        assert!(
+            guessed.iter().any(|m| m.contains(name)),
+            "{name}: {guessed:?}"
+        );
+    }
+}
