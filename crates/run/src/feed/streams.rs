@@ -129,14 +129,21 @@ pub(super) fn words(name: &str) -> Vec<String> {
 pub struct Geometry {
     /// Positions, normals and triangle indices (none for points).
     pub mesh: Mesh,
-    /// Texture coordinates: the position's x and y mapped from [−1, 1] to [0, 1] (a planar
-    /// projection: no seam, and the full-screen quad gets the usual 0..1 square).
+    /// Texture coordinates: the mesh's own (an OBJ file's), else the position's x and y
+    /// mapped from [−1, 1] to [0, 1] (a planar projection: no seam, and the full-screen quad
+    /// gets the usual 0..1 square).
     pub uvs: Vec<[f32; 2]>,
 }
 
 impl Geometry {
-    /// `mesh` with planar texture coordinates made from its positions.
+    /// `mesh` with its own texture coordinates, or planar ones made from its positions.
     pub fn new(mesh: Mesh) -> Geometry {
+        if mesh.uvs.len() == mesh.positions.len() && !mesh.uvs.is_empty() {
+            return Geometry {
+                uvs: mesh.uvs.clone(),
+                mesh,
+            };
+        }
         let uvs = mesh
             .positions
             .iter()

@@ -1,4 +1,5 @@
-//! The scene's triangles: a UV sphere with analytic normals and a plane, in world space.
+//! The scene's triangles: a UV sphere with analytic normals and a plane, in world space (or
+//! the user's mesh, `obj.rs`, a square, a grid of points).
 
 use super::{Scene, Shape};
 
@@ -12,11 +13,18 @@ pub struct Mesh {
     pub normals: Vec<[f32; 3]>,
     /// Counter-clockwise seen from outside.
     pub indices: Vec<u32>,
+    /// Texture coordinates where the mesh has its own (an OBJ file's `vt`); empty, the feed
+    /// projects them from the positions.
+    pub uvs: Vec<[f32; 2]>,
 }
 
-/// The sphere (and plane, when on) of `scene`, its square, or its grid of points.
+/// The user's mesh of `scene` where it names one, else its sphere (and plane, when on), its
+/// square, or its grid of points.
 pub fn scene_mesh(scene: &Scene) -> Mesh {
     let g = &scene.geometry;
+    if let Some(mesh) = &g.loaded {
+        return mesh.clone();
+    }
     match g.shape {
         Shape::Points => return point_grid(4),
         Shape::Quad => return quad(),
@@ -82,6 +90,7 @@ pub fn point_grid(side: u32) -> Mesh {
         normals: vec![[0.0, 0.0, 1.0]; positions.len()],
         positions,
         indices: Vec::new(),
+        uvs: Vec::new(),
     }
 }
 
@@ -97,5 +106,6 @@ pub fn quad() -> Mesh {
         ],
         normals: vec![[0.0, 0.0, 1.0]; 4],
         indices: vec![0, 1, 2, 0, 2, 3],
+        uvs: Vec::new(),
     }
 }

@@ -4,6 +4,7 @@
 
 pub mod math;
 pub mod mesh;
+pub mod obj;
 mod variant;
 
 pub use variant::SceneVariant;
@@ -153,6 +154,14 @@ pub enum Shape {
 pub struct Geometry {
     /// The sphere and plane, a square (`shape = "quad"`) or points (`shape = "points"`).
     pub shape: Shape,
+    /// A Wavefront OBJ file drawn instead of the sphere and plane (`mesh = "model.obj"`, a
+    /// path relative to the scene file), with its normals and texture coordinates where it
+    /// has them. [`Scene::from_toml`] reads it into [`Geometry::loaded`].
+    pub mesh: Option<toml::Spanned<String>>,
+    /// The triangles of [`Geometry::mesh`], once read; a host that builds a scene in code
+    /// sets it itself ([`obj::load`]).
+    #[serde(skip)]
+    pub loaded: Option<mesh::Mesh>,
     /// Sphere radius.
     pub sphere_radius: f64,
     /// Rings from pole to pole.
@@ -171,6 +180,8 @@ impl Default for Geometry {
     fn default() -> Self {
         Geometry {
             shape: Shape::Sphere,
+            mesh: None,
+            loaded: None,
             sphere_radius: 1.0,
             sphere_stacks: 32,
             sphere_slices: 64,
@@ -266,6 +277,27 @@ impl Scene {
                 None => diag,
             }
         })?;
+        let mut scene = scene;
+        if let Some(name) = &scene.geometry.mesh {
+            let span = name.span();
+            let at = |message: String| {
+                let mut d = halfway::Diagnostic::error(file, message).with_span(span.clone());
+                d.line_col = d.line_col(text);
+                d
+            };
+            if scene.geometry.shape != Shape::Sphere {
+                return Err(at(
+                    "a mesh is drawn instead of the sphere: leave `shape` out".into(),
+                ));
+            }
+            let path = std::path::Path::new(file)
+                .parent()
+                .unwrap_or(std::path::Path::new(""))
+                .join(name.get_ref());
+            scene.geometry.loaded = Some(
+                obj::load(&path).map_err(|why| at(format!("mesh `{}`: {why}", path.display())))?,
+            );
+        }
         scene.check(file)?;
         Ok(scene)
     }
@@ -285,6 +317,9 @@ impl Scene {
             || self.geometry.sphere_slices > 4096
         {
             return err("sphere_stacks must be in 2..=4096 and sphere_slices in 3..=4096".into());
+        }
+        if self.geometry.mesh.is_some() && self.geometry.loaded.is_none() {
+            return err("the scene names a mesh that was not read: `Scene::from_toml` reads it, a host sets `geometry.loaded`".into());
         }
         let c = &self.camera;
         if !(c.near > 0.0 && c.far > c.near && c.fov_y_degrees > 0.0 && c.fov_y_degrees < 180.0) {

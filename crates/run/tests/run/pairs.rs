@@ -288,3 +288,42 @@ fn bad_feed_input_is_located() {
         );
     }
 }
+
+/// A scene's mesh file that is missing, malformed or empty is an error at the scene's
+/// `mesh` key that says which file and why; so is a mesh with another shape.
+#[test]
+fn bad_mesh_files_are_located() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("bad.obj"),
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n",
+    )
+    .unwrap();
+    std::fs::write(dir.path().join("empty.obj"), "# nothing\nv 0 0 0\n").unwrap();
+    std::fs::write(
+        dir.path().join("far.obj"),
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n",
+    )
+    .unwrap();
+    let scene_file = dir.path().join("s.toml").to_string_lossy().into_owned();
+    let cases = [
+        ("[geometry]\nmesh = \"missing.obj\"\n", "cannot read it"),
+        ("[geometry]\nmesh = \"bad.obj\"\n", "not a valid OBJ file"),
+        ("[geometry]\nmesh = \"empty.obj\"\n", "no faces"),
+        ("[geometry]\nmesh = \"far.obj\"\n", "not a valid OBJ file"),
+        (
+            "[geometry]\nshape = \"quad\"\nmesh = \"bad.obj\"\n",
+            "leave `shape` out",
+        ),
+    ];
+    for (text, why) in cases {
+        let d = Scene::from_toml(&scene_file, text).expect_err(text);
+        let line = text.lines().position(|l| l.starts_with("mesh")).unwrap() + 1;
+        assert_eq!(d.line_col, Some((line, 8)), "{text}: {}", d.message);
+        assert!(d.message.contains(why), "{text}: {}", d.message);
+    }
+    // A scene built in code that names a mesh nobody read is refused, not drawn as the sphere.
+    let mut unread = Scene::default();
+    unread.geometry.mesh = Some(toml::Spanned::new(0..0, "x.obj".into()));
+    assert!(unread.check("s").is_err());
+}
