@@ -43,8 +43,8 @@ pub struct Args {
     /// Vulkan device: an index or a name substring (default: lavapipe).
     #[arg(long)]
     device: Option<String>,
-    /// The feed file (TOML): values for the canonical programs' uniforms by name, over the
-    /// scene's.
+    /// The feed file (TOML): values for the canonical programs' uniforms by name
+    /// (`shininess = 32.0`), put into the scene, so that the f64 reference shades them too.
     #[arg(long, visible_alias = "uniforms")]
     feed: Option<PathBuf>,
     /// Turn on the Vulkan validation layer (slows every frame: not for figures).
@@ -93,23 +93,29 @@ fn options(args: &Args) -> Result<Options, String> {
         ViaArg::Glslang => Via::Glslang,
     };
     if let Some(path) = &args.feed {
-        options.scene.feed = input::feed_file(path, false)?;
-        // Checked against the program the scene draws, so that a name it lacks is an error
-        // at the file's key, not a value silently unused.
+        let feed = input::feed_file(path, false)?;
+        let text = std::fs::read_to_string(path).unwrap_or_default();
         let program = halfway_run::CompiledProgram::canonical(options.scene.program, options.via)
             .map_err(|e| format!("error: {e}"))?;
         let blocks = halfway_run::uniforms::program_blocks(&program.interfaces())
             .map_err(|e| format!("error: {e}"))?;
-        let text = std::fs::read_to_string(path).unwrap_or_default();
-        let warnings = options
-            .scene
-            .feed
-            .check(&blocks, &program.vertex.interface().attributes)
+        // A name the program lacks is an error at the file's key, not a value silently unused.
+        feed.check(&blocks, &program.vertex.interface().attributes)
             .map_err(|d| d.render(&text, false))?;
-        input::print_diagnostics(&warnings);
+        let refuse =
+            |name: &str, why: String| feed.uniforms.located(name, why).render(&text, false);
+        if let Some(name) = feed.roles.keys().next() {
+            return Err(refuse(name, format!("`{name}`: the benchmark draws the canonical programs, whose uniforms the scene feeds by name; a role has nothing to bind")));
+        }
+        // The values go into the scene itself, so that the f64 reference every row is
+        // measured against shades them too.
+        for (name, value) in &feed.uniforms.values {
+            if let halfway_run::uniforms::Value::Floats(numbers) = value {
+                halfway_run::uniforms::set_value(&mut options.scene, name, numbers)
+                    .map_err(|why| refuse(name, why))?;
+            }
+        }
     }
-    options.device = args.device.clone();
-    options.validation = args.validation;
     Ok(options)
 }
 

@@ -117,6 +117,45 @@ pub fn value(scene: &Scene, name: &str, clip: ClipDepth) -> Option<Value> {
     }
 }
 
+/// The inverse of [`value`] for the canonical GLSL names the scene holds as numbers: puts
+/// `numbers` into the scene field behind `name`, so that the f64 reference (which shades the
+/// scene's fields) draws what the GPU draws. The matrices (set by the camera) and the
+/// lowering's members are not the scene's to take; the error says what is.
+pub fn set_value(scene: &mut Scene, name: &str, numbers: &[f64]) -> Result<(), String> {
+    let three = |n: &[f64]| -> Result<[f64; 3], String> {
+        n.try_into()
+            .map_err(|_| format!("`{name}` takes 3 numbers, not {}", n.len()))
+    };
+    let one = |n: &[f64]| match n {
+        [x] => Ok(*x),
+        _ => Err(format!("`{name}` takes 1 number, not {}", n.len())),
+    };
+    let (light, material) = (&mut scene.light, &mut scene.material);
+    match name {
+        "lightPos" => light.position = three(numbers)?,
+        "lightColor" => light.color = three(numbers)?,
+        "lightPower" => light.power = one(numbers)?,
+        "ambientColor" => material.ambient = three(numbers)?,
+        "diffuseColor" => material.diffuse = three(numbers)?,
+        "specColor" => material.specular = three(numbers)?,
+        "shininess" => material.shininess = one(numbers)?,
+        "screenGamma" => material.screen_gamma = one(numbers)?,
+        "mode" => {
+            material.specular_model = match one(numbers)? {
+                0.0 => crate::scene::Specular::BlinnPhong,
+                1.0 => crate::scene::Specular::Phong,
+                other => return Err(format!("`mode` is 0 (Blinn–Phong) or 1 (Phong), not {other}")),
+            }
+        }
+        _ => {
+            return Err(format!(
+                "`{name}` is not a value the scene holds: the camera sets the matrices; the scene holds lightPos, lightColor, lightPower, ambientColor, diffuseColor, specColor, shininess, screenGamma and mode"
+            ))
+        }
+    }
+    Ok(())
+}
+
 /// The uniform blocks of a program: each block once, keyed by (set, binding). Both stages of
 /// a legacy pair share one block; the two stages must agree on its layout.
 pub fn program_blocks(stages: &[&InterfaceMap]) -> Result<Vec<UniformBlock>, Error> {

@@ -209,8 +209,9 @@ impl UniformsFile {
         Ok(())
     }
 
-    /// An error about `name`, pointing at its key in the file where the file has it.
-    pub(crate) fn located(&self, name: &str, message: String) -> Diagnostic {
+    /// An error about `name`, pointing at its key in the file where the file has it (for a
+    /// caller's own checks of a value, as `halfway bench`'s).
+    pub fn located(&self, name: &str, message: String) -> Diagnostic {
         let mut diag = Diagnostic::error(&self.file, message);
         if let Some(span) = self.spans.get(name) {
             diag = diag.with_span(span.clone());

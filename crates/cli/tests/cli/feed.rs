@@ -100,3 +100,52 @@ fn feed_a_mistake_in_the_feed_file_is_located_and_nothing_is_written() {
         assert!(!png.exists(), "{args:?} wrote its image");
     }
 }
+
+/// `bench --feed`: a canonical uniform's value goes into the scene, so the f64 reference
+/// shades it too (the canonical row stays exact against it); a name the scene cannot hold is
+/// located in the file.
+#[test]
+fn feed_bench_values_reach_the_scene_and_the_reference() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = dir.path().join("g.toml");
+    std::fs::write(&good, "shininess = 32.0\nlightColor = [1.0, 0.5, 0.5]\n").unwrap();
+    let bad = dir.path().join("b.toml");
+    std::fs::write(&bad, "shininess = 32.0\nnormalMat = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]\n").unwrap();
+    let bench = |feed: &std::path::Path| {
+        halfway()
+            .env("XDG_RUNTIME_DIR", std::env::temp_dir())
+            .args([
+                "bench",
+                "--quick",
+                "--variants",
+                "canonical",
+                "--sizes",
+                "32",
+                "--frames",
+                "1",
+                "--warmup",
+                "0",
+                "--json",
+                "--feed",
+            ])
+            .arg(feed)
+            .assert()
+    };
+    let out = bench(&good).success().get_output().stdout.clone();
+    let json: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    // Had the value reached the GPU and not the reference (or the other way round), the
+    // canonical row would be off by about 117 LSB (shininess 32 against 16).
+    let row = &json["rows"][0];
+    assert_eq!(row["variant"], "canonical", "{json}");
+    assert_eq!(row["own"]["max_lsb"], 0, "{json}");
+    bench(&bad).code(1).stderr(predicate::str::contains(format!(
+        "{}:2:1: error: `normalMat` is not a value the scene holds",
+        bad.display()
+    )));
+    // Each value goes through the scene's own rules (which the interface map cannot know).
+    std::fs::write(&bad, "mode = 2\n").unwrap();
+    bench(&bad).code(1).stderr(predicate::str::contains(format!(
+        "{}:1:1: error: `mode` is 0 (Blinn–Phong) or 1 (Phong), not 2",
+        bad.display()
+    )));
+}

@@ -327,3 +327,36 @@ fn bad_mesh_files_are_located() {
     unread.geometry.mesh = Some(toml::Spanned::new(0..0, "x.obj".into()));
     assert!(unread.check("s").is_err());
 }
+
+/// `uniforms::set_value` (what `bench --feed` does with a value) is the inverse of
+/// `uniforms::value` for every name the scene holds, and refuses the matrices.
+#[test]
+fn a_canonical_value_set_in_the_scene_reads_back() {
+    use halfway_run::uniforms::{self, ClipDepth, Value};
+    let cases: [(&str, &[f64]); 9] = [
+        ("lightPos", &[2.0, -1.0, 0.5]),
+        ("lightColor", &[0.5, 0.25, 1.0]),
+        ("lightPower", &[7.0]),
+        ("ambientColor", &[0.2, 0.1, 0.0]),
+        ("diffuseColor", &[0.1, 0.6, 0.3]),
+        ("specColor", &[0.9, 0.8, 0.7]),
+        ("shininess", &[32.0]),
+        ("screenGamma", &[1.8]),
+        ("mode", &[1.0]),
+    ];
+    for (name, numbers) in cases {
+        let mut scene = Scene::default();
+        uniforms::set_value(&mut scene, name, numbers).unwrap_or_else(|e| panic!("{e}"));
+        assert_ne!(scene, Scene::default(), "{name} changed nothing");
+        let back = match uniforms::value(&scene, name, ClipDepth::MinusOneToOne) {
+            Some(Value::Floats(f)) => f,
+            Some(Value::Int(i)) => vec![i as f64],
+            other => panic!("{name}: {other:?}"),
+        };
+        assert_eq!(back, numbers, "{name}");
+    }
+    let mut scene = Scene::default();
+    assert!(uniforms::set_value(&mut scene, "projection", &[1.0; 16]).is_err());
+    assert!(uniforms::set_value(&mut scene, "shininess", &[1.0, 2.0]).is_err());
+    assert!(uniforms::set_value(&mut scene, "mode", &[2.0]).is_err());
+}
