@@ -40,7 +40,7 @@ pub struct Request {
     /// behind the canonical uniform names.
     pub scene: Scene,
     /// The feed file (`--feed`): uniform values and roles, attribute streams; its values win
-    /// over the scene's. It is checked against the program's interface before anything is
+    /// over the scene's, and it takes the place of `scene.feed`. It is checked against the program's interface before anything is
     /// drawn: a name the program does not have is an error at the file's key, not a value
     /// silently dropped.
     pub feed: FeedFile,
