@@ -4,6 +4,7 @@
 
 pub mod math;
 pub mod mesh;
+pub mod obj;
 mod variant;
 
 pub use variant::SceneVariant;
@@ -131,10 +132,36 @@ impl Default for Material {
     }
 }
 
-/// The geometry: a UV sphere at the world origin, and a plane under it for grazing angles.
+/// What the scene draws.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Shape {
+    /// The sphere (and the plane, when on), as triangles.
+    #[default]
+    Sphere,
+    /// A square of side 2 at z = 0 facing the camera (+z), as two triangles: a surface
+    /// without silhouettes, where a texture's level of detail is well conditioned.
+    Quad,
+    /// A 4 × 4 grid of points in clip space (x, y in [−0.75, 0.75], z = 0), for point
+    /// sprites: the vertex shader writes `gl_PointSize`.
+    Points,
+}
+
+/// The geometry: a UV sphere at the world origin, and a plane under it for grazing angles;
+/// or a grid of points.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Geometry {
+    /// The sphere and plane, a square (`shape = "quad"`) or points (`shape = "points"`).
+    pub shape: Shape,
+    /// A Wavefront OBJ file drawn instead of the sphere and plane (`mesh = "model.obj"`, a
+    /// path relative to the scene file), with its normals and texture coordinates where it
+    /// has them. [`Scene::from_toml`] reads it into [`Geometry::loaded`].
+    pub mesh: Option<toml::Spanned<String>>,
+    /// The triangles of [`Geometry::mesh`], once read; a host that builds a scene in code
+    /// sets it itself ([`obj::load`]).
+    #[serde(skip)]
+    pub loaded: Option<mesh::Mesh>,
     /// Sphere radius.
     pub sphere_radius: f64,
     /// Rings from pole to pole.
@@ -152,6 +179,9 @@ pub struct Geometry {
 impl Default for Geometry {
     fn default() -> Self {
         Geometry {
+            shape: Shape::Sphere,
+            mesh: None,
+            loaded: None,
             sphere_radius: 1.0,
             sphere_stacks: 32,
             sphere_slices: 64,
@@ -204,12 +234,17 @@ pub struct Scene {
     pub constants: std::collections::BTreeMap<String, toml::Spanned<toml::Value>>,
     /// The colour attachment's encoding, for the specialised pair (`render --specialize`).
     pub encoding: Encoding,
-    /// A user's values for uniforms by source name (`light.position`, `lamps[1].color`),
+    /// Values a host laid out itself, by source name (`light.position`, `lamps[1].color`),
     /// components in order; they win over the scene's own. Never read from a scene file:
-    /// `halfway_run::smoke` fills it from a `--uniforms` file after checking the file against the
-    /// program it goes with (`run::values::UniformsFile::check`).
+    /// `halfway_run::smoke` fills it from a host's uniform block bytes
+    /// (`smoke::Program::uniform_block`).
     #[serde(skip)]
     pub uniforms: std::collections::BTreeMap<String, Vec<f64>>,
+    /// The user's feed file (`--feed`): uniform values and roles, attribute streams, and
+    /// whether a uniform left unfed is an error. Never read from a scene file: every runner
+    /// that draws the scene feeds the program through it ([`crate::feed`]).
+    #[serde(skip)]
+    pub feed: crate::feed::FeedFile,
 }
 
 impl Default for Scene {
@@ -227,6 +262,7 @@ impl Default for Scene {
             constants: std::collections::BTreeMap::new(),
             encoding: Encoding::Unorm,
             uniforms: std::collections::BTreeMap::new(),
+            feed: crate::feed::FeedFile::default(),
         }
     }
 }
@@ -241,6 +277,27 @@ impl Scene {
                 None => diag,
             }
         })?;
+        let mut scene = scene;
+        if let Some(name) = &scene.geometry.mesh {
+            let span = name.span();
+            let at = |message: String| {
+                let mut d = halfway::Diagnostic::error(file, message).with_span(span.clone());
+                d.line_col = d.line_col(text);
+                d
+            };
+            if scene.geometry.shape != Shape::Sphere {
+                return Err(at(
+                    "a mesh is drawn instead of the sphere: leave `shape` out".into(),
+                ));
+            }
+            let path = std::path::Path::new(file)
+                .parent()
+                .unwrap_or(std::path::Path::new(""))
+                .join(name.get_ref());
+            scene.geometry.loaded = Some(
+                obj::load(&path).map_err(|why| at(format!("mesh `{}`: {why}", path.display())))?,
+            );
+        }
         scene.check(file)?;
         Ok(scene)
     }
@@ -260,6 +317,9 @@ impl Scene {
             || self.geometry.sphere_slices > 4096
         {
             return err("sphere_stacks must be in 2..=4096 and sphere_slices in 3..=4096".into());
+        }
+        if self.geometry.mesh.is_some() && self.geometry.loaded.is_none() {
+            return err("the scene names a mesh that was not read: `Scene::from_toml` reads it, a host sets `geometry.loaded`".into());
         }
         let c = &self.camera;
         if !(c.near > 0.0 && c.far > c.near && c.fov_y_degrees > 0.0 && c.fov_y_degrees < 180.0) {
