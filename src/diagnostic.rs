@@ -13,6 +13,9 @@ use codespan_reporting::diagnostic::{Diagnostic as CsDiagnostic, Label};
 use codespan_reporting::files::SimpleFile;
 use codespan_reporting::term::{self, termcolor};
 
+mod line_directives;
+pub(crate) use line_directives::LineDirectives;
+
 /// Maps a span in the text a parser saw to a span in the user's file (the legacy lowering's
 /// source map, SPIR-V's line map): what every stage that reports on a module's spans takes,
 /// from the front ends to the back ends' support checks, so that each diagnostic points at
@@ -117,17 +120,18 @@ impl Diagnostic {
             Severity::Warning => "warning",
             Severity::Note => "note",
         };
+        let message = cut_long_words(&self.message);
         let mut out = match self.line_col(text) {
             Some((line, col)) => {
-                format!("{}:{line}:{col}: {severity}: {}\n", self.file, self.message)
+                format!("{}:{line}:{col}: {severity}: {message}\n", self.file)
             }
-            None => format!("{}: {severity}: {}\n", self.file, self.message),
+            None => format!("{}: {severity}: {message}\n", self.file),
         };
         if let Some(span) = self.span.clone().filter(|_| !text.is_empty()) {
             out.push_str(&self.excerpt(text, span, color));
         }
         for note in &self.notes {
-            out.push_str(&format!("  = note: {note}\n"));
+            out.push_str(&format!("  = note: {}\n", cut_long_words(note)));
         }
         out
     }
@@ -147,7 +151,7 @@ impl Diagnostic {
             Severity::Note => codespan_reporting::diagnostic::Severity::Note,
         })
         .with_labels(vec![
-            Label::primary((), start..end).with_message(&self.label)
+            Label::primary((), start..end).with_message(cut_long_words(&self.label))
         ]);
         let mut buffer = if color {
             termcolor::Buffer::ansi()
@@ -180,6 +184,38 @@ impl Diagnostic {
             .map(|(_, rest)| rest.to_owned())
             .unwrap_or(rendered)
     }
+}
+
+/// Longest word (a run without spaces) a message, label or note shows whole, in characters.
+pub const MESSAGE_WORD_MAX: usize = 80;
+
+/// `text` with each word longer than [`MESSAGE_WORD_MAX`] cut to its start and a `…`, as
+/// excerpts cut long lines: parsers repeat the offending token in their messages, and a
+/// 20 MB identifier must not make a 20 MB message.
+pub fn cut_long_words(text: &str) -> std::borrow::Cow<'_, str> {
+    let long = |w: &str| w.len() > MESSAGE_WORD_MAX && w.chars().count() > MESSAGE_WORD_MAX;
+    if !text.split(char::is_whitespace).any(long) {
+        return std::borrow::Cow::Borrowed(text);
+    }
+    let mut out = String::with_capacity(MESSAGE_WORD_MAX * 4);
+    let mut rest = text;
+    while !rest.is_empty() {
+        let word_len = rest.find(char::is_whitespace).unwrap_or(rest.len());
+        let (word, after) = rest.split_at(word_len);
+        if long(word) {
+            let keep: String = word.chars().take(MESSAGE_WORD_MAX - 1).collect();
+            out.push_str(&keep);
+            out.push('…');
+        } else {
+            out.push_str(word);
+        }
+        let space_len = after
+            .find(|c: char| !c.is_whitespace())
+            .unwrap_or(after.len());
+        out.push_str(&after[..space_len]);
+        rest = &after[space_len..];
+    }
+    std::borrow::Cow::Owned(out)
 }
 
 /// 1-based line and column of byte `at` in `text`.
@@ -242,12 +278,19 @@ impl Diagnostics {
 
     /// Records line and column for the diagnostics about `file`, from its original `text`,
     /// so that [`Display`](std::fmt::Display) keeps the location without the text.
+    /// Where a `#line` directive renumbers the line, a note gives the logical position too.
     pub fn located(mut self, file: &str, text: &str) -> Self {
         if text.is_empty() {
             return self;
         }
+        let directives = LineDirectives::find(text);
         for d in self.0.iter_mut().filter(|d| d.file == file) {
+            let first = d.line_col.is_none();
             d.line_col = d.line_col.or_else(|| d.line_col(text));
+            let note = d.line_col.filter(|_| first && !directives.is_empty());
+            if let Some(note) = note.and_then(|(line, _)| directives.note(line)) {
+                d.notes.push(note);
+            }
         }
         self
     }
@@ -262,9 +305,10 @@ impl From<Diagnostic> for Diagnostics {
 impl std::fmt::Display for Diagnostics {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         for d in &self.0 {
+            let message = cut_long_words(&d.message);
             match d.line_col {
-                Some((line, col)) => writeln!(f, "{}:{line}:{col}: {}", d.file, d.message)?,
-                None => writeln!(f, "{}: {}", d.file, d.message)?,
+                Some((line, col)) => writeln!(f, "{}:{line}:{col}: {message}", d.file)?,
+                None => writeln!(f, "{}: {message}", d.file)?,
             }
         }
         Ok(())

@@ -133,13 +133,24 @@ impl Source {
     }
 
     /// The file's text, or a located error at the first byte that is not UTF-8.
+    ///
+    /// A NUL byte is refused wherever it stands, comments included: glslang reads C strings
+    /// and would stop there, so every front end refuses it alike (`translate` and `validate`
+    /// agree), at its place.
     pub fn text(&self) -> Result<&str, Diagnostic> {
-        std::str::from_utf8(&self.bytes).map_err(|e| {
-            Diagnostic::error(&self.name, "the file is not valid UTF-8 text").with_note(format!(
-                "the first invalid byte is at offset {}",
-                e.valid_up_to()
-            ))
-        })
+        let text = std::str::from_utf8(&self.bytes).map_err(|e| {
+            let at = e.valid_up_to();
+            Diagnostic::error(&self.name, "the file is not valid UTF-8 text")
+                .with_span(at..at + 1)
+                .with_label("not UTF-8")
+                .with_note(format!("the first invalid byte is at offset {at}"))
+        })?;
+        match text.find('\0') {
+            Some(i) => Err(Diagnostic::error(&self.name, "the source holds a NUL byte")
+                .with_span(i..i + 1)
+                .with_label("NUL")),
+            None => Ok(text),
+        }
     }
 
     /// The text for rendering diagnostics against: lossy, so that even invalid UTF-8 shows.

@@ -3,6 +3,7 @@
 use naga::FastHashMap;
 
 use crate::diagnostic::{Diagnostic, Diagnostics, SpanMap};
+use crate::front::macros::{Expansion, Stop};
 use crate::front::{check_define, locate};
 use crate::guard;
 use crate::source::Stage;
@@ -69,7 +70,8 @@ pub fn parse(
 
 /// naga expands macros before it parses, and a `#define` can hide any depth
 /// (`#define X while (false)` used 5,000 times): a text with one is checked again after
-/// expansion by pp-rs, the preprocessor naga uses. The error points at the token's origin
+/// expansion by pp-rs, the preprocessor naga uses, under the expansion budget of
+/// `front::macros` (which refuses macro bombs at their use). The error points at the token's origin
 /// (for an expanded token, the macro's body). Preprocessor errors are left to naga to report.
 /// glslang's inputs (HLSL, `--via glslang`) are checked with it too: HLSL's preprocessor
 /// expands the same C-like macros, and glslang writes SPIR-V as deep as the expansion.
@@ -82,17 +84,16 @@ pub(crate) fn check_expanded_nesting(
     if !text.contains("#define") && defines.is_empty() {
         return Ok(());
     }
-    let mut pp = pp_rs::pp::Preprocessor::new(text);
-    for (name, value) in defines {
-        if pp.add_define(name, value).is_err() {
-            return Ok(());
-        }
-    }
+    let Ok(pp) = Expansion::new(file, text, defines) else {
+        return Ok(());
+    };
     let mut expanded = String::new();
     let mut origins: Vec<(usize, std::ops::Range<usize>)> = Vec::new();
     for item in pp {
-        let Ok(token) = item else {
-            return Ok(());
+        let token = match item {
+            Ok(token) => token,
+            Err(Stop::Budget(diag)) => return Err(diag),
+            Err(Stop::Preprocessor(..)) => return Ok(()),
         };
         let piece = match &token.value {
             TokenValue::Ident(name) => name.as_str(),

@@ -122,6 +122,27 @@ fn integers(text: &str) -> impl Iterator<Item = (Range<usize>, &str)> {
     })
 }
 
+/// The first division by a zero literal (`/ 0.0`, `/0`, `/ .0f`), comments aside: where a
+/// front end that folds constants (glslang) made the infinite value naga's validator then
+/// refuses without a place.
+pub fn division_by_zero(text: &str) -> Option<Range<usize>> {
+    let bytes = text.as_bytes();
+    let is_word = |b: u8| b.is_ascii_alphanumeric() || b == b'_' || b == b'.';
+    text.match_indices('/').map(|(i, _)| i).find_map(|i| {
+        let comment = bytes.get(i + 1).is_some_and(|&b| b == b'/' || b == b'*')
+            || (i > 0 && bytes[i - 1] == b'/');
+        if comment {
+            return None;
+        }
+        let start = i + 1 + bytes[i + 1..].iter().take_while(|b| b.is_ascii_whitespace()).count();
+        let len = bytes[start..].iter().take_while(|&&b| is_word(b)).count();
+        let literal = &text[start..start + len];
+        let digits = literal.trim_end_matches(['f', 'F', 'h', 'H']);
+        let zero = digits.contains('0') && digits.bytes().all(|b| b == b'0' || b == b'.');
+        zero.then_some(i..start + len)
+    })
+}
+
 /// naga's name of a built-in (`ViewIndex`, from its `Debug` form) as WGSL spells it
 /// (`view_index`).
 pub fn snake_case(name: &str) -> String {
@@ -160,5 +181,7 @@ mod tests {
         assert_eq!(word(text, "index").unwrap().start, 29);
         assert_eq!(word(text, "a1"), None);
         assert_eq!(snake_case("ViewIndex"), "view_index");
+        let text = "// a/0\nx = 1.0/10.0 + y / 0.0f;";
+        assert_eq!(&text[division_by_zero(text).unwrap()], "/ 0.0f");
     }
 }

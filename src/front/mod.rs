@@ -20,6 +20,7 @@ pub mod glslang;
 pub mod glslang;
 pub mod legacy;
 pub(crate) mod locate;
+pub(crate) mod macros;
 pub(crate) mod spirv;
 pub(crate) mod wgsl;
 

@@ -203,7 +203,20 @@ fn from_lowered(
                 lowered.stage,
                 &options.defines,
                 &options.glslang_isolation,
-            )?;
+            )
+            // glslang read the lowered text: its places go back to the user's file.
+            .map_err(|errors| {
+                Diagnostics(
+                    errors
+                        .0
+                        .into_iter()
+                        .map(|mut d| {
+                            d.span = d.span.and_then(map);
+                            d
+                        })
+                        .collect(),
+                )
+            })?;
             (module, Some(lines))
         }
     };
@@ -266,9 +279,10 @@ fn finish(
             interface.msl = back::msl_slots(module);
         })
         .map_err(|d| match source.text() {
-            Ok(text) if d.span.is_none() => {
-                place_entry_point(place_built_in(d, text, language), text)
-            }
+            Ok(text) if d.span.is_none() => place_infinite_literal(
+                place_entry_point(place_built_in(d, text, language), text),
+                text,
+            ),
             _ => d,
         })?;
     Ok(parsed)
@@ -290,6 +304,21 @@ fn place_built_in(diag: Diagnostic, text: &str, language: Language) -> Diagnosti
     };
     match front::locate::word(text, &spelled) {
         Some(span) => diag.with_span(span),
+        None => diag,
+    }
+}
+
+/// glslang folds `1.0/0.0` into an infinite constant (it accepts the division), which naga's
+/// IR cannot hold and its validator refuses without a span: the place is the division.
+fn place_infinite_literal(diag: Diagnostic, text: &str) -> Diagnostic {
+    if diag.span.is_some() || !diag.message.contains("Float literal is infinite") {
+        return diag;
+    }
+    match front::locate::division_by_zero(text) {
+        Some(span) => diag
+            .with_span(span)
+            .with_label("an infinite value")
+            .with_note("the constant is infinite: no target's literals can spell infinity, so compute it at run time or use a large finite value"),
         None => diag,
     }
 }

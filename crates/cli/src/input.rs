@@ -79,23 +79,68 @@ fn parse_define(text: &str) -> Result<(String, String), String> {
     Ok((name.to_owned(), value.to_owned()))
 }
 
-/// Reads `path` (`-` is stdin) into a [`Source`]. A failure is reported and gives exit 1.
+/// The `--max-input-size` in force (set once by `main`, before any input is read).
+static MAX_INPUT_SIZE: std::sync::OnceLock<u64> = std::sync::OnceLock::new();
+
+/// The default `--max-input-size`: 64 MiB, some thirty times the largest shader of the
+/// benchmarks (80,000 statements in one function).
+pub const DEFAULT_MAX_INPUT_SIZE: u64 = 64 << 20;
+
+pub fn set_max_input_size(bytes: u64) {
+    let _ = MAX_INPUT_SIZE.set(bytes);
+}
+
+/// `SIZE` of `--max-input-size`: bytes, or a number with a K, M or G suffix (powers of 1024).
+pub fn parse_size(text: &str) -> Result<u64, String> {
+    let (digits, shift) = match text.char_indices().last() {
+        Some((i, 'K' | 'k')) => (&text[..i], 10),
+        Some((i, 'M' | 'm')) => (&text[..i], 20),
+        Some((i, 'G' | 'g')) => (&text[..i], 30),
+        _ => (text, 0),
+    };
+    let value: u64 = digits
+        .parse()
+        .map_err(|_| "expected a number of bytes, e.g. 1048576, 512K, 64M or 1G".to_owned())?;
+    value
+        .checked_mul(1 << shift)
+        .ok_or_else(|| "the size is too large".to_owned())
+}
+
+/// Reads `path` (`-` is stdin) into a [`Source`], at most `--max-input-size` bytes of it. A
+/// failure is reported and gives exit 1.
 pub fn read_source(path: &str) -> Result<Source, i32> {
-    if path == "-" {
-        let mut bytes = Vec::new();
-        if let Err(e) = std::io::stdin().read_to_end(&mut bytes) {
-            eprintln!("<stdin>: error: cannot read standard input: {e}");
-            return Err(1);
+    let limit = *MAX_INPUT_SIZE.get().unwrap_or(&DEFAULT_MAX_INPUT_SIZE);
+    let name = if path == "-" { "<stdin>" } else { path };
+    let read = if path == "-" {
+        read_at_most(std::io::stdin().lock(), limit)
+    } else {
+        std::fs::File::open(path).and_then(|file| read_at_most(file, limit))
+    };
+    match read {
+        Ok(Some(bytes)) => Ok(Source::new(name, bytes)),
+        Ok(None) => {
+            eprintln!(
+                "{name}: error: the input is larger than {limit} bytes, the most halfway reads\n  = note: pass --max-input-size SIZE (e.g. 256M) to read a larger file"
+            );
+            Err(1)
         }
-        return Ok(Source::new("<stdin>", bytes));
-    }
-    match std::fs::read(path) {
-        Ok(bytes) => Ok(Source::new(path, bytes)),
+        Err(e) if path == "-" => {
+            eprintln!("<stdin>: error: cannot read standard input: {e}");
+            Err(1)
+        }
         Err(e) => {
             eprintln!("{path}: error: cannot read the file: {e}");
             Err(1)
         }
     }
+}
+
+/// All of `reader` if it holds at most `limit` bytes; `None` (after reading one byte more)
+/// if it holds more, so that an endless reader ends.
+fn read_at_most(reader: impl Read, limit: u64) -> std::io::Result<Option<Vec<u8>>> {
+    let mut bytes = Vec::new();
+    reader.take(limit.saturating_add(1)).read_to_end(&mut bytes)?;
+    Ok((bytes.len() as u64 <= limit).then_some(bytes))
 }
 
 /// Prints diagnostics about `source` to stderr, in colour on a terminal.

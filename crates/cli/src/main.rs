@@ -29,6 +29,11 @@ use clap::{Parser, Subcommand};
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Largest input file (or standard input) read, in bytes, with an optional K, M or G
+    /// suffix (powers of 1024): reading stops there with an error, so that an endless input
+    /// (a pipe, a device) cannot fill the memory.
+    #[arg(long, global = true, value_name = "SIZE", default_value_t = input::DEFAULT_MAX_INPUT_SIZE, value_parser = input::parse_size)]
+    max_input_size: u64,
 }
 
 #[derive(Subcommand)]
@@ -64,6 +69,7 @@ fn main() -> ExitCode {
         return ExitCode::from(halfway::glslang::worker_main() as u8);
     }
     let cli = Cli::parse();
+    input::set_max_input_size(cli.max_input_size);
     // Last line of defence: the library turns every known failure into a diagnostic, but a
     // bug must still end as an error message and status 1, not a panic trace.
     let outcome = halfway::guard::isolate("halfway", "halfway", || match cli.command {

@@ -12,7 +12,7 @@
 
 use std::ops::Range;
 
-use crate::diagnostic::{Diagnostic, Diagnostics};
+use crate::diagnostic::{Diagnostic, Diagnostics, LineDirectives};
 
 /// One located message from the log.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -28,9 +28,10 @@ struct Message<'a> {
 /// Returns a generic error (with the whole log as a note) when the log holds no error line,
 /// since the caller only asks when glslang failed.
 pub fn errors(file: &str, text: &str, log: &str) -> Diagnostics {
+    let directives = LineDirectives::find(text);
     let mut out: Vec<Diagnostic> = log
         .lines()
-        .filter_map(error_line)
+        .filter_map(|line| error_line(line, &directives))
         .filter(|m| !is_summary(m))
         .map(|m| to_diagnostic(file, text, &m))
         .collect();
@@ -47,16 +48,16 @@ pub fn errors(file: &str, text: &str, log: &str) -> Diagnostics {
 
 /// Parses an `ERROR:`/`INTERNAL ERROR:`/`UNIMPLEMENTED:` line; `None` for anything else
 /// (warnings, notes, blank lines).
-fn error_line(line: &str) -> Option<Message<'_>> {
+fn error_line<'a>(line: &'a str, directives: &LineDirectives) -> Option<Message<'a>> {
     let line = line.trim_end();
-    if let Some(m) = grammar_error(line) {
+    if let Some(m) = grammar_error(line, directives) {
         return Some(m);
     }
     let rest = ["ERROR: ", "INTERNAL ERROR: ", "UNIMPLEMENTED: "]
         .iter()
         .find_map(|prefix| line.strip_prefix(prefix))
         .or_else(|| line.strip_prefix("error: "))?;
-    Some(located(rest).unwrap_or(Message {
+    Some(located(rest, directives).unwrap_or(Message {
         line: None,
         col: None,
         token: "",
@@ -64,19 +65,22 @@ fn error_line(line: &str) -> Option<Message<'_>> {
     }))
 }
 
-/// `0:12: 'tok' : message` → line 12, `tok`, `message`.
-fn located(rest: &str) -> Option<Message<'_>> {
+/// `0:12: 'tok' : message` → line 12, `tok`, `message`. glslang's numbers are logical
+/// (string and line after `#line`), taken back to the physical line; a number no line has
+/// (`0:-1:`, glslang's "no place") leaves the message without a line, never in its text.
+fn located<'a>(rest: &'a str, directives: &LineDirectives) -> Option<Message<'a>> {
     let (string, rest) = rest.split_once(':')?;
-    string.parse::<u32>().ok()?;
+    let string: i64 = string.parse().ok()?;
     let (line, rest) = rest.split_once(':')?;
-    let line: usize = line.parse().ok()?;
+    let line: i64 = line.parse().ok()?;
+    let line = directives.physical(Some(string), line);
     let rest = rest.trim_start();
     let (token, text) = match rest.strip_prefix('\'').and_then(|r| r.split_once("' :")) {
         Some((token, text)) => (token, text.trim()),
         None => ("", rest),
     };
     Some(Message {
-        line: Some(line),
+        line,
         col: None,
         token,
         text,
@@ -85,12 +89,12 @@ fn located(rest: &str) -> Option<Message<'_>> {
 
 /// glslang's HLSL grammar errors have a form of their own, without the `ERROR:` prefix:
 /// `(12): error at column 5, HLSL parsing failed.`
-fn grammar_error(line: &str) -> Option<Message<'_>> {
+fn grammar_error<'a>(line: &'a str, directives: &LineDirectives) -> Option<Message<'a>> {
     let rest = line.strip_prefix('(')?;
     let (number, rest) = rest.split_once("): error at column ")?;
     let (col, text) = rest.split_once(", ")?;
     Some(Message {
-        line: Some(number.parse().ok()?),
+        line: directives.physical(None, number.parse().ok()?),
         col: Some(col.parse().ok()?),
         token: "",
         text: text.trim_end_matches('.'),
@@ -130,10 +134,13 @@ fn to_diagnostic(file: &str, text: &str, m: &Message<'_>) -> Diagnostic {
     let located = match (m.line, m.col) {
         (Some(line), Some(col)) => at_column(line, col),
         (Some(line), None) => span(text, line, token),
-        // `#version: compute shaders require ...` is about the `#version` line.
-        (None, _) if m.text.starts_with("#version") => {
+        // `#version: compute shaders require ...` and `version not supported` are about the
+        // `#version` line.
+        (None, _) if m.text.starts_with("#version") || m.text.contains("version not supported") => {
             text.find("#version").map(|i| i..i + "#version".len())
         }
+        // No line (glslang's `-1`): the token's first place in the text, if it has one.
+        (None, _) if !token.is_empty() => crate::front::locate::word(text, token),
         _ => None,
     };
     match located {

@@ -190,6 +190,18 @@ fn classify(
     let t = &toks[range.clone()];
     let at = |k: usize| -> Option<&Tok> { t.get(k) };
     if at(0).is_some_and(|t| t.is_ident("precision")) {
+        // `precision Q T ;` and nothing else: without its `;`, the statement would run on
+        // into the declarations after it and take them out of the program.
+        if !at(3).is_some_and(|t| t.is(Punct::Semicolon)) {
+            let end = at(2).or(at(1)).unwrap_or(&t[0]).span.end;
+            let span = at(3).map_or(end..end, |t| t.span.clone());
+            return Err(
+                Diagnostic::error(file, "expected `;` after the precision statement")
+                    .with_span(span)
+                    .with_label("expected `;` before this")
+                    .with_note("a precision statement is `precision QUALIFIER TYPE;`"),
+            );
+        }
         if let (Some(q), Some(ty)) = (at(1), at(2)) {
             if ty.is_ident("float") {
                 globals.default_float_precision = q.ident().and_then(precision_of);

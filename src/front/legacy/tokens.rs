@@ -15,6 +15,7 @@ use pp_rs::token::{Location, PreprocessorError, Punct, TokenValue};
 
 use crate::diagnostic::{floor_char_boundary, Diagnostic, Diagnostics};
 use crate::front::check_define;
+use crate::front::macros::{invocation_span, Expansion, Stop};
 
 /// The legacy dialect a file is written in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -134,27 +135,27 @@ pub fn preprocess(
     if let Some(error) = version_error {
         return Err(error.into());
     }
-    let mut pp = Preprocessor::new(text);
     let mut predefined = vec![("__VERSION__".to_owned(), dialect.version().to_string())];
     if dialect == Dialect::Es100 {
         predefined.push(("GL_ES".to_owned(), "1".to_owned()));
         predefined.push(("GL_FRAGMENT_PRECISION_HIGH".to_owned(), "1".to_owned()));
     }
-    for (name, value) in predefined.iter().chain(defines) {
-        if let Err((error, _)) = pp.add_define(name, value) {
-            return Err(Diagnostic::error(
-                file,
-                format!("invalid -D value for `{name}`: {}", describe(&error)),
-            )
-            .into());
-        }
-    }
-    let directives = directive_ranges(text);
+    predefined.extend(defines.iter().cloned());
+    let pp = Expansion::new(file, text, &predefined).map_err(|(name, error)| {
+        Diagnostic::error(
+            file,
+            format!("invalid -D value for `{name}`: {}", describe(&error)),
+        )
+    })?;
+    let directives = pp.directives().to_vec();
     let mut raw = Vec::new();
     for item in pp {
         let token = match item {
             Ok(token) => token,
-            Err((error, location)) => return Err(pp_error(file, text, &error, location).into()),
+            Err(Stop::Preprocessor(error, location)) => {
+                return Err(pp_error(file, text, &error, location).into())
+            }
+            Err(Stop::Budget(diag)) => return Err(diag.into()),
         };
         match token.value {
             TokenValue::Version(version) => {
@@ -218,7 +219,8 @@ fn locate(
     let mut direct = Vec::with_capacity(raw.len());
     for (kind, word, location) in &raw {
         let (start, end) = (location.start as usize, location.end as usize);
-        let in_directive = directives.iter().any(|d| d.start <= start && start < d.end);
+        let i = directives.partition_point(|d| d.end <= start);
+        let in_directive = directives.get(i).is_some_and(|d| d.start <= start);
         let matches = end <= text.len()
             && start >= high_water
             && text.is_char_boundary(start)
@@ -260,115 +262,6 @@ fn locate(
         });
     }
     tokens
-}
-
-/// The first identifier after `from` that is not in a comment or a directive: the macro name
-/// whose expansion produced the tokens that follow the last direct token.
-fn invocation_span(text: &str, directives: &[Range<usize>], from: usize) -> Range<usize> {
-    let bytes = text.as_bytes();
-    let mut p = from.min(bytes.len());
-    while p < bytes.len() {
-        if let Some(d) = directives.iter().find(|d| d.start <= p && p < d.end) {
-            p = d.end;
-            continue;
-        }
-        match bytes[p] {
-            b' ' | b'\t' | b'\n' | b'\r' | b'\x0b' | b'\x0c' => p += 1,
-            b'/' if bytes.get(p + 1) == Some(&b'/') => {
-                while p < bytes.len() && bytes[p] != b'\n' {
-                    p += 1;
-                }
-            }
-            b'/' if bytes.get(p + 1) == Some(&b'*') => {
-                p = text[p + 2..]
-                    .find("*/")
-                    .map_or(bytes.len(), |k| p + 2 + k + 2);
-            }
-            b'\\' => p += 1,
-            c if c.is_ascii_alphabetic() || c == b'_' => {
-                let end = p + bytes[p..]
-                    .iter()
-                    .position(|c| !(c.is_ascii_alphanumeric() || *c == b'_'))
-                    .unwrap_or(bytes.len() - p);
-                return p..end;
-            }
-            _ => {
-                let start = floor_char_boundary(text, p);
-                let end = floor_char_boundary(text, (p + 1).min(bytes.len()));
-                return start..end.max(start);
-            }
-        }
-    }
-    let end = floor_char_boundary(text, from.min(text.len()));
-    end..end
-}
-
-/// Byte ranges of preprocessor directive lines (from `#` to the end of the logical line). Only
-/// used to recognize tokens that come from `#define` bodies; the preprocessing itself is
-/// pp-rs's.
-fn directive_ranges(text: &str) -> Vec<Range<usize>> {
-    let bytes = text.as_bytes();
-    let mut ranges = Vec::new();
-    let mut p = 0;
-    let mut line_start = true;
-    while p < bytes.len() {
-        match bytes[p] {
-            b'\n' | b'\r' => {
-                line_start = true;
-                p += 1;
-            }
-            b' ' | b'\t' | b'\x0b' | b'\x0c' => p += 1,
-            b'\\' if matches!(bytes.get(p + 1), Some(b'\n' | b'\r')) => p += 2,
-            b'/' if matches!(bytes.get(p + 1), Some(b'/' | b'*')) => p = after_comment(text, p),
-            b'#' if line_start => {
-                let start = p;
-                p = end_of_directive(text, p);
-                ranges.push(start..p);
-                line_start = true;
-            }
-            _ => {
-                line_start = false;
-                p += 1;
-            }
-        }
-    }
-    ranges
-}
-
-/// The end of the comment that starts at `p` (`//` runs to the line's end, an unterminated
-/// `/*` to the text's end).
-fn after_comment(text: &str, p: usize) -> usize {
-    let bytes = text.as_bytes();
-    if bytes.get(p + 1) == Some(&b'/') {
-        bytes[p..]
-            .iter()
-            .position(|&b| b == b'\n' || b == b'\r')
-            .map_or(bytes.len(), |k| p + k)
-    } else {
-        text[p + 2..]
-            .find("*/")
-            .map_or(bytes.len(), |k| p + 2 + k + 2)
-    }
-}
-
-/// The end of the logical line that starts at `p` (backslash continuations and block comments
-/// extend it).
-fn end_of_directive(text: &str, mut p: usize) -> usize {
-    let bytes = text.as_bytes();
-    while p < bytes.len() {
-        match bytes[p] {
-            b'\n' | b'\r' => return p,
-            b'\\' if matches!(bytes.get(p + 1), Some(b'\n' | b'\r')) => {
-                p += 2;
-                if bytes[p - 1] == b'\r' && bytes.get(p) == Some(&b'\n') {
-                    p += 1;
-                }
-            }
-            b'/' if matches!(bytes.get(p + 1), Some(b'/' | b'*')) => p = after_comment(text, p),
-            _ => p += 1,
-        }
-    }
-    p
 }
 
 /// The dialect, from the first item a define-less pp-rs pass yields: `#version` must be the
