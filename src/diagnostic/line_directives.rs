@@ -97,7 +97,11 @@ impl LineDirectives {
     /// directive puts it.
     pub fn note(&self, physical: usize) -> Option<String> {
         let (logical, string) = self.logical(physical)?;
-        let directive = self.segments.iter().rev().find(|s| s.directive < physical)?;
+        let directive = self
+            .segments
+            .iter()
+            .rev()
+            .find(|s| s.directive < physical)?;
         Some(format!(
             "`#line` (at line {}) numbers this line {logical} of source string {string}",
             directive.directive

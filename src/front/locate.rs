@@ -128,19 +128,35 @@ fn integers(text: &str) -> impl Iterator<Item = (Range<usize>, &str)> {
 pub fn division_by_zero(text: &str) -> Option<Range<usize>> {
     let bytes = text.as_bytes();
     let is_word = |b: u8| b.is_ascii_alphanumeric() || b == b'_' || b == b'.';
-    text.match_indices('/').map(|(i, _)| i).find_map(|i| {
-        let comment = bytes.get(i + 1).is_some_and(|&b| b == b'/' || b == b'*')
-            || (i > 0 && bytes[i - 1] == b'/');
-        if comment {
-            return None;
+    let mut i = 0;
+    while i < bytes.len() {
+        match (bytes[i], bytes.get(i + 1)) {
+            (b'/', Some(b'/')) => {
+                i = text[i..].find('\n').map_or(bytes.len(), |k| i + k);
+            }
+            (b'/', Some(b'*')) => {
+                i = text[i + 2..]
+                    .find("*/")
+                    .map_or(bytes.len(), |k| i + 2 + k + 2);
+            }
+            (b'/', _) => {
+                let start = i
+                    + 1
+                    + bytes[i + 1..]
+                        .iter()
+                        .take_while(|b| b.is_ascii_whitespace())
+                        .count();
+                let len = bytes[start..].iter().take_while(|&&b| is_word(b)).count();
+                let digits = text[start..start + len].trim_end_matches(['f', 'F', 'h', 'H']);
+                if digits.contains('0') && digits.bytes().all(|b| b == b'0' || b == b'.') {
+                    return Some(i..start + len);
+                }
+                i += 1;
+            }
+            _ => i += 1,
         }
-        let start = i + 1 + bytes[i + 1..].iter().take_while(|b| b.is_ascii_whitespace()).count();
-        let len = bytes[start..].iter().take_while(|&&b| is_word(b)).count();
-        let literal = &text[start..start + len];
-        let digits = literal.trim_end_matches(['f', 'F', 'h', 'H']);
-        let zero = digits.contains('0') && digits.bytes().all(|b| b == b'0' || b == b'.');
-        zero.then_some(i..start + len)
-    })
+    }
+    None
 }
 
 /// naga's name of a built-in (`ViewIndex`, from its `Debug` form) as WGSL spells it

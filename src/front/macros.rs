@@ -97,7 +97,8 @@ impl<'a> Expansion<'a> {
     /// Counts `token` against the budget.
     fn count(&mut self, token: &Token) -> Result<(), Diagnostic> {
         let (start, end) = (token.location.start as usize, token.location.end as usize);
-        let direct = start >= self.high_water && end <= self.text.len() && !self.in_directive(start);
+        let direct =
+            start >= self.high_water && end <= self.text.len() && !self.in_directive(start);
         if direct {
             self.high_water = end;
             return Ok(());
@@ -192,7 +193,10 @@ fn macro_depths<'a>(text: &'a str, directives: &[Range<usize>]) -> HashMap<&'a s
 
 /// `#define NAME(params) body` → the name and the body's identifiers that are not parameters.
 fn define(directive: &str) -> Option<(&str, Vec<&str>)> {
-    let rest = directive.strip_prefix('#')?.trim_start().strip_prefix("define")?;
+    let rest = directive
+        .strip_prefix('#')?
+        .trim_start()
+        .strip_prefix("define")?;
     if !rest.starts_with([' ', '\t']) {
         return None;
     }
@@ -331,7 +335,8 @@ mod tests {
 
     #[test]
     fn depth_follows_the_chain_of_bodies_and_stops_at_cycles() {
-        let text = "#define A0 1\n#define A1 (A0+A0)\n#define F(x) A1 + x\n#define L M\n#define M L\n";
+        let text =
+            "#define A0 1\n#define A1 (A0+A0)\n#define F(x) A1 + x\n#define L M\n#define M L\n";
         let depths = macro_depths(text, &directive_ranges(text));
         assert_eq!(depths["A0"], 1);
         assert_eq!(depths["A1"], 2);

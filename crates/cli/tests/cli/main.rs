@@ -6,6 +6,7 @@ mod bench;
 mod cli;
 mod fuzz;
 mod glslang;
+mod located_errors;
 mod precision;
 mod render;
 mod robustness;

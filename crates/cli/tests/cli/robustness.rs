@@ -9,9 +9,9 @@ use halfway::{GlslVersion, MslVersion, ShaderModel};
 
 use crate::tools;
 
-const DIR: &str = "tests/robustness";
+pub(crate) const DIR: &str = "tests/robustness";
 
-fn halfway_cli() -> Command {
+pub(crate) fn halfway_cli() -> Command {
     let mut cmd = crate::halfway();
     cmd.env("NO_COLOR", "1")
         .env("XDG_RUNTIME_DIR", std::env::temp_dir())
@@ -20,7 +20,7 @@ fn halfway_cli() -> Command {
 }
 
 /// Reads `name` (a file in [`DIR`] or a generated text) and writes it to `target`.
-fn translate(
+pub(crate) fn translate(
     name: &str,
     text: &[u8],
     target: Target,
@@ -30,7 +30,7 @@ fn translate(
     halfway::write(&parsed, target)
 }
 
-fn read(name: &str) -> Vec<u8> {
+pub(crate) fn read(name: &str) -> Vec<u8> {
     std::fs::read(crate::tools::workspace_root().join(DIR).join(name)).unwrap()
 }
 
@@ -49,7 +49,7 @@ fn check_output(output: &Output, target: Target, stage: Stage) {
 
 /// Asserts that every diagnostic is located and none is a caught panic; returns the first's
 /// line and column and message.
-fn located(name: &str, text: &[u8], errors: &Diagnostics) -> ((usize, usize), String) {
+pub(crate) fn located(name: &str, text: &[u8], errors: &Diagnostics) -> ((usize, usize), String) {
     let text = String::from_utf8_lossy(text);
     for d in &errors.0 {
         assert!(
