@@ -65,6 +65,8 @@ impl LineDirectives {
     /// The 1-based physical line of logical line `logical` of source string `string` (`None`:
     /// any string, for messages that do not say): the first place where the numbers hold,
     /// else `None` (a number no line has, such as glslang's `-1`).
+    // Only glslang's log numbers lines logically; the naga-only build has no use for it.
+    #[cfg_attr(not(feature = "glslang"), allow(dead_code))]
     pub fn physical(&self, string: Option<i64>, logical: i64) -> Option<usize> {
         let first_end = self.segments.first().map_or(usize::MAX, |s| s.directive);
         let string_is = |s: i64| string.is_none_or(|want| want == s);

@@ -51,8 +51,9 @@ pub struct Expansion<'a> {
     /// End of the furthest token that stood where it was written.
     high_water: usize,
     expanded: usize,
-    /// Start of the last use whose depth was checked.
-    checked_use: Option<usize>,
+    /// The use the current run of expanded tokens comes from, with the `high_water` it was
+    /// found from (found once a run: the search skips comments and directives).
+    current_use: Option<(usize, Range<usize>)>,
     stopped: bool,
 }
 
@@ -79,7 +80,7 @@ impl<'a> Expansion<'a> {
             depths,
             high_water: 0,
             expanded: 0,
-            checked_use: None,
+            current_use: None,
             stopped: false,
         })
     }
@@ -94,6 +95,21 @@ impl<'a> Expansion<'a> {
         self.directives.get(i).is_some_and(|d| d.start <= at)
     }
 
+    /// Refuses a use of a macro whose expansion nests deeper than [`MAX_MACRO_DEPTH`].
+    fn check_depth(&self, use_span: Range<usize>) -> Result<(), Diagnostic> {
+        let name = &self.text[use_span.clone()];
+        match self.depths.get(name) {
+            Some(&depth) if depth > MAX_MACRO_DEPTH => Err(Diagnostic::error(
+                self.file,
+                format!("macro expansion too deep: `{name}` expands through {depth} nested macros (at most {MAX_MACRO_DEPTH})"),
+            )
+            .with_span(use_span)
+            .with_label("this use")
+            .with_note("halfway refuses it before expanding: the preprocessors expand nested macros by recursion")),
+            _ => Ok(()),
+        }
+    }
+
     /// Counts `token` against the budget.
     fn count(&mut self, token: &Token) -> Result<(), Diagnostic> {
         let (start, end) = (token.location.start as usize, token.location.end as usize);
@@ -104,20 +120,15 @@ impl<'a> Expansion<'a> {
             return Ok(());
         }
         self.expanded += 1;
-        let use_span = invocation_span(self.text, &self.directives, self.high_water);
-        if self.checked_use != Some(use_span.start) {
-            self.checked_use = Some(use_span.start);
-            let name = &self.text[use_span.clone()];
-            if let Some(&depth) = self.depths.get(name).filter(|&&d| d > MAX_MACRO_DEPTH) {
-                return Err(Diagnostic::error(
-                    self.file,
-                    format!("macro expansion too deep: `{name}` expands through {depth} nested macros (at most {MAX_MACRO_DEPTH})"),
-                )
-                .with_span(use_span)
-                .with_label("this use")
-                .with_note("halfway refuses it before expanding: the preprocessors expand nested macros by recursion"));
+        let use_span = match &self.current_use {
+            Some((from, span)) if *from == self.high_water => span.clone(),
+            _ => {
+                let span = invocation_span(self.text, &self.directives, self.high_water);
+                self.current_use = Some((self.high_water, span.clone()));
+                self.check_depth(span.clone())?;
+                span
             }
-        }
+        };
         if self.expanded > MAX_EXPANDED_TOKENS {
             let name = &self.text[use_span.clone()];
             return Err(Diagnostic::error(

@@ -279,10 +279,10 @@ fn finish(
             interface.msl = back::msl_slots(module);
         })
         .map_err(|d| match source.text() {
-            Ok(text) if d.span.is_none() => place_infinite_literal(
-                place_entry_point(place_built_in(d, text, language), text),
-                text,
-            ),
+            Ok(text) if d.span.is_none() => {
+                let d = place_entry_point(place_built_in(d, text, language), text);
+                place_type_field(place_infinite_literal(d, text), text)
+            }
             _ => d,
         })?;
     Ok(parsed)
@@ -320,6 +320,42 @@ fn place_infinite_literal(diag: Diagnostic, text: &str) -> Diagnostic {
             .with_label("an infinite value")
             .with_note("the constant is infinite: no target's literals can spell infinity, so compute it at run time or use a large finite value"),
         None => diag,
+    }
+}
+
+/// naga's GLSL front end gives types no span, so the validator's type errors (`Type [2] 'B'
+/// is invalid: Field 'a' can't be dynamically-sized`: two runtime-sized arrays in a block)
+/// have none: the place is the field named in the message, in the first declaration of the
+/// type's name, else that name.
+fn place_type_field(diag: Diagnostic, text: &str) -> Diagnostic {
+    let quoted = |s: &str| -> Option<String> {
+        let (_, rest) = s.split_once('\'')?;
+        Some(rest.split_once('\'')?.0.to_owned())
+    };
+    let Some(ty) = diag
+        .message
+        .split_once("Type [")
+        .and_then(|(_, rest)| rest.split_once("] ").map(|(_, r)| r))
+        .filter(|rest| rest.starts_with('\''))
+        .and_then(quoted)
+    else {
+        return diag;
+    };
+    let Some(ty_span) = front::locate::word(text, &ty) else {
+        return diag;
+    };
+    let field = diag
+        .message
+        .split_once("Field ")
+        .and_then(|(_, rest)| quoted(rest));
+    let field_span = field.and_then(|f| {
+        front::locate::word(&text[ty_span.end..], &f)
+            .map(|s| ty_span.end + s.start..ty_span.end + s.end)
+    });
+    match (diag.span.is_none(), field_span) {
+        (true, Some(span)) => diag.with_span(span),
+        (true, None) => diag.with_span(ty_span),
+        _ => diag,
     }
 }
 

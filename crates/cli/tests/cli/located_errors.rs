@@ -31,13 +31,16 @@ fn options(name: &str, path: Path) -> FrontOptions {
     options
 }
 
+/// An input, the ways it is read, where its first error is and what its message holds.
+type Case = (&'static str, &'static [Path], (usize, usize), &'static str);
+
 /// Each input, each way it is read, and where its first error is. `translate` and `validate`
 /// of the same file name the same place (the message may differ: glslang words its own).
 #[test]
 fn second_round_inputs_are_located_where_the_error_is() {
     use Path::{Translate, Validate, ViaGlslang};
     #[rustfmt::skip]
-    let cases: &[(&str, &[Path], (usize, usize), &str)] = &[
+    let cases: &[Case] = &[
         ("inconsistent_nul_in_comment.frag", &[Translate, Validate], (2, 4), "NUL byte"),
         ("misplaced_nul_in_code.frag", &[Translate, ViaGlslang, Validate], (3, 28), "NUL byte"),
         ("misplaced_line_directive.frag", &[Translate, ViaGlslang, Validate], (4, 23), "undefinedVar"),
@@ -67,6 +70,28 @@ fn second_round_inputs_are_located_where_the_error_is() {
                 "{first}"
             );
         }
+    }
+}
+
+/// naga's GLSL front end gives a block's type no span: the validator's refusal of a
+/// runtime-sized array that is not the last member (here a duplicate) points at the member.
+#[test]
+fn a_runtime_array_before_the_last_member_is_located_at_the_member() {
+    for second in ["a", "c"] {
+        let text = format!("#version 450\nlayout(local_size_x = 1) in;\nlayout(std430, binding = 0) buffer B {{ float a[]; float {second}[]; }} b;\nvoid main() {{ b.a[0] = 1.0; }}\n");
+        let errors = translate(
+            "r.comp",
+            text.as_bytes(),
+            Target::SpirV,
+            &FrontOptions::new(),
+        )
+        .unwrap_err();
+        let (at, message) = located("r.comp", text.as_bytes(), &errors);
+        assert_eq!(at, (3, 46), "{message}");
+        assert!(
+            message.contains("Field 'a' can't be dynamically-sized"),
+            "{message}"
+        );
     }
 }
 
