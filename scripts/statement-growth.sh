@@ -5,6 +5,9 @@
 # best of RUNS runs each. Prints each time, the growth exponent between each size and the
 # next (log2 of the time ratio: 1 is linear, 2 quadratic) and the least-squares exponent over
 # all four, then glslangValidator's time on the 40k file and the ratio to it (goal: <= 2).
+# Where naga's CLI is installed (`cargo install naga-cli --version 30.0.1`), it reads
+# halfway's lowered GLSL 450 of each file too: the growth that is naga's own (its typifier
+# walks the whole expression arena for each new expression), apart from halfway's lowering.
 # Not a test: timings depend on the machine; the exponent is what to compare.
 # Usage: scripts/statement-growth.sh [RUNS] [PROFILE]   (PROFILE: dev, as the README's
 # commands build, or release; default dev)
@@ -44,6 +47,17 @@ xs, ys = [math.log(n) for n in sizes], [math.log(t) for t in times]
 mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
 slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
 print(f"growth exponent (least squares, 10k-80k): {slope:.2f}   (1: linear, 2: quadratic)")
+import shutil
+if shutil.which("naga"):
+    nagas = []
+    for n in sizes:
+        lowered = os.path.join(work, f"l{n}.frag")
+        with open(lowered, "w") as f:
+            subprocess.run([halfway, "translate", os.path.join(work, f"s{n}.frag"), "--lowered"], stdout=f, check=True, env=env)
+        nagas.append(best(["naga", "--input-kind", "glsl", "--shader-stage", "frag", lowered, os.path.join(work, "naga.spv")]))
+        print(f"naga CLI on the lowered {n // 1000}k: {nagas[-1]:8.3f} s")
+    for (n1, t1), (n2, t2) in zip(zip(sizes, nagas), zip(sizes[1:], nagas[1:])):
+        print(f"  naga's exponent {n1 // 1000}k -> {n2 // 1000}k: {math.log(t2 / t1) / math.log(n2 / n1):.2f}")
 glslang = best(["glslangValidator", os.path.join(work, "s40000.frag")])
 print(f"glslangValidator on the 40k file: {glslang:.3f} s; halfway / glslangValidator: {times[2] / glslang:.1f}   (goal: <= 2)")
 PY
