@@ -7,6 +7,7 @@ mod cli;
 mod feed;
 mod fuzz;
 mod glslang;
+mod located_errors;
 mod precision;
 mod render;
 mod robustness;
