@@ -15,11 +15,14 @@
 # numbers folded, so that one class is one line); FAILURES.txt, when given, gets every failure
 # with its file.
 #
-# HALFWAY names the binary to run (default: target/debug/halfway, built first).
+# HALFWAY names the binary to run (default: target/debug/halfway, built first). A DIR that is
+# missing, or holds no shader or no valid one, is an error (exit 2): a corpus run never
+# passes on nothing. The corpus the documentation quotes: docs/figures/corpus/README.md.
 set -euo pipefail
 
 dir=${1:?usage: scripts/essl-corpus.sh DIR [FAILURES.txt]}
 failures_out=${2:-}
+[[ -d $dir ]] || { echo "essl-corpus: no folder $dir (docs/figures/corpus/README.md says what the corpus is)" >&2; exit 2; }
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp}
 if [[ -z ${HALFWAY:-} ]]; then
     cargo build -q --bin halfway
@@ -56,6 +59,10 @@ while IFS= read -r -d '' file; do
     done
 done < <(find "$dir" -type f \( -name '*.vert' -o -name '*.frag' \) -print0 | sort -z)
 
+if ((total == 0 || valid == 0)); then
+    echo "essl-corpus: $dir holds $total .vert/.frag files, $valid of them valid ESSL 1.00: nothing to measure" >&2
+    exit 2
+fi
 echo "ESSL 1.00 corpus: $dir"
 echo "  shaders: $total, valid ESSL 1.00 (glslangValidator): $valid"
 for via in naga glslang; do

@@ -22,10 +22,14 @@
 # Every command runs under `timeout 60`: a hang counts with the crashes (any exit status of
 # halfway other than 0 or 1), and so does a file written with exit 1. Prints the counts, the
 # goal's ratio, halfway's extra ones, each halfway failure grouped by its first error
-# message, the crashes, and the time taken. Exits 1 when halfway crashed.
+# message, the crashes, and the time taken. Exits 1 when halfway crashed, 2 when DIR is
+# missing or holds no shader (a corpus run never passes on nothing; the corpus the
+# documentation quotes: docs/figures/corpus/README.md).
 set -u
 dir=${1:?usage: scripts/hlsl-corpus.sh DIR [LIST]}
 list=${2:-}
+[ -d "$dir" ] || { echo "hlsl-corpus: no folder $dir (docs/figures/corpus/README.md says what the corpus is)" >&2; exit 2; }
+[ -z "$list" ] || [ -f "$list" ] || { echo "hlsl-corpus: no entry-point list $list" >&2; exit 2; }
 halfway=${HALFWAY:-target/debug/halfway}
 [ -x "$halfway" ] || { echo "no halfway binary at $halfway (cargo build, or set HALFWAY)" >&2; exit 2; }
 command -v glslangValidator >/dev/null || { echo "glslangValidator missing (scripts/setup.sh)" >&2; exit 2; }
@@ -106,6 +110,10 @@ for f in "$dir"/*; do
     if [ $b = 0 ] && [ $h = 1 ]; then extra+=("$name"); fi
 done
 end=$(date +%s.%N)
+if [ "$total" -eq 0 ]; then
+    echo "hlsl-corpus: $dir holds no .vert/.frag/.comp file: nothing to measure" >&2
+    exit 2
+fi
 
 echo "shaders: $total (vertex, fragment, compute) in $dir"
 echo "baseline (glslangValidator + naga) gives valid WGSL: $base_ok"

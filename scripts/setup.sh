@@ -21,6 +21,7 @@ packages=(
   libgles2               # OpenGL ES (glvnd's libGLESv2)
   libgl1-mesa-dri        # Mesa's DRI drivers: llvmpipe for GL
   fonts-dejavu-core      # DejaVu Sans, the font of `halfway bench`'s plot
+  python3                # scripts/figures.py: the figures command and its CI check
 )
 
 missing=()

@@ -15,7 +15,7 @@
 //! 3.1% of the optimum's and is 0.44–0.50 times 4α's; the tests in `crates/run/tests/run/exponent.rs`
 //! re-derive the coefficients and print the table). [`phong_for_blinn`] inverts it for the Phong-comparison mode: the
 //! Phong exponent whose lobe best matches a Blinn–Phong shininess. `halfway_run::exponent_plot`
-//! draws the errors (`cargo run -p halfway-run --example exponent_plot -- docs/src/exponent.png`).
+//! draws the errors (`cargo run -p halfway-run --example exponent_plot -- docs/figures/exponent.png`, which `scripts/figures.sh` runs).
 
 /// The constant term of the fit.
 pub const FIT_B: f64 = 1.3137;

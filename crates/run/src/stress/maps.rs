@@ -9,7 +9,8 @@
 //!
 //! Each map is drawn for the GPU (probe mode, f32) and for the reference's f16 model, both
 //! against the f64 model in the variant's forms. One probe draw per column (the column's light
-//! and material), one record per cell.
+//! and material), one record per cell. [`png`] draws a map as a figure that reads without the
+//! source (`super::map_figure`: axes with units, a colour bar, the counts per colour).
 
 use crate::compare::{heatmap, Stored};
 use crate::image::Image;
@@ -32,17 +33,52 @@ pub const SCALE_LSB: u32 = 16;
 /// One PNG: `<variant>.<plane>.<model>.png`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Map {
-    /// The map's file name stem.
+    /// The map's file name.
     pub name: String,
-    /// The heatmap.
+    /// The variant it shows.
+    pub variant: String,
+    /// `light` or `shininess`: which plane of inputs.
+    pub plane: &'static str,
+    /// `gpu` (the probe on `device`) or `f16` (the reference's f16 model).
+    pub model: &'static str,
+    /// The Vulkan device the GPU cells come from.
+    pub device: String,
+    /// The heatmap, one pixel per cell: column i is x step i, row j the angle step j.
     pub image: Image<u8>,
+}
+
+/// The decades a plane's x axis spans (log10 of its first and last cell), and its unit.
+pub(crate) fn x_axis(plane: &str) -> (f64, f64, &'static str) {
+    if plane == "light" {
+        (
+            -6.0,
+            6.0,
+            "light distance from the shaded point (scene units, log scale)",
+        )
+    } else {
+        (
+            -3.0,
+            4.0,
+            "shininess s of the highlight (N·H)^s (an exponent, no unit; log scale)",
+        )
+    }
+}
+
+/// The angle the y axis shows, in words.
+pub(crate) fn y_axis(plane: &str) -> &'static str {
+    if plane == "light" {
+        "angle between N and L (degrees)"
+    } else {
+        "angle between N and H (degrees)"
+    }
 }
 
 fn log_spaced(i: u32, lo: f64, hi: f64) -> f64 {
     10f64.powf(lo + (hi - lo) * f64::from(i) / f64::from(SIZE - 1))
 }
 
-fn angle(j: u32) -> f64 {
+/// Cell j's angle, in radians: 0 … 90° over the map's rows.
+pub(crate) fn angle(j: u32) -> f64 {
     std::f64::consts::FRAC_PI_2 * f64::from(j) / f64::from(SIZE - 1)
 }
 
@@ -51,8 +87,9 @@ fn plane(name: &str) -> Vec<Vec<Record>> {
     let point = [0.0, 0.0, -2.0];
     (0..SIZE)
         .map(|i| {
+            let (lo, hi, _) = x_axis(name);
             let (light, material) = if name == "light" {
-                let d = log_spaced(i, -6.0, 6.0);
+                let d = log_spaced(i, lo, hi);
                 // The light along +X from the point; N turns from L toward the viewer.
                 let light = Light {
                     position: [d, 0.0, point[2]],
@@ -61,7 +98,7 @@ fn plane(name: &str) -> Vec<Vec<Record>> {
                 (light, Material::default())
             } else {
                 let material = Material {
-                    shininess: log_spaced(i, -3.0, 4.0),
+                    shininess: log_spaced(i, lo, hi),
                     ..Material::default()
                 };
                 // L = +X, V = +Z: H at 45°; N turns from H away from L.
@@ -135,6 +172,10 @@ pub fn maps(
         for (model, image) in [("gpu", &gpu_image), ("f16", &f16_image)] {
             out.push(Map {
                 name: format!("{}.{name}.{model}.png", variant.name()),
+                variant: variant.name(),
+                plane: name,
+                model,
+                device: gpu.name.clone(),
                 image: heatmap(Stored::Float32(image), &truth, None, SCALE_LSB),
             });
         }
@@ -142,9 +183,7 @@ pub fn maps(
     Ok(out)
 }
 
-/// A map as PNG bytes.
+/// A map as a PNG figure ([`super::map_figure::WIDTH`] × [`super::map_figure::HEIGHT`]).
 pub fn png(map: &Map) -> Result<Vec<u8>, String> {
-    map.image
-        .encode_png()
-        .map_err(|e| format!("{}: {e}", map.name))
+    super::map_figure::png(map).map_err(|e| format!("{}: {e}", map.name))
 }

@@ -16,6 +16,7 @@
 pub mod cost;
 pub mod domain;
 pub mod fp16;
+pub mod map_figure;
 pub mod maps;
 pub mod output;
 
