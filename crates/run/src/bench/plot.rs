@@ -4,7 +4,7 @@
 //! Nothing may hide a point: the legend sits in a strip of its own under the chart, variants
 //! that land on the same spot (canonical and `mediump` do: lavapipe ignores `mediump`) share
 //! one label, and each label takes the first place around its point that covers no other
-//! label and no point ([`place`]), with a leader line where it had to move away.
+//! label and no point (`place`), with a leader line where it had to move away.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;

@@ -9,7 +9,7 @@
 //!
 //! Each map is drawn for the GPU (probe mode, f32) and for the reference's f16 model, both
 //! against the f64 model in the variant's forms. One probe draw per column (the column's light
-//! and material), one record per cell. [`png`] draws a map as a figure that reads without the
+//! and material), one record per cell. [`png()`](fn@png) draws a map as a figure that reads without the
 //! source (`super::map_figure`: axes with units, a colour bar, the counts per colour).
 
 use crate::compare::{heatmap, Stored};
