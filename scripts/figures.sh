@@ -3,8 +3,8 @@
 # per table, each with its commands, the device and the date; the pictures as PNG), and
 # copied into the documentation's `<!-- figure: NAME -->` blocks.
 #
-#   scripts/figures.sh                  every figure (about 15 minutes: the bench, the cost
-#                                       runs, bench-cli.sh and the corpora), written
+#   scripts/figures.sh                  every figure, written (20 minutes or more on 2 idle
+#                                       cores: the bench, the cost runs, bench-cli.sh, the corpora)
 #   scripts/figures.sh --only JOB ...   those jobs only, written (scripts/figures.py lists them)
 #   scripts/figures.sh --quick          CI: the quick, deterministic jobs rerun into a
 #                                       temporary folder and compared cell by cell with the
@@ -14,7 +14,7 @@
 #   scripts/figures.sh --quick --write  the quick jobs written (after a change that moves them)
 #   scripts/figures.sh --sync           no job: every quoted block copied from its file again
 #
-# The timing jobs (bench, bench-axes, stability-cost*, specialize-savings, bench-cli) must be
+# The timing jobs (bench, bench-axes, stability-cost*, specialize-gpu, bench-cli) must be
 # run on an idle machine to be quoted; the corpus jobs need the corpora, expected at
 # $HALFWAY_ESSL_CORPUS (default /work/corpus/essl) and $HALFWAY_HLSL_CORPUS (default
 # /work/corpus/hlsl), and fail when a corpus is missing, empty or not the pinned one
@@ -33,7 +33,7 @@ while (($#)); do
         --write) mode=write; explicit_write=1 ;;
         --sync) mode=sync ;;
         --only) args+=(--only "${2:?--only takes a job name}"); shift ;;
-        -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
+        -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
         *) echo "figures: unknown argument $1 (--quick, --write, --only JOB)" >&2; exit 2 ;;
     esac
     shift
