@@ -19,7 +19,7 @@
 //! build scripts: [`build`] (halfway as a build-script dependency), [`shaders`] and
 //! [`variant`] (the canonical shaders and their variant defines), [`specialize`](mod@specialize)
 //! and [`precision`] (the passes' reports and the precision variants), [`interface`] (the
-//! interface map's parts), [`legacy`] (the legacy lowering alone), [`glslang`] (the reference
+//! interface map's parts), [`value`] (the one reading of a value a user gives an input), [`legacy`] (the legacy lowering alone), [`glslang`] (the reference
 //! front end and its worker process), [`emit`], [`exponent`] and [`guard`].
 //!
 //! ```no_run
@@ -55,6 +55,7 @@ pub mod specialize;
 mod spirv_words;
 mod translate;
 mod valid;
+pub mod value;
 pub mod variant;
 mod walk;
 

@@ -54,7 +54,9 @@ pub fn write(
     let pipeline = hlsl::PipelineOptions {
         entry_point: entry.map(|ep| (ep.stage, ep.name.clone())),
     };
-    let initialised = with_array_locals_initialised(module)
+    let locals = with_array_locals_initialised(module);
+    let initialised = with_zero_globals_uninitialised(locals.as_ref().unwrap_or(module))
+        .or(locals)
         .map(|m| {
             let info = crate::valid::validate(file, &m, &|_| None)?;
             Ok::<_, Diagnostic>((m, info))
@@ -124,6 +126,39 @@ fn sampler_index_buffers(module: &naga::Module) -> hlsl::SamplerIndexBufferBindi
             )
         })
         .collect()
+}
+
+/// `module` with every private global of a non-array type whose initialiser is its zero
+/// value (naga's SPIR-V reader makes `OpConstantNull` one) left without one, or `None` when it
+/// has none. naga writes a `ZeroValuefloat4()` call for the initialiser, which glslang
+/// reports as recursive (see [`with_array_locals_initialised`]); without one it writes the
+/// `(float4)0` cast, which every reader takes, and HLSL zero-initialises a static global
+/// either way.
+fn with_zero_globals_uninitialised(module: &naga::Module) -> Option<naga::Module> {
+    // A zero value, or a constant that is one (`OpConstantNull`).
+    let is_zero = |init: naga::Handle<naga::Expression>| match module.global_expressions[init] {
+        naga::Expression::ZeroValue(_) => true,
+        naga::Expression::Constant(c) => matches!(
+            module.global_expressions[module.constants[c].init],
+            naga::Expression::ZeroValue(_)
+        ),
+        _ => false,
+    };
+    let zero = |var: &naga::GlobalVariable| {
+        var.space == naga::AddressSpace::Private
+            && !matches!(module.types[var.ty].inner, naga::TypeInner::Array { .. })
+            && var.init.is_some_and(is_zero)
+    };
+    if !module.global_variables.iter().any(|(_, var)| zero(var)) {
+        return None;
+    }
+    let mut out = module.clone();
+    for (_, var) in out.global_variables.iter_mut() {
+        if zero(var) {
+            var.init = None;
+        }
+    }
+    Some(out)
 }
 
 /// `module` with every local array of non-array elements that has no initialiser given one

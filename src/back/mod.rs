@@ -5,7 +5,10 @@
 
 mod glsl;
 mod hlsl;
+mod inverse;
 mod msl;
+mod names;
+mod overrides;
 mod spv;
 mod support;
 mod wgsl;

@@ -3,7 +3,9 @@
 //! `back`, so no caller can skip the check, and every module they see is a [`Parsed`], which
 //! only validation makes.
 
-use super::{glsl, hlsl, msl, spv, support, wgsl, Output, Target};
+use std::borrow::Cow;
+
+use super::{glsl, hlsl, inverse, msl, names, overrides, spv, support, wgsl, Output, Target};
 use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::guard;
 use crate::parsed::Parsed;
@@ -18,23 +20,52 @@ pub fn write(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {
 }
 
 fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {
-    let (file, module, info) = (parsed.file(), parsed.module(), parsed.info());
+    let file = parsed.file();
     let single = || parsed.entry_point(parsed.stage());
     // SPIR-V, MSL and HLSL hold several entry points in one file; write them all when the
     // input had several and none was chosen.
     let chosen = || -> Result<Option<&naga::EntryPoint>, Diagnostic> {
-        if parsed.entry().is_none() && parsed.stage().is_none() && module.entry_points.len() > 1 {
+        if parsed.entry().is_none()
+            && parsed.stage().is_none()
+            && parsed.module().entry_points.len() > 1
+        {
             Ok(None)
         } else {
             single().map(Some)
         }
     };
-    if module.entry_points.is_empty() && target != Target::Wgsl {
+    if parsed.module().entry_points.is_empty() && target != Target::Wgsl {
         return Err(no_entry_point(parsed, target).into());
     }
-    support::check(file, module, info, target, &|span| {
-        parsed.original_span(span)
-    })?;
+    let map_span = |span| parsed.original_span(span);
+    // WGSL holds overrides as they are; the other writers take the declared defaults.
+    let (module, info) = match target {
+        Target::Wgsl => (Cow::Borrowed(parsed.module()), Cow::Borrowed(parsed.info())),
+        _ => overrides::with_defaults(file, parsed.module(), parsed.info(), chosen()?, &map_span)?,
+    };
+    support::check(file, &module, &info, target, &map_span)?;
+    // Metal and HLSL have no `inverse`: the module gets helpers of its own.
+    let polyfilled = match target {
+        Target::Msl(_) | Target::Hlsl(_) => inverse::polyfilled(&module, &info)
+            .map(|m| {
+                let info = crate::valid::validate(file, &m, &|_| None)?;
+                Ok::<_, Diagnostic>((m, info))
+            })
+            .transpose()?,
+        _ => None,
+    };
+    let (module, info) = match &polyfilled {
+        Some((m, i)) => (m, i),
+        None => (&*module, &*info),
+    };
+    let shortened;
+    let module = match target {
+        Target::Glsl(_) | Target::Hlsl(_) => {
+            shortened = names::within_limit(module);
+            &*shortened
+        }
+        _ => module,
+    };
     // HLSL's registers were mapped to bindings on the way in; the HLSL and GLSL writers take
     // that mapping off again.
     let from_hlsl = parsed.language() == Language::Hlsl;

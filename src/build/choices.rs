@@ -105,7 +105,7 @@ pub(super) fn variant_defines(
     let shininess = scene
         .and_then(|s| s.spec.constants.iter().find(|c| c.name == "shininess"))
         .and_then(|c| match c.value[..] {
-            [s] => Some(s),
+            [s] => s.read_as(crate::value::Kind::Float).ok(),
             _ => None,
         })
         .unwrap_or(CANONICAL_SHININESS);

@@ -38,6 +38,7 @@ use naga::compact::KeepUnused;
 
 use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::parsed::{Parsed, Unvalidated};
+use crate::value::{Kind, Scalar};
 use crate::{guard, valid};
 
 /// Where a value came from, for located errors: a scene file's span, or the command line.
@@ -55,8 +56,9 @@ pub struct Origin {
 pub struct Constant {
     /// The uniform's interface-map name, or the override's name or `constant_id`.
     pub name: String,
-    /// The components, matrices column by column; booleans as 0 and 1.
-    pub value: Vec<f64>,
+    /// The components as written, matrices column by column; each is read for the type it
+    /// sets ([`crate::value`]) when the pass knows it.
+    pub value: Vec<Scalar>,
     /// Where the value was written, for errors about it.
     pub origin: Option<Origin>,
 }
@@ -76,13 +78,7 @@ impl Specialization {
             .ok_or_else(|| format!("`{text}` is not NAME=VALUE"))?;
         let value = value
             .split(',')
-            .map(|v| match v.trim() {
-                "true" => Ok(1.0),
-                "false" => Ok(0.0),
-                v => v
-                    .parse::<f64>()
-                    .map_err(|_| format!("`{v}` in `{text}` is not a number")),
-            })
+            .map(|v| Scalar::parse(v).map_err(|why| format!("{why} (in `{text}`)")))
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Constant {
             name: name.trim().to_owned(),
@@ -248,13 +244,6 @@ fn specialize_unguarded(
     // 1. Overrides.
     let mut constants = naga::back::PipelineConstants::default();
     for c in &spec.constants {
-        if c.value.iter().any(|v| !v.is_finite()) {
-            return Err(located(
-                c,
-                format!("the value of `{}` is not a finite number", c.name),
-            )
-            .into());
-        }
         if let Some(o) = override_of(parsed.module(), &c.name) {
             if c.value.len() != 1 {
                 return Err(located(
@@ -269,8 +258,13 @@ fn specialize_unguarded(
             }
             // naga keys an override by its `constant_id` when it has one, else by its name.
             let o = &parsed.module().overrides[o];
+            let kind = match parsed.module().types[o.ty].inner {
+                naga::TypeInner::Scalar(scalar) => Kind::of(scalar),
+                _ => Kind::Float,
+            };
+            let value = read(c, c.value[0], kind)?;
             let key = o.id.map_or_else(|| c.name.clone(), |id| id.to_string());
-            constants.insert(key, c.value[0]);
+            constants.insert(key, value);
             report.folded_overrides.push(c.name.clone());
         } else if strict && uniforms::place(parsed.module(), parsed.interface(), &c.name).is_none()
         {
@@ -302,7 +296,7 @@ fn specialize_unguarded(
         let Some(place) = uniforms::place(&module, parsed.interface(), &c.name) else {
             continue;
         };
-        let (n, integer) = uniforms::components(&module, place.ty).ok_or_else(|| {
+        let (n, kind) = uniforms::components(&module, place.ty).ok_or_else(|| {
             located(
                 c,
                 format!(
@@ -323,20 +317,12 @@ fn specialize_unguarded(
             )
             .into());
         }
-        if integer && c.value.iter().any(|v| v.fract() != 0.0) {
-            return Err(located(
-                c,
-                format!(
-                    "uniform `{}` holds integers; the value has a fraction",
-                    c.name
-                ),
-            )
-            .into());
-        }
-        fixed.leaves.insert(
-            (fold::Root::Global(place.global), place.path),
-            c.value.clone(),
-        );
+        let value = (c.value.iter())
+            .map(|v| read(c, *v, kind))
+            .collect::<Result<Vec<_>, _>>()?;
+        fixed
+            .leaves
+            .insert((fold::Root::Global(place.global), place.path), value);
         report.folded_uniforms.push(c.name.clone());
     }
     let bug = |what: &str, e: String| {
@@ -373,6 +359,14 @@ fn specialize_unguarded(
         .with_module_and_interface(module, interface)
         .map_err(|d| bug("validation", d.message))?;
     Ok((specialized, report))
+}
+
+/// `value`, one component of `c`, as the uniform or override's `kind` holds it: the one
+/// value reader's answer ([`crate::value`]), located where `c` was written.
+fn read(c: &Constant, value: Scalar, kind: Kind) -> Result<f64, Diagnostic> {
+    value
+        .read_as(kind)
+        .map_err(|why| located(c, format!("`{}`: {why}", c.name)))
 }
 
 fn add(total: &mut prune::Removed, one: prune::Removed) {

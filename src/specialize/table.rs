@@ -6,6 +6,7 @@ use std::collections::BTreeMap;
 
 use super::{Constant, Origin};
 use crate::diagnostic::Diagnostic;
+use crate::value::Scalar;
 
 /// The table's entries as constants, each located at its value in `file` (errors from the
 /// pass then point into the file). Values are numbers, booleans, or arrays of them.
@@ -35,11 +36,13 @@ pub fn constants(
         .collect()
 }
 
-fn components(value: &toml::Value) -> Option<Vec<f64>> {
+/// The table's value as written: each component is read for its type by the pass
+/// ([`crate::value`]), where a boolean for a float or an int out of range is refused.
+fn components(value: &toml::Value) -> Option<Vec<Scalar>> {
     let scalar = |v: &toml::Value| match v {
-        toml::Value::Float(f) => Some(*f),
-        toml::Value::Integer(i) => Some(*i as f64),
-        toml::Value::Boolean(b) => Some(*b as u8 as f64),
+        toml::Value::Float(f) => Some(Scalar::Float(*f)),
+        toml::Value::Integer(i) => Some(Scalar::Int(*i)),
+        toml::Value::Boolean(b) => Some(Scalar::Bool(*b)),
         _ => None,
     };
     match value {

@@ -52,17 +52,17 @@ pub fn place(module: &Module, interface: &InterfaceMap, name: &str) -> Option<Pl
     (offset == 0).then_some(Place { global, path, ty })
 }
 
-/// How many components a fixed value of `ty` has, and whether they are integers.
-pub fn components(module: &Module, ty: Handle<Type>) -> Option<(usize, bool)> {
-    let int = |s: naga::Scalar| s.kind != naga::ScalarKind::Float;
+/// How many components a fixed value of `ty` has, and what kind of scalar each is.
+pub fn components(module: &Module, ty: Handle<Type>) -> Option<(usize, crate::value::Kind)> {
+    let kind = crate::value::Kind::of;
     match module.types[ty].inner {
-        TypeInner::Scalar(s) => Some((1, int(s))),
-        TypeInner::Vector { size, scalar } => Some((size as usize, int(scalar))),
+        TypeInner::Scalar(s) => Some((1, kind(s))),
+        TypeInner::Vector { size, scalar } => Some((size as usize, kind(scalar))),
         TypeInner::Matrix {
             columns,
             rows,
             scalar,
-        } => Some((columns as usize * rows as usize, int(scalar))),
+        } => Some((columns as usize * rows as usize, kind(scalar))),
         _ => None,
     }
 }

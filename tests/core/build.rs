@@ -435,7 +435,11 @@ fn compile_pair(dir: &Path, shaders: Shaders) -> Result<String, halfway::build::
 fn constant(name: &str, value: &[f64]) -> halfway::specialize::Constant {
     halfway::specialize::Constant {
         name: name.into(),
-        value: value.to_vec(),
+        value: value
+            .iter()
+            .copied()
+            .map(halfway::value::Scalar::Float)
+            .collect(),
         origin: None,
     }
 }

@@ -10,4 +10,5 @@ mod legacy;
 #[allow(dead_code)] // each crate's suite uses its own part of the shared checkers
 mod tools;
 mod translate;
+mod value;
 mod variants;

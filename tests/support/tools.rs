@@ -27,16 +27,25 @@ fn run_tool(program: &str, package: &str, args: &[&str], stdin: Option<&[u8]>) -
     (out.status.success(), text)
 }
 
-/// Checks a SPIR-V module with `spirv-val` (Vulkan 1.0 rules); panics with its report.
+/// Checks a SPIR-V module with `spirv-val` under the rules of the oldest Vulkan that takes its
+/// SPIR-V version (1.0 for 1.0); panics with its report.
 pub fn spirv_val(words: &[u32]) {
     let bytes = halfway::Output::SpirV(words.to_vec()).to_bytes();
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("module.spv");
     std::fs::write(&path, bytes).unwrap();
+    // The oldest Vulkan whose SPIR-V holds the module's version (header word 1: 0x00MMmm00),
+    // so that a 1.0 module is still held to Vulkan 1.0.
+    let env = match words.get(1).map(|v| (v >> 8) & 0xff) {
+        Some(0) | None => "vulkan1.0",
+        Some(1..=3) => "vulkan1.1",
+        Some(4 | 5) => "vulkan1.2",
+        Some(_) => "vulkan1.3",
+    };
     let (ok, report) = run_tool(
         "spirv-val",
         "spirv-tools",
-        &["--target-env", "vulkan1.0", path.to_str().unwrap()],
+        &["--target-env", env, path.to_str().unwrap()],
         None,
     );
     assert!(ok, "spirv-val rejected the module:\n{report}");

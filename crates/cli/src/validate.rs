@@ -13,6 +13,10 @@ pub struct Args {
     /// with glslang): only halfway's own front ends and naga's validator run.
     #[arg(long)]
     fast: bool,
+    /// Also check that each input translates to this target (default versions), as
+    /// `translate --to` would: what the target cannot hold is an error here too.
+    #[arg(long, value_enum)]
+    to: Option<crate::translate::TargetArg>,
 }
 
 pub fn run(args: Args) -> i32 {
@@ -27,7 +31,11 @@ pub fn run(args: Args) -> i32 {
                 continue;
             }
         };
-        if let Err(diagnostics) = halfway::parse(&source, &options) {
+        let written = halfway::parse(&source, &options).and_then(|parsed| match args.to {
+            Some(to) => halfway::write(&parsed, to.target()).map(|_| ()),
+            None => Ok(()),
+        });
+        if let Err(diagnostics) = written {
             input::report(&source, &diagnostics);
             failed = true;
         }

@@ -9,6 +9,7 @@ use std::collections::HashSet;
 
 use crate::scene::{Encoding, Scene};
 use halfway::specialize::{self, Constant, Origin, Specialization, SpecializationReport};
+use halfway::value::Scalar;
 use halfway::{Diagnostic, Diagnostics};
 use halfway::{Parsed, Via};
 
@@ -93,19 +94,20 @@ fn uniform_names(stages: &[&Parsed]) -> Vec<String> {
 }
 
 /// A scene value as the member's components (a matrix cut to the member's columns and rows).
-fn components(parsed: &Parsed, name: &str, value: Value) -> Option<Vec<f64>> {
+fn components(parsed: &Parsed, name: &str, value: Value) -> Option<Vec<Scalar>> {
+    let floats = |v: Vec<f64>| v.into_iter().map(Scalar::Float).collect();
     match value {
-        Value::Floats(v) => Some(v),
-        Value::Int(i) => Some(vec![i as f64]),
+        Value::Floats(v) => Some(floats(v)),
+        Value::Int(i) => Some(vec![Scalar::Int(i.into())]),
         Value::Matrix(m) => {
             let (_, member) = parsed.interface().uniform(name)?;
             let (columns, rows) = crate::uniforms::matrix_shape(&member.ty)?;
-            Some(
+            Some(floats(
                 m.iter()
                     .take(columns as usize)
                     .flat_map(|c| c.iter().take(rows as usize).copied())
                     .collect(),
-            )
+            ))
         }
     }
 }

@@ -20,21 +20,26 @@ use std::ops::Range;
 
 use crate::uniforms::{self, Value};
 use halfway::interface::{UniformBlock, UniformMember};
+use halfway::value::{Kind, Scalar};
 use halfway::Diagnostic;
 
 /// Uniform values by source name (`tint`, `light.position`, `lamps[1].color`).
 pub type Values = BTreeMap<String, Value>;
 
-fn numbers(v: &toml::Value, out: &mut Vec<f64>) -> bool {
+/// The file's scalars as written, for the core's one value reader ([`halfway::value`]).
+fn numbers(v: &toml::Value, out: &mut Vec<Scalar>) -> bool {
     match v {
-        toml::Value::Integer(i) => out.push(*i as f64),
-        toml::Value::Float(f) => out.push(*f),
-        toml::Value::Boolean(b) => out.push(*b as u8 as f64),
+        toml::Value::Integer(i) => out.push(Scalar::Int(*i)),
+        toml::Value::Float(f) => out.push(Scalar::Float(*f)),
+        toml::Value::Boolean(b) => out.push(Scalar::Bool(*b)),
         toml::Value::Array(items) => return items.iter().all(|i| numbers(i, out)),
         _ => return false,
     }
     true
 }
+
+/// The scalars as written, by source name, as [`flatten`] names them.
+type Written = BTreeMap<String, Vec<Scalar>>;
 
 fn flatten(
     file: &str,
@@ -42,17 +47,18 @@ fn flatten(
     prefix: &str,
     table: &toml::Table,
     out: &mut Values,
+    written: &mut Written,
 ) -> Result<(), Diagnostic> {
     for (key, value) in table {
         let name = format!("{prefix}{key}");
         match value {
-            toml::Value::Table(t) => flatten(file, text, &format!("{name}."), t, out)?,
+            toml::Value::Table(t) => flatten(file, text, &format!("{name}."), t, out, written)?,
             toml::Value::Array(items)
                 if !items.is_empty() && items.iter().all(toml::Value::is_table) =>
             {
                 for (i, item) in items.iter().enumerate() {
                     if let toml::Value::Table(t) = item {
-                        flatten(file, text, &format!("{name}[{i}]."), t, out)?;
+                        flatten(file, text, &format!("{name}[{i}]."), t, out, written)?;
                     }
                 }
             }
@@ -68,7 +74,11 @@ fn flatten(
                         None => diag,
                     });
                 }
-                out.insert(name, Value::Floats(list));
+                out.insert(
+                    name.clone(),
+                    Value::Floats(list.iter().map(|s| s.number()).collect()),
+                );
+                written.insert(name, list);
             }
         }
     }
@@ -77,6 +87,10 @@ fn flatten(
 
 /// Reads a uniforms file; errors are located in it.
 pub fn from_toml(file: &str, text: &str) -> Result<Values, Diagnostic> {
+    read(file, text).map(|(values, _)| values)
+}
+
+fn read(file: &str, text: &str) -> Result<(Values, Written), Diagnostic> {
     let table: toml::Table = toml::from_str(text).map_err(|e| {
         let diag = Diagnostic::error(file, format!("invalid uniforms file: {}", e.message()));
         match e.span() {
@@ -85,8 +99,9 @@ pub fn from_toml(file: &str, text: &str) -> Result<Values, Diagnostic> {
         }
     })?;
     let mut out = Values::new();
-    flatten(file, text, "", &table, &mut out)?;
-    Ok(out)
+    let mut written = Written::new();
+    flatten(file, text, "", &table, &mut out, &mut written)?;
+    Ok((out, written))
 }
 
 /// A uniforms file read for a user's program: its values, and the span of each name's key,
@@ -101,12 +116,13 @@ pub struct UniformsFile {
     /// they are shown.
     text: String,
     spans: BTreeMap<String, Range<usize>>,
+    written: Written,
 }
 
 impl UniformsFile {
     /// Reads a uniforms file ([`from_toml`]) and where its names stand.
     pub fn from_toml(file: &str, text: &str) -> Result<UniformsFile, Diagnostic> {
-        let values = from_toml(file, text).map_err(|mut d| {
+        let (values, written) = read(file, text).map_err(|mut d| {
             d.line_col = d.line_col(text);
             d
         })?;
@@ -120,6 +136,7 @@ impl UniformsFile {
             values,
             text: text.to_owned(),
             spans,
+            written,
         })
     }
 
@@ -139,7 +156,7 @@ impl UniformsFile {
                     .located(name, format!("the program has no uniform `{name}`"))
                     .with_note(format!("its uniforms: {known}")));
             };
-            let Value::Floats(numbers) = value else {
+            let (Value::Floats(_), Some(numbers)) = (value, self.written.get(name)) else {
                 continue;
             };
             self.check_member(name, member, numbers)?;
@@ -151,7 +168,7 @@ impl UniformsFile {
         &self,
         name: &str,
         member: &UniformMember,
-        numbers: &[f64],
+        numbers: &[Scalar],
     ) -> Result<(), Diagnostic> {
         let ty = &member.ty;
         let (kind, per) = match (uniforms::vector_shape(ty), uniforms::matrix_shape(ty)) {
@@ -179,23 +196,14 @@ impl UniformsFile {
                 ),
             ));
         }
-        let fits = |x: f64| match kind {
-            'i' => x.fract() == 0.0 && (i32::MIN as f64..=i32::MAX as f64).contains(&x),
-            'u' => x.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(&x),
-            'b' => x == 0.0 || x == 1.0,
-            _ => x.is_finite(),
+        let kind = match kind {
+            'i' => Kind::Int,
+            'u' => Kind::Uint,
+            'b' => Kind::Bool,
+            _ => Kind::Float,
         };
-        if let Some(bad) = numbers.iter().find(|x| !fits(**x)) {
-            let expected = match kind {
-                'i' => "whole numbers in the int range",
-                'u' => "whole numbers from 0 to 4294967295",
-                'b' => "true or false",
-                _ => "finite numbers",
-            };
-            return Err(self.located(
-                name,
-                format!("uniform `{name}` is a {what}: it takes {expected}, not {bad}"),
-            ));
+        if let Some(Err(why)) = numbers.iter().map(|x| x.read_as(kind)).find(Result::is_err) {
+            return Err(self.located(name, format!("uniform `{name}` is a {what}: {why}")));
         }
         Ok(())
     }

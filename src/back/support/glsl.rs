@@ -25,6 +25,33 @@ pub(super) fn check(subject: &Subject<'_>, version: GlslVersion) -> Result<(), D
             "naga's GLSL writer combines each texture with its sampler into one `sampler2D` and cannot for arrays of them (it would panic); SPIR-V, WGSL, MSL and HLSL output can hold it",
         ));
     }
+    if matches!(version, GlslVersion::Es300 | GlslVersion::Desktop330) {
+        if let Some(ep) = module
+            .entry_points
+            .iter()
+            .find(|ep| ep.stage == naga::ShaderStage::Compute)
+        {
+            // An entry point has no span of its own. naga's GLSL reader makes it a wrapper
+            // that calls the shader's `main`, a function that has one; otherwise, its first
+            // statement that has one.
+            let span = (module.functions.iter())
+                .find(|(_, f)| f.name.as_deref() == Some(ep.name.as_str()))
+                .and_then(|(h, _)| module.functions.get_span(h).to_range())
+                .or_else(|| (ep.function.body.span_iter()).find_map(|(_, span)| span.to_range()));
+            return Err(subject.refuse(
+                span,
+                format!(
+                    "GLSL {} has no compute shaders (entry point `{}`)",
+                    match version {
+                        GlslVersion::Es300 => "ES 3.00",
+                        _ => "3.30",
+                    },
+                    ep.name
+                ),
+                "GLSL ES 3.10 and desktop GLSL 4.30 added them: pass --glsl-version 310es (or 450)",
+            ));
+        }
+    }
     if version == GlslVersion::Es300 {
         if let Some((span, name)) = es310_function(module) {
             return Err(subject.refuse(

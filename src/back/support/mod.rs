@@ -64,16 +64,31 @@ pub fn check(
         Target::Wgsl => wgsl::check(&subject),
         Target::SpirV => spirv::check(&subject),
         Target::Glsl(version) => glsl::check(&subject, version),
-        Target::Msl(_) => subject.refuse_found(
-            f64_use(module, info),
-            "Metal has no 64-bit floating point (`double`)",
-            "use 32-bit floats; SPIR-V, GLSL 4.50 and HLSL output can hold doubles",
-        ),
-        Target::Hlsl(_) => subject.refuse_found(
-            one_d_array_store(module),
-            "HLSL output cannot hold a store to a 1D-array storage texture (`RWTexture1DArray`) yet",
-            "naga's HLSL writer indexes it with a 3-component `int3` built from two values, which no HLSL compiler reads (glslang: \"not enough data provided for construction\"); loads are fine; SPIR-V, MSL and GLSL output can hold it",
-        ),
+        Target::Msl(_) => {
+            subject.refuse_found(
+                f64_use(module, info),
+                "Metal has no 64-bit floating point (`double`)",
+                "use 32-bit floats; SPIR-V, GLSL 4.50 and HLSL output can hold doubles",
+            )?;
+            subject.refuse_found(
+                inverse_4x4(module, info),
+                "MSL output cannot hold `inverse` of a 4x4 matrix",
+                "Metal has no `inverse`; halfway writes helpers for 2x2 and 3x3 matrices only; SPIR-V, WGSL and GLSL output can hold it",
+            )
+        }
+        Target::Hlsl(_) => {
+            subject.refuse_found(
+                one_d_array_store(module),
+                "HLSL output cannot hold a store to a 1D-array storage texture (`RWTexture1DArray`) yet",
+                "naga's HLSL writer indexes it with a 3-component `int3` built from two values, which no HLSL compiler reads (glslang: \"not enough data provided for construction\"); loads are fine; SPIR-V, MSL and GLSL output can hold it",
+            )?;
+            subject.refuse_found(
+                inverse_4x4(module, info),
+                "HLSL output cannot hold `inverse` of a 4x4 matrix",
+                "HLSL has no matrix inverse; halfway writes helpers for 2x2 and 3x3 matrices only; SPIR-V, WGSL and GLSL output can hold it",
+            )?;
+            runtime_binding_array(&subject)
+        }
     }
 }
 
@@ -239,6 +254,52 @@ fn f64_use(module: &Module, info: &ModuleInfo) -> Option<Option<Range<usize>>> {
         .iter()
         .find(|(_, ty)| is_f64(&ty.inner))
         .map(|(h, _)| module.types.get_span(h).to_range())
+}
+
+/// Where the module first takes `inverse` of a 4x4 matrix.
+fn inverse_4x4(module: &Module, info: &ModuleInfo) -> Option<Option<Range<usize>>> {
+    walk::functions_with_info(module, info).find_map(|(f, fun_info)| {
+        f.expressions.iter().find_map(|(h, e)| match *e {
+            Expression::Math {
+                fun: naga::MathFunction::Inverse,
+                arg,
+                ..
+            } if matches!(
+                fun_info[arg].ty.inner_with(&module.types),
+                TypeInner::Matrix {
+                    columns: naga::VectorSize::Quad,
+                    ..
+                }
+            ) =>
+            {
+                Some(expression_span(f, h))
+            }
+            _ => None,
+        })
+    })
+}
+
+/// A runtime-sized array of resources (`binding_array<T>` without a size, SPIR-V's
+/// `OpTypeRuntimeArray` of images or samplers): naga's HLSL writer has no size to write for it.
+fn runtime_binding_array(subject: &Subject<'_>) -> Result<(), Diagnostic> {
+    let module = subject.module;
+    let Some((global, var)) = module.global_variables.iter().find(|(_, var)| {
+        matches!(
+            module.types[var.ty].inner,
+            TypeInner::BindingArray {
+                size: naga::ArraySize::Dynamic,
+                ..
+            }
+        )
+    }) else {
+        return Ok(());
+    };
+    let name = var.name.as_deref().unwrap_or("(unnamed)");
+    Err(subject.refuse(
+        subject.declaration_or_use(global),
+        format!("HLSL output cannot hold the runtime-sized array of resources `{name}`"),
+        "naga's HLSL writer declares every resource array with a fixed size; give the array a size in the shader; SPIR-V, WGSL and MSL output can hold it",
+    ))
 }
 
 /// The first store to a 1D-array storage texture (HLSL's `RWTexture1DArray`).

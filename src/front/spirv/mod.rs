@@ -1,6 +1,7 @@
 //! naga's SPIR-V front end, with the debug lines taken out first ([`lines`]).
 
 pub mod lines;
+mod sizes;
 
 use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::guard;
@@ -44,7 +45,10 @@ pub fn parse_with_lines(
         strict_capabilities: false,
         block_ctx_dump_prefix: None,
     };
-    let (words, lines) = lines::strip(&crate::spirv_words::bytes_to_words(bytes));
+    let words = crate::spirv_words::bytes_to_words(bytes);
+    // On the words as the file holds them, so that the error's span is the instruction's bytes.
+    sizes::check(file, &words)?;
+    let (words, lines) = lines::strip(&words);
     let result = guard::isolate(file, "naga's SPIR-V front end", || {
         naga::front::spv::Frontend::new(words.iter().copied(), &options).parse()
     })?;

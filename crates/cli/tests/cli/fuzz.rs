@@ -202,7 +202,7 @@ const DICTIONARY: &[&str] = &[
 ];
 
 /// Text from `rng` in `0..n`.
-fn below(rng: &mut TestRng, n: usize) -> usize {
+pub(crate) fn below(rng: &mut TestRng, n: usize) -> usize {
     (rng.next_u64() % n.max(1) as u64) as usize
 }
 
@@ -341,24 +341,34 @@ fn run_case(seed: &Seed, text: &str, worker: &Path) -> Result<(), String> {
     let mut options = FrontOptions::new().glslang_isolation(Isolation::Worker(worker.to_owned()));
     options.stage = seed.stage;
     options.entry = seed.entry.clone();
-    let no_panic = |errors: &halfway::Diagnostics| match errors
+    let parsed = match halfway::parse(&Source::new(seed.name.as_str(), text), &options) {
+        Ok(parsed) => parsed,
+        Err(errors) => return no_panic(&errors),
+    };
+    check_every_target(&parsed)
+}
+
+/// A caught panic among `errors`, as a finding.
+pub(crate) fn no_panic(errors: &halfway::Diagnostics) -> Result<(), String> {
+    match errors
         .0
         .iter()
         .find(|d| d.message.contains("internal error"))
     {
         Some(d) => Err(format!("caught panic: {}", d.message)),
         None => Ok(()),
-    };
-    let parsed = match halfway::parse(&Source::new(seed.name.as_str(), text), &options) {
-        Ok(parsed) => parsed,
-        Err(errors) => return no_panic(&errors),
-    };
+    }
+}
+
+/// Writes `parsed` to every target: each output must pass its checker, and each refusal be
+/// a diagnostic, not a caught panic (shared with the SPIR-V mutator, `fuzz_spirv.rs`).
+pub(crate) fn check_every_target(parsed: &halfway::Parsed) -> Result<(), String> {
     let single = parsed
         .entry_point(parsed.stage())
         .ok()
         .map(|ep| (stage_of(ep.stage), ep.name.clone()));
     for target in Target::ALL {
-        match halfway::write(&parsed, target) {
+        match halfway::write(parsed, target) {
             Err(errors) => no_panic(&errors)?,
             Ok(output) => {
                 let checked = std::panic::catch_unwind(|| match (&output, target, &single) {
@@ -391,7 +401,7 @@ fn stage_of(stage: naga::ShaderStage) -> Stage {
     }
 }
 
-fn env_number(name: &str, default: u64) -> u64 {
+pub(crate) fn env_number(name: &str, default: u64) -> u64 {
     std::env::var(name)
         .ok()
         .and_then(|v| v.parse().ok())

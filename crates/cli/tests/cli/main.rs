@@ -5,6 +5,7 @@
 mod bench;
 mod cli;
 mod fuzz;
+mod fuzz_spirv;
 mod glslang;
 mod precision;
 mod render;
@@ -13,9 +14,11 @@ mod smoke;
 mod smoke_uniforms;
 mod specialize;
 mod stress;
+mod target_gaps;
 #[path = "../../../../tests/support/tools.rs"]
 #[allow(dead_code)] // each crate's suite uses its own part of the shared checkers
 mod tools;
+mod values;
 
 /// The `halfway` binary, run from the workspace root so that the tests' paths
 /// (`shaders/…`, `tests/scenes/…`) mean what they mean in the README.

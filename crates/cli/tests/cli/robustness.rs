@@ -9,9 +9,9 @@ use halfway::{GlslVersion, MslVersion, ShaderModel};
 
 use crate::tools;
 
-const DIR: &str = "tests/robustness";
+pub(crate) const DIR: &str = "tests/robustness";
 
-fn halfway_cli() -> Command {
+pub(crate) fn halfway_cli() -> Command {
     let mut cmd = crate::halfway();
     cmd.env("NO_COLOR", "1")
         .env("XDG_RUNTIME_DIR", std::env::temp_dir())
@@ -20,7 +20,7 @@ fn halfway_cli() -> Command {
 }
 
 /// Reads `name` (a file in [`DIR`] or a generated text) and writes it to `target`.
-fn translate(
+pub(crate) fn translate(
     name: &str,
     text: &[u8],
     target: Target,
@@ -30,12 +30,12 @@ fn translate(
     halfway::write(&parsed, target)
 }
 
-fn read(name: &str) -> Vec<u8> {
+pub(crate) fn read(name: &str) -> Vec<u8> {
     std::fs::read(crate::tools::workspace_root().join(DIR).join(name)).unwrap()
 }
 
 /// Holds an output to its independent checker.
-fn check_output(output: &Output, target: Target, stage: Stage) {
+pub(crate) fn check_output(output: &Output, target: Target, stage: Stage) {
     match (output, target) {
         (Output::SpirV(words), _) => tools::spirv_val(words),
         (Output::Text(text), Target::Wgsl) => tools::wgsl_roundtrip(text),
@@ -49,7 +49,7 @@ fn check_output(output: &Output, target: Target, stage: Stage) {
 
 /// Asserts that every diagnostic is located and none is a caught panic; returns the first's
 /// line and column and message.
-fn located(name: &str, text: &[u8], errors: &Diagnostics) -> ((usize, usize), String) {
+pub(crate) fn located(name: &str, text: &[u8], errors: &Diagnostics) -> ((usize, usize), String) {
     let text = String::from_utf8_lossy(text);
     for d in &errors.0 {
         assert!(
@@ -70,16 +70,16 @@ fn located(name: &str, text: &[u8], errors: &Diagnostics) -> ((usize, usize), St
 }
 
 /// Where the error is (line, column) and what its message says; `None`: a valid output.
-type Expected = Option<((usize, usize), &'static str)>;
+pub(crate) type Expected = Option<((usize, usize), &'static str)>;
 
 /// A generated input at a nesting depth.
 type Generator<'a> = &'a dyn Fn(usize) -> String;
 
-const WGSL: Target = Target::Wgsl;
-const SPV: Target = Target::SpirV;
-const ES300: Target = Target::Glsl(GlslVersion::Es300);
-const MSL: Target = Target::Msl(MslVersion::DEFAULT);
-const HLSL: Target = Target::Hlsl(ShaderModel::DEFAULT);
+pub(crate) const WGSL: Target = Target::Wgsl;
+pub(crate) const SPV: Target = Target::SpirV;
+pub(crate) const ES300: Target = Target::Glsl(GlslVersion::Es300);
+pub(crate) const MSL: Target = Target::Msl(MslVersion::DEFAULT);
+pub(crate) const HLSL: Target = Target::Hlsl(ShaderModel::DEFAULT);
 
 /// Each stored input, the target it was found with, and where and what the error is (`None`:
 /// it must translate to a valid file). The `glslang_*` ones need the worker process and are

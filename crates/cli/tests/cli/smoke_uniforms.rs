@@ -161,7 +161,7 @@ fn smoke_uniforms_a_wrong_length_or_kind_is_located_in_the_file() {
     let (d, shown) = failure(dir.path(), &GOOD.replace("flip = 0", "flip = 0.5"));
     assert_eq!(d.line_col, Some((3, 1)), "{shown}");
     assert!(
-        shown.contains("int") && shown.contains("whole numbers"),
+        shown.contains("int") && shown.contains("whole number"),
         "{shown}"
     );
     let (d, shown) = failure(dir.path(), &GOOD.replace("flip = 0", "flip = \"zero\""));

@@ -11,7 +11,11 @@ use crate::tools;
 fn constant(name: &str, value: &[f64]) -> Constant {
     Constant {
         name: name.into(),
-        value: value.to_vec(),
+        value: value
+            .iter()
+            .copied()
+            .map(halfway::value::Scalar::Float)
+            .collect(),
         origin: None,
     }
 }
@@ -130,8 +134,8 @@ fn wrong_names_and_lengths_are_errors() {
     };
     assert!(bad(constant("nope", &[1.0])).contains("neither a uniform nor an override"));
     assert!(bad(constant("lightPos", &[1.0, 2.0])).contains("3 components"));
-    assert!(bad(constant("mode", &[0.5])).contains("integers"));
-    assert!(bad(constant("lightPower", &[f64::NAN])).contains("not a finite number"));
+    assert!(bad(constant("mode", &[0.5])).contains("an int takes a whole number"));
+    assert!(bad(constant("lightPower", &[f64::NAN])).contains("takes a finite number"));
 }
 
 /// A legacy pair whose fragment stage reads the `fog` varying only where `useFog` is 1:
