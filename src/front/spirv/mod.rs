@@ -2,6 +2,7 @@
 
 pub mod lines;
 mod sizes;
+mod spec_composites;
 
 use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::guard;
@@ -49,6 +50,7 @@ pub fn parse_with_lines(
     // On the words as the file holds them, so that the error's span is the instruction's bytes.
     sizes::check(file, &words)?;
     let (words, lines) = lines::strip(&words);
+    let words = spec_composites::localised(words);
     let result = guard::isolate(file, "naga's SPIR-V front end", || {
         naga::front::spv::Frontend::new(words.iter().copied(), &options).parse()
     })?;

@@ -6,7 +6,7 @@
 //! is written as a helper, and the helper is proven by drawing it on lavapipe.
 
 use halfway::GlslVersion;
-use halfway::{FrontOptions, Output, Source, Stage, Target};
+use halfway::{FrontOptions, Output, Source, Stage, Target, Via};
 use halfway_run::scene::Scene;
 use halfway_run::smoke::Program;
 
@@ -194,6 +194,25 @@ type Lacking = (
     (usize, usize),
     &'static str,
 );
+
+/// Through glslang, `layout(constant_id)` constants reach every target too: glslang writes
+/// `vec4(K)` as an `OpSpecConstantComposite`, which naga's SPIR-V reader cannot hold ("Initializer
+/// must be a const-expression"); it is built in the function instead, so WGSL keeps the
+/// override with its id and the other targets take its default.
+#[test]
+fn constant_id_through_glslang_reaches_every_target() {
+    let name = "failing_constant_id.frag";
+    let options = FrontOptions::new().via(Via::Glslang);
+    for target in ALL {
+        let output = translate(name, &read(name), target, &options)
+            .unwrap_or_else(|e| panic!("{}: {e}", target.name()));
+        check_output(&output, target, Stage::Fragment);
+        if target == WGSL {
+            let text = output.as_text().unwrap();
+            assert!(text.contains("@id(0) override K: f32 = 0.5f;"), "{text}");
+        }
+    }
+}
 
 /// What MSL and HLSL lack beyond the helpers, a 4×4 `inverse`, and what GLSL ES 3.00 and
 /// GLSL 3.30 lack, compute shaders, are located errors naming the target, not naga's

@@ -109,6 +109,19 @@ fn one_value_reader_refuses_the_same_values_everywhere() {
         );
         assert!(first.contains(message), "--uniforms {constant}: {first}");
     }
+    // The stored input (tests/robustness), as the README's command gives it.
+    let stored = format!("{}/silent_clamp_int_uniform.frag", crate::robustness::DIR);
+    let first = refusal(&[
+        "specialize",
+        "--constant",
+        "k=2147483648",
+        &stored,
+        "-o",
+        "-",
+        "--to",
+        "wgsl",
+    ]);
+    assert!(first.contains("--constant: error: `k`: an int takes a whole number from -2147483648 to 2147483647, not 2147483648"), "{first}");
     // In range, each takes the value: the extremes of the int range, a float written as an
     // integer.
     for constant in ["k=2147483647", "k=-2147483648", "shininess=2"] {
