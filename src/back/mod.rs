@@ -9,6 +9,7 @@ mod inverse;
 mod msl;
 mod names;
 mod overrides;
+mod spec_constants;
 mod spv;
 mod support;
 mod wgsl;

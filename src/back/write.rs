@@ -5,7 +5,9 @@
 
 use std::borrow::Cow;
 
-use super::{glsl, hlsl, inverse, msl, names, overrides, spv, support, wgsl, Output, Target};
+use super::{
+    glsl, hlsl, inverse, msl, names, overrides, spec_constants, spv, support, wgsl, Output, Target,
+};
 use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::guard;
 use crate::parsed::Parsed;
@@ -70,7 +72,17 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
     // that mapping off again.
     let from_hlsl = parsed.language() == Language::Hlsl;
     let output = match target {
-        Target::SpirV => Output::SpirV(spv::write(file, module, info, chosen()?)?),
+        Target::SpirV => {
+            let entry = chosen()?;
+            let overrides = parsed.module().overrides.is_empty();
+            let kept = (!overrides)
+                .then(|| spec_constants::written(file, parsed.module(), parsed.info(), entry))
+                .flatten();
+            match kept {
+                Some(words) => Output::SpirV(words),
+                None => Output::SpirV(spv::write(file, module, info, entry)?),
+            }
+        }
         Target::Wgsl => Output::Text(wgsl::write(file, module, info)?),
         Target::Msl(version) => {
             let slots = &parsed.interface().msl;

@@ -159,8 +159,8 @@ fn long_names_stay_within_the_identifier_limit() {
     }
 }
 
-/// `override` and `layout(constant_id)` take their declared defaults for every target but
-/// WGSL, which keeps the override; the default is in the output.
+/// `override` and `layout(constant_id)` take their declared defaults for every text target
+/// but WGSL, which keeps the override (SPIR-V keeps a specialization constant, tested below).
 #[test]
 fn overrides_take_their_defaults_and_wgsl_keeps_them() {
     let text = |target| {
@@ -194,6 +194,41 @@ type Lacking = (
     (usize, usize),
     &'static str,
 );
+
+/// SPIR-V keeps an override a pipeline can set: an `OpSpecConstant` with its default and its
+/// `SpecId` (`constant_id`, `@id`, or the first free one), as glslang writes it; the composite
+/// built of it is an `OpSpecConstantComposite`. An override folded into another value has no
+/// constant of its own, and the output holds the defaults instead, still valid.
+#[test]
+fn overrides_stay_specialization_constants_in_spirv() {
+    let spirv = |name: &str, text: &[u8], options: &FrontOptions| {
+        let output = translate(name, text, SPV, options).unwrap_or_else(|e| panic!("{name}: {e}"));
+        check_output(&output, SPV, Stage::Fragment);
+        let Output::SpirV(words) = output else {
+            unreachable!()
+        };
+        tools::spirv_dis(&words)
+    };
+    let glslang = FrontOptions::new().via(Via::Glslang);
+    for (name, options) in [
+        ("failing_override.wgsl", FrontOptions::default()),
+        ("failing_constant_id.frag", FrontOptions::default()),
+        ("failing_constant_id.frag", glslang),
+    ] {
+        let dis = spirv(name, &read(name), &options);
+        for line in [
+            "SpecId 0",
+            "OpSpecConstant %float 0.5",
+            "OpSpecConstantComposite %v4float",
+        ] {
+            assert!(dis.contains(line), "{name}: no `{line}`:\n{dis}");
+        }
+    }
+    let folded = "override a: f32 = 1.5;\noverride b: f32 = a * 2.0;\n@fragment fn main() -> @location(0) vec4<f32> { return vec4<f32>(a, b, 0.0, 1.0); }\n";
+    let dis = spirv("folded.wgsl", folded.as_bytes(), &FrontOptions::default());
+    assert!(!dis.contains("OpSpecConstant"), "{dis}");
+    assert!(dis.contains("OpConstant %float 3"), "the defaults: {dis}");
+}
 
 /// Through glslang, `layout(constant_id)` constants reach every target too: glslang writes
 /// `vec4(K)` as an `OpSpecConstantComposite`, which naga's SPIR-V reader cannot hold ("Initializer
