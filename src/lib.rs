@@ -10,7 +10,8 @@
 //! - [`specialize()`] / [`specialize_pair`]: a scene's fixed values ([`Specialization`]) folded
 //!   into the module, and what then cannot run removed;
 //! - [`write()`]: a module to a [`Target`] ([`GlslVersion`], [`MslVersion`], [`ShaderModel`]),
-//!   after a located refusal of what the target cannot hold;
+//!   after a located refusal of what the target cannot hold ([`write_with`]: with
+//!   [`WriteOptions`], a [`SpirvVersion`]);
 //! - every error is a [`Diagnostic`] located in the user's file.
 //!
 //! Data flows one way (see `ARCHITECTURE.md`): sources → front ends → a validated naga module
@@ -59,7 +60,7 @@ pub mod value;
 pub mod variant;
 mod walk;
 
-pub use back::{GlslVersion, MslVersion, ShaderModel};
+pub use back::{GlslVersion, MslVersion, ShaderModel, SpirvVersion, WriteOptions};
 pub use diagnostic::{Diagnostic, Diagnostics, Severity};
 pub use front::{glslang, legacy};
 #[doc(inline)]
@@ -67,4 +68,6 @@ pub use interface::InterfaceMap;
 pub use source::{InputLanguage, Language, Source, Stage, VersionDirective};
 #[doc(inline)]
 pub use specialize::{specialize, specialize_pair, Specialization};
-pub use translate::{parse, parse_pair, write, FrontOptions, Output, Parsed, Target, Via};
+pub use translate::{
+    parse, parse_pair, write, write_with, FrontOptions, Output, Parsed, Target, Via,
+};

@@ -39,13 +39,15 @@ fn inverse_calls(
         .collect()
 }
 
-/// The size of a 2×2 or 3×3 matrix type.
-fn square_size(module: &Module, ty: Handle<Type>) -> Option<VectorSize> {
+/// The size and scalar of a 2×2 or 3×3 matrix type.
+fn square_size(module: &Module, ty: Handle<Type>) -> Option<(VectorSize, naga::Scalar)> {
     match module.types[ty].inner {
-        TypeInner::Matrix { columns, rows, .. }
-            if columns == rows && matches!(columns, VectorSize::Bi | VectorSize::Tri) =>
-        {
-            Some(columns)
+        TypeInner::Matrix {
+            columns,
+            rows,
+            scalar,
+        } if columns == rows && matches!(columns, VectorSize::Bi | VectorSize::Tri) => {
+            Some((columns, scalar))
         }
         _ => None,
     }
@@ -67,7 +69,10 @@ pub fn polyfilled(module: &Module, info: &naga::valid::ModuleInfo) -> Option<Mod
     let mut functions = naga::Arena::new();
     for (_, ty) in calls.iter().flatten() {
         if !helpers.contains_key(ty) {
-            let helper = helper(&mut out, *ty);
+            let Some((columns, scalar)) = square_size(module, *ty) else {
+                continue;
+            };
+            let helper = helper(&mut out, *ty, columns, scalar);
             helpers.insert(*ty, functions.append(helper, Span::UNDEFINED));
         }
     }
@@ -185,14 +190,13 @@ fn split_emits(
     }
 }
 
-/// The helper for matrices of type `ty` (2×2 or 3×3).
-fn helper(module: &mut Module, ty: Handle<Type>) -> Function {
-    let TypeInner::Matrix {
-        columns, scalar, ..
-    } = module.types[ty].inner
-    else {
-        unreachable!("only square matrices have helpers")
-    };
+/// The helper for matrices of type `ty`, `columns` × `columns` of `scalar` (2×2 or 3×3).
+fn helper(
+    module: &mut Module,
+    ty: Handle<Type>,
+    columns: VectorSize,
+    scalar: naga::Scalar,
+) -> Function {
     let column = module.types.insert(
         Type {
             name: None,

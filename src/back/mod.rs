@@ -16,7 +16,7 @@ mod wgsl;
 mod write;
 
 pub(crate) use msl::slots::slots as msl_slots;
-pub use write::write;
+pub use write::{write, write_with};
 
 /// A target language and its version.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -76,6 +76,33 @@ impl Target {
             _ => return None,
         })
     }
+}
+
+/// A SPIR-V version, MAJOR.MINOR (1.0 to 1.6, what naga writes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct SpirvVersion(pub u8, pub u8);
+
+impl SpirvVersion {
+    /// SPIR-V 1.3: subgroup operations became core (Vulkan 1.1).
+    pub const SUBGROUPS: SpirvVersion = SpirvVersion(1, 3);
+
+    /// Reads `1.3` as the CLI spells it; `None` for a version naga cannot write.
+    pub fn parse(text: &str) -> Option<Self> {
+        let (major, minor) = text.split_once('.')?;
+        let version = SpirvVersion(major.parse().ok()?, minor.parse().ok()?);
+        (SpirvVersion(1, 0)..=SpirvVersion(1, 6))
+            .contains(&version)
+            .then_some(version)
+    }
+}
+
+/// How [`write_with`] writes, beyond the target.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct WriteOptions {
+    /// The SPIR-V version to write; `None`: the lowest that holds the module (1.0 unless its
+    /// capabilities need more). A module that needs more than the version asked for is a
+    /// located error.
+    pub spirv_version: Option<SpirvVersion>,
 }
 
 /// Metal Shading Language version. Default 2.1: what every Metal 2 GPU (macOS 10.14,

@@ -73,6 +73,7 @@ pub fn written(
     module: &Module,
     info: &naga::valid::ModuleInfo,
     entry: Option<&naga::EntryPoint>,
+    version: Option<super::SpirvVersion>,
 ) -> Option<Vec<u32>> {
     let kept = keepable(module)?;
     if kept.is_empty() {
@@ -90,7 +91,7 @@ pub fn written(
         let ep = entry.map(|ep| (ep.stage, ep.name.as_str()));
         let (m, i) =
             naga::back::pipeline_constants::process_overrides(module, info, ep, &constants).ok()?;
-        spv::write(file, &m, &i, entry).ok()
+        spv::write(file, &m, &i, entry, version).ok()
     };
     let (a, b) = (write(0)?, write(1)?);
     patched(a, &b, &kept)

@@ -6,24 +6,29 @@
 //! driver reads) unless the module needs more. naga declares the capability a construct needs
 //! whatever version it is told to write, and subgroup operations (`GroupNonUniform*`, core in
 //! SPIR-V 1.3) declared in a 1.0 module are invalid (`spirv-val` rejects it), so the module is
-//! written again at the version its capabilities need.
+//! written again at the version its capabilities need. A version the user asks for
+//! (`--spirv-version`) is written as asked; `support` has refused what it cannot hold.
 
 use naga::back::spv::{self, WriterFlags};
 
+use super::SpirvVersion;
 use crate::diagnostic::Diagnostic;
 use crate::valid::full_message;
 
-/// Writes SPIR-V (1.0, or what the module's capabilities need) for `entry` (`None`: every entry point in the module). The flags are
-/// naga's defaults minus `DEBUG`, which naga adds in debug builds only: output must not
-/// depend on how halfway was compiled.
+/// Writes SPIR-V of `version` (`None`: 1.0, or what the module's capabilities need) for
+/// `entry` (`None`: every entry point in the module). The flags are naga's defaults minus
+/// `DEBUG`, which naga adds in debug builds only: output must not depend on how halfway was
+/// compiled.
 pub fn write(
     file: &str,
     module: &naga::Module,
     info: &naga::valid::ModuleInfo,
     entry: Option<&naga::EntryPoint>,
+    version: Option<SpirvVersion>,
 ) -> Result<Vec<u32>, Diagnostic> {
-    let words = write_version(file, module, info, entry, (1, 0))?;
-    let words = match needed_version(&words) {
+    let asked = version.map(|v| (v.0, v.1));
+    let words = write_version(file, module, info, entry, asked.unwrap_or((1, 0)))?;
+    let words = match needed_version(&words).filter(|_| asked.is_none()) {
         Some(version) => write_version(file, module, info, entry, version)?,
         None => words,
     };

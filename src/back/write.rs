@@ -7,6 +7,7 @@ use std::borrow::Cow;
 
 use super::{
     glsl, hlsl, inverse, msl, names, overrides, spec_constants, spv, support, wgsl, Output, Target,
+    WriteOptions,
 };
 use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::guard;
@@ -16,12 +17,25 @@ use crate::source::Language;
 /// Writes a parsed module to `target`. Guarded ([`crate::guard`]): a panic in naga's writer
 /// becomes an error about the input.
 pub fn write(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {
+    write_with(parsed, target, &WriteOptions::default())
+}
+
+/// [`write`] with [`WriteOptions`] (the SPIR-V version).
+pub fn write_with(
+    parsed: &Parsed,
+    target: Target,
+    options: &WriteOptions,
+) -> Result<Output, Diagnostics> {
     guard::isolate(parsed.file(), "the translator", || {
-        write_unguarded(parsed, target)
+        write_unguarded(parsed, target, options)
     })?
 }
 
-fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {
+fn write_unguarded(
+    parsed: &Parsed,
+    target: Target,
+    options: &WriteOptions,
+) -> Result<Output, Diagnostics> {
     let file = parsed.file();
     let single = || parsed.entry_point(parsed.stage());
     // SPIR-V, MSL and HLSL hold several entry points in one file; write them all when the
@@ -46,6 +60,10 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
         _ => overrides::with_defaults(file, parsed.module(), parsed.info(), chosen()?, &map_span)?,
     };
     support::check(file, &module, &info, target, &map_span)?;
+    let spirv_version = options.spirv_version;
+    if let (Target::SpirV, Some(version)) = (target, spirv_version) {
+        support::check_spirv_version(file, &module, &info, version, &map_span)?;
+    }
     // Metal and HLSL have no `inverse`: the module gets helpers of its own.
     let polyfilled = match target {
         Target::Msl(_) | Target::Hlsl(_) => inverse::polyfilled(&module, &info)
@@ -76,11 +94,14 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
             let entry = chosen()?;
             let overrides = parsed.module().overrides.is_empty();
             let kept = (!overrides)
-                .then(|| spec_constants::written(file, parsed.module(), parsed.info(), entry))
+                .then(|| {
+                    let (module, info) = (parsed.module(), parsed.info());
+                    spec_constants::written(file, module, info, entry, spirv_version)
+                })
                 .flatten();
             match kept {
                 Some(words) => Output::SpirV(words),
-                None => Output::SpirV(spv::write(file, module, info, entry)?),
+                None => Output::SpirV(spv::write(file, module, info, entry, spirv_version)?),
             }
         }
         Target::Wgsl => Output::Text(wgsl::write(file, module, info)?),

@@ -10,7 +10,7 @@
 mod options;
 mod parse;
 
-pub use crate::back::{write, Output, Target};
+pub use crate::back::{write, write_with, Output, Target};
 pub use crate::parsed::Parsed;
 pub use options::{FrontOptions, Via};
 pub use parse::{parse, parse_pair};

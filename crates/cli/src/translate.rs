@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use halfway::{Diagnostic, Target};
-use halfway::{GlslVersion, MslVersion, ShaderModel};
+use halfway::{GlslVersion, MslVersion, ShaderModel, SpirvVersion};
 
 use crate::input::{self, FrontArgs};
 
@@ -26,6 +26,10 @@ pub struct Args {
     /// MSL version, MAJOR.MINOR (default 2.1).
     #[arg(long, value_parser = parse_msl_version, default_value = "2.1")]
     msl_version: MslVersion,
+    /// SPIR-V version, 1.0 to 1.6 (default: the lowest that holds the module, 1.0 unless it
+    /// uses what a later version added).
+    #[arg(long, value_parser = parse_spirv_version)]
+    spirv_version: Option<SpirvVersion>,
     /// HLSL shader model, e.g. 5.1 (default) or 6.0.
     #[arg(long, value_parser = parse_shader_model, default_value = "5.1")]
     shader_model: ShaderModel,
@@ -138,7 +142,10 @@ pub fn run(mut args: Args) -> i32 {
         }
     };
     if let Some(target) = target {
-        let output = match halfway::write(&parsed, target) {
+        let options = halfway::WriteOptions {
+            spirv_version: args.spirv_version,
+        };
+        let output = match halfway::write_with(&parsed, target, &options) {
             Ok(output) => output,
             Err(diagnostics) => {
                 input::report(&source, &diagnostics);
@@ -195,6 +202,11 @@ pub fn run(mut args: Args) -> i32 {
 
 fn parse_glsl_version(text: &str) -> Result<GlslVersion, String> {
     GlslVersion::parse(text).ok_or_else(|| "expected 300es, 310es, 330 or 450".into())
+}
+
+fn parse_spirv_version(text: &str) -> Result<SpirvVersion, String> {
+    SpirvVersion::parse(text)
+        .ok_or_else(|| "expected a SPIR-V version from 1.0 to 1.6, e.g. 1.3".into())
 }
 
 fn parse_msl_version(text: &str) -> Result<MslVersion, String> {

@@ -92,6 +92,34 @@ pub fn check(
     }
 }
 
+/// Refuses, for SPIR-V output of `version`, what that version cannot hold: subgroup
+/// operations before SPIR-V 1.3 (naga declares `GroupNonUniform*` whatever version it writes).
+pub fn check_spirv_version(
+    file: &str,
+    module: &Module,
+    info: &ModuleInfo,
+    version: crate::back::SpirvVersion,
+    map_span: SpanMap<'_>,
+) -> Result<(), Diagnostic> {
+    if version >= crate::back::SpirvVersion::SUBGROUPS {
+        return Ok(());
+    }
+    let subject = Subject {
+        file,
+        module,
+        info,
+        map_span,
+    };
+    subject.refuse_found(
+        spirv::subgroup_operation(module),
+        format!(
+            "SPIR-V {}.{} has no subgroup operations",
+            version.0, version.1
+        ),
+        "SPIR-V 1.3 made them core: pass --spirv-version 1.3 or later, or leave the version out (halfway then writes the lowest version that holds the module)",
+    )
+}
+
 /// The module a target's checks read, and where its spans are in the user's file.
 struct Subject<'a> {
     file: &'a str,

@@ -25,6 +25,21 @@ pub(super) fn check(subject: &Subject<'_>) -> Result<(), Diagnostic> {
     Ok(())
 }
 
+/// The first subgroup operation (ballot, gather, collective operation) of the module.
+pub(super) fn subgroup_operation(module: &naga::Module) -> Option<Option<Range<usize>>> {
+    walk::functions(module).find_map(|f| {
+        walk::find_statement(&f.body, |statement, span, _| {
+            matches!(
+                statement,
+                Statement::SubgroupBallot { .. }
+                    | Statement::SubgroupGather { .. }
+                    | Statement::SubgroupCollectiveOperation { .. }
+            )
+            .then(|| span.to_range())
+        })
+    })
+}
+
 /// The second `continue` from inside a `switch` in one loop (nested loops counted apart).
 fn switches_that_continue(block: &Block) -> Option<Option<Range<usize>>> {
     walk::find_statement(block, |statement, _, _| {

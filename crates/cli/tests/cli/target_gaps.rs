@@ -119,6 +119,66 @@ fn the_spirv_version_is_the_lowest_that_holds_the_module() {
     );
 }
 
+/// `--spirv-version` writes the version asked for, and refuses, located, a module that needs a
+/// later one (subgroup operations before 1.3) instead of writing a file that declares them.
+#[test]
+fn the_spirv_version_asked_for_is_written_or_refused() {
+    let written = |name: &str, text: &[u8], version: &str| {
+        let parsed = halfway::parse(&Source::new(name, text), &FrontOptions::default()).unwrap();
+        let options = halfway::WriteOptions {
+            spirv_version: halfway::SpirvVersion::parse(version),
+        };
+        halfway::write_with(&parsed, SPV, &options)
+    };
+    let subgroup = "invalid_spv_subgroup_spv13.spv";
+    let canonical = halfway::shaders::find("blinn_phong.frag").unwrap();
+    for (name, text, version, word) in [
+        (subgroup, read(subgroup), "1.5", 0x0001_0500),
+        (
+            canonical.name,
+            canonical.text.as_bytes().to_vec(),
+            "1.4",
+            0x0001_0400,
+        ),
+    ] {
+        let output = written(name, &text, version).unwrap_or_else(|e| panic!("{name}: {e}"));
+        check_output(&output, SPV, Stage::Fragment);
+        let Output::SpirV(words) = output else {
+            unreachable!()
+        };
+        assert_eq!(words[1], word, "{name} at {version}");
+    }
+    let errors = written(subgroup, &read(subgroup), "1.0").unwrap_err();
+    let first = &errors.0[0];
+    assert!(
+        first
+            .message
+            .contains("SPIR-V 1.0 has no subgroup operations"),
+        "{}",
+        first.message
+    );
+    assert!(first.span.is_some(), "unlocated: {}", first.message);
+    let out = halfway_cli()
+        .args([
+            "translate",
+            "shaders/blinn_phong.frag",
+            "--spirv-version",
+            "2.0",
+            "-o",
+            "-",
+            "--to",
+            "spv",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 /// A 1,024-character identifier (GLSL ES's limit, and glslang's for GLSL and HLSL) came out
 /// as 1,026 characters with naga's suffix; every identifier of the GLSL and HLSL output is
 /// now within 1,024, and two long names that differ only past the cut stay two names.
