@@ -20,7 +20,7 @@ pub fn write(parsed: &Parsed, target: Target) -> Result<Output, Diagnostics> {
     write_with(parsed, target, &WriteOptions::default())
 }
 
-/// [`write`] with [`WriteOptions`] (the SPIR-V version).
+/// [`write()`] with [`WriteOptions`] (the SPIR-V version).
 pub fn write_with(
     parsed: &Parsed,
     target: Target,
