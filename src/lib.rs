@@ -10,7 +10,8 @@
 //! - [`specialize()`] / [`specialize_pair`]: a scene's fixed values ([`Specialization`]) folded
 //!   into the module, and what then cannot run removed;
 //! - [`write()`]: a module to a [`Target`] ([`GlslVersion`], [`MslVersion`], [`ShaderModel`]),
-//!   after a located refusal of what the target cannot hold;
+//!   after a located refusal of what the target cannot hold ([`write_with`]: with
+//!   [`WriteOptions`], a [`SpirvVersion`]);
 //! - every error is a [`Diagnostic`] located in the user's file.
 //!
 //! Data flows one way (see `ARCHITECTURE.md`): sources → front ends → a validated naga module
@@ -19,7 +20,7 @@
 //! build scripts: [`build`] (halfway as a build-script dependency), [`shaders`] and
 //! [`variant`] (the canonical shaders and their variant defines), [`specialize`](mod@specialize)
 //! and [`precision`] (the passes' reports and the precision variants), [`interface`] (the
-//! interface map's parts), [`legacy`] (the legacy lowering alone), [`glslang`] (the reference
+//! interface map's parts), [`value`] (the one reading of a value a user gives an input), [`legacy`] (the legacy lowering alone), [`glslang`] (the reference
 //! front end and its worker process), [`emit`], [`exponent`] and [`guard`].
 //!
 //! ```no_run
@@ -55,10 +56,11 @@ pub mod specialize;
 mod spirv_words;
 mod translate;
 mod valid;
+pub mod value;
 pub mod variant;
 mod walk;
 
-pub use back::{GlslVersion, MslVersion, ShaderModel};
+pub use back::{GlslVersion, MslVersion, ShaderModel, SpirvVersion, WriteOptions};
 pub use diagnostic::{Diagnostic, Diagnostics, Severity};
 pub use front::{glslang, legacy};
 #[doc(inline)]
@@ -66,4 +68,6 @@ pub use interface::InterfaceMap;
 pub use source::{InputLanguage, Language, Source, Stage, VersionDirective};
 #[doc(inline)]
 pub use specialize::{specialize, specialize_pair, Specialization};
-pub use translate::{parse, parse_pair, write, FrontOptions, Output, Parsed, Target, Via};
+pub use translate::{
+    parse, parse_pair, write, write_with, FrontOptions, Output, Parsed, Target, Via,
+};

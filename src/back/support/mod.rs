@@ -64,17 +64,60 @@ pub fn check(
         Target::Wgsl => wgsl::check(&subject),
         Target::SpirV => spirv::check(&subject),
         Target::Glsl(version) => glsl::check(&subject, version),
-        Target::Msl(_) => subject.refuse_found(
-            f64_use(module, info),
-            "Metal has no 64-bit floating point (`double`)",
-            "use 32-bit floats; SPIR-V, GLSL 4.50 and HLSL output can hold doubles",
-        ),
-        Target::Hlsl(_) => subject.refuse_found(
-            one_d_array_store(module),
-            "HLSL output cannot hold a store to a 1D-array storage texture (`RWTexture1DArray`) yet",
-            "naga's HLSL writer indexes it with a 3-component `int3` built from two values, which no HLSL compiler reads (glslang: \"not enough data provided for construction\"); loads are fine; SPIR-V, MSL and GLSL output can hold it",
-        ),
+        Target::Msl(_) => {
+            subject.refuse_found(
+                f64_use(module, info),
+                "Metal has no 64-bit floating point (`double`)",
+                "use 32-bit floats; SPIR-V, GLSL 4.50 and HLSL output can hold doubles",
+            )?;
+            subject.refuse_found(
+                inverse_4x4(module, info),
+                "MSL output cannot hold `inverse` of a 4x4 matrix",
+                "Metal has no `inverse`; halfway writes helpers for 2x2 and 3x3 matrices only; SPIR-V, WGSL and GLSL output can hold it",
+            )
+        }
+        Target::Hlsl(_) => {
+            subject.refuse_found(
+                one_d_array_store(module),
+                "HLSL output cannot hold a store to a 1D-array storage texture (`RWTexture1DArray`) yet",
+                "naga's HLSL writer indexes it with a 3-component `int3` built from two values, which no HLSL compiler reads (glslang: \"not enough data provided for construction\"); loads are fine; SPIR-V, MSL and GLSL output can hold it",
+            )?;
+            subject.refuse_found(
+                inverse_4x4(module, info),
+                "HLSL output cannot hold `inverse` of a 4x4 matrix",
+                "HLSL has no matrix inverse; halfway writes helpers for 2x2 and 3x3 matrices only; SPIR-V, WGSL and GLSL output can hold it",
+            )?;
+            runtime_binding_array(&subject)
+        }
     }
+}
+
+/// Refuses, for SPIR-V output of `version`, what that version cannot hold: subgroup
+/// operations before SPIR-V 1.3 (naga declares `GroupNonUniform*` whatever version it writes).
+pub fn check_spirv_version(
+    file: &str,
+    module: &Module,
+    info: &ModuleInfo,
+    version: crate::back::SpirvVersion,
+    map_span: SpanMap<'_>,
+) -> Result<(), Diagnostic> {
+    if version >= crate::back::SpirvVersion::SUBGROUPS {
+        return Ok(());
+    }
+    let subject = Subject {
+        file,
+        module,
+        info,
+        map_span,
+    };
+    subject.refuse_found(
+        spirv::subgroup_operation(module),
+        format!(
+            "SPIR-V {}.{} has no subgroup operations",
+            version.0, version.1
+        ),
+        "SPIR-V 1.3 made them core: pass --spirv-version 1.3 or later, or leave the version out (halfway then writes the lowest version that holds the module)",
+    )
 }
 
 /// The module a target's checks read, and where its spans are in the user's file.
@@ -239,6 +282,52 @@ fn f64_use(module: &Module, info: &ModuleInfo) -> Option<Option<Range<usize>>> {
         .iter()
         .find(|(_, ty)| is_f64(&ty.inner))
         .map(|(h, _)| module.types.get_span(h).to_range())
+}
+
+/// Where the module first takes `inverse` of a 4x4 matrix.
+fn inverse_4x4(module: &Module, info: &ModuleInfo) -> Option<Option<Range<usize>>> {
+    walk::functions_with_info(module, info).find_map(|(f, fun_info)| {
+        f.expressions.iter().find_map(|(h, e)| match *e {
+            Expression::Math {
+                fun: naga::MathFunction::Inverse,
+                arg,
+                ..
+            } if matches!(
+                fun_info[arg].ty.inner_with(&module.types),
+                TypeInner::Matrix {
+                    columns: naga::VectorSize::Quad,
+                    ..
+                }
+            ) =>
+            {
+                Some(expression_span(f, h))
+            }
+            _ => None,
+        })
+    })
+}
+
+/// A runtime-sized array of resources (`binding_array<T>` without a size, SPIR-V's
+/// `OpTypeRuntimeArray` of images or samplers): naga's HLSL writer has no size to write for it.
+fn runtime_binding_array(subject: &Subject<'_>) -> Result<(), Diagnostic> {
+    let module = subject.module;
+    let Some((global, var)) = module.global_variables.iter().find(|(_, var)| {
+        matches!(
+            module.types[var.ty].inner,
+            TypeInner::BindingArray {
+                size: naga::ArraySize::Dynamic,
+                ..
+            }
+        )
+    }) else {
+        return Ok(());
+    };
+    let name = var.name.as_deref().unwrap_or("(unnamed)");
+    Err(subject.refuse(
+        subject.declaration_or_use(global),
+        format!("HLSL output cannot hold the runtime-sized array of resources `{name}`"),
+        "naga's HLSL writer declares every resource array with a fixed size; give the array a size in the shader; SPIR-V, WGSL and MSL output can hold it",
+    ))
 }
 
 /// The first store to a 1D-array storage texture (HLSL's `RWTexture1DArray`).

@@ -34,7 +34,8 @@ use crate::tools;
 
 mod mutate;
 
-use mutate::{below, mutate};
+pub(crate) use mutate::below;
+use mutate::mutate;
 
 /// Mutants per CI run, and the seed: a fixed budget, so that CI is deterministic.
 const FUZZ_CASES: usize = 300;
@@ -110,7 +111,7 @@ fn seeds() -> Vec<Seed> {
 /// How far a mutant got: refused with diagnostics (none a caught panic), or parsed and
 /// written by at least one back end, every output accepted by its checker.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Reached {
+pub(crate) enum Reached {
     Refused,
     BackEnd,
     /// Refused by one of `tools::KNOWN_NAGA_PANICS`: counted apart, never as clean.
@@ -119,7 +120,7 @@ enum Reached {
 
 /// A finding when `errors` holds a caught panic, in either form halfway reports one
 /// (`tools::caught_panic`), unless it is a known one; `Ok(true)` for a known one.
-fn no_panic(errors: &halfway::Diagnostics) -> Result<bool, String> {
+pub(crate) fn no_panic(errors: &halfway::Diagnostics) -> Result<bool, String> {
     match errors.0.iter().find(|d| tools::caught_panic(d)) {
         Some(d) if tools::known_naga_panic(d) => Ok(true),
         Some(d) => Err(format!(
@@ -149,13 +150,19 @@ fn run_case(seed: &Seed, text: &str, worker: &Path) -> Result<Reached, String> {
         Ok(parsed) => parsed,
         Err(errors) => return no_panic(&errors).map(refused),
     };
+    check_every_target(&parsed)
+}
+
+/// Writes `parsed` to every target: each output must pass its checker, and each refusal be
+/// a diagnostic, not a caught panic (shared with the SPIR-V mutator, `fuzz_spirv.rs`).
+pub(crate) fn check_every_target(parsed: &halfway::Parsed) -> Result<Reached, String> {
     let single = parsed
         .entry_point(parsed.stage())
         .ok()
         .map(|ep| (stage_of(ep.stage), ep.name.clone()));
     let mut reached = Reached::Refused;
     for target in Target::ALL {
-        match halfway::write(&parsed, target) {
+        match halfway::write(parsed, target) {
             Err(errors) => {
                 if no_panic(&errors)? {
                     return Ok(Reached::KnownPanic);
@@ -193,7 +200,7 @@ fn stage_of(stage: naga::ShaderStage) -> Stage {
     }
 }
 
-fn env_number(name: &str, default: u64) -> u64 {
+pub(crate) fn env_number(name: &str, default: u64) -> u64 {
     std::env::var(name)
         .ok()
         .and_then(|v| v.parse().ok())

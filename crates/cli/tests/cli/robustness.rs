@@ -35,7 +35,7 @@ pub(crate) fn read(name: &str) -> Vec<u8> {
 }
 
 /// Holds an output to its independent checker.
-fn check_output(output: &Output, target: Target, stage: Stage) {
+pub(crate) fn check_output(output: &Output, target: Target, stage: Stage) {
     match (output, target) {
         (Output::SpirV(words), _) => tools::spirv_val(words),
         (Output::Text(text), Target::Wgsl) => tools::wgsl_roundtrip(text),
@@ -71,16 +71,16 @@ pub(crate) fn located(name: &str, text: &[u8], errors: &Diagnostics) -> ((usize,
 }
 
 /// Where the error is (line, column) and what its message says; `None`: a valid output.
-type Expected = Option<((usize, usize), &'static str)>;
+pub(crate) type Expected = Option<((usize, usize), &'static str)>;
 
 /// A generated input at a nesting depth.
 type Generator<'a> = &'a dyn Fn(usize) -> String;
 
-const WGSL: Target = Target::Wgsl;
-const SPV: Target = Target::SpirV;
-const ES300: Target = Target::Glsl(GlslVersion::Es300);
-const MSL: Target = Target::Msl(MslVersion::DEFAULT);
-const HLSL: Target = Target::Hlsl(ShaderModel::DEFAULT);
+pub(crate) const WGSL: Target = Target::Wgsl;
+pub(crate) const SPV: Target = Target::SpirV;
+pub(crate) const ES300: Target = Target::Glsl(GlslVersion::Es300);
+pub(crate) const MSL: Target = Target::Msl(MslVersion::DEFAULT);
+pub(crate) const HLSL: Target = Target::Hlsl(ShaderModel::DEFAULT);
 
 /// Each stored input, the target it was found with, and where and what the error is (`None`:
 /// it must translate to a valid file). The `glslang_*` ones need the worker process and are

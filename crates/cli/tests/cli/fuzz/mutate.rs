@@ -105,7 +105,7 @@ const DICTIONARY: &[&str] = &[
 ];
 
 /// Text from `rng` in `0..n`.
-pub(super) fn below(rng: &mut TestRng, n: usize) -> usize {
+pub(crate) fn below(rng: &mut TestRng, n: usize) -> usize {
     (rng.next_u64() % n.max(1) as u64) as usize
 }
 
