@@ -3,6 +3,7 @@
 //! They are private: [`write`] (in `write.rs`) is the only way to them, and it runs the
 //! support check (`support.rs`) first.
 
+mod essl100;
 mod glsl;
 mod hlsl;
 mod msl;
@@ -27,16 +28,20 @@ pub enum Target {
     Glsl(GlslVersion),
     /// HLSL of the given shader model (registers from the bindings).
     Hlsl(ShaderModel),
+    /// GLSL ES 1.00 (WebGL1): halfway's own writer, since naga's starts at ES 3.00; loose
+    /// uniforms named as the interface map names them, refusals located in the source.
+    Essl100,
 }
 
 impl Target {
     /// Targets with their default versions, in the order `halfway emit` writes them.
-    pub const ALL: [Target; 5] = [
+    pub const ALL: [Target; 6] = [
         Target::SpirV,
         Target::Wgsl,
         Target::Msl(MslVersion::DEFAULT),
         Target::Glsl(GlslVersion::DEFAULT),
         Target::Hlsl(ShaderModel::DEFAULT),
+        Target::Essl100,
     ];
 
     /// The file extension outputs of this target get.
@@ -47,6 +52,7 @@ impl Target {
             Target::Msl(_) => "metal",
             Target::Glsl(_) => "glsl",
             Target::Hlsl(_) => "hlsl",
+            Target::Essl100 => "essl100",
         }
     }
 
@@ -58,12 +64,31 @@ impl Target {
             Target::Msl(_) => "msl",
             Target::Glsl(_) => "glsl",
             Target::Hlsl(_) => "hlsl",
+            Target::Essl100 => "essl100",
+        }
+    }
+
+    /// The target an output file's name names, with default versions: its extension, or for
+    /// GLSL ES 1.00 the `.essl100` before a stage's (`x.essl100.frag`), as the stage must
+    /// stay the last extension for tools that read it.
+    pub fn from_file_name(name: &str) -> Option<Target> {
+        let path = std::path::Path::new(name);
+        let ext = path.extension()?.to_str()?;
+        let inner = path
+            .file_stem()
+            .map(std::path::Path::new)
+            .and_then(|stem| stem.extension())
+            .and_then(|e| e.to_str());
+        match (inner, ext) {
+            (Some("essl100"), "vert" | "frag" | "glsl") => Some(Target::Essl100),
+            _ => Target::from_extension(ext),
         }
     }
 
     /// The target an output file's extension names, with default versions.
     pub fn from_extension(ext: &str) -> Option<Target> {
         Some(match ext {
+            "essl100" => Target::Essl100,
             "spv" => Target::SpirV,
             "wgsl" => Target::Wgsl,
             "metal" | "msl" => Target::Msl(MslVersion::DEFAULT),

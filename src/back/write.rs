@@ -3,7 +3,7 @@
 //! `back`, so no caller can skip the check, and every module they see is a [`Parsed`], which
 //! only validation makes.
 
-use super::{glsl, hlsl, msl, spv, support, wgsl, Output, Target};
+use super::{essl100, glsl, hlsl, msl, spv, support, wgsl, Output, Target};
 use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::guard;
 use crate::parsed::Parsed;
@@ -61,6 +61,18 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
             chosen()?,
             from_hlsl,
         )?),
+        Target::Essl100 => {
+            let request = essl100::Request {
+                file,
+                entry: single()?,
+                interface: parsed.interface(),
+                legacy: parsed.language() == Language::LegacyGlsl,
+                info,
+            };
+            Output::Text(essl100::write(&request, module, &|span| {
+                parsed.original_span(span)
+            })?)
+        }
     };
     Ok(output)
 }
@@ -104,6 +116,7 @@ fn no_entry_point(parsed: &Parsed, target: Target) -> Diagnostic {
                 Target::Glsl(_) => "GLSL",
                 Target::Hlsl(_) => "HLSL",
                 Target::Wgsl => "WGSL",
+                Target::Essl100 => "GLSL ES 1.00",
             }
         ),
     )

@@ -70,8 +70,8 @@ fn canonical_pairs_compile_to_every_target_and_every_output_is_valid() {
         .targets(Target::ALL)
         .compile_into(dir.path(), &out)
         .unwrap_or_else(|f| panic!("{f}"));
-    // 2 pairs × 2 stages × 5 targets.
-    assert_eq!(compiled.outputs.len(), 20);
+    // 2 pairs × 2 stages × 6 targets.
+    assert_eq!(compiled.outputs.len(), 24);
     for path in &compiled.outputs {
         let bytes = std::fs::read(path).unwrap();
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
@@ -87,6 +87,7 @@ fn canonical_pairs_compile_to_every_target_and_every_output_is_valid() {
                     .unwrap_or_else(|e| panic!("{name} does not re-parse: {e}"));
             }
             "glsl" => tools::glslang_validator(std::str::from_utf8(&bytes).unwrap(), stage),
+            "essl100" => tools::essl100_validator(std::str::from_utf8(&bytes).unwrap(), stage),
             "metal" | "hlsl" => assert!(!bytes.is_empty(), "{name} is empty"),
             other => panic!("unexpected output {other}"),
         }
@@ -113,6 +114,10 @@ fn canonical_pairs_compile_to_every_target_and_every_output_is_valid() {
     assert_eq!(spirv_literal(pair, "pub mod vert {"), write(&v));
     assert_eq!(spirv_literal(pair, "pub mod frag {"), write(&f));
     assert!(module.contains("pub mod blinn_phong_gouraud {"));
+    assert!(
+        module.contains("ESSL100"),
+        "the module names the GLSL ES 1.00 outputs"
+    );
     assert!(module.contains("pub const INPUT_POSITION: u32 = 0;"));
 }
 

@@ -61,6 +61,38 @@ fn every_glsl_output_passes_glslang_validator() {
 }
 
 #[test]
+fn every_essl100_output_passes_glslang_validator_as_es_100() {
+    let stages = stages();
+    let files = emit::write_targets(&stages, &[Target::Essl100])
+        .unwrap_or_else(|(f, d)| panic!("{f}: {d}"));
+    assert_eq!(files.len(), stages.len());
+    for file in files {
+        let stage = file.stage.expect("canonical shaders have one stage each");
+        tools::essl100_validator(file.output.as_text().unwrap(), stage);
+    }
+}
+
+/// The checker above reads `#version 100` as ES 1.00: a shader valid but for one ES 3.00
+/// addition (`uint`, `%`, `switch`) is rejected.
+#[test]
+fn essl100_checker_rejects_what_es_100_lacks() {
+    let body = |line: &str| {
+        format!("#version 100\nprecision highp float;\nvoid main() {{\n    int i = 3;\n    {line}\n    gl_FragColor = vec4(float(i));\n}}\n")
+    };
+    tools::essl100_validator(&body("i = i + 1;"), halfway::Stage::Fragment);
+    for added in [
+        "uint u = 1u; i = int(u);",
+        "i = i % 2;",
+        "switch (i) { default: i = 1; }",
+    ] {
+        assert!(
+            tools::glslang_validator_accepts(&body(added), halfway::Stage::Fragment).is_err(),
+            "glslang took `{added}` as ES 1.00"
+        );
+    }
+}
+
+#[test]
 fn every_wgsl_output_parses_and_validates_again() {
     let stages = stages();
     for file in

@@ -80,6 +80,17 @@ pub fn glslang_validator_accepts(text: &str, stage: Stage) -> Result<(), String>
     }
 }
 
+/// Checks GLSL ES 1.00 text with `glslangValidator`: it must open with `#version 100`, which
+/// glslang reads as the ES profile of 1.00 (it then rejects `uint`, `%`, `switch` and
+/// every other ES 3.00 addition), and be a valid `stage` shader of that dialect.
+pub fn essl100_validator(text: &str, stage: Stage) {
+    assert!(
+        text.starts_with("#version 100\n"),
+        "a GLSL ES 1.00 output opens with `#version 100`:\n{text}"
+    );
+    glslang_validator(text, stage);
+}
+
 /// Parses and validates WGSL with naga again: a WGSL output must be valid WGSL input.
 pub fn wgsl_roundtrip(text: &str) {
     let module = naga::front::wgsl::parse_str(text).unwrap_or_else(|e| {

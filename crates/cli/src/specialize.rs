@@ -61,11 +61,7 @@ fn target_of(args: &Args) -> Result<Target, String> {
     if args.inputs.len() > 1 {
         return Err("a pair is written to a folder: name the target with --to".into());
     }
-    let ext = Path::new(&args.output)
-        .extension()
-        .and_then(|e| e.to_str())
-        .unwrap_or("");
-    Target::from_extension(ext).ok_or_else(|| {
+    Target::from_file_name(&args.output).ok_or_else(|| {
         format!(
             "cannot tell the target language from `{}`: use --to",
             args.output

@@ -1,7 +1,5 @@
 //! `halfway translate INPUT [-o OUTPUT] [--to LANG] ...`
 
-use std::path::Path;
-
 use halfway::{Diagnostic, Target};
 use halfway::{GlslVersion, MslVersion, ShaderModel};
 
@@ -20,9 +18,10 @@ pub struct Args {
     to: Option<TargetArg>,
     #[command(flatten)]
     front: FrontArgs,
-    /// GLSL output version: 300es (default), 310es, 330, 450.
+    /// GLSL output version: 300es (default), 310es, 330, 450, or 100es (GLSL ES 1.00,
+    /// WebGL1: the same as --to essl100).
     #[arg(long, value_parser = parse_glsl_version, default_value = "300es")]
-    glsl_version: GlslVersion,
+    glsl_version: GlslOutput,
     /// MSL version, MAJOR.MINOR (default 2.1).
     #[arg(long, value_parser = parse_msl_version, default_value = "2.1")]
     msl_version: MslVersion,
@@ -52,13 +51,25 @@ pub enum TargetArg {
     Msl,
     Glsl,
     Hlsl,
+    /// GLSL ES 1.00 (WebGL1).
+    Essl100,
+}
+
+/// `--glsl-version`: one of naga's GLSL dialects, or ES 1.00, which is halfway's own writer.
+#[derive(Clone, Copy, Debug)]
+pub enum GlslOutput {
+    Naga(GlslVersion),
+    Es100,
 }
 
 impl Args {
     fn target(&self) -> Result<Option<Target>, String> {
         let with_versions = |t: Target| match t {
             Target::Msl(_) => Target::Msl(self.msl_version),
-            Target::Glsl(_) => Target::Glsl(self.glsl_version),
+            Target::Glsl(_) => match self.glsl_version {
+                GlslOutput::Naga(version) => Target::Glsl(version),
+                GlslOutput::Es100 => Target::Essl100,
+            },
             Target::Hlsl(_) => Target::Hlsl(self.shader_model),
             other => other,
         };
@@ -68,18 +79,12 @@ impl Args {
         match self.output.as_deref() {
             None => Ok(None),
             Some("-") => Err("writing to stdout needs --to".into()),
-            Some(path) => {
-                let ext = Path::new(path)
-                    .extension()
-                    .and_then(|e| e.to_str())
-                    .unwrap_or("");
-                match Target::from_extension(ext) {
-                    Some(t) => Ok(Some(with_versions(t))),
-                    None => Err(format!(
-                        "cannot tell the target language from `{path}`: use --to"
-                    )),
-                }
-            }
+            Some(path) => match Target::from_file_name(path) {
+                Some(t) => Ok(Some(with_versions(t))),
+                None => Err(format!(
+                    "cannot tell the target language from `{path}`: use --to"
+                )),
+            },
         }
     }
 }
@@ -92,6 +97,7 @@ impl TargetArg {
             TargetArg::Msl => Target::Msl(MslVersion::DEFAULT),
             TargetArg::Glsl => Target::Glsl(GlslVersion::DEFAULT),
             TargetArg::Hlsl => Target::Hlsl(ShaderModel::DEFAULT),
+            TargetArg::Essl100 => Target::Essl100,
         }
     }
 }
@@ -193,8 +199,13 @@ pub fn run(mut args: Args) -> i32 {
     0
 }
 
-fn parse_glsl_version(text: &str) -> Result<GlslVersion, String> {
-    GlslVersion::parse(text).ok_or_else(|| "expected 300es, 310es, 330 or 450".into())
+fn parse_glsl_version(text: &str) -> Result<GlslOutput, String> {
+    if matches!(text, "100es" | "100-es" | "es100" | "100 es" | "100") {
+        return Ok(GlslOutput::Es100);
+    }
+    GlslVersion::parse(text)
+        .map(GlslOutput::Naga)
+        .ok_or_else(|| "expected 300es, 310es, 330, 450 or 100es".into())
 }
 
 fn parse_msl_version(text: &str) -> Result<MslVersion, String> {

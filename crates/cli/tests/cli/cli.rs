@@ -56,7 +56,15 @@ fn translates_a_canonical_shader_to_every_target_by_extension() {
         halfway::shaders::find("blinn_phong.frag").unwrap().text,
     )
     .unwrap();
-    for ext in ["spv", "wgsl", "metal", "msl", "glsl", "hlsl"] {
+    for ext in [
+        "spv",
+        "wgsl",
+        "metal",
+        "msl",
+        "glsl",
+        "hlsl",
+        "essl100.frag",
+    ] {
         let output = dir.path().join(format!("out.{ext}"));
         halfway()
             .arg("translate")
@@ -96,6 +104,7 @@ fn translates_a_canonical_shader_to_every_target_by_extension() {
                 crate::tools::glslang_validator_hlsl(path, halfway::Stage::Fragment, "main", true)
                     .unwrap_or_else(|r| panic!("{r}"));
             }
+            "essl100.frag" => crate::tools::essl100_validator(&text, halfway::Stage::Fragment),
             _ => unreachable!(),
         }
     }
@@ -159,6 +168,36 @@ fn shaders_lists_and_prints_the_canonical_shaders() {
     halfway().args(["shaders", "nope.frag"]).assert().code(1);
 }
 
+/// ES 1.00 has three spellings: `--to essl100`, `--glsl-version 100es` with `--to glsl`, and
+/// an output named `x.essl100.vert`; all three write the same file.
+#[test]
+fn the_three_ways_to_ask_for_essl100_write_the_same_file() {
+    let input = crate::tools::workspace_path("shaders/blinn_phong.vert");
+    let dir = tempfile::tempdir().unwrap();
+    let mut texts = Vec::new();
+    for (name, args) in [
+        ("a.glsl", &["--to", "essl100"][..]),
+        ("b.glsl", &["--to", "glsl", "--glsl-version", "100es"][..]),
+        ("c.essl100.vert", &[][..]),
+    ] {
+        let output = dir.path().join(name);
+        halfway()
+            .args(["translate", &input, "-o"])
+            .arg(&output)
+            .args(args)
+            .assert()
+            .success();
+        texts.push(std::fs::read_to_string(&output).unwrap());
+    }
+    crate::tools::essl100_validator(&texts[0], halfway::Stage::Vertex);
+    assert!(
+        texts[0].contains("attribute vec3 inputPosition;"),
+        "{}",
+        texts[0]
+    );
+    assert!(texts.iter().all(|t| *t == texts[0]));
+}
+
 #[test]
 fn emit_writes_every_canonical_shader_in_every_target() {
     let dir = tempfile::tempdir().unwrap();
@@ -177,7 +216,7 @@ fn emit_writes_every_canonical_shader_in_every_target() {
         "blinn_phong.PSMain",
     ];
     for stage in stages {
-        for ext in ["spv", "wgsl", "metal", "glsl", "hlsl"] {
+        for ext in ["spv", "wgsl", "metal", "glsl", "hlsl", "essl100"] {
             let path = dir.path().join(format!("{stage}.{ext}"));
             assert!(path.exists(), "missing {}", path.display());
         }

@@ -2,6 +2,7 @@
 //! oracle, driven as a user's tests drive them (no CLI).
 
 mod bounds;
+mod essl100;
 mod exponent;
 mod gl;
 mod reference;

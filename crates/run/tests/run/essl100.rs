@@ -1,0 +1,194 @@
+//! GLSL ES 1.00 out, proven by GL: every program of the matrix (each canonical program, each
+//! variant, each specialised scene) written as ES 1.00 is read back by glslangValidator as
+//! ES 1.00 and drawn by Mesa's GL in a GLES 2 context, and GL's image is lavapipe's drawing
+//! of the same modules' SPIR-V within 1 LSB.
+
+use std::sync::MutexGuard;
+
+use halfway::variant::{self, Variant};
+use halfway::{Output, Stage, Target, Via};
+use halfway_run::compare;
+use halfway_run::feed::{Geometry, SceneFeed};
+use halfway_run::gl::{self, Api, GlShader};
+use halfway_run::scene::mesh::scene_mesh;
+use halfway_run::scene::{Program, Scene, SceneVariant};
+use halfway_run::vulkan::{self, Gpu};
+use halfway_run::{specialized, variant_program, CompiledProgram};
+
+use crate::tools;
+
+fn gpu() -> MutexGuard<'static, Gpu> {
+    Gpu::shared().unwrap_or_else(|e| panic!("cannot open the Vulkan device: {e}"))
+}
+
+/// The scene files of `tests/scenes`, at 64×64.
+fn scene_files() -> Vec<(String, Scene)> {
+    let dir = tools::workspace_path("tests/scenes");
+    let mut out: Vec<(String, Scene)> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .map(|p| {
+            let name = p.file_stem().unwrap().to_string_lossy().into_owned();
+            let mut scene = Scene::from_toml(&name, &std::fs::read_to_string(&p).unwrap()).unwrap();
+            scene.width = 64;
+            scene.height = 64;
+            (name, scene)
+        })
+        .collect();
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    assert!(out.len() >= 8, "the matrix has {} scenes", out.len());
+    out
+}
+
+/// The matrix: every variant of `variant::ALL` and the robustness forms on each canonical
+/// program's scene (the HLSL program takes `canonical` and `stable`), and every scene file
+/// specialised.
+fn matrix() -> Vec<(String, Scene, CompiledProgram)> {
+    let base = Scene {
+        width: 64,
+        height: 64,
+        ..Scene::default()
+    };
+    let mut runs = Vec::new();
+    for program in [
+        Program::BlinnPhong,
+        Program::BlinnPhongGouraud,
+        Program::Hlsl,
+    ] {
+        let scene = Scene {
+            program,
+            ..base.clone()
+        };
+        for name in variant::ALL {
+            let variant = Variant::parse(name).unwrap();
+            let Ok(applied) = variant.apply(&scene) else {
+                continue; // a GLSL-only variant on the HLSL program
+            };
+            if program == Program::BlinnPhongGouraud && applied.program != program {
+                continue;
+            }
+            runs.push((format!("{program:?} {name}"), variant, applied));
+        }
+        // The robustness axis, which `variant::ALL` leaves to the stress instrument.
+        for name in [
+            "stable",
+            "fp16_safe",
+            "stable+squaring",
+            "fp16_safe+schlick",
+        ] {
+            let variant = Variant::parse(name).unwrap();
+            if let Ok(applied) = variant.apply(&scene) {
+                runs.push((format!("{program:?} {name}"), variant, applied));
+            }
+        }
+    }
+    let mut compiled: Vec<(String, Scene, CompiledProgram)> = runs
+        .into_iter()
+        .map(|(name, variant, scene)| {
+            let program = variant_program::program(&variant, &scene, Via::Naga)
+                .unwrap_or_else(|e| panic!("{name}: {e}"));
+            (name, scene, program)
+        })
+        .collect();
+    for (name, scene) in scene_files() {
+        let pair = specialized::program(&scene, &name, Via::Naga)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        compiled.push((format!("scene {name} specialised"), scene, pair.specialized));
+    }
+    compiled
+}
+
+fn essl100(parsed: &halfway::Parsed) -> Result<String, halfway::Diagnostics> {
+    match halfway::write(parsed, Target::Essl100)? {
+        Output::Text(text) => Ok(text),
+        Output::SpirV(_) => unreachable!("GLSL ES 1.00 is text"),
+    }
+}
+
+/// The one refusal the matrix holds: the HLSL program's `stable` form builds its scale from
+/// a float's bits (`asuint`), which ES 1.00 cannot (no `uint`, no bit operations).
+fn expected_refusal(name: &str, error: &halfway::Diagnostics) -> bool {
+    name == "Hlsl stable"
+        && error.0.iter().all(|d| {
+            d.message.contains("unsigned")
+                && d.file.ends_with("blinn_phong.hlsl")
+                && d.span.is_some()
+        })
+}
+
+#[test]
+fn every_program_variant_and_scene_as_essl100_passes_glslang_and_gles2_draws_lavapipes_image() {
+    let mut drawn = 0;
+    for (name, scene, compiled) in matrix() {
+        let texts = essl100(&compiled.vertex.parsed)
+            .and_then(|v| Ok((v, essl100(&compiled.fragment.parsed)?)));
+        let (vt, ft) = match texts {
+            Ok(texts) => texts,
+            Err(e) if expected_refusal(&name, &e) => continue,
+            Err(e) => panic!("{name}: {e}"),
+        };
+        tools::essl100_validator(&vt, Stage::Vertex);
+        tools::essl100_validator(&ft, Stage::Fragment);
+        let lavapipe = vulkan::render(&mut gpu(), &compiled, &scene, false)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let geometry = Geometry::new(scene_mesh(&scene));
+        let values = Default::default();
+        let feed = SceneFeed {
+            scene: &scene,
+            geometry: &geometry,
+            clip: compiled.clip,
+            values: &values,
+            aliases: Default::default(),
+        };
+        let (vfile, ffile) = (
+            format!("{name}.vert.essl100"),
+            format!("{name}.frag.essl100"),
+        );
+        let frame = gl::render(
+            GlShader {
+                file: &vfile,
+                text: &vt,
+            },
+            GlShader {
+                file: &ffile,
+                text: &ft,
+            },
+            &feed,
+            false,
+            &geometry,
+            &scene,
+        )
+        .unwrap_or_else(|e| panic!("{name}: {e}\n{vt}\n{ft}"));
+        assert_eq!(
+            frame.api,
+            Api::Gles2,
+            "{name}: ES 1.00 asks for a GLES 2 context"
+        );
+        let m = compare::compare_unorm8(&frame.unorm, &lavapipe.unorm.to_unit(), None);
+        eprintln!("{name}: {m}");
+        if name.ends_with(" f16") {
+            // The `f16` pass's values are `mediump` in ES 1.00. lavapipe runs the module's
+            // explicit f16 arithmetic; Mesa's GLSL compiler chooses per operation which
+            // mediump ones run in 16 bits (measured: at most 3 LSB, 99.2% within 1 LSB).
+            assert!(
+                m.max_lsb <= 3 && m.share_within_1_lsb >= 0.99,
+                "{name}: {m}"
+            );
+        } else {
+            assert!(
+                m.max_lsb <= 1,
+                "{name}: GL's ES 1.00 drawing vs lavapipe's SPIR-V: {m}"
+            );
+        }
+        let mut colours = frame.unorm.pixels.clone();
+        colours.sort_unstable();
+        colours.dedup();
+        assert!(
+            colours.len() > 1,
+            "{name}: GL drew one colour: nothing was compared"
+        );
+        drawn += 1;
+    }
+    assert!(drawn >= 30, "only {drawn} programs drawn");
+}
