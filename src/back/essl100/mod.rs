@@ -8,7 +8,9 @@
 //! - `interface`: the entry point's inputs and outputs as `attribute`/`varying`,
 //!   `gl_Position`/`gl_FragColor`, uniform blocks as loose uniforms, textures as
 //!   `sampler2D`/`samplerCube`, and the vector counts Appendix A guarantees;
-//! - `expressions`, `statements`: function bodies; `loops`: naga's `Loop` recognised as
+//! - `limits`: the uniform, varying and attribute vectors ES 1.00 guarantees, counted;
+//! - `expressions`, `builtins`, `statements`: function bodies (`builtins` the math and
+//!   texture functions); `loops`: naga's `Loop` recognised as
 //!   Appendix A's `for` with one index and constant bounds;
 //! - `refusals`: what ES 1.00 cannot express, as located diagnostics in the user's file.
 //!
@@ -23,8 +25,10 @@
 //! stage writes `gl_Position.z = 2z - w`, which undoes the legacy lowering's remap (and
 //! gives any other input's module GL's convention). y is up in both.
 
+mod builtins;
 mod expressions;
 mod interface;
+mod limits;
 mod loops;
 mod names;
 mod refusals;
