@@ -3,6 +3,7 @@
 //! that draw are `halfway-run`'s, the ones that run the binary `halfway-cli`'s.
 
 mod build;
+mod essl100;
 #[cfg(feature = "glslang")]
 mod hlsl_corpus;
 mod legacy;

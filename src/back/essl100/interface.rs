@@ -221,7 +221,7 @@ impl Interface {
                     let name = varying_name(request, names, location);
                     let decl = names::declaration(module, names, inner, &name).map_err(|w| Refusal::at(span, w))?;
                     let _ = writeln!(self.declarations, "varying {decl};");
-                    varyings.push((rows, cols, span));
+                    varyings.push((rows, cols, declared_at(module, &name, span)));
                     Ok(name)
                 }
             }
@@ -272,7 +272,7 @@ impl Interface {
                 let decl = names::declaration(module, names, inner, &name).map_err(|w| Refusal::at(span, w))?;
                 let _ = writeln!(self.declarations, "varying {decl};");
                 let (rows, cols) = rows(module, inner);
-                varyings.push((rows, cols, span));
+                varyings.push((rows, cols, declared_at(module, &name, span)));
                 (name, false)
             }
         };
@@ -411,6 +411,19 @@ fn varying_name(request: &Request<'_>, names: &mut Names, location: u32) -> Stri
     }
 }
 
+/// Where the user's file declares the varying `name`: the legacy lowering keeps each varying
+/// as a global of its name, declared where the source declares it; `otherwise` for other
+/// inputs.
+fn declared_at(module: &Module, name: &str, otherwise: naga::Span) -> naga::Span {
+    module
+        .global_variables
+        .iter()
+        .find(|(_, g)| g.name.as_deref() == Some(name))
+        .map(|(h, _)| module.global_variables.get_span(h))
+        .filter(|s| s.is_defined())
+        .unwrap_or(otherwise)
+}
+
 fn argument_span(f: &naga::Function, index: u32) -> naga::Span {
     f.expressions
         .iter()
@@ -427,21 +440,34 @@ fn member_uses(
 ) -> HashMap<u32, naga::Span> {
     let mut uses = HashMap::new();
     for (f, f_info) in crate::walk::functions_with_info(module, info) {
+        let member = |h: Handle<naga::Expression>| match f.expressions[h] {
+            naga::Expression::AccessIndex { base, index } => matches!(
+                f.expressions[base],
+                naga::Expression::GlobalVariable(g) if g == block
+            )
+            .then_some(index),
+            _ => None,
+        };
         for (h, e) in f.expressions.iter() {
             // naga's GLSL reader makes an access for every member of a block without an
-            // instance name, read or not: only those read count.
-            if f_info[h].ref_count == 0 {
-                continue;
-            }
-            if let naga::Expression::AccessIndex { base, index } = *e {
-                if matches!(f.expressions[base], naga::Expression::GlobalVariable(g) if g == block)
-                {
-                    let span = f.expressions.get_span(h);
-                    let entry = uses.entry(index).or_insert(span);
-                    if !entry.is_defined() {
-                        *entry = span;
-                    }
+            // instance name, read or not, at the block's declaration: only those read count,
+            // and where they are read is the span of what reads them.
+            for operand in crate::walk::expression_operands(e) {
+                let Some(index) = member(operand).filter(|_| f_info[operand].ref_count > 0) else {
+                    continue;
+                };
+                let span = f.expressions.get_span(h);
+                let entry = uses.entry(index).or_insert(span);
+                if !entry.is_defined() {
+                    *entry = span;
                 }
+            }
+        }
+        // A member read by a statement only (`Load` is an expression: this is a store's or a
+        // call's operand), at the access itself.
+        for (h, _) in f.expressions.iter() {
+            if let Some(index) = member(h).filter(|_| f_info[h].ref_count > 0) {
+                uses.entry(index).or_insert(f.expressions.get_span(h));
             }
         }
     }

@@ -74,10 +74,8 @@ pub(super) fn check_count(
         format!("the {what}s take {needed} vectors, and ES 1.00 guarantees {limit} {vectors}"),
         "a WebGL1 device may offer more, but only this many are certain: fewer or smaller values, or GLSL ES 3.00",
     );
-    // At the last value declared (its first use, for a uniform): the one that does not fit.
-    Err(match (items.last(), global) {
-        (Some(last), _) if last.2.is_defined() => Refusal::at(last.2, why),
-        (_, Some(g)) => Refusal::at_global(g, why),
-        _ => Refusal::nowhere(why),
-    })
+    // At the values declared last first (for a uniform, its first use): the ones that do
+    // not fit.
+    let spans = items.iter().rev().map(|i| i.2).collect();
+    Err(Refusal::at_any(spans, global, why))
 }

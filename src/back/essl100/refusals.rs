@@ -31,6 +31,8 @@ impl Why {
 #[derive(Clone, Debug)]
 enum Place {
     Span(Span),
+    /// The first of these that maps to the user's file.
+    Spans(Vec<Span>),
     Type(Handle<Type>),
     Global(Handle<GlobalVariable>),
     Nowhere,
@@ -41,6 +43,8 @@ enum Place {
 pub(crate) struct Refusal {
     place: Place,
     why: Why,
+    /// Where to point when no span of `place` maps.
+    fallback: Option<Handle<GlobalVariable>>,
 }
 
 impl Refusal {
@@ -48,6 +52,16 @@ impl Refusal {
         Refusal {
             place: Place::Span(span),
             why,
+            fallback: None,
+        }
+    }
+
+    /// At the first of `spans` that maps into the user's file, else at `global`.
+    pub fn at_any(spans: Vec<Span>, global: Option<Handle<GlobalVariable>>, why: Why) -> Refusal {
+        Refusal {
+            place: Place::Spans(spans),
+            why,
+            fallback: global,
         }
     }
 
@@ -55,6 +69,7 @@ impl Refusal {
         Refusal {
             place: Place::Type(ty),
             why,
+            fallback: None,
         }
     }
 
@@ -62,6 +77,7 @@ impl Refusal {
         Refusal {
             place: Place::Global(global),
             why,
+            fallback: None,
         }
     }
 
@@ -69,17 +85,22 @@ impl Refusal {
         Refusal {
             place: Place::Nowhere,
             why,
+            fallback: None,
         }
     }
 
     /// The diagnostic: `file`, the span in the user's file where one maps there.
     pub fn located(self, file: &str, module: &Module, map_span: SpanMap<'_>) -> Diagnostic {
-        let candidates: Vec<Range<usize>> = match self.place {
+        let mut candidates: Vec<Range<usize>> = match self.place {
             Place::Span(span) => span.to_range().into_iter().collect(),
+            Place::Spans(spans) => spans.iter().filter_map(|s| s.to_range()).collect(),
             Place::Type(ty) => module.types.get_span(ty).to_range().into_iter().collect(),
             Place::Global(global) => global_spans(module, global),
             Place::Nowhere => Vec::new(),
         };
+        if let Some(global) = self.fallback {
+            candidates.extend(global_spans(module, global));
+        }
         let diag = Diagnostic::error(file, format!("GLSL ES 1.00 output: {}", self.why.message))
             .with_note(self.why.note);
         match candidates.into_iter().find_map(map_span) {
