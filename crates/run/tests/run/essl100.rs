@@ -192,3 +192,85 @@ fn every_program_variant_and_scene_as_essl100_passes_glslang_and_gles2_draws_lav
     }
     assert!(drawn >= 30, "only {drawn} programs drawn");
 }
+
+/// `program`'s two stages written as ES 1.00 and read back by halfway's legacy front end, as
+/// a WebGL1 page's shaders would be.
+fn round_trip(program: &CompiledProgram) -> CompiledProgram {
+    let vt = essl100(&program.vertex.parsed).unwrap_or_else(|e| panic!("{e}"));
+    let ft = essl100(&program.fragment.parsed).unwrap_or_else(|e| panic!("{e}"));
+    let (v, f) = halfway::parse_pair(
+        &halfway::Source::new("round_trip.vert", vt.as_str()),
+        &halfway::Source::new("round_trip.frag", ft.as_str()),
+        &halfway::FrontOptions::default(),
+    )
+    .unwrap_or_else(|e| panic!("ES 1.00 output does not read back: {e}\n{vt}\n{ft}"));
+    CompiledProgram::new("round trip", v, f, program.clip).unwrap()
+}
+
+/// Both programs drawn on lavapipe, validation on: the same image within 1 LSB, and not a
+/// blank one.
+fn assert_same_image(name: &str, scene: &Scene, a: &CompiledProgram, b: &CompiledProgram) {
+    let mut gpu = gpu();
+    let first = vulkan::render(&mut gpu, a, scene, false).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let again = vulkan::render(&mut gpu, b, scene, false).unwrap_or_else(|e| panic!("{name}: {e}"));
+    assert!(
+        first.messages.is_empty() && again.messages.is_empty(),
+        "{name}: {:?} {:?}",
+        first.messages,
+        again.messages
+    );
+    let d = specialized::difference(&first, &again);
+    eprintln!("{name}: {d:?}");
+    assert!(d.max_lsb <= 1, "{name}: {d:?}");
+    let distinct: std::collections::HashSet<_> = again.unorm.pixels.iter().collect();
+    assert!(distinct.len() > 1, "{name}: one colour");
+}
+
+fn scene(program: Program) -> Scene {
+    Scene {
+        program,
+        width: 64,
+        height: 64,
+        ..Scene::default()
+    }
+}
+
+#[test]
+fn legacy_to_module_to_essl100_to_module_draws_the_same_image() {
+    for program in [Program::BlinnPhong, Program::BlinnPhongGouraud] {
+        let original = CompiledProgram::canonical(program, Via::Naga).unwrap();
+        let again = round_trip(&original);
+        assert_same_image(&format!("{program:?}"), &scene(program), &original, &again);
+    }
+}
+
+#[test]
+fn hlsl_to_essl100_and_back_draws_the_same_image() {
+    let original = CompiledProgram::canonical(Program::Hlsl, Via::Naga).unwrap();
+    let again = round_trip(&original);
+    assert_same_image("HLSL", &scene(Program::Hlsl), &original, &again);
+}
+
+/// The canonical program as WGSL (naga's WGSL writer, read back by naga's WGSL reader: a
+/// module from WGSL input), then ES 1.00 from that module, read back as legacy GLSL.
+#[test]
+fn wgsl_to_essl100_and_back_draws_the_same_image() {
+    let canonical = CompiledProgram::canonical(Program::BlinnPhong, Via::Naga).unwrap();
+    let wgsl = |parsed: &halfway::Parsed, name: &str| {
+        let Output::Text(text) = halfway::write(parsed, Target::Wgsl).unwrap() else {
+            unreachable!("WGSL is text")
+        };
+        let parsed = halfway::parse(
+            &halfway::Source::new(name, text.as_str()),
+            &halfway::FrontOptions::default(),
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(parsed.language(), halfway::Language::Wgsl);
+        parsed
+    };
+    let v = wgsl(&canonical.vertex.parsed, "blinn_phong.vert.wgsl");
+    let f = wgsl(&canonical.fragment.parsed, "blinn_phong.frag.wgsl");
+    let from_wgsl = CompiledProgram::new("wgsl", v, f, canonical.clip).unwrap();
+    let again = round_trip(&from_wgsl);
+    assert_same_image("WGSL", &scene(Program::BlinnPhong), &from_wgsl, &again);
+}
