@@ -10,7 +10,10 @@
 # the corpus has deliberate negative tests, which this leaves out. Each valid shader is
 # translated to SPIR-V by halfway twice, through naga's GLSL front end (the default, and the
 # only path of the naga-only build) and through glslang (`--via glslang`); a translation
-# passes when halfway exits 0 and spirv-val accepts the file. The report gives the pass
+# passes when halfway exits 0 and spirv-val accepts the file. Each valid shader also goes
+# back out as GLSL ES 1.00 (`-o out.essl100.frag`, the naga path's module): it comes back when
+# halfway exits 0 and glslangValidator accepts the file as ES 1.00; where it does not, halfway's
+# refusal says why. The report gives the pass
 # rate of each path and the failures grouped by halfway's message (names in backticks and
 # numbers folded, so that one class is one line); FAILURES.txt, when given, gets every failure
 # with its file.
@@ -33,7 +36,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 total=0 valid=0
-declare -A pass=([naga]=0 [glslang]=0)
+declare -A pass=([naga]=0 [glslang]=0 [essl100]=0)
 : >"$tmp/failures"
 while IFS= read -r -d '' file; do
     total=$((total + 1))
@@ -54,6 +57,19 @@ while IFS= read -r -d '' file; do
         fi
         printf '%s\t%s\t%s\n' "$via" "$file" "$message" >>"$tmp/failures"
     done
+    out="$tmp/out.essl100.${file##*.}"
+    rm -f "$out"
+    if "$HALFWAY" translate "$file" -o "$out" >"$tmp/log" 2>&1; then
+        if glslangValidator "$out" >"$tmp/val" 2>&1; then
+            pass[essl100]=$((pass[essl100] + 1))
+            continue
+        fi
+        message="exit 0 but glslangValidator rejects: $(grep -m 1 ERROR "$tmp/val" || head -n 1 "$tmp/val")"
+    else
+        message=$(grep -m 1 -E 'error' "$tmp/log" || head -n 1 "$tmp/log")
+        message=${message#*error: }
+    fi
+    printf '%s\t%s\t%s\n' essl100 "$file" "$message" >>"$tmp/failures"
 done < <(find "$dir" -type f \( -name '*.vert' -o -name '*.frag' \) -print0 | sort -z)
 
 echo "ESSL 1.00 corpus: $dir"
@@ -66,7 +82,11 @@ for via in naga glslang; do
     fi
     echo "  --via $via: ${pass[$via]}/$valid spirv-val-clean SPIR-V ($rate%)"
 done
-for via in naga glslang; do
+if ((valid > 0)); then
+    rate=$(awk -v p="${pass[essl100]}" -v v="$valid" 'BEGIN { printf "%.1f", 100 * p / v }')
+    echo "  back out as GLSL ES 1.00: ${pass[essl100]}/$valid glslangValidator-clean ($rate%)"
+fi
+for via in naga glslang essl100; do
     if grep -q "^$via	" "$tmp/failures"; then
         echo
         echo "Failures through $via, grouped by message:"
