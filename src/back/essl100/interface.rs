@@ -14,7 +14,7 @@ use super::limits::{
 };
 use super::names::{self, Names};
 use super::refusals::{Refusal, Why};
-use super::{Context, Request};
+use super::Request;
 
 /// An entry point output: where a value (or a member of the result struct) goes.
 pub(super) struct Output {
@@ -390,10 +390,9 @@ impl Interface {
         self.block_types.contains(&ty)
     }
 
-    pub fn write_declarations(&self, _ctx: &Context<'_>, out: &mut String) -> Result<(), Refusal> {
-        out.push_str(&self.declarations);
-        out.push('\n');
-        Ok(())
+    /// The declarations of everything above, in the order they were met.
+    pub fn declarations(&self) -> &str {
+        &self.declarations
     }
 }
 

@@ -38,7 +38,7 @@ use std::fmt::Write as _;
 
 use crate::diagnostic::{Diagnostic, SpanMap};
 use crate::interface::InterfaceMap;
-pub(crate) use refusals::Refusal;
+use refusals::Refusal;
 
 /// What the writer knows of the module beyond the module itself.
 pub struct Request<'a> {
@@ -85,7 +85,8 @@ fn write_text(request: &Request<'_>, module: &naga::Module) -> Result<String, Re
     };
     let mut body = String::new();
     ctx.write_structs(&mut body)?;
-    ctx.io.write_declarations(&ctx, &mut body)?;
+    body.push_str(ctx.io.declarations());
+    body.push('\n');
     ctx.write_private_globals(&mut body)?;
     for (handle, function) in module.functions.iter() {
         let text = statements::function(&ctx, statements::Kind::Function(handle), function)?;
