@@ -58,7 +58,7 @@ mod valid;
 pub mod variant;
 mod walk;
 
-pub use back::{GlslVersion, MslVersion, ShaderModel};
+pub use back::{EsslPrecision, GlslVersion, MslVersion, ShaderModel};
 pub use diagnostic::{Diagnostic, Diagnostics, Severity};
 pub use front::{glslang, legacy};
 #[doc(inline)]

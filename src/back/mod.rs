@@ -30,7 +30,7 @@ pub enum Target {
     Hlsl(ShaderModel),
     /// GLSL ES 1.00 (WebGL1): halfway's own writer, since naga's starts at ES 3.00; loose
     /// uniforms named as the interface map names them, refusals located in the source.
-    Essl100,
+    Essl100(EsslPrecision),
 }
 
 impl Target {
@@ -41,7 +41,7 @@ impl Target {
         Target::Msl(MslVersion::DEFAULT),
         Target::Glsl(GlslVersion::DEFAULT),
         Target::Hlsl(ShaderModel::DEFAULT),
-        Target::Essl100,
+        Target::Essl100(EsslPrecision::DEFAULT),
     ];
 
     /// The file extension outputs of this target get.
@@ -52,7 +52,7 @@ impl Target {
             Target::Msl(_) => "metal",
             Target::Glsl(_) => "glsl",
             Target::Hlsl(_) => "hlsl",
-            Target::Essl100 => "essl100",
+            Target::Essl100(_) => "essl100",
         }
     }
 
@@ -64,7 +64,7 @@ impl Target {
             Target::Msl(_) => "msl",
             Target::Glsl(_) => "glsl",
             Target::Hlsl(_) => "hlsl",
-            Target::Essl100 => "essl100",
+            Target::Essl100(_) => "essl100",
         }
     }
 
@@ -80,7 +80,9 @@ impl Target {
             .and_then(|stem| stem.extension())
             .and_then(|e| e.to_str());
         match (inner, ext) {
-            (Some("essl100"), "vert" | "frag" | "glsl") => Some(Target::Essl100),
+            (Some("essl100"), "vert" | "frag" | "glsl") => {
+                Some(Target::Essl100(EsslPrecision::DEFAULT))
+            }
             _ => Target::from_extension(ext),
         }
     }
@@ -88,7 +90,7 @@ impl Target {
     /// The target an output file's extension names, with default versions.
     pub fn from_extension(ext: &str) -> Option<Target> {
         Some(match ext {
-            "essl100" => Target::Essl100,
+            "essl100" => Target::Essl100(EsslPrecision::DEFAULT),
             "spv" => Target::SpirV,
             "wgsl" => Target::Wgsl,
             "metal" | "msl" => Target::Msl(MslVersion::DEFAULT),
@@ -136,6 +138,25 @@ impl GlslVersion {
             _ => return None,
         })
     }
+}
+
+/// The float precision a GLSL ES 1.00 output declares. halfway's modules compute in f32
+/// (naga's IR has no precision qualifier), so the default is `highp` in both stages, which
+/// is what the SPIR-V, WGSL and MSL outputs compute; a WebGL1 page that wants the source's
+/// `precision mediump float;` back asks for it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum EsslPrecision {
+    /// `precision highp float;` in both stages.
+    #[default]
+    Highp,
+    /// The default float precision the source's `precision` statement gave (the interface
+    /// map's `default_float_precision`), else highp.
+    AsWritten,
+}
+
+impl EsslPrecision {
+    /// highp: what the other targets compute.
+    pub const DEFAULT: EsslPrecision = EsslPrecision::Highp;
 }
 
 /// HLSL shader model. Default 5.1 (naga's): D3D11 and D3D12 both compile it.

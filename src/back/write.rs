@@ -61,13 +61,14 @@ fn write_unguarded(parsed: &Parsed, target: Target) -> Result<Output, Diagnostic
             chosen()?,
             from_hlsl,
         )?),
-        Target::Essl100 => {
+        Target::Essl100(precision) => {
             let request = essl100::Request {
                 file,
                 entry: single()?,
                 interface: parsed.interface(),
                 legacy: parsed.language() == Language::LegacyGlsl,
                 info,
+                precision,
             };
             Output::Text(essl100::write(&request, module, &|span| {
                 parsed.original_span(span)
@@ -116,7 +117,7 @@ fn no_entry_point(parsed: &Parsed, target: Target) -> Diagnostic {
                 Target::Glsl(_) => "GLSL",
                 Target::Hlsl(_) => "HLSL",
                 Target::Wgsl => "WGSL",
-                Target::Essl100 => "GLSL ES 1.00",
+                Target::Essl100(_) => "GLSL ES 1.00",
             }
         ),
     )

@@ -139,7 +139,7 @@ fn const_name(target: Target) -> &'static str {
         Target::Msl(_) => "MSL",
         Target::Glsl(_) => "GLSL",
         Target::Hlsl(_) => "HLSL",
-        Target::Essl100 => "ESSL100",
+        Target::Essl100(_) => "ESSL100",
     }
 }
 

@@ -3,7 +3,7 @@
 //! 1.00's forms (`switch` as an `if` chain, Appendix A's `for`, uniform arrays indexed as
 //! Appendix A allows).
 
-use halfway::{FrontOptions, Output, Source, Stage, Target};
+use halfway::{EsslPrecision, FrontOptions, Output, Source, Stage, Target};
 
 use crate::tools;
 
@@ -13,7 +13,7 @@ fn parse(name: &str, text: &str) -> halfway::Parsed {
 }
 
 fn essl100(name: &str, text: &str) -> Result<String, String> {
-    match halfway::write(&parse(name, text), Target::Essl100) {
+    match halfway::write(&parse(name, text), Target::Essl100(EsslPrecision::DEFAULT)) {
         Ok(Output::Text(t)) => Ok(t),
         Ok(Output::SpirV(_)) => unreachable!(),
         Err(e) => Err(e.render(text, false)),
@@ -184,4 +184,29 @@ fn a_switch_becomes_an_if_chain() {
         "{text}"
     );
     tools::essl100_validator(&text, Stage::Fragment);
+}
+
+/// highp by default in both stages (what the other targets compute); the source's own
+/// `precision mediump float;` back where the user asks for it, and highp where the source
+/// gave none.
+#[test]
+fn the_source_s_float_precision_comes_back_when_asked() {
+    let write = |name: &str, precision| {
+        let canonical = halfway::shaders::find(name).unwrap();
+        let parsed = parse(name, canonical.text);
+        match halfway::write(&parsed, Target::Essl100(precision)).unwrap() {
+            Output::Text(t) => t,
+            Output::SpirV(_) => unreachable!(),
+        }
+    };
+    let frag = write("blinn_phong.frag", EsslPrecision::DEFAULT);
+    assert!(frag.contains("precision highp float;"), "{frag}");
+    let as_written = write("blinn_phong.frag", EsslPrecision::AsWritten);
+    assert!(
+        as_written.contains("precision mediump float;"),
+        "{as_written}"
+    );
+    tools::essl100_validator(&as_written, Stage::Fragment);
+    let vert = write("blinn_phong.vert", EsslPrecision::AsWritten);
+    assert!(vert.contains("precision highp float;"), "{vert}");
 }

@@ -2,8 +2,8 @@
 //! held to the external checkers.
 
 use halfway::emit::{self, CanonicalStage};
+use halfway::{EsslPrecision, GlslVersion, MslVersion, ShaderModel};
 use halfway::{FrontOptions, Output, Target};
-use halfway::{GlslVersion, MslVersion, ShaderModel};
 
 use crate::tools;
 
@@ -63,7 +63,7 @@ fn every_glsl_output_passes_glslang_validator() {
 #[test]
 fn every_essl100_output_passes_glslang_validator_as_es_100() {
     let stages = stages();
-    let files = emit::write_targets(&stages, &[Target::Essl100])
+    let files = emit::write_targets(&stages, &[Target::Essl100(EsslPrecision::DEFAULT)])
         .unwrap_or_else(|(f, d)| panic!("{f}: {d}"));
     assert_eq!(files.len(), stages.len());
     for file in files {

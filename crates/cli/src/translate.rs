@@ -1,7 +1,7 @@
 //! `halfway translate INPUT [-o OUTPUT] [--to LANG] ...`
 
 use halfway::{Diagnostic, Target};
-use halfway::{GlslVersion, MslVersion, ShaderModel};
+use halfway::{EsslPrecision, GlslVersion, MslVersion, ShaderModel};
 
 use crate::input::{self, FrontArgs};
 
@@ -22,6 +22,10 @@ pub struct Args {
     /// WebGL1: the same as --to essl100).
     #[arg(long, value_parser = parse_glsl_version, default_value = "300es")]
     glsl_version: GlslOutput,
+    /// GLSL ES 1.00's float precision: highp (default, what the other targets compute) or
+    /// as-written (the source's own `precision` statement, e.g. `mediump`, back).
+    #[arg(long, value_enum, default_value_t = EsslPrecisionArg::Highp)]
+    essl_precision: EsslPrecisionArg,
     /// MSL version, MAJOR.MINOR (default 2.1).
     #[arg(long, value_parser = parse_msl_version, default_value = "2.1")]
     msl_version: MslVersion,
@@ -55,6 +59,22 @@ pub enum TargetArg {
     Essl100,
 }
 
+/// `--essl-precision`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EsslPrecisionArg {
+    Highp,
+    AsWritten,
+}
+
+impl EsslPrecisionArg {
+    fn precision(self) -> EsslPrecision {
+        match self {
+            EsslPrecisionArg::Highp => EsslPrecision::Highp,
+            EsslPrecisionArg::AsWritten => EsslPrecision::AsWritten,
+        }
+    }
+}
+
 /// `--glsl-version`: one of naga's GLSL dialects, or ES 1.00, which is halfway's own writer.
 #[derive(Clone, Copy, Debug)]
 pub enum GlslOutput {
@@ -68,8 +88,9 @@ impl Args {
             Target::Msl(_) => Target::Msl(self.msl_version),
             Target::Glsl(_) => match self.glsl_version {
                 GlslOutput::Naga(version) => Target::Glsl(version),
-                GlslOutput::Es100 => Target::Essl100,
+                GlslOutput::Es100 => Target::Essl100(self.essl_precision.precision()),
             },
+            Target::Essl100(_) => Target::Essl100(self.essl_precision.precision()),
             Target::Hlsl(_) => Target::Hlsl(self.shader_model),
             other => other,
         };
@@ -97,7 +118,7 @@ impl TargetArg {
             TargetArg::Msl => Target::Msl(MslVersion::DEFAULT),
             TargetArg::Glsl => Target::Glsl(GlslVersion::DEFAULT),
             TargetArg::Hlsl => Target::Hlsl(ShaderModel::DEFAULT),
-            TargetArg::Essl100 => Target::Essl100,
+            TargetArg::Essl100 => Target::Essl100(EsslPrecision::DEFAULT),
         }
     }
 }

@@ -37,7 +37,7 @@ mod statements;
 use std::fmt::Write as _;
 
 use crate::diagnostic::{Diagnostic, SpanMap};
-use crate::interface::InterfaceMap;
+use crate::interface::{InterfaceMap, QualifierPrecision};
 use refusals::Refusal;
 
 /// What the writer knows of the module beyond the module itself.
@@ -52,6 +52,8 @@ pub struct Request<'a> {
     pub legacy: bool,
     /// The validator's facts about the module.
     pub info: &'a naga::valid::ModuleInfo,
+    /// The float precision to declare.
+    pub precision: super::EsslPrecision,
 }
 
 /// Writes `module`'s entry point as a GLSL ES 1.00 shader, or the first thing ES 1.00
@@ -104,8 +106,13 @@ fn write_text(request: &Request<'_>, module: &naga::Module) -> Result<String, Re
     }
     // ES 1.00 gives the vertex stage highp and the fragment stage no float precision at all;
     // halfway's modules compute in f32, so both stages say highp (the f16 pass's values are
-    // declared `mediump` one by one).
-    out.push_str("precision highp float;\nprecision highp int;\n\n");
+    // declared `mediump` one by one) unless the user asks for the source's own.
+    let float = match (request.precision, request.interface.default_float_precision) {
+        (super::EsslPrecision::AsWritten, Some(QualifierPrecision::Mediump)) => "mediump",
+        (super::EsslPrecision::AsWritten, Some(QualifierPrecision::Lowp)) => "lowp",
+        _ => "highp",
+    };
+    let _ = write!(out, "precision {float} float;\nprecision highp int;\n\n");
     out.push_str(&body);
     Ok(out)
 }

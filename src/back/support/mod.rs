@@ -66,7 +66,7 @@ pub fn check(
         Target::Glsl(version) => glsl::check(&subject, version),
         // GLSL ES 1.00 is halfway's own writer: it refuses what it cannot write as it meets
         // it (`back/essl100/refusals.rs`), where its shape recognition decides.
-        Target::Essl100 => Ok(()),
+        Target::Essl100(_) => Ok(()),
         Target::Msl(_) => subject.refuse_found(
             f64_use(module, info),
             "Metal has no 64-bit floating point (`double`)",

@@ -199,6 +199,26 @@ fn the_three_ways_to_ask_for_essl100_write_the_same_file() {
 }
 
 #[test]
+fn essl_precision_as_written_gives_the_source_s_mediump_back() {
+    let input = crate::tools::workspace_path("shaders/blinn_phong.frag");
+    let out = |extra: &[&str]| {
+        let output = halfway()
+            .args(["translate", &input, "--to", "essl100", "-o", "-"])
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(output.status.success(), "{output:?}");
+        String::from_utf8(output.stdout).unwrap()
+    };
+    assert!(out(&[]).contains("precision highp float;"));
+    let as_written = out(&["--essl-precision", "as-written"]);
+    assert!(
+        as_written.contains("precision mediump float;"),
+        "{as_written}"
+    );
+}
+
+#[test]
 fn emit_writes_every_canonical_shader_in_every_target() {
     let dir = tempfile::tempdir().unwrap();
     halfway()

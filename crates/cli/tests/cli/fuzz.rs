@@ -364,7 +364,7 @@ fn run_case(seed: &Seed, text: &str, worker: &Path) -> Result<(), String> {
                 let checked = std::panic::catch_unwind(|| match (&output, target, &single) {
                     (Output::SpirV(words), _, _) => tools::spirv_val(words),
                     (Output::Text(t), Target::Wgsl, _) => tools::wgsl_roundtrip(t),
-                    (Output::Text(t), Target::Essl100, Some((stage, _))) => {
+                    (Output::Text(t), Target::Essl100(_), Some((stage, _))) => {
                         tools::essl100_validator(t, *stage)
                     }
                     (Output::Text(t), Target::Glsl(_), Some((stage, _))) => {

@@ -40,7 +40,7 @@ fn check_output(output: &Output, target: Target, stage: Stage) {
         (Output::SpirV(words), _) => tools::spirv_val(words),
         (Output::Text(text), Target::Wgsl) => tools::wgsl_roundtrip(text),
         (Output::Text(text), Target::Glsl(_)) => tools::glslang_validator(text, stage),
-        (Output::Text(text), Target::Essl100) => tools::essl100_validator(text, stage),
+        (Output::Text(text), Target::Essl100(_)) => tools::essl100_validator(text, stage),
         (Output::Text(text), Target::Hlsl(_)) => tools::hlsl_validator(text, stage, "main"),
         // No Metal compiler runs on Linux (NOTES.md); naga validated the module it wrote.
         (Output::Text(_), Target::Msl(_)) => {}

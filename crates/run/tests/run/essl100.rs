@@ -6,7 +6,7 @@
 use std::sync::MutexGuard;
 
 use halfway::variant::{self, Variant};
-use halfway::{Output, Stage, Target, Via};
+use halfway::{EsslPrecision, Output, Stage, Target, Via};
 use halfway_run::compare;
 use halfway_run::feed::{Geometry, SceneFeed};
 use halfway_run::gl::{self, Api, GlShader};
@@ -100,7 +100,7 @@ fn matrix() -> Vec<(String, Scene, CompiledProgram)> {
 }
 
 fn essl100(parsed: &halfway::Parsed) -> Result<String, halfway::Diagnostics> {
-    match halfway::write(parsed, Target::Essl100)? {
+    match halfway::write(parsed, Target::Essl100(EsslPrecision::DEFAULT))? {
         Output::Text(text) => Ok(text),
         Output::SpirV(_) => unreachable!("GLSL ES 1.00 is text"),
     }
