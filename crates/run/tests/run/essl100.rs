@@ -117,6 +117,89 @@ fn expected_refusal(name: &str, error: &halfway::Diagnostics) -> bool {
         })
 }
 
+/// GL's drawing of `compiled`'s ES 1.00 output and lavapipe's of its SPIR-V, compared; the
+/// ES 1.00 texts are read back by glslangValidator first.
+fn gl_against_lavapipe(
+    name: &str,
+    scene: &Scene,
+    compiled: &CompiledProgram,
+    vt: &str,
+    ft: &str,
+) -> (compare::Metrics, halfway_run::image::Image<u8>) {
+    tools::essl100_validator(vt, Stage::Vertex);
+    tools::essl100_validator(ft, Stage::Fragment);
+    let lavapipe = vulkan::render(&mut gpu(), compiled, scene, false)
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    let geometry = Geometry::new(scene_mesh(scene));
+    let values = Default::default();
+    let feed = SceneFeed {
+        scene,
+        geometry: &geometry,
+        clip: compiled.clip,
+        values: &values,
+        aliases: Default::default(),
+    };
+    let (vfile, ffile) = (
+        format!("{name}.vert.essl100"),
+        format!("{name}.frag.essl100"),
+    );
+    let frame = gl::render(
+        GlShader {
+            file: &vfile,
+            text: vt,
+        },
+        GlShader {
+            file: &ffile,
+            text: ft,
+        },
+        &feed,
+        false,
+        &geometry,
+        scene,
+    )
+    .unwrap_or_else(|e| panic!("{name}: {e}\n{vt}\n{ft}"));
+    assert_eq!(
+        frame.api,
+        Api::Gles2,
+        "{name}: ES 1.00 asks for a GLES 2 context"
+    );
+    let m = compare::compare_unorm8(&frame.unorm, &lavapipe.unorm.to_unit(), None);
+    eprintln!("{name}: {m}");
+    (m, frame.unorm)
+}
+
+/// The ES 1.00 vertex stage writes GL's clip space (z in [-w, w]): with the near plane
+/// through the sphere, GL clips its front as lavapipe does (written in naga's z in [0, w],
+/// GL would keep what lies in front of the plane, at z in [-w, 0)).
+#[test]
+fn the_near_plane_cuts_the_gl_drawing_where_it_cuts_lavapipes() {
+    let whole = scene(Program::BlinnPhong);
+    let eye = whole.camera.eye;
+    let target = whole.camera.target;
+    let distance = (0..3)
+        .map(|i| (eye[i] - target[i]).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let mut cut = whole.clone();
+    cut.camera.near = distance - 0.5;
+    let compiled = CompiledProgram::canonical(Program::BlinnPhong, Via::Naga).unwrap();
+    let vt = essl100(&compiled.vertex.parsed).unwrap();
+    let ft = essl100(&compiled.fragment.parsed).unwrap();
+    let (m, cut_image) = gl_against_lavapipe("near plane", &cut, &compiled, &vt, &ft);
+    assert!(m.max_lsb <= 1, "{m}");
+    let (_, whole_image) = gl_against_lavapipe("whole", &whole, &compiled, &vt, &ft);
+    let differing = cut_image
+        .pixels
+        .iter()
+        .zip(&whole_image.pixels)
+        .filter(|(a, b)| a != b)
+        .count();
+    assert!(
+        differing > 50,
+        "the near plane cut nothing ({differing} pixels differ)"
+    );
+}
+
 #[test]
 fn every_program_variant_and_scene_as_essl100_passes_glslang_and_gles2_draws_lavapipes_image() {
     let mut drawn = 0;
@@ -128,45 +211,7 @@ fn every_program_variant_and_scene_as_essl100_passes_glslang_and_gles2_draws_lav
             Err(e) if expected_refusal(&name, &e) => continue,
             Err(e) => panic!("{name}: {e}"),
         };
-        tools::essl100_validator(&vt, Stage::Vertex);
-        tools::essl100_validator(&ft, Stage::Fragment);
-        let lavapipe = vulkan::render(&mut gpu(), &compiled, &scene, false)
-            .unwrap_or_else(|e| panic!("{name}: {e}"));
-        let geometry = Geometry::new(scene_mesh(&scene));
-        let values = Default::default();
-        let feed = SceneFeed {
-            scene: &scene,
-            geometry: &geometry,
-            clip: compiled.clip,
-            values: &values,
-            aliases: Default::default(),
-        };
-        let (vfile, ffile) = (
-            format!("{name}.vert.essl100"),
-            format!("{name}.frag.essl100"),
-        );
-        let frame = gl::render(
-            GlShader {
-                file: &vfile,
-                text: &vt,
-            },
-            GlShader {
-                file: &ffile,
-                text: &ft,
-            },
-            &feed,
-            false,
-            &geometry,
-            &scene,
-        )
-        .unwrap_or_else(|e| panic!("{name}: {e}\n{vt}\n{ft}"));
-        assert_eq!(
-            frame.api,
-            Api::Gles2,
-            "{name}: ES 1.00 asks for a GLES 2 context"
-        );
-        let m = compare::compare_unorm8(&frame.unorm, &lavapipe.unorm.to_unit(), None);
-        eprintln!("{name}: {m}");
+        let (m, image) = gl_against_lavapipe(&name, &scene, &compiled, &vt, &ft);
         if name.ends_with(" f16") {
             // The `f16` pass's values are `mediump` in ES 1.00. lavapipe runs the module's
             // explicit f16 arithmetic; Mesa's GLSL compiler chooses per operation which
@@ -181,7 +226,7 @@ fn every_program_variant_and_scene_as_essl100_passes_glslang_and_gles2_draws_lav
                 "{name}: GL's ES 1.00 drawing vs lavapipe's SPIR-V: {m}"
             );
         }
-        let mut colours = frame.unorm.pixels.clone();
+        let mut colours = image.pixels.clone();
         colours.sort_unstable();
         colours.dedup();
         assert!(
