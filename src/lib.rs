@@ -60,7 +60,7 @@ pub mod value;
 pub mod variant;
 mod walk;
 
-pub use back::{GlslVersion, MslVersion, ShaderModel, SpirvVersion, WriteOptions};
+pub use back::{EsslPrecision, GlslVersion, MslVersion, ShaderModel, SpirvVersion, WriteOptions};
 pub use diagnostic::{Diagnostic, Diagnostics, Severity};
 pub use front::{glslang, legacy};
 #[doc(inline)]

@@ -3,6 +3,7 @@
 //! They are private: [`write`] (in `write.rs`) is the only way to them, and it runs the
 //! support check (`support.rs`) first.
 
+mod essl100;
 mod glsl;
 mod hlsl;
 mod inverse;
@@ -31,16 +32,20 @@ pub enum Target {
     Glsl(GlslVersion),
     /// HLSL of the given shader model (registers from the bindings).
     Hlsl(ShaderModel),
+    /// GLSL ES 1.00 (WebGL1): halfway's own writer, since naga's starts at ES 3.00; loose
+    /// uniforms named as the interface map names them, refusals located in the source.
+    Essl100(EsslPrecision),
 }
 
 impl Target {
     /// Targets with their default versions, in the order `halfway emit` writes them.
-    pub const ALL: [Target; 5] = [
+    pub const ALL: [Target; 6] = [
         Target::SpirV,
         Target::Wgsl,
         Target::Msl(MslVersion::DEFAULT),
         Target::Glsl(GlslVersion::DEFAULT),
         Target::Hlsl(ShaderModel::DEFAULT),
+        Target::Essl100(EsslPrecision::DEFAULT),
     ];
 
     /// The file extension outputs of this target get.
@@ -51,6 +56,7 @@ impl Target {
             Target::Msl(_) => "metal",
             Target::Glsl(_) => "glsl",
             Target::Hlsl(_) => "hlsl",
+            Target::Essl100(_) => "essl100",
         }
     }
 
@@ -62,12 +68,33 @@ impl Target {
             Target::Msl(_) => "msl",
             Target::Glsl(_) => "glsl",
             Target::Hlsl(_) => "hlsl",
+            Target::Essl100(_) => "essl100",
+        }
+    }
+
+    /// The target an output file's name names, with default versions: its extension, or for
+    /// GLSL ES 1.00 the `.essl100` before a stage's (`x.essl100.frag`), as the stage must
+    /// stay the last extension for tools that read it.
+    pub fn from_file_name(name: &str) -> Option<Target> {
+        let path = std::path::Path::new(name);
+        let ext = path.extension()?.to_str()?;
+        let inner = path
+            .file_stem()
+            .map(std::path::Path::new)
+            .and_then(|stem| stem.extension())
+            .and_then(|e| e.to_str());
+        match (inner, ext) {
+            (Some("essl100"), "vert" | "frag" | "glsl") => {
+                Some(Target::Essl100(EsslPrecision::DEFAULT))
+            }
+            _ => Target::from_extension(ext),
         }
     }
 
     /// The target an output file's extension names, with default versions.
     pub fn from_extension(ext: &str) -> Option<Target> {
         Some(match ext {
+            "essl100" => Target::Essl100(EsslPrecision::DEFAULT),
             "spv" => Target::SpirV,
             "wgsl" => Target::Wgsl,
             "metal" | "msl" => Target::Msl(MslVersion::DEFAULT),
@@ -142,6 +169,25 @@ impl GlslVersion {
             _ => return None,
         })
     }
+}
+
+/// The float precision a GLSL ES 1.00 output declares. halfway's modules compute in f32
+/// (naga's IR has no precision qualifier), so the default is `highp` in both stages, which
+/// is what the SPIR-V, WGSL and MSL outputs compute; a WebGL1 page that wants the source's
+/// `precision mediump float;` back asks for it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum EsslPrecision {
+    /// `precision highp float;` in both stages.
+    #[default]
+    Highp,
+    /// The default float precision the source's `precision` statement gave (the interface
+    /// map's `default_float_precision`), else highp.
+    AsWritten,
+}
+
+impl EsslPrecision {
+    /// highp: what the other targets compute.
+    pub const DEFAULT: EsslPrecision = EsslPrecision::Highp;
 }
 
 /// HLSL shader model. Default 5.1 (naga's): D3D11 and D3D12 both compile it.

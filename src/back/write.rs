@@ -6,8 +6,8 @@
 use std::borrow::Cow;
 
 use super::{
-    glsl, hlsl, inverse, msl, names, overrides, spec_constants, spv, support, wgsl, Output, Target,
-    WriteOptions,
+    essl100, glsl, hlsl, inverse, msl, names, overrides, spec_constants, spv, support, wgsl,
+    Output, Target, WriteOptions,
 };
 use crate::diagnostic::{Diagnostic, Diagnostics};
 use crate::guard;
@@ -80,7 +80,7 @@ fn write_unguarded(
     };
     let shortened;
     let module = match target {
-        Target::Glsl(_) | Target::Hlsl(_) => {
+        Target::Glsl(_) | Target::Hlsl(_) | Target::Essl100(_) => {
             shortened = names::within_limit(module);
             &*shortened
         }
@@ -125,6 +125,19 @@ fn write_unguarded(
             chosen()?,
             from_hlsl,
         )?),
+        Target::Essl100(precision) => {
+            let request = essl100::Request {
+                file,
+                entry: single()?,
+                interface: parsed.interface(),
+                legacy: parsed.language() == Language::LegacyGlsl,
+                info,
+                precision,
+            };
+            Output::Text(essl100::write(&request, module, &|span| {
+                parsed.original_span(span)
+            })?)
+        }
     };
     Ok(output)
 }
@@ -168,6 +181,7 @@ fn no_entry_point(parsed: &Parsed, target: Target) -> Diagnostic {
                 Target::Glsl(_) => "GLSL",
                 Target::Hlsl(_) => "HLSL",
                 Target::Wgsl => "WGSL",
+                Target::Essl100(_) => "GLSL ES 1.00",
             }
         ),
     )

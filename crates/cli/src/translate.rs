@@ -1,9 +1,7 @@
 //! `halfway translate INPUT [-o OUTPUT] [--to LANG] ...`
 
-use std::path::Path;
-
 use halfway::{Diagnostic, Target};
-use halfway::{GlslVersion, MslVersion, ShaderModel, SpirvVersion};
+use halfway::{EsslPrecision, GlslVersion, MslVersion, ShaderModel, SpirvVersion};
 
 use crate::input::{self, FrontArgs};
 
@@ -20,9 +18,14 @@ pub struct Args {
     to: Option<TargetArg>,
     #[command(flatten)]
     front: FrontArgs,
-    /// GLSL output version: 300es (default), 310es, 330, 450.
+    /// GLSL output version: 300es (default), 310es, 330, 450, or 100es (GLSL ES 1.00,
+    /// WebGL1: the same as --to essl100).
     #[arg(long, value_parser = parse_glsl_version, default_value = "300es")]
-    glsl_version: GlslVersion,
+    glsl_version: GlslOutput,
+    /// GLSL ES 1.00's float precision: highp (default, what the other targets compute) or
+    /// as-written (the source's own `precision` statement, e.g. `mediump`, back).
+    #[arg(long, value_enum, default_value_t = EsslPrecisionArg::Highp)]
+    essl_precision: EsslPrecisionArg,
     /// MSL version, MAJOR.MINOR (default 2.1).
     #[arg(long, value_parser = parse_msl_version, default_value = "2.1")]
     msl_version: MslVersion,
@@ -56,13 +59,42 @@ pub enum TargetArg {
     Msl,
     Glsl,
     Hlsl,
+    /// GLSL ES 1.00 (WebGL1).
+    Essl100,
+}
+
+/// `--essl-precision`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EsslPrecisionArg {
+    Highp,
+    AsWritten,
+}
+
+impl EsslPrecisionArg {
+    fn precision(self) -> EsslPrecision {
+        match self {
+            EsslPrecisionArg::Highp => EsslPrecision::Highp,
+            EsslPrecisionArg::AsWritten => EsslPrecision::AsWritten,
+        }
+    }
+}
+
+/// `--glsl-version`: one of naga's GLSL dialects, or ES 1.00, which is halfway's own writer.
+#[derive(Clone, Copy, Debug)]
+pub enum GlslOutput {
+    Naga(GlslVersion),
+    Es100,
 }
 
 impl Args {
     fn target(&self) -> Result<Option<Target>, String> {
         let with_versions = |t: Target| match t {
             Target::Msl(_) => Target::Msl(self.msl_version),
-            Target::Glsl(_) => Target::Glsl(self.glsl_version),
+            Target::Glsl(_) => match self.glsl_version {
+                GlslOutput::Naga(version) => Target::Glsl(version),
+                GlslOutput::Es100 => Target::Essl100(self.essl_precision.precision()),
+            },
+            Target::Essl100(_) => Target::Essl100(self.essl_precision.precision()),
             Target::Hlsl(_) => Target::Hlsl(self.shader_model),
             other => other,
         };
@@ -72,18 +104,12 @@ impl Args {
         match self.output.as_deref() {
             None => Ok(None),
             Some("-") => Err("writing to stdout needs --to".into()),
-            Some(path) => {
-                let ext = Path::new(path)
-                    .extension()
-                    .and_then(|e| e.to_str())
-                    .unwrap_or("");
-                match Target::from_extension(ext) {
-                    Some(t) => Ok(Some(with_versions(t))),
-                    None => Err(format!(
-                        "cannot tell the target language from `{path}`: use --to"
-                    )),
-                }
-            }
+            Some(path) => match Target::from_file_name(path) {
+                Some(t) => Ok(Some(with_versions(t))),
+                None => Err(format!(
+                    "cannot tell the target language from `{path}`: use --to"
+                )),
+            },
         }
     }
 }
@@ -96,6 +122,7 @@ impl TargetArg {
             TargetArg::Msl => Target::Msl(MslVersion::DEFAULT),
             TargetArg::Glsl => Target::Glsl(GlslVersion::DEFAULT),
             TargetArg::Hlsl => Target::Hlsl(ShaderModel::DEFAULT),
+            TargetArg::Essl100 => Target::Essl100(EsslPrecision::DEFAULT),
         }
     }
 }
@@ -200,8 +227,13 @@ pub fn run(mut args: Args) -> i32 {
     0
 }
 
-fn parse_glsl_version(text: &str) -> Result<GlslVersion, String> {
-    GlslVersion::parse(text).ok_or_else(|| "expected 300es, 310es, 330 or 450".into())
+fn parse_glsl_version(text: &str) -> Result<GlslOutput, String> {
+    if matches!(text, "100es" | "100-es" | "es100" | "100 es" | "100") {
+        return Ok(GlslOutput::Es100);
+    }
+    GlslVersion::parse(text)
+        .map(GlslOutput::Naga)
+        .ok_or_else(|| "expected 300es, 310es, 330, 450 or 100es".into())
 }
 
 fn parse_spirv_version(text: &str) -> Result<SpirvVersion, String> {

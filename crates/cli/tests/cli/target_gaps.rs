@@ -15,7 +15,7 @@ use crate::robustness::{ES300, HLSL, MSL, SPV, WGSL};
 use crate::tools;
 
 /// Every target with its default version, as `translate` writes it.
-const ALL: [Target; 5] = Target::ALL;
+const ALL: [Target; 6] = Target::ALL;
 
 /// The stored inputs of this round, each with the targets it was found with and where and
 /// what the error is (`None`: a file its checker accepts).

@@ -71,6 +71,7 @@ fn tune_keeps_only_candidates_within_the_budget_and_writes_a_valid_winner() {
             Stage::Fragment
         };
         tools::glslang_validator(&text("glsl"), s);
+        tools::essl100_validator(&text("essl100"), s);
     }
     let md = String::from_utf8(read("tune.md")).unwrap();
     assert!(md.contains(&format!("**Winner: {winner}**")), "{md}");
