@@ -126,9 +126,17 @@ fn write_unguarded(
             from_hlsl,
         )?),
         Target::Essl100(precision) => {
+            // The entry point of the module written (overrides applied, names shortened),
+            // not the parsed one: its function's expressions are the ones `info` describes.
+            let parsed_entry = single()?;
+            let entry = module
+                .entry_points
+                .iter()
+                .find(|ep| ep.name == parsed_entry.name && ep.stage == parsed_entry.stage)
+                .unwrap_or(parsed_entry);
             let request = essl100::Request {
                 file,
-                entry: single()?,
+                entry,
                 interface: parsed.interface(),
                 legacy: parsed.language() == Language::LegacyGlsl,
                 info,

@@ -143,16 +143,8 @@ fn global_spans(module: &Module, global: Handle<GlobalVariable>) -> Vec<Range<us
 
 /// What no part of a GLSL ES 1.00 file can hold, refused before anything is written.
 pub(super) fn check_module(module: &Module, entry: &naga::EntryPoint) -> Result<(), Refusal> {
-    if let Some((handle, o)) = module.overrides.iter().next() {
-        let name = o.name.as_deref().unwrap_or("(unnamed)");
-        return Err(Refusal::at(
-            module.overrides.get_span(handle),
-            Why::new(
-                format!("ES 1.00 has no specialisation constants, and `{name}` is one"),
-                "give it a value with `halfway specialize` (a scene's [constants]) first",
-            ),
-        ));
-    }
+    // Overrides arrive with their declared defaults applied (`back/overrides.rs`, for every
+    // target but WGSL), so ES 1.00, which has no specialisation constants, writes the values.
     if !matches!(
         entry.stage,
         naga::ShaderStage::Vertex | naga::ShaderStage::Fragment
