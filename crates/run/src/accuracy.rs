@@ -108,7 +108,7 @@ pub fn measure_with(
         None => compare::compare_unorm8(&frame.unorm, &reference, Some(&covered)),
     };
     let identical_f32 = compare::compare_f32(&frame.float, &reference, Some(&covered));
-    let analytic = reference::render_analytic(&scene);
+    let analytic = reference::render_analytic_forms(&scene, forms);
     let interior = AnalyticRender::and(&analytic.covered, &analytic.interior_mask(1));
     let analytic_metrics = compare::compare_unorm8(&frame.unorm, &analytic.image, Some(&interior));
     let accuracy = Accuracy {

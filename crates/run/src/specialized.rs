@@ -148,49 +148,63 @@ pub fn program_with(
 /// How far the specialised frame is from the generic one, pixel for pixel.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Difference {
+    /// Pixels compared: those of the mask (a frame's background is the clear colour in both,
+    /// so counting it would dilute every share).
+    pub pixels: u64,
     /// Largest difference of an 8-bit channel (UNORM8 attachments).
     pub max_lsb: u8,
-    /// Share of pixels whose four 8-bit channels are identical.
+    /// Share of the compared pixels whose four 8-bit channels are identical.
     pub share_identical: f64,
     /// Largest difference of an RGBA32F channel.
     pub max_f32: f32,
 }
 
-/// Compares two frames of one scene channel by channel.
+/// Compares two frames of one scene channel by channel, over the pixels `mask` admits (all
+/// when `None`).
 pub fn difference(
     generic: &super::vulkan::Frame,
     specialized: &super::vulkan::Frame,
+    mask: Option<&[bool]>,
 ) -> Difference {
-    let mut d = difference_u8(&generic.unorm, &specialized.unorm);
+    let mut d = difference_u8(&generic.unorm, &specialized.unorm, mask);
     d.max_f32 = generic
         .float
         .pixels
         .iter()
         .zip(&specialized.float.pixels)
-        .flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs()))
+        .enumerate()
+        .filter(|(i, _)| mask.is_none_or(|m| m[*i]))
+        .flat_map(|(_, (a, b))| a.iter().zip(b).map(|(x, y)| (x - y).abs()))
         .fold(0.0f32, f32::max);
     d
 }
 
-/// Compares two 8-bit images (an sRGB frame against a UNORM one, say); `max_f32` is 0.
+/// Compares two 8-bit images (an sRGB frame against a UNORM one, say) over the pixels `mask`
+/// admits; `max_f32` is 0.
 pub fn difference_u8(
     generic: &crate::image::Image<u8>,
     specialized: &crate::image::Image<u8>,
+    mask: Option<&[bool]>,
 ) -> Difference {
-    let (mut max_lsb, mut same) = (0u8, 0usize);
-    for (a, b) in generic.pixels.iter().zip(&specialized.pixels) {
+    let (mut max_lsb, mut same, mut pixels) = (0u8, 0u64, 0u64);
+    for (i, (a, b)) in generic.pixels.iter().zip(&specialized.pixels).enumerate() {
+        if mask.is_some_and(|m| !m[i]) {
+            continue;
+        }
         let d = a
             .iter()
             .zip(b)
             .map(|(x, y)| x.abs_diff(*y))
             .max()
             .unwrap_or(0);
+        pixels += 1;
         max_lsb = max_lsb.max(d);
-        same += usize::from(d == 0);
+        same += u64::from(d == 0);
     }
     Difference {
+        pixels,
         max_lsb,
-        share_identical: same as f64 / generic.pixels.len().max(1) as f64,
+        share_identical: same as f64 / pixels.max(1) as f64,
         max_f32: 0.0,
     }
 }

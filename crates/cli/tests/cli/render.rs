@@ -41,11 +41,67 @@ fn measure(program: Program, via: Via, size: u32) -> Measured {
         .unwrap_or_else(|e| panic!("{program:?} via {via:?}: {e}"))
 }
 
-/// The requirement on identical inputs, the README's accuracy table: no validation message,
-/// nothing non-finite, every covered pixel (100%) within 1 LSB of the f64 reference.
-/// Measured on lavapipe: 100% exact (max 0 LSB) for every program and path at 64×64 and
-/// 128×128.
-fn assert_identical_inputs(m: &Measured) {
+/// What a program is held to on identical inputs: the README's and the rendering guide's
+/// accuracy table. The 8-bit image is judged by codes; the RGBA32F image as floats (every
+/// channel, unclamped: an error above 1.0 or below half a code shows there).
+struct Bound {
+    /// Largest 8-bit code difference from the correctly rounded reference.
+    max_lsb: u32,
+    /// Least share of covered pixels whose three codes are the correctly rounded ones.
+    share_exact: f64,
+    /// Largest |f32 − f64| on the RGBA32F attachment.
+    max_abs_f32: f64,
+    /// Largest distance, in f32 steps, from the f64 truth rounded to f32.
+    max_ulp: u64,
+}
+
+/// A per-fragment program (`blinn_phong`, `hlsl`): the README's "100% of pixels exact,
+/// RGBA32F max error 2.5e-6". Measured on lavapipe at 64×64: max abs 2.14e-6, max 50 ULP.
+const PER_FRAGMENT: Bound = Bound {
+    max_lsb: 0,
+    share_exact: 1.0,
+    max_abs_f32: 2.5e-6,
+    max_ulp: 64,
+};
+
+/// The Gouraud program (the reference interpolates vertex colours with weights recovered
+/// from the capture). Measured on lavapipe at 64×64: 100% exact, max abs 4.53e-6, max 3524
+/// ULP (the ULP figure is large where a channel is small: 1e-7 off a value of 1e-3).
+const GOURAUD: Bound = Bound {
+    max_lsb: 0,
+    share_exact: 1.0,
+    max_abs_f32: 5e-6,
+    max_ulp: 4096,
+};
+
+/// The per-fragment program in the shaders' Phong mode. Measured on lavapipe at 64×64:
+/// 100% exact, max abs 1.14e-6, 950 ULP.
+const PHONG_MODE: Bound = Bound {
+    max_lsb: 0,
+    share_exact: 1.0,
+    max_abs_f32: 1.2e-6,
+    max_ulp: 1024,
+};
+
+/// The Gouraud program in Phong mode. Measured on lavapipe at 64×64: 100% exact, max abs
+/// 4.53e-6, 5174 ULP.
+const GOURAUD_PHONG_MODE: Bound = Bound {
+    max_lsb: 0,
+    share_exact: 1.0,
+    max_abs_f32: 5e-6,
+    max_ulp: 6144,
+};
+
+fn bound(program: Program) -> &'static Bound {
+    match program {
+        Program::BlinnPhongGouraud => &GOURAUD,
+        Program::BlinnPhong | Program::Hlsl => &PER_FRAGMENT,
+    }
+}
+
+/// No validation message, nothing non-finite, every covered pixel compared, and the image
+/// within `want`.
+fn assert_identical_inputs(m: &Measured, want: &Bound) {
     let a = &m.accuracy;
     let what = format!(
         "{} ({})",
@@ -59,22 +115,28 @@ fn assert_identical_inputs(m: &Measured) {
     );
     assert!(a.covered_pixels > 1000, "too few covered pixels for {what}");
     assert_eq!(a.coverage_mismatch, 0, "{what}");
-    for metrics in [&a.identical, &a.identical_f32] {
-        assert_eq!(
-            (
-                metrics.nan_count,
-                metrics.inf_count,
-                metrics.reference_nonfinite
-            ),
-            (0, 0, 0),
-            "{what}"
-        );
-        assert_eq!(metrics.pixels_compared, a.covered_pixels, "{what}");
-        assert_eq!(metrics.share_within_1_lsb, 1.0, "{what}");
-    }
+    let unorm = &a.identical;
+    assert_eq!(
+        (unorm.nan_count, unorm.inf_count, unorm.reference_nonfinite),
+        (0, 0, 0),
+        "{what}"
+    );
+    assert_eq!(unorm.pixels_compared, a.covered_pixels, "{what}");
     assert!(
-        m.frame.float.pixels.iter().flatten().all(|v| v.is_finite()),
-        "non-finite RGBA32F output for {what}"
+        unorm.max_lsb <= want.max_lsb && unorm.share_exact >= want.share_exact,
+        "UNORM8 beyond max {} LSB / {} exact: {what}",
+        want.max_lsb,
+        want.share_exact
+    );
+    let float = halfway_run::compare::float_error(&m.frame.float, &m.reference, Some(&m.covered));
+    eprintln!("{}: RGBA32F {float:?}", a.program);
+    assert_eq!(float.pixels_compared, a.covered_pixels, "{what}");
+    assert_eq!(float.nonfinite, 0, "non-finite RGBA32F output for {what}");
+    assert!(
+        float.max_abs <= want.max_abs_f32 && float.max_ulp <= want.max_ulp,
+        "RGBA32F {float:?} beyond max abs {:e} / {} ULP: {what}",
+        want.max_abs_f32,
+        want.max_ulp
     );
 }
 
@@ -94,21 +156,21 @@ fn assert_analytic_close(m: &Measured) {
 #[test]
 fn render_blinn_phong_naga_identical_inputs() {
     let m = measure(Program::BlinnPhong, Via::Naga, 64);
-    assert_identical_inputs(&m);
+    assert_identical_inputs(&m, bound(Program::BlinnPhong));
     assert_analytic_close(&m);
 }
 
 #[test]
 fn render_blinn_phong_glslang_identical_inputs() {
     let m = measure(Program::BlinnPhong, Via::Glslang, 64);
-    assert_identical_inputs(&m);
+    assert_identical_inputs(&m, bound(Program::BlinnPhong));
     assert_analytic_close(&m);
 }
 
 #[test]
 fn render_gouraud_naga_identical_inputs() {
     let m = measure(Program::BlinnPhongGouraud, Via::Naga, 64);
-    assert_identical_inputs(&m);
+    assert_identical_inputs(&m, bound(Program::BlinnPhongGouraud));
     // Gouraud interpolates colours: far from the per-fragment truth in the highlight
     // (measured: max 33 LSB), but the same picture.
     assert!(
@@ -121,7 +183,7 @@ fn render_gouraud_naga_identical_inputs() {
 #[test]
 fn render_gouraud_glslang_identical_inputs() {
     let m = measure(Program::BlinnPhongGouraud, Via::Glslang, 64);
-    assert_identical_inputs(&m);
+    assert_identical_inputs(&m, bound(Program::BlinnPhongGouraud));
     // As on the naga path: far from the per-fragment truth in the highlight, the same picture.
     assert!(
         m.accuracy.analytic.psnr_db > 25.0,
@@ -133,7 +195,7 @@ fn render_gouraud_glslang_identical_inputs() {
 #[test]
 fn render_hlsl_glslang_identical_inputs() {
     let m = measure(Program::Hlsl, Via::Glslang, 64);
-    assert_identical_inputs(&m);
+    assert_identical_inputs(&m, bound(Program::Hlsl));
     assert_analytic_close(&m);
 }
 
@@ -462,7 +524,7 @@ fn render_hlsl_and_glsl_outputs_read_back_by_glslang() {
                 &scene(program, 64),
             )
             .unwrap_or_else(|e| panic!("{program:?} {target:?}: {e}"));
-            assert_identical_inputs(&m);
+            assert_identical_inputs(&m, bound(program));
         }
     }
 }
@@ -478,7 +540,11 @@ fn render_phong_mode_identical_inputs() {
         let compiled = compile(program, Via::Naga);
         let m = accuracy::measure(&mut gpu(), &compiled, program, Via::Naga, &phong)
             .unwrap_or_else(|e| panic!("{program:?}: {e}"));
-        assert_identical_inputs(&m);
+        let want = match program {
+            Program::BlinnPhongGouraud => &GOURAUD_PHONG_MODE,
+            _ => &PHONG_MODE,
+        };
+        assert_identical_inputs(&m, want);
         let blinn = measure(program, Via::Naga, 64);
         assert_ne!(
             m.frame.unorm.pixels, blinn.frame.unorm.pixels,

@@ -1,5 +1,6 @@
 //! How far a GPU image is from the reference: error metrics ([`Metrics`], [`compare`] and its
-//! per-format shorthands) and an error heatmap ([`heatmap()`]).
+//! per-format shorthands, judged by 8-bit codes), f32 output judged as floats
+//! ([`float_error`]: absolute and ULP error) and an error heatmap ([`heatmap()`]).
 //!
 //! The runners call these with the image they read back and an
 //! [`AnalyticRender`](crate::reference::AnalyticRender) (or probe records shaded by
@@ -19,9 +20,11 @@
 
 pub mod heatmap;
 pub mod metrics;
+pub mod ulp;
 
 pub use heatmap::{error_colour, heatmap};
 pub use metrics::{
     compare, compare_f32, compare_srgb8, compare_unorm8, encode_srgb, unorm8, Encoding, Metrics,
     Stored,
 };
+pub use ulp::{float_error, FloatError};

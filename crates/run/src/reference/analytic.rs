@@ -18,6 +18,7 @@ use super::real::Real;
 use crate::image::Image;
 use crate::scene::math;
 use crate::scene::{Program, Scene};
+use halfway::variant::Forms;
 
 /// What a pixel centre's ray hits first.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -176,10 +177,23 @@ pub fn render_analytic(scene: &Scene) -> AnalyticRender {
     render_analytic_with::<f64>(scene)
 }
 
+/// [`render_analytic`] for a program built with a variant's arithmetic `forms`: the whole
+/// pipeline truth of that variant, so that a variant or a pass that changes the vertex stage
+/// or the interface (Gouraud, tessellation, specialisation dropping varyings) is checked
+/// against the picture, which the identical-inputs comparison cannot do (it reads the
+/// program's own varyings).
+pub fn render_analytic_forms(scene: &Scene, forms: &Forms) -> AnalyticRender {
+    render_analytic_in::<f64>(scene, forms)
+}
+
 /// [`render_analytic`] with the shading evaluated in `R` (the ray cast stays `f64`): the
 /// picture a GPU computing in `R` would draw on the exact surface, for measuring what
 /// precision alone costs over a whole image.
 pub fn render_analytic_with<R: Real>(scene: &Scene) -> AnalyticRender {
+    render_analytic_in::<R>(scene, &Forms::default())
+}
+
+fn render_analytic_in<R: Real>(scene: &Scene, forms: &Forms) -> AnalyticRender {
     let mut image = Image::new(scene.width, scene.height);
     let n = scene.width as usize * scene.height as usize;
     let mut covered = vec![false; n];
@@ -194,10 +208,12 @@ pub fn render_analytic_with<R: Real>(scene: &Scene) -> AnalyticRender {
                     surfaces[i] = surface;
                     let c = match scene.program {
                         Program::BlinnPhong | Program::BlinnPhongGouraud => {
-                            model::shade_fragment::<R>(&inputs, &scene.light, &scene.material)
+                            let (light, material) = (&scene.light, &scene.material);
+                            model::shade_fragment_with::<R>(&inputs, light, material, forms).color
                         }
                         Program::Hlsl => {
-                            model::shade_hlsl::<R>(&inputs, &scene.light, &scene.material)
+                            let (light, material) = (&scene.light, &scene.material);
+                            model::shade_hlsl_with::<R>(&inputs, light, material, forms).color
                         }
                     };
                     [c[0], c[1], c[2], 1.0]

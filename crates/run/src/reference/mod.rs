@@ -18,7 +18,10 @@ pub mod model;
 pub mod real;
 mod vec3;
 
-pub use analytic::{render_analytic, render_analytic_with, trace_pixel, AnalyticRender, Surface};
+pub use analytic::{
+    render_analytic, render_analytic_forms, render_analytic_with, trace_pixel, AnalyticRender,
+    Surface,
+};
 pub use model::{
     shade_fragment, shade_fragment_detail, shade_fragment_linear, shade_fragment_with, shade_hlsl,
     shade_hlsl_detail, shade_hlsl_with, shade_records, shade_records_hlsl, shade_vertex_gouraud,
