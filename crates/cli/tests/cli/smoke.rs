@@ -337,8 +337,8 @@ fn smoke_cli_gl_holds_a_legacy_pair_to_gls_drawing() {
     );
 }
 
-/// `Program::uniform_block`: the whole block as a host lays it out (here by the runners' own
-/// writer, from the scene) draws the picture the same values give by name; one value moved
+/// `Program::uniform_block`: the whole block as a host lays it out (here by hand, from std140's
+/// rules; the runner's writer must give the same bytes) draws the picture the same values give by name; one value moved
 /// in the bytes changes it; a block of the wrong size or place is refused with the reason.
 #[test]
 fn smoke_a_hosts_uniform_block_bytes_draw_like_the_same_values_by_name() {
@@ -359,9 +359,20 @@ fn smoke_a_hosts_uniform_block_bytes_draw_like_the_same_values_by_name() {
     assert_eq!(blocks.len(), 1);
     let block = &blocks[0];
     let scene = scene(48);
-    let bytes = uniforms::uniform_buffers(&scene, &blocks, ClipDepth::MinusOneToOne).unwrap()[0]
-        .bytes
-        .clone();
+    // The bytes a host lays out by hand from std140's rules (`BLINN_PHONG_STD140`), not with
+    // the runner's writer, which must agree with them.
+    let clip = ClipDepth::MinusOneToOne;
+    let mut bytes = vec![0u8; crate::render::BLINN_PHONG_BLOCK_SIZE];
+    for &(name, offset) in crate::render::BLINN_PHONG_STD140 {
+        let value = uniforms::value(&scene, name, clip).unwrap();
+        let laid = crate::render::value_bytes(&value);
+        bytes[offset as usize..offset as usize + laid.len()].copy_from_slice(&laid);
+    }
+    let written = &uniforms::uniform_buffers(&scene, &blocks, clip).unwrap()[0].bytes;
+    assert_eq!(
+        written, &bytes,
+        "the runner's uniform bytes are not std140's"
+    );
     let program = || {
         Program::from_files(&paths[0], &paths[1])
             .unwrap()
@@ -375,9 +386,8 @@ fn smoke_a_hosts_uniform_block_bytes_draw_like_the_same_values_by_name() {
     by_bytes.assert_no_validation_messages().assert_finite();
     assert_eq!(by_bytes.image(), by_name.image());
     // The light moved to the other side, in the bytes only: another picture.
-    let (_, light) = f.interface().uniform("lightPos").unwrap();
     let mut moved = bytes.clone();
-    let at = light.offset as usize;
+    let at = 208; // lightPos.x in `BLINN_PHONG_STD140`
     moved[at..at + 4].copy_from_slice(&(-1.0f32).to_le_bytes());
     let by_moved = program()
         .uniform_block(block.set, block.binding, moved)
