@@ -80,16 +80,18 @@ fn canonical_pairs_compile_to_every_target_and_every_output_is_valid() {
         } else {
             halfway::Stage::Fragment
         };
-        match path.extension().unwrap().to_str().unwrap() {
-            "spv" => tools::spirv_val(&words(&bytes)),
-            "wgsl" => {
-                halfway::parse(&Source::new(&name, bytes), &FrontOptions::new())
-                    .unwrap_or_else(|e| panic!("{name} does not re-parse: {e}"));
+        let (target, output) = match path.extension().unwrap().to_str().unwrap() {
+            "spv" => (Target::SpirV, halfway::Output::SpirV(words(&bytes))),
+            ext => {
+                let target = *Target::ALL
+                    .iter()
+                    .find(|t| t.extension() == ext)
+                    .unwrap_or_else(|| panic!("unexpected output {name}"));
+                let text = String::from_utf8(bytes).unwrap();
+                (target, halfway::Output::Text(text))
             }
-            "glsl" => tools::glslang_validator(std::str::from_utf8(&bytes).unwrap(), stage),
-            "metal" | "hlsl" => assert!(!bytes.is_empty(), "{name} is empty"),
-            other => panic!("unexpected output {other}"),
-        }
+        };
+        tools::read_back(&name, target, &output, stage, "main");
     }
     // The module's SPIR-V is what the translator writes for the pair, lowered together.
     let module = std::fs::read_to_string(&compiled.module).unwrap();

@@ -80,7 +80,9 @@ pub fn glslang_validator_accepts(text: &str, stage: Stage) -> Result<(), String>
     }
 }
 
-/// Parses and validates WGSL with naga again: a WGSL output must be valid WGSL input.
+/// Parses and validates WGSL with naga again, with the capabilities a WebGPU implementation
+/// has ([`wgsl_capabilities`]), not `Capabilities::all()`: a WGSL output must be WGSL that
+/// WebGPU takes, not only WGSL naga can represent.
 pub fn wgsl_roundtrip(text: &str) {
     let module = naga::front::wgsl::parse_str(text).unwrap_or_else(|e| {
         panic!(
@@ -88,12 +90,88 @@ pub fn wgsl_roundtrip(text: &str) {
             e.emit_to_string(text)
         )
     });
-    naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::all(),
-    )
-    .validate(&module)
-    .unwrap_or_else(|e| panic!("WGSL does not validate again: {e:?}\n{text}"));
+    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), wgsl_capabilities(text))
+        .validate(&module)
+        .unwrap_or_else(|e| {
+            panic!(
+                "WGSL does not validate again with WebGPU's capabilities: {}\n{text}",
+                e.emit_to_string(text)
+            )
+        });
+}
+
+/// What WebGPU gives WGSL, as naga's capabilities: its core (cube array textures and
+/// per-sample shading are core WebGPU: wgpu's `DownlevelFlags::compliant()`), plus the
+/// optional features that the text turns on with `enable` (`f16` is the `shader-f16`
+/// feature). wgpu maps its features to naga's capabilities the same way
+/// (`wgpu_naga_bridge::features_to_naga_capabilities`). An extension this list does not know
+/// fails the check, to be added here with the feature it stands for.
+pub fn wgsl_capabilities(text: &str) -> naga::valid::Capabilities {
+    use naga::valid::Capabilities as C;
+    let mut caps = C::CUBE_ARRAY_TEXTURES | C::MULTISAMPLED_SHADING;
+    let directives = text
+        .lines()
+        .map(str::trim)
+        .filter_map(|line| line.strip_prefix("enable "));
+    for directive in directives {
+        for extension in directive.trim_end_matches(';').split(',').map(str::trim) {
+            caps |= match extension {
+                "f16" => C::SHADER_FLOAT16,
+                "clip_distances" => C::CLIP_DISTANCES,
+                "dual_source_blending" => C::DUAL_SOURCE_BLENDING,
+                "subgroups" => C::SUBGROUP,
+                // wgpu's own extension (its `TEXTURE_BINDING_ARRAY` and
+                // `BUFFER_BINDING_ARRAY` features): a text that enables it asks for them.
+                "wgpu_binding_array" => {
+                    C::TEXTURE_AND_SAMPLER_BINDING_ARRAY
+                        | C::BUFFER_BINDING_ARRAY
+                        | C::STORAGE_TEXTURE_BINDING_ARRAY
+                        | C::STORAGE_BUFFER_BINDING_ARRAY
+                }
+                other => panic!("WGSL enables `{other}`, which wgsl_capabilities does not know"),
+            };
+        }
+    }
+    caps
+}
+
+/// Reads one output back with its independent checker, panicking with the checker's report:
+/// SPIR-V with spirv-val; WGSL with naga under WebGPU's capabilities; GLSL with
+/// glslangValidator; HLSL with glslang's HLSL front end (`entry` as its entry point); MSL,
+/// which nothing on Linux compiles, for placeholder bindings and its entry point's stage
+/// qualifier only.
+pub fn read_back(
+    name: &str,
+    target: halfway::Target,
+    output: &halfway::Output,
+    stage: Stage,
+    entry: &str,
+) {
+    use halfway::{Output, Target};
+    match (target, output) {
+        (Target::SpirV, Output::SpirV(words)) => spirv_val(words),
+        (Target::Wgsl, Output::Text(text)) => wgsl_roundtrip(text),
+        (Target::Glsl(_), Output::Text(text)) => glslang_validator_accepts(text, stage)
+            .unwrap_or_else(|report| panic!("{name}: {report}")),
+        (Target::Hlsl(_), Output::Text(text)) => {
+            assert_no_placeholder_bindings(name, text);
+            hlsl_validator(text, stage, entry);
+        }
+        (Target::Msl(_), Output::Text(text)) => {
+            assert_no_placeholder_bindings(name, text);
+            let qualifier = match stage {
+                Stage::Vertex => "vertex ",
+                Stage::Fragment => "fragment ",
+                Stage::Compute => "kernel ",
+            };
+            assert!(
+                text.lines()
+                    .any(|l| l.starts_with(qualifier) && l.contains(entry)),
+                "{name}: no `{qualifier}... {entry}(` entry point in the MSL:\n{text}"
+            );
+        }
+        (target, _) => panic!("{name}: {target:?} wrote the other kind of output"),
+    }
 }
 
 /// Fails when `text` holds a placeholder binding: naga's `[[user(fakeN)]]` (MSL with

@@ -9,7 +9,7 @@ use naga::valid::ModuleInfo;
 use naga::TypeInner;
 use naga::{Block, Expression, GlobalVariable, Handle, ImageClass, ImageDimension, Module};
 
-use super::{expression_span, Subject};
+use super::{expression_span, f64_use, Subject};
 use crate::diagnostic::Diagnostic;
 use crate::walk::{self, Nested};
 
@@ -36,6 +36,18 @@ pub(super) fn check(subject: &Subject<'_>) -> Result<(), Diagnostic> {
         ));
     }
     subject.refuse_found(
+        f64_use(module, subject.info),
+        "WGSL has no 64-bit floating point (`f64`)",
+        "WebGPU has none (naga reads `f64` only as a native wgpu extension); use 32-bit floats; SPIR-V, GLSL 4.50 and HLSL output can hold doubles",
+    )?;
+    if let Some((global, name)) = immediate_data(module) {
+        return Err(subject.refuse(
+            subject.declaration_or_use(global),
+            format!("WGSL has no immediate data (push constants): `{name}` cannot be written as WGSL"),
+            "WebGPU has no `var<immediate>` (naga reads it only as a native wgpu extension); use a uniform buffer in the source, or another target",
+        ));
+    }
+    subject.refuse_found(
         walk::functions(module).find_map(|f| too_deep(&f.body)),
         format!("WGSL allows at most {WGSL_BRACE_NESTING} nested blocks in a function, and this statement is deeper"),
         "the limit is the WGSL specification's (section 2.4, Limits); SPIR-V, MSL, GLSL and HLSL output can hold it",
@@ -56,6 +68,19 @@ pub(super) fn check(subject: &Subject<'_>) -> Result<(), Diagnostic> {
         "naga's WGSL parser stops at that depth; SPIR-V, MSL, GLSL and HLSL output can hold it",
     )?;
     Ok(())
+}
+
+/// The first global in immediate data (Vulkan's push constants): its handle and its name.
+fn immediate_data(module: &Module) -> Option<(Handle<GlobalVariable>, &str)> {
+    module
+        .global_variables
+        .iter()
+        .find(|(_, var)| var.space == naga::AddressSpace::Immediate)
+        .map(|(h, var)| {
+            // A GLSL block without an instance name is a global named after its block type.
+            let name = var.name.as_deref().or(module.types[var.ty].name.as_deref());
+            (h, name.unwrap_or("(unnamed)"))
+        })
 }
 
 /// The first global whose texture type WGSL lacks: its handle, its name and what it is.

@@ -118,8 +118,11 @@ fn translate_hlsl(name: &str, bytes: Vec<u8>, entry: &str, stage: Stage, targets
                 assert_readable(name, &wgsl, entry);
                 wgsl_roundtrip(&wgsl);
             }
-            (Target::Msl(_), output) => assert_readable(name, &text(output), entry),
-            (_, output) => assert!(!text(output).is_empty()),
+            (Target::Msl(_), output) => {
+                assert_readable(name, output.as_text().unwrap(), entry);
+                crate::tools::read_back(name, target, &output, stage, entry);
+            }
+            (target, output) => crate::tools::read_back(name, target, &output, stage, entry),
         }
     }
 }

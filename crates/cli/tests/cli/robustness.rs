@@ -89,7 +89,9 @@ fn each_stored_input_is_a_located_error_or_a_valid_file() {
     #[rustfmt::skip]
     let cases: &[(&str, Target, Expected)] = &[
         ("contained_hlsl_immediates.vert", HLSL, None),
+        ("contained_hlsl_immediates.vert", WGSL, Some(((5, 31), "WGSL has no immediate data (push constants): `VertexPushConstants`"))),
         ("contained_msl_f64.frag", MSL, Some(((4, 18), "Metal has no 64-bit floating point"))),
+        ("contained_msl_f64.frag", WGSL, Some(((4, 18), "WGSL has no 64-bit floating point"))),
         ("contained_naga_index_oob.frag", WGSL, Some(((4, 24), "naga's GLSL front end cannot read the code here"))),
         ("contained_naga_layout_unwrap.frag", WGSL, Some(((1, 25), "naga's GLSL front end cannot read the code here"))),
         ("contained_wgsl_unreachable.wgsl", WGSL, Some(((2, 11), "cannot write this `override`'s initializer"))),
