@@ -8,8 +8,10 @@ use std::sync::MutexGuard;
 
 use halfway::{Source, Via};
 use halfway_run::accuracy;
+use halfway_run::compare;
 use halfway_run::crosscheck::{self, values, CrosscheckReport, Request};
 use halfway_run::gl::{canonical, Api, GlContext};
+use halfway_run::reference::AnalyticRender;
 use halfway_run::scene::{Program, Scene};
 use halfway_run::texture::{Texture, TextureKind};
 use halfway_run::vulkan::Gpu;
@@ -28,7 +30,9 @@ fn small_scene(width: u32, height: u32) -> Scene {
     }
 }
 
-/// Cross-checks `frag` (on the full-screen quad, or with `vert`) with `uniforms` (TOML).
+/// Cross-checks `frag` (on the full-screen quad, or with `vert`) with `uniforms` (TOML),
+/// held to 0 LSB: the construct table's figure for most rows (the others say theirs with
+/// [`check_within`]).
 fn check(vert: Option<&str>, frag: &str, uniforms: &str, scene: Scene) -> CrosscheckReport {
     check_drawn(vert, frag, uniforms, scene, false)
 }
@@ -40,7 +44,7 @@ fn check_drawn(
     scene: Scene,
     points: bool,
 ) -> CrosscheckReport {
-    check_within(vert, frag, uniforms, scene, points, 1)
+    check_within(vert, frag, uniforms, scene, points, 0)
 }
 
 /// [`check_drawn`] with a tolerance other than 1 LSB.
@@ -108,8 +112,9 @@ fn dialect_decides_the_context() {
 
 /// `render --backend gl` for each canonical program: the original source in GL and every
 /// GLSL output in GL, against lavapipe's render and the f64 reference. The README's table
-/// "The GL oracle" holds these figures.
-fn gl_rows(program: Program) -> canonical::GlReport {
+/// "The GL oracle" holds these figures. With the rows, lavapipe's measurement (its analytic
+/// truth included).
+fn gl_rows(program: Program) -> (canonical::GlReport, accuracy::Measured) {
     let scene = Scene {
         program,
         ..small_scene(128, 128)
@@ -117,7 +122,38 @@ fn gl_rows(program: Program) -> canonical::GlReport {
     let compiled = CompiledProgram::canonical(program, Via::Naga).unwrap();
     let measured = accuracy::measure(&mut gpu(), &compiled, program, Via::Naga, &scene)
         .unwrap_or_else(|e| panic!("{e}"));
-    canonical::measure(&compiled, program, &measured, &scene).unwrap_or_else(|e| panic!("{e}"))
+    let report =
+        canonical::measure(&compiled, program, &measured, &scene).unwrap_or_else(|e| panic!("{e}"));
+    (report, measured)
+}
+
+/// GL's image of a row against the analytic truth, away from silhouettes: the check that sees
+/// a GLSL output's vertex stage or varyings gone wrong, which the identical-inputs reference
+/// (shaded at lavapipe's captured varyings) cannot. Measured at 128×128: per fragment 97.11%
+/// within 1 LSB, max 5 LSB (the `mediump` original 96.28%, 5 LSB); Gouraud 33.9 dB, max 34
+/// LSB (it interpolates colours).
+fn assert_gl_row_near_the_analytic_truth(
+    program: Program,
+    row: &canonical::GlRow,
+    m: &accuracy::Measured,
+) {
+    let truth = &m.analytic;
+    let interior = AnalyticRender::and(&truth.covered, &truth.interior_mask(1));
+    let a = compare::compare_unorm8(&row.image, &truth.image, Some(&interior));
+    eprintln!(
+        "{program:?} {}: analytic {:.4} within 1 LSB, max {} LSB, {:.1} dB",
+        row.source, a.share_within_1_lsb, a.max_lsb, a.psnr_db
+    );
+    assert!(a.pixels_compared > 5000, "{program:?} {}: {a}", row.source);
+    let close = match (program, row.source.as_str()) {
+        (Program::BlinnPhongGouraud, _) => a.psnr_db >= 33.0 && a.max_lsb <= 35,
+        _ => a.share_within_1_lsb >= 0.96 && a.max_lsb <= 5,
+    };
+    assert!(
+        close,
+        "{program:?} {} against the analytic truth: {a}",
+        row.source
+    );
 }
 
 #[test]
@@ -127,7 +163,7 @@ fn every_glsl_output_drawn_by_gl_matches_lavapipe_and_the_reference() {
         Program::BlinnPhongGouraud,
         Program::Hlsl,
     ] {
-        let report = gl_rows(program);
+        let (report, measured) = gl_rows(program);
         let outputs: Vec<_> = report
             .rows
             .iter()
@@ -145,19 +181,21 @@ fn every_glsl_output_drawn_by_gl_matches_lavapipe_and_the_reference() {
                     row.source
                 );
             }
+            assert_gl_row_near_the_analytic_truth(program, row, &measured);
         }
     }
 }
 
 #[test]
 fn gouraud_original_in_gl_matches_lavapipe_within_1_lsb() {
-    let report = gl_rows(Program::BlinnPhongGouraud);
+    let (report, measured) = gl_rows(Program::BlinnPhongGouraud);
     let row = &report.rows[0];
     assert_eq!(row.source, "original");
     assert_eq!(row.api, Api::Gles2);
     for m in [&row.vs_lavapipe, &row.vs_reference] {
         assert!(m.max_lsb <= 1 && m.share_within_1_lsb == 1.0, "{m}");
     }
+    assert_gl_row_near_the_analytic_truth(Program::BlinnPhongGouraud, row, &measured);
 }
 
 /// `blinn_phong.frag` says `precision mediump float`: Mesa's GL ES honours it on llvmpipe
@@ -166,9 +204,10 @@ fn gouraud_original_in_gl_matches_lavapipe_within_1_lsb() {
 /// 1 LSB; as written, they differ by at most 4 LSB (the README's figure).
 #[test]
 fn per_fragment_original_differs_only_by_mediump() {
-    let report = gl_rows(Program::BlinnPhong);
+    let (report, measured) = gl_rows(Program::BlinnPhong);
     let row = &report.rows[0];
     assert_eq!(row.source, "original");
+    assert_gl_row_near_the_analytic_truth(Program::BlinnPhong, row, &measured);
     assert!(
         row.vs_lavapipe.max_lsb > 1,
         "mediump made no difference: {}",
@@ -181,11 +220,14 @@ fn per_fragment_original_differs_only_by_mediump() {
         .text()
         .unwrap()
         .replace("precision mediump float;", "precision highp float;");
-    let report = check(
+    // The oracle table's "100% / 1 LSB": 99.994% exact, one pixel 1 LSB off.
+    let report = check_within(
         Some(vert.text().unwrap()),
         &highp,
         "",
         small_scene(128, 128),
+        false,
+        1,
     );
     assert_match(&report);
 }
@@ -200,7 +242,7 @@ fn gl_frag_data_0() {
 #[test]
 fn gl_frag_coord() {
     let frag = "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(gl_FragCoord.x / 96.0, gl_FragCoord.y / 48.0, gl_FragCoord.z, 1.0);\n}\n";
-    assert_match(&check(None, frag, "", small_scene(96, 48)));
+    assert_match(&check_within(None, frag, "", small_scene(96, 48), false, 1));
 }
 
 /// The vertex shader mirrors the upper half of the sphere, so its triangles turn their
@@ -526,16 +568,35 @@ fn sampler_array_is_a_located_refusal() {
     }
 }
 
-/// The generated textures code each mip level in blue (20, 60, 100, ...): GL's image of the
-/// original must show at least `levels` of them blended, or a lost bias or `Lod` could not
-/// show in the comparison.
-fn assert_mip_levels_seen(report: &CrosscheckReport, levels: usize) {
-    let mut blues: Vec<u8> = report.gl_image.pixels.iter().map(|p| p[2]).collect();
-    blues.sort_unstable();
-    blues.dedup();
+/// The generated textures code each mip level in blue, `40·level + 20`, which nothing else in
+/// a texel changes: a pixel whose blue lies between two levels' blues blended those two. So
+/// the lowest and the highest blue of GL's image bound the levels it sampled, and they must
+/// span at least `levels` of them, or a lost bias or `Lod` could not show in the comparison.
+/// (Counting distinct blues cannot say this: two levels blended at varying weights already
+/// give dozens.) The background, the clear colour, is left out.
+fn assert_mip_levels_seen(report: &CrosscheckReport, levels: u32) {
+    let blue = |level: u32| 40 * level + 20;
+    let background = Scene::default()
+        .background
+        .map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8);
+    let blues: Vec<u32> = report
+        .gl_image
+        .pixels
+        .iter()
+        .filter(|p| **p != background)
+        .map(|p| p[2] as u32)
+        .collect();
+    let (low, high) = (*blues.iter().min().unwrap(), *blues.iter().max().unwrap());
+    // A level took part where a blue is more than one code past its neighbour's (a blend's
+    // rounding moves a level's own blue by at most one).
+    let lowest = (0..6).find(|&l| l == 5 || low + 1 < blue(l + 1)).unwrap();
+    let highest = (0..6)
+        .rev()
+        .find(|&l| l == 0 || high > blue(l - 1) + 1)
+        .unwrap();
     assert!(
-        blues.len() >= levels,
-        "GL's image shows blues {blues:?}: fewer than {levels} mip levels sampled"
+        highest + 1 >= lowest + levels,
+        "GL's image shows blues {low}..{high}: levels {lowest} to {highest}, fewer than {levels} mip levels sampled"
     );
 }
 
@@ -678,7 +739,7 @@ fn texture_2d_proj_is_the_division_on_both_sides() {
 fn texture_2d_lod_in_the_vertex_shader() {
     let vert = "attribute vec3 position;\nuniform mat4 projection, modelview;\nuniform sampler2D tex;\nvarying vec4 c;\nvoid main() {\n  c = texture2DLod(tex, position.xy * 0.5 + 0.5, 2.0 + 2.0 * position.y);\n  gl_Position = projection * modelview * vec4(position, 1.0);\n}\n";
     let frag = "precision highp float;\nvarying vec4 c;\nvoid main() { gl_FragColor = c; }\n";
-    let report = check(Some(vert), frag, "", small_scene(64, 64));
+    let report = check_within(Some(vert), frag, "", small_scene(64, 64), false, 1);
     assert_match(&report);
     assert_mip_levels_seen(&report, 3);
 }
@@ -689,7 +750,7 @@ const CUBE_VERT: &str = "attribute vec3 position;\nattribute vec3 normal;\nunifo
 #[test]
 fn texture_cube() {
     let frag = "precision highp float;\nvarying vec3 n;\nuniform samplerCube env;\nvoid main() { gl_FragColor = textureCube(env, n); }\n";
-    let report = check(Some(CUBE_VERT), frag, "", small_scene(64, 64));
+    let report = check_within(Some(CUBE_VERT), frag, "", small_scene(64, 64), false, 1);
     assert_match(&report);
 }
 
@@ -697,7 +758,7 @@ fn texture_cube() {
 #[test]
 fn texture_cube_bias() {
     let frag = "precision highp float;\nvarying vec3 n;\nuniform samplerCube env;\nvoid main() { gl_FragColor = textureCube(env, n, 2.0); }\n";
-    let report = check(Some(CUBE_VERT), frag, "", small_scene(64, 64));
+    let report = check_within(Some(CUBE_VERT), frag, "", small_scene(64, 64), false, 1);
     assert_match(&report);
     assert_mip_levels_seen(&report, 2);
 }
