@@ -207,6 +207,7 @@ fn every_variant() -> Vec<Variant> {
         "gouraud+stable",
         "gouraud+fp16_safe",
         "coarse+specialized",
+        "f16+fp16_safe",
     ] {
         names.push(combination.into());
     }
@@ -255,10 +256,15 @@ fn assert_analytic_close(v: &Variant, m: &accuracy::Measured) {
 /// The largest difference from its own f64 reference on identical inputs a variant may show
 /// (measured on lavapipe at 96×96): none for most, 1 LSB where the gamma is `sqrt` (99.986%
 /// exact) or the attachment's sRGB curve (93.9% exact), 2 LSB for `f16`'s 16-bit
-/// arithmetic (87.0% exact).
+/// arithmetic (87.0% exact; with `fp16_safe` 1 LSB, 88.5% exact).
 fn own_max_lsb(v: &Variant) -> u32 {
     if v.precision == variant::PrecisionAxis::F16 {
-        2
+        // `fp16_safe` keeps the highlight's precision in f16 (1 LSB, 88.5% exact).
+        if v.forms.robustness == variant::Robustness::Fp16Safe {
+            1
+        } else {
+            2
+        }
     } else if matches!(v.forms.gamma, Gamma::Sqrt | Gamma::Srgb) {
         1
     } else {

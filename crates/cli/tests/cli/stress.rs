@@ -267,7 +267,7 @@ fn stress_finds_no_nan_or_inf_in_the_stable_hlsl_variant() {
 }
 
 /// The stable HLSL variant on the canonical scene, on lavapipe: within 1 LSB of its own f64
-/// reference on identical inputs (100% within 1 LSB, at least 99% exact), and `fp16_safe`
+/// reference on identical inputs (100% exact) and near its analytic truth, and `fp16_safe`
 /// (GLSL only) refused for the HLSL program by name.
 #[test]
 fn stable_hlsl_keeps_the_canonical_accuracy() {
@@ -297,10 +297,27 @@ fn stable_hlsl_keeps_the_canonical_accuracy() {
     )
     .unwrap();
     let a = &m.accuracy;
+    eprintln!("stable hlsl: {:?}; analytic {:?}", a.identical, a.analytic);
     assert!(a.covered_pixels > 1000, "{}", a.covered_pixels);
-    assert_eq!(a.identical.share_within_1_lsb, 1.0, "{:?}", a.identical);
-    assert!(a.identical.share_exact >= 0.99, "{:?}", a.identical);
+    assert_eq!(a.identical.pixels_compared, a.covered_pixels);
+    assert_eq!(a.coverage_mismatch, 0);
+    // Measured: 100% exact, as the canonical HLSL program.
+    assert_eq!(
+        (a.identical.max_lsb, a.identical.share_exact),
+        (0, 1.0),
+        "{:?}",
+        a.identical
+    );
     assert!(a.messages.is_empty(), "{:?}", a.messages);
+    // The whole pipeline against the stable model's analytic truth, away from silhouettes
+    // (the stable forms reach the vertex stage's program too, which identical inputs read
+    // back rather than check). Measured on lavapipe at 96×96: 97.3% within 1 LSB, max 3 LSB.
+    let analytic = &a.analytic;
+    assert!(analytic.pixels_compared > 1000, "{analytic:?}");
+    assert!(
+        analytic.share_within_1_lsb >= 0.97 && analytic.max_lsb <= 3,
+        "against the analytic truth: {analytic:?}"
+    );
     for bad in ["fp16_safe", "phong+stable", "gouraud"] {
         let e = Variant::parse(bad).unwrap().apply(&base).unwrap_err();
         assert!(e.0.contains("`canonical` and `stable`"), "{bad}: {e}");

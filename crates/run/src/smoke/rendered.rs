@@ -14,6 +14,10 @@ use crate::wgpu as wgpu_runner;
 use crate::{accuracy, CompiledProgram};
 use halfway::Via;
 
+/// The least PSNR against the analytic ray cast that [`Rendered::check_matches_reference`]
+/// accepts: "the scene's picture", whatever mesh and shading rate draw it.
+const ANALYTIC_PSNR_DB: f64 = 25.0;
+
 /// A drawn program, to assert on.
 #[derive(Debug)]
 pub struct Rendered {
@@ -152,7 +156,9 @@ impl Rendered {
 
     /// For a canonical program: whether the render is within `lsb` codes of the f64
     /// reference on identical inputs (the interpolated values the GPU's fragment stage
-    /// received), with no validation message and nothing non-finite.
+    /// received), with no validation message, nothing non-finite and no pixel the two
+    /// rasterizations disagree on, and the scene's picture against the analytic ray cast
+    /// (at least 25 dB: what a vertex stage or a varying gone wrong fails).
     pub fn check_matches_reference(&self, lsb: u32) -> Result<(), String> {
         let Origin::Canonical(model) = self.program.origin else {
             return Err("the f64 reference needs a canonical program (Program::canonical): a user's shaders have no f64 model; check the paths or a golden PNG instead".into());
@@ -187,6 +193,24 @@ impl Rendered {
                 m.max_lsb,
                 m.share_within_1_lsb * 100.0,
                 m.pixels_compared
+            ));
+        }
+        if a.coverage_mismatch > 0 {
+            return Err(format!(
+                "{} pixels where the program's and the capture's rasterizations disagree",
+                a.coverage_mismatch
+            ));
+        }
+        // Identical inputs read the program's own varyings, so a vertex stage or a varying
+        // gone wrong passes them: the whole picture against the analytic ray cast catches it.
+        // Any correct program on any mesh the scene can ask for is the same picture (the
+        // canonical scene: 55 dB per fragment, 44 dB on the coarse mesh, 29-34 dB Gouraud); a
+        // normal off by 0.3 is 19 dB.
+        let analytic = &a.analytic;
+        if analytic.pixels_compared == 0 || analytic.psnr_db < ANALYTIC_PSNR_DB {
+            return Err(format!(
+                "not the scene's picture: {:.1} dB from the analytic ray cast over {} pixels (at least {ANALYTIC_PSNR_DB} dB)",
+                analytic.psnr_db, analytic.pixels_compared
             ));
         }
         Ok(())
