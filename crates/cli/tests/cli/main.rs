@@ -16,6 +16,8 @@ mod stress;
 #[path = "../../../../tests/support/tools.rs"]
 #[allow(dead_code)] // each crate's suite uses its own part of the shared checkers
 mod tools;
+mod uniform_layout;
+mod variants;
 
 /// The `halfway` binary, run from the workspace root so that the tests' paths
 /// (`shaders/…`, `tests/scenes/…`) mean what they mean in the README.

@@ -362,10 +362,10 @@ fn smoke_a_hosts_uniform_block_bytes_draw_like_the_same_values_by_name() {
     // The bytes a host lays out by hand from std140's rules (`BLINN_PHONG_STD140`), not with
     // the runner's writer, which must agree with them.
     let clip = ClipDepth::MinusOneToOne;
-    let mut bytes = vec![0u8; crate::render::BLINN_PHONG_BLOCK_SIZE];
-    for &(name, offset) in crate::render::BLINN_PHONG_STD140 {
+    let mut bytes = vec![0u8; crate::uniform_layout::BLINN_PHONG_BLOCK_SIZE];
+    for &(name, offset) in crate::uniform_layout::BLINN_PHONG_STD140 {
         let value = uniforms::value(&scene, name, clip).unwrap();
-        let laid = crate::render::value_bytes(&value);
+        let laid = crate::uniform_layout::value_bytes(&value);
         bytes[offset as usize..offset as usize + laid.len()].copy_from_slice(&laid);
     }
     let written = &uniforms::uniform_buffers(&scene, &blocks, clip).unwrap()[0].bytes;
