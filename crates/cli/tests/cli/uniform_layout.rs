@@ -7,13 +7,16 @@ use halfway_run::scene::{Program, Scene};
 use halfway_run::uniforms::{self, ClipDepth};
 use halfway_run::{CompiledProgram, Error};
 
+/// A block's members by name and byte offset, in offset order.
+pub(crate) type Layout = &'static [(&'static str, u32)];
+
 /// The canonical legacy pair's one block (both stages share it: the vertex stage's uniforms
 /// first, then the fragment stage's, in declaration order), laid out by hand from std140's
 /// rules (GLSL 4.50 §7.6.2.2): a mat4 is four 16-aligned vec4 columns (64 bytes); a vec3
 /// aligns to 16, and a scalar after it packs into its fourth word; an int after a mat4 sits
 /// at the next 4. Size 292, rounded up to 304.
 pub(crate) const BLINN_PHONG_BLOCK_SIZE: usize = 304;
-pub(crate) const BLINN_PHONG_STD140: &[(&str, u32)] = &[
+pub(crate) const BLINN_PHONG_STD140: Layout = &[
     ("projection", 0),
     ("modelview", 64),
     ("normalMat", 128),
@@ -31,8 +34,8 @@ pub(crate) const BLINN_PHONG_STD140: &[(&str, u32)] = &[
 /// `blinn_phong.hlsl`'s cbuffers by hand, HLSL's packing (which agrees with std140 here): a
 /// float3 that would cross a 16-byte register starts the next one; a scalar after a float3
 /// fills its register; the struct `PointLight` starts a register and ends on one (48 bytes).
-const HLSL_TRANSFORM: &[(&str, u32)] = &[("projection", 0), ("modelview", 64), ("normalMat", 128)];
-const HLSL_MATERIAL: &[(&str, u32)] = &[
+const HLSL_TRANSFORM: Layout = &[("projection", 0), ("modelview", 64), ("normalMat", 128)];
+const HLSL_MATERIAL: Layout = &[
     ("light.position", 0),
     ("light.diffuseColor", 16),
     ("light.diffusePower", 28),
@@ -51,7 +54,7 @@ const HLSL_MATERIAL: &[(&str, u32)] = &[
 pub(crate) fn value_bytes(value: &uniforms::Value) -> Vec<u8> {
     match value {
         uniforms::Value::Floats(v) => v.iter().flat_map(|x| (*x as f32).to_le_bytes()).collect(),
-        uniforms::Value::Int(i) => (*i as i32).to_le_bytes().to_vec(),
+        uniforms::Value::Int(i) => i.to_le_bytes().to_vec(),
         uniforms::Value::Matrix(m) => m
             .iter()
             .flatten()
@@ -67,7 +70,7 @@ pub(crate) fn value_bytes(value: &uniforms::Value) -> Vec<u8> {
 /// not a zero.
 #[test]
 fn render_uniforms_follow_the_interface_map() {
-    let cases: [(Program, Via, ClipDepth, &[&[(&str, u32)]]); 2] = [
+    let cases: [(Program, Via, ClipDepth, &[Layout]); 2] = [
         (
             Program::BlinnPhong,
             Via::Naga,
