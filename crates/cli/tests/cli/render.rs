@@ -51,45 +51,56 @@ struct Bound {
     share_exact: f64,
     /// Largest |f32 − f64| on the RGBA32F attachment.
     max_abs_f32: f64,
-    /// Largest distance, in f32 steps, from the f64 truth rounded to f32.
-    max_ulp: u64,
+    /// Largest error in f32 spacings at the truth (`compare::ulp_error`).
+    max_ulp: f64,
 }
 
 /// A per-fragment program (`blinn_phong`, `hlsl`): the README's "100% of pixels exact,
-/// RGBA32F max error 2.5e-6". Measured on lavapipe at 64×64: max abs 2.14e-6, max 50 ULP.
+/// RGBA32F max error 2.5e-6" (its command, `halfway render --shader blinn_phong --compare`,
+/// draws 256×256). Measured on lavapipe: at 256×256 max abs 2.48e-6, 30.2 ULP; at 64×64
+/// 2.14e-6, 24.2 ULP.
 const PER_FRAGMENT: Bound = Bound {
     max_lsb: 0,
     share_exact: 1.0,
     max_abs_f32: 2.5e-6,
-    max_ulp: 64,
+    max_ulp: 32.0,
 };
 
-/// The Gouraud program (the reference interpolates vertex colours with weights recovered
-/// from the capture). Measured on lavapipe at 64×64: 100% exact, max abs 4.53e-6, max 3524
-/// ULP (the ULP figure is large where a channel is small: 1e-7 off a value of 1e-3).
+/// The Gouraud program at 64×64 (the reference interpolates vertex colours with weights
+/// recovered from the capture). Measured on lavapipe: 100% exact, max abs 4.53e-6, 182 ULP.
 const GOURAUD: Bound = Bound {
     max_lsb: 0,
     share_exact: 1.0,
     max_abs_f32: 5e-6,
-    max_ulp: 4096,
+    max_ulp: 192.0,
 };
 
-/// The per-fragment program in the shaders' Phong mode. Measured on lavapipe at 64×64:
-/// 100% exact, max abs 1.14e-6, 950 ULP.
+/// The Gouraud program at 256×256, the rendering guide's "100% within 1 LSB, 99.994% exact,
+/// max 1 LSB, RGBA32F 3.4e-5". Measured on lavapipe: 99.9939% exact, max abs 3.4004e-5,
+/// 570 ULP.
+const GOURAUD_256: Bound = Bound {
+    max_lsb: 1,
+    share_exact: 0.99993,
+    max_abs_f32: 3.5e-5,
+    max_ulp: 600.0,
+};
+
+/// The per-fragment program in the shaders' Phong mode at 64×64. Measured on lavapipe:
+/// 100% exact, max abs 1.14e-6, 77.0 ULP.
 const PHONG_MODE: Bound = Bound {
     max_lsb: 0,
     share_exact: 1.0,
     max_abs_f32: 1.2e-6,
-    max_ulp: 1024,
+    max_ulp: 80.0,
 };
 
-/// The Gouraud program in Phong mode. Measured on lavapipe at 64×64: 100% exact, max abs
-/// 4.53e-6, 5174 ULP.
+/// The Gouraud program in Phong mode at 64×64. Measured on lavapipe: 100% exact, max abs
+/// 4.53e-6, 300 ULP.
 const GOURAUD_PHONG_MODE: Bound = Bound {
     max_lsb: 0,
     share_exact: 1.0,
     max_abs_f32: 5e-6,
-    max_ulp: 6144,
+    max_ulp: 320.0,
 };
 
 fn bound(program: Program) -> &'static Bound {
@@ -155,7 +166,7 @@ fn assert_analytic_close(m: &Measured) {
 
 #[test]
 fn render_blinn_phong_naga_identical_inputs() {
-    let m = measure(Program::BlinnPhong, Via::Naga, 64);
+    let m = measure(Program::BlinnPhong, Via::Naga, 256);
     assert_identical_inputs(&m, bound(Program::BlinnPhong));
     assert_analytic_close(&m);
 }
@@ -169,8 +180,8 @@ fn render_blinn_phong_glslang_identical_inputs() {
 
 #[test]
 fn render_gouraud_naga_identical_inputs() {
-    let m = measure(Program::BlinnPhongGouraud, Via::Naga, 64);
-    assert_identical_inputs(&m, bound(Program::BlinnPhongGouraud));
+    let m = measure(Program::BlinnPhongGouraud, Via::Naga, 256);
+    assert_identical_inputs(&m, &GOURAUD_256);
     // Gouraud interpolates colours: far from the per-fragment truth in the highlight
     // (measured: max 33 LSB), but the same picture.
     assert!(

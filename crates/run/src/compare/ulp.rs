@@ -3,9 +3,11 @@
 //!
 //! [`Metrics`](super::Metrics) judges every image by 8-bit codes, clamped to [0, 1], so an
 //! f32 error below half a code, or any error above 1.0, cannot show there. A claim about f32
-//! output ("max error 2.5e-6") needs the values themselves; the ULP distance says how many
-//! representable f32 values lie between the GPU's value and the truth rounded to f32, which
-//! is the scale-free figure (0 means the GPU stored the correctly rounded value).
+//! output ("max error 2.5e-6") needs the values themselves; the ULP error is the scale-free
+//! figure: |gpu − truth| in units of the f32 spacing at the truth, so a correctly rounded
+//! value is at most 0.5 ULP off. Below [`ULP_FLOOR`] the spacing of the floor is the unit: a
+//! channel whose truth is 1e-20 (a colour component that is practically zero) and which the
+//! GPU stores as 0 is not 10^17 ULP wrong, it is right to far below any display's step.
 
 use crate::image::Image;
 use serde::Serialize;
@@ -18,9 +20,9 @@ pub struct FloatError {
     pub pixels_compared: u64,
     /// Largest |gpu − truth| over finite channels, in the values' own units (unclamped).
     pub max_abs: f64,
-    /// Largest distance, in f32 steps, between the GPU's value and the truth rounded to the
-    /// nearest f32.
-    pub max_ulp: u64,
+    /// Largest |gpu − truth| in units of the f32 spacing at the truth (at [`ULP_FLOOR`] for
+    /// smaller truths); at most 0.5 where every value is correctly rounded.
+    pub max_ulp: f64,
     /// Channels the GPU stored as NaN or ±Inf where the truth is finite.
     pub nonfinite: u64,
 }
@@ -51,24 +53,24 @@ pub fn float_error(gpu: &Image<f32>, reference: &Image<f64>, mask: Option<&[bool
                 continue;
             }
             e.max_abs = e.max_abs.max((g as f64 - t).abs());
-            e.max_ulp = e.max_ulp.max(ulp_distance(g, t as f32));
+            e.max_ulp = e.max_ulp.max(ulp_error(g, t));
         }
     }
     e
 }
 
-/// The number of f32 steps from `a` to `b` (finite): their bit patterns mapped to one ordered
-/// integer line, on which -0 and +0 are one point.
-pub fn ulp_distance(a: f32, b: f32) -> u64 {
-    let ordered = |x: f32| -> i64 {
-        let bits = x.to_bits() as i32 as i64;
-        if bits < 0 {
-            i32::MIN as i64 - bits
-        } else {
-            bits
-        }
-    };
-    ordered(a).abs_diff(ordered(b))
+/// The magnitude below which [`ulp_error`] measures in the spacing of this value: 2^-8,
+/// under one step of an 8-bit attachment, where a relative error no longer means anything
+/// for a colour.
+pub const ULP_FLOOR: f64 = 1.0 / 256.0;
+
+/// |`gpu` − `truth`| in units of the f32 spacing (the distance between neighbouring f32
+/// values) at |`truth`|, or at [`ULP_FLOOR`] when |`truth`| is smaller.
+pub fn ulp_error(gpu: f32, truth: f64) -> f64 {
+    let scale = truth.abs().max(ULP_FLOOR);
+    // f32 has 24 significant bits: the spacing in [2^e, 2^(e+1)) is 2^(e-23).
+    let spacing = 2f64.powi(scale.log2().floor() as i32 - 23);
+    (gpu as f64 - truth).abs() / spacing
 }
 
 #[cfg(test)]
@@ -76,13 +78,19 @@ mod tests {
     use super::*;
 
     #[test]
-    fn ulp_distance_counts_representable_steps() {
-        assert_eq!(ulp_distance(1.0, 1.0), 0);
-        assert_eq!(ulp_distance(1.0, f32::from_bits(1.0f32.to_bits() + 3)), 3);
-        assert_eq!(ulp_distance(0.0, -0.0), 0);
-        assert_eq!(ulp_distance(-f32::from_bits(1), f32::from_bits(1)), 2);
-        // Across the binade at 2.0 the steps double, the count does not.
-        let below = f32::from_bits(2.0f32.to_bits() - 1);
-        assert_eq!(ulp_distance(below, f32::from_bits(2.0f32.to_bits() + 1)), 2);
+    fn ulp_error_is_in_the_spacing_at_the_truth() {
+        let step = |x: f32| f32::from_bits(x.to_bits() + 1);
+        assert_eq!(ulp_error(1.0, 1.0), 0.0);
+        assert_eq!(ulp_error(step(step(step(1.0))), 1.0), 3.0);
+        // Just below 2 the spacing is half that above it.
+        let below_two = f32::from_bits(2.0f32.to_bits() - 1);
+        assert_eq!(ulp_error(below_two, 2.0), 0.5);
+        assert_eq!(ulp_error(step(2.0), 2.0), 1.0);
+        // A correctly rounded value is at most half a ULP off.
+        let third = 1.0 / 3.0;
+        assert!(ulp_error(third as f32, third) <= 0.5);
+        // Under the floor the floor's spacing is the unit: 0 for 1e-20 is no error at all.
+        assert!(ulp_error(0.0, 1e-20) < 1e-9);
+        assert_eq!(ulp_error(ULP_FLOOR as f32 + 2f32.powi(-31), ULP_FLOOR), 1.0);
     }
 }
