@@ -235,7 +235,7 @@ pub fn render(request: &Request) -> Result<RenderReport, Error> {
             let mut report = base(gpu.name.clone(), image);
             report.stats = Some(stats);
             if request.compare {
-                let truth = reference::render_analytic(scene);
+                let truth = reference::render_analytic_forms(scene, &variant.forms);
                 let mask = analytic_mask(&truth);
                 report.analytic = Some(compare::compare_unorm8(
                     &report.image,
