@@ -1,22 +1,13 @@
 //! The variant mechanism (`halfway::variant`), the benchmark's decisions on constructed
-//! inputs (`halfway_run::bench::pareto`), every variant's reference against lavapipe on
-//! identical inputs, and `halfway bench --quick`'s report. Nothing here checks a timing.
+//! inputs (`halfway_run::bench::pareto`) and `halfway bench --quick`'s report (every variant
+//! against its reference is `variants.rs`). Nothing here checks a timing.
 
 use halfway_run::scene::SceneVariant;
-use std::sync::MutexGuard;
 
-use halfway::variant::{self, Forms, Gamma, Normalize, SpecularPower, Variant};
+use halfway::variant::{self, Variant};
 use halfway::Via;
-use halfway_run::accuracy;
 use halfway_run::bench::pareto::{self, Point};
-use halfway_run::reference::{self, ShadingInputs};
-use halfway_run::scene::{Light, Material, Scene};
-use halfway_run::vulkan::Gpu;
-
-/// The process's shared lavapipe device, validation on.
-fn gpu() -> MutexGuard<'static, Gpu> {
-    Gpu::shared().unwrap_or_else(|e| panic!("cannot open the Vulkan device: {e}"))
-}
+use halfway_run::scene::Scene;
 
 #[test]
 fn variant_names_read_back_as_the_same_variant() {
@@ -117,178 +108,6 @@ fn every_variant_compiles_from_the_canonical_shaders() {
         let scene = v.apply(&Scene::default()).unwrap();
         halfway_run::variant_program::program(&v, &scene, Via::Naga)
             .unwrap_or_else(|e| panic!("{v}: {e}"));
-    }
-}
-
-fn forms(spec: SpecularPower, norm: Normalize, gamma: Gamma) -> Forms {
-    Forms {
-        specular_power: spec,
-        normalize: norm,
-        gamma,
-        ..Forms::default()
-    }
-}
-
-/// The reference's forms against the formulas, written independently in f64.
-#[test]
-fn reference_forms_follow_their_formulas() {
-    let inputs = ShadingInputs {
-        normal_interp: [0.1, 0.2, 0.9],
-        vert_pos: [0.05, -0.1, -2.0],
-    };
-    let (light, material) = (Light::default(), Material::default());
-    let shade = |f: Forms| reference::shade_fragment_with::<f64>(&inputs, &light, &material, &f);
-    let canonical = shade(Forms::default());
-    let x = {
-        // N·H of the canonical evaluation: specular = x^16.
-        canonical.specular.powf(1.0 / 16.0)
-    };
-    let s = 16.0;
-    let exp2 = shade(forms(SpecularPower::Exp2, Normalize::Normalize, Gamma::Pow));
-    assert!((exp2.specular - canonical.specular).abs() < 1e-12);
-    let schlick = shade(forms(
-        SpecularPower::Schlick,
-        Normalize::Normalize,
-        Gamma::Pow,
-    ));
-    let expected = x / (s - s * x + x);
-    assert!(
-        (schlick.specular - expected).abs() < 1e-9,
-        "{} vs {expected}",
-        schlick.specular
-    );
-    assert!(schlick.specular != canonical.specular);
-    let squaring = shade(forms(
-        SpecularPower::Squaring,
-        Normalize::Normalize,
-        Gamma::Pow,
-    ));
-    assert!((squaring.specular - x.powi(16)).abs() < 1e-12);
-    let sqrt = shade(forms(SpecularPower::Pow, Normalize::Normalize, Gamma::Sqrt));
-    for k in 0..3 {
-        assert!((sqrt.color[k] - sqrt.linear[k].sqrt()).abs() < 1e-15);
-    }
-    let srgb = shade(forms(SpecularPower::Pow, Normalize::Normalize, Gamma::Srgb));
-    assert_eq!(srgb.color, srgb.linear);
-    // Skipping renormalisation changes the result for a normal that is not unit length...
-    let raw = shade(forms(
-        SpecularPower::Pow,
-        Normalize::NoRenormalize,
-        Gamma::Pow,
-    ));
-    assert!(raw.lambertian != canonical.lambertian);
-    // ...and nothing for one that is.
-    let unit = ShadingInputs {
-        normal_interp: [0.0, 0.6, 0.8],
-        ..inputs
-    };
-    let a = reference::shade_fragment_with::<f64>(&unit, &light, &material, &Forms::default());
-    let b = reference::shade_fragment_with::<f64>(
-        &unit,
-        &light,
-        &material,
-        &forms(SpecularPower::Pow, Normalize::NoRenormalize, Gamma::Pow),
-    );
-    assert!((a.color[0] - b.color[0]).abs() < 1e-15);
-}
-
-/// The reference follows each variant's arithmetic: on lavapipe, every single-choice variant
-/// (and a Gouraud combination) renders within 1 LSB of its own f64 reference on identical
-/// inputs. A reference that ignored a form would miss by many LSB (Schlick's highlight, sqrt
-/// gamma, sRGB encoding).
-#[test]
-fn every_variant_matches_its_own_reference_on_lavapipe() {
-    let names = [
-        "canonical",
-        "phong",
-        "gouraud",
-        "exp2",
-        "schlick",
-        "squaring",
-        "powi",
-        "rsqrt",
-        "no_renorm",
-        "gamma_sqrt",
-        "gamma_fit",
-        "srgb",
-        "coarse",
-        "gouraud+schlick+gamma_sqrt",
-        "gouraud+gamma_fit",
-        "mediump",
-        "specialized",
-        "squaring+specialized",
-    ];
-    let mut gpu = gpu();
-    for name in names {
-        let v = Variant::parse(name).unwrap();
-        let base = Scene {
-            width: 96,
-            height: 96,
-            ..Scene::default()
-        };
-        let scene = v.apply(&base).unwrap();
-        let program = halfway_run::variant_program::program(&v, &scene, Via::Naga).unwrap();
-        let m = accuracy::measure_with(
-            &mut gpu,
-            &program,
-            scene.program,
-            &v.forms,
-            Via::Naga,
-            &scene,
-        )
-        .unwrap_or_else(|e| panic!("{name}: {e}"));
-        let a = &m.accuracy;
-        assert!(a.covered_pixels > 1000, "{name}: {}", a.covered_pixels);
-        assert_eq!(
-            a.identical.share_within_1_lsb, 1.0,
-            "{name}: {:?}",
-            a.identical
-        );
-        assert!(a.messages.is_empty(), "{name}: {:?}", a.messages);
-        if v.forms.gamma == Gamma::Srgb {
-            assert_eq!(a.identical.encoding, halfway_run::compare::Encoding::Srgb8);
-        }
-    }
-}
-
-/// `powi` at a shininess that is no power of two (20 = 16 + 4: four squarings, two multiplies)
-/// renders within 1 LSB of its own reference, which raises to the 20th power: a shader that
-/// skipped the multiplies (x^16) would miss by many codes on the highlight.
-#[test]
-fn powi_matches_its_reference_at_a_shininess_no_power_of_two() {
-    let v = Variant::parse("powi").unwrap();
-    let mut base = Scene {
-        width: 96,
-        height: 96,
-        ..Scene::default()
-    };
-    base.material.shininess = 20.0;
-    let scene = v.apply(&base).unwrap();
-    assert_eq!(
-        v.defines_for(&scene).unwrap(),
-        [("HALFWAY_SPEC_POWI".to_owned(), "20".to_owned())]
-    );
-    let program = halfway_run::variant_program::program(&v, &scene, Via::Naga).unwrap();
-    let m = accuracy::measure_with(
-        &mut gpu(),
-        &program,
-        scene.program,
-        &v.forms,
-        Via::Naga,
-        &scene,
-    )
-    .unwrap();
-    assert!(m.accuracy.covered_pixels > 1000);
-    assert_eq!(
-        m.accuracy.identical.share_within_1_lsb, 1.0,
-        "{:?}",
-        m.accuracy.identical
-    );
-    // 20.5 is not whole, 0 is below 1: refused by name.
-    for s in [20.5, 0.0] {
-        base.material.shininess = s;
-        let e = v.defines_for(&v.apply(&base).unwrap()).unwrap_err();
-        assert!(e.0.contains("`powi`"), "{e}");
     }
 }
 
@@ -415,6 +234,7 @@ mod cli {
                     (Some(0), Some(0)),
                     "{r}"
                 );
+                assert_eq!(r["coverage_mismatch"].as_u64(), Some(0), "{r}");
                 assert!(r["timing"]["median_ms"].as_f64().unwrap() > 0.0);
                 assert_eq!(r["timing"]["frames"].as_u64(), Some(3));
                 let line = format!("| {} |", r["variant"].as_str().unwrap());

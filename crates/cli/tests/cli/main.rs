@@ -21,7 +21,9 @@ mod target_gaps;
 #[allow(dead_code)] // each crate's suite uses its own part of the shared checkers
 mod tools;
 mod tune;
+mod uniform_layout;
 mod values;
+mod variants;
 
 /// The `halfway` binary, run from the workspace root so that the tests' paths
 /// (`shaders/…`, `tests/scenes/…`) mean what they mean in the README.

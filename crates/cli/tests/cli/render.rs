@@ -11,9 +11,9 @@ use halfway::Via;
 use halfway_run::accuracy::{self, Measured};
 use halfway_run::reference::{self, ShadingInputs};
 use halfway_run::scene::{Program, Scene};
-use halfway_run::uniforms::{self, ClipDepth};
+use halfway_run::uniforms::ClipDepth;
 use halfway_run::vulkan::{self, probe::as_uploaded, Gpu, GpuOptions};
-use halfway_run::{CompiledProgram, Error};
+use halfway_run::CompiledProgram;
 
 /// The process's shared lavapipe device, validation on.
 fn gpu() -> MutexGuard<'static, Gpu> {
@@ -40,11 +40,78 @@ fn measure(program: Program, via: Via, size: u32) -> Measured {
         .unwrap_or_else(|e| panic!("{program:?} via {via:?}: {e}"))
 }
 
-/// The requirement on identical inputs, the README's accuracy table: no validation message,
-/// nothing non-finite, every covered pixel (100%) within 1 LSB of the f64 reference.
-/// Measured on lavapipe: 100% exact (max 0 LSB) for every program and path at 64×64 and
-/// 128×128.
-fn assert_identical_inputs(m: &Measured) {
+/// What a program is held to on identical inputs: the README's and the rendering guide's
+/// accuracy table. The 8-bit image is judged by codes; the RGBA32F image as floats (every
+/// channel, unclamped: an error above 1.0 or below half a code shows there).
+struct Bound {
+    /// Largest 8-bit code difference from the correctly rounded reference.
+    max_lsb: u32,
+    /// Least share of covered pixels whose three codes are the correctly rounded ones.
+    share_exact: f64,
+    /// Largest |f32 − f64| on the RGBA32F attachment.
+    max_abs_f32: f64,
+    /// Largest error in f32 spacings at the truth (`compare::ulp_error`).
+    max_ulp: f64,
+}
+
+/// A per-fragment program (`blinn_phong`, `hlsl`): the README's "100% of pixels exact,
+/// RGBA32F max error 2.5e-6" (its command, `halfway render --shader blinn_phong --compare`,
+/// draws 256×256). Measured on lavapipe: at 256×256 max abs 2.48e-6, 30.2 ULP; at 64×64
+/// 2.14e-6, 24.2 ULP.
+const PER_FRAGMENT: Bound = Bound {
+    max_lsb: 0,
+    share_exact: 1.0,
+    max_abs_f32: 2.5e-6,
+    max_ulp: 32.0,
+};
+
+/// The Gouraud program at 64×64 (the reference interpolates vertex colours with weights
+/// recovered from the capture). Measured on lavapipe: 100% exact, max abs 4.53e-6, 182 ULP.
+const GOURAUD: Bound = Bound {
+    max_lsb: 0,
+    share_exact: 1.0,
+    max_abs_f32: 5e-6,
+    max_ulp: 192.0,
+};
+
+/// The Gouraud program at 256×256, the rendering guide's "100% within 1 LSB, 99.994% exact,
+/// max 1 LSB, RGBA32F 3.4e-5". Measured on lavapipe: 99.9939% exact, max abs 3.4004e-5,
+/// 570 ULP.
+const GOURAUD_256: Bound = Bound {
+    max_lsb: 1,
+    share_exact: 0.99993,
+    max_abs_f32: 3.5e-5,
+    max_ulp: 600.0,
+};
+
+/// The per-fragment program in the shaders' Phong mode at 64×64. Measured on lavapipe:
+/// 100% exact, max abs 1.14e-6, 77.0 ULP.
+const PHONG_MODE: Bound = Bound {
+    max_lsb: 0,
+    share_exact: 1.0,
+    max_abs_f32: 1.2e-6,
+    max_ulp: 80.0,
+};
+
+/// The Gouraud program in Phong mode at 64×64. Measured on lavapipe: 100% exact, max abs
+/// 4.53e-6, 300 ULP.
+const GOURAUD_PHONG_MODE: Bound = Bound {
+    max_lsb: 0,
+    share_exact: 1.0,
+    max_abs_f32: 5e-6,
+    max_ulp: 320.0,
+};
+
+fn bound(program: Program) -> &'static Bound {
+    match program {
+        Program::BlinnPhongGouraud => &GOURAUD,
+        Program::BlinnPhong | Program::Hlsl => &PER_FRAGMENT,
+    }
+}
+
+/// No validation message, nothing non-finite, every covered pixel compared, and the image
+/// within `want`.
+fn assert_identical_inputs(m: &Measured, want: &Bound) {
     let a = &m.accuracy;
     let what = format!(
         "{} ({})",
@@ -60,14 +127,24 @@ fn assert_identical_inputs(m: &Measured) {
     assert_eq!(a.coverage_mismatch, 0, "{what}");
     // NaN and Inf are counted where a target can hold them: the RGBA32F one.
     assert_eq!(a.identical_f32.non_finite(), Some(0), "{what}");
-    for metrics in [&a.identical, &a.identical_f32] {
-        assert_eq!(metrics.reference_nonfinite, 0, "{what}");
-        assert_eq!(metrics.pixels_compared, a.covered_pixels, "{what}");
-        assert_eq!(metrics.share_within_1_lsb, 1.0, "{what}");
-    }
+    let unorm = &a.identical;
+    assert_eq!(unorm.reference_nonfinite, 0, "{what}");
+    assert_eq!(unorm.pixels_compared, a.covered_pixels, "{what}");
     assert!(
-        m.frame.float.pixels.iter().flatten().all(|v| v.is_finite()),
-        "non-finite RGBA32F output for {what}"
+        unorm.max_lsb <= want.max_lsb && unorm.share_exact >= want.share_exact,
+        "UNORM8 beyond max {} LSB / {} exact: {what}",
+        want.max_lsb,
+        want.share_exact
+    );
+    let float = halfway_run::compare::float_error(&m.frame.float, &m.reference, Some(&m.covered));
+    eprintln!("{}: RGBA32F {float:?}", a.program);
+    assert_eq!(float.pixels_compared, a.covered_pixels, "{what}");
+    assert_eq!(float.nonfinite, 0, "non-finite RGBA32F output for {what}");
+    assert!(
+        float.max_abs <= want.max_abs_f32 && float.max_ulp <= want.max_ulp,
+        "RGBA32F {float:?} beyond max abs {:e} / {} ULP: {what}",
+        want.max_abs_f32,
+        want.max_ulp
     );
 }
 
@@ -86,22 +163,22 @@ fn assert_analytic_close(m: &Measured) {
 
 #[test]
 fn render_blinn_phong_naga_identical_inputs() {
-    let m = measure(Program::BlinnPhong, Via::Naga, 64);
-    assert_identical_inputs(&m);
+    let m = measure(Program::BlinnPhong, Via::Naga, 256);
+    assert_identical_inputs(&m, bound(Program::BlinnPhong));
     assert_analytic_close(&m);
 }
 
 #[test]
 fn render_blinn_phong_glslang_identical_inputs() {
     let m = measure(Program::BlinnPhong, Via::Glslang, 64);
-    assert_identical_inputs(&m);
+    assert_identical_inputs(&m, bound(Program::BlinnPhong));
     assert_analytic_close(&m);
 }
 
 #[test]
 fn render_gouraud_naga_identical_inputs() {
-    let m = measure(Program::BlinnPhongGouraud, Via::Naga, 64);
-    assert_identical_inputs(&m);
+    let m = measure(Program::BlinnPhongGouraud, Via::Naga, 256);
+    assert_identical_inputs(&m, &GOURAUD_256);
     // Gouraud interpolates colours: far from the per-fragment truth in the highlight
     // (measured: max 33 LSB), but the same picture.
     assert!(
@@ -114,7 +191,7 @@ fn render_gouraud_naga_identical_inputs() {
 #[test]
 fn render_gouraud_glslang_identical_inputs() {
     let m = measure(Program::BlinnPhongGouraud, Via::Glslang, 64);
-    assert_identical_inputs(&m);
+    assert_identical_inputs(&m, bound(Program::BlinnPhongGouraud));
     // As on the naga path: far from the per-fragment truth in the highlight, the same picture.
     assert!(
         m.accuracy.analytic.psnr_db > 25.0,
@@ -126,7 +203,7 @@ fn render_gouraud_glslang_identical_inputs() {
 #[test]
 fn render_hlsl_glslang_identical_inputs() {
     let m = measure(Program::Hlsl, Via::Glslang, 64);
-    assert_identical_inputs(&m);
+    assert_identical_inputs(&m, bound(Program::Hlsl));
     assert_analytic_close(&m);
 }
 
@@ -256,60 +333,6 @@ fn render_probe_matches_reference() {
             "{:?}",
             out.colors[2]
         );
-    }
-}
-
-/// The uniform bytes come from the interface map: each value sits at the offset the map
-/// gives (legacy GLSL: the lowering's std140 block; HLSL: reflected cbuffers with struct
-/// members), and a member the scene cannot fill is an error, not a zero.
-#[test]
-fn render_uniforms_follow_the_interface_map() {
-    let cases = [
-        (
-            Program::BlinnPhong,
-            Via::Naga,
-            "lightPower",
-            ClipDepth::MinusOneToOne,
-        ),
-        (
-            Program::Hlsl,
-            Via::Glslang,
-            "light.diffusePower",
-            ClipDepth::ZeroToOne,
-        ),
-    ];
-    for (program, via, name, clip) in cases {
-        let compiled = compile(program, via);
-        assert_eq!(compiled.clip, clip);
-        let s = scene(program, 64);
-        let blocks =
-            uniforms::program_blocks(&compiled.interfaces()).unwrap_or_else(|e| panic!("{e}"));
-        let buffers =
-            uniforms::uniform_buffers(&s, &blocks, clip).unwrap_or_else(|e| panic!("{e}"));
-        let (block, member) = compiled
-            .fragment
-            .interface()
-            .uniform(name)
-            .unwrap_or_else(|| panic!("{program:?}: no `{name}`"));
-        let buffer = buffers
-            .iter()
-            .find(|b| (b.set, b.binding) == (block.set, block.binding))
-            .expect("a buffer per block");
-        let at = member.offset as usize;
-        assert_eq!(
-            f32::from_le_bytes(buffer.bytes[at..at + 4].try_into().unwrap()),
-            s.light.power as f32,
-            "{program:?}"
-        );
-
-        let mut odd = blocks.clone();
-        odd[0].members[0].name = "notInTheScene".into();
-        match uniforms::uniform_buffers(&s, &odd, clip) {
-            Err(Error::Interface(message)) => {
-                assert!(message.contains("notInTheScene"), "{message}")
-            }
-            other => panic!("expected an interface error, got {other:?}"),
-        }
     }
 }
 
@@ -461,7 +484,7 @@ fn render_hlsl_and_glsl_outputs_read_back_by_glslang() {
                 &scene(program, 64),
             )
             .unwrap_or_else(|e| panic!("{program:?} {target:?}: {e}"));
-            assert_identical_inputs(&m);
+            assert_identical_inputs(&m, bound(program));
         }
     }
 }
@@ -477,7 +500,11 @@ fn render_phong_mode_identical_inputs() {
         let compiled = compile(program, Via::Naga);
         let m = accuracy::measure(&mut gpu(), &compiled, program, Via::Naga, &phong)
             .unwrap_or_else(|e| panic!("{program:?}: {e}"));
-        assert_identical_inputs(&m);
+        let want = match program {
+            Program::BlinnPhongGouraud => &GOURAUD_PHONG_MODE,
+            _ => &PHONG_MODE,
+        };
+        assert_identical_inputs(&m, want);
         let blinn = measure(program, Via::Naga, 64);
         assert_ne!(
             m.frame.unorm.pixels, blinn.frame.unorm.pixels,

@@ -91,7 +91,9 @@ fn each_stored_input_is_a_located_error_or_a_valid_file() {
     #[rustfmt::skip]
     let cases: &[(&str, Target, Expected)] = &[
         ("contained_hlsl_immediates.vert", HLSL, None),
+        ("contained_hlsl_immediates.vert", WGSL, Some(((5, 31), "WGSL has no immediate data (push constants): `VertexPushConstants`"))),
         ("contained_msl_f64.frag", MSL, Some(((4, 18), "Metal has no 64-bit floating point"))),
+        ("contained_msl_f64.frag", WGSL, Some(((4, 18), "WGSL has no 64-bit floating point"))),
         ("contained_wgsl_unreachable.wgsl", WGSL, Some(((2, 11), "cannot write this `override`'s initializer"))),
         ("contained_wgsl_unreachable.wgsl", SPV, Some(((1, 11), "the file declares no entry point, and SPIR-V output needs one"))),
         ("glsl_out_bitcount.frag", ES300, Some(((5, 9), "GLSL ES 3.00 has no `bitCount`"))),

@@ -257,7 +257,7 @@ fn assert_same_image(name: &str, scene: &Scene, a: &CompiledProgram, b: &Compile
         first.messages,
         again.messages
     );
-    let d = specialized::difference(&first, &again);
+    let d = specialized::difference(&first, &again, None);
     eprintln!("{name}: {d:?}");
     assert!(d.max_lsb <= 1, "{name}: {d:?}");
     let distinct: std::collections::HashSet<_> = again.unorm.pixels.iter().collect();

@@ -8,12 +8,13 @@ use std::sync::MutexGuard;
 
 use halfway::{Source, Via};
 use halfway_run::accuracy;
+use halfway_run::compare;
 use halfway_run::crosscheck::{self, CrosscheckReport, Request};
 use halfway_run::feed::FeedFile;
 use halfway_run::gl::{canonical, Api, GlContext};
+use halfway_run::reference::AnalyticRender;
 use halfway_run::scene::{Program, Scene};
 use halfway_run::smoke::max_lsb;
-use halfway_run::texture::{Texture, TextureKind};
 use halfway_run::vulkan::Gpu;
 use halfway_run::CompiledProgram;
 
@@ -30,7 +31,9 @@ fn small_scene(width: u32, height: u32) -> Scene {
     }
 }
 
-/// Cross-checks `frag` (on the full-screen quad, or with `vert`) with `uniforms` (TOML).
+/// Cross-checks `frag` (on the full-screen quad, or with `vert`) with `uniforms` (TOML),
+/// held to 0 LSB: the construct table's figure for most rows (the others say theirs with
+/// [`check_within`]).
 fn check(vert: Option<&str>, frag: &str, uniforms: &str, scene: Scene) -> CrosscheckReport {
     check_drawn(vert, frag, uniforms, scene, false)
 }
@@ -42,7 +45,7 @@ fn check_drawn(
     scene: Scene,
     points: bool,
 ) -> CrosscheckReport {
-    check_within(vert, frag, uniforms, scene, points, 1)
+    check_within(vert, frag, uniforms, scene, points, 0)
 }
 
 /// [`check_drawn`] with a tolerance other than 1 LSB.
@@ -110,8 +113,9 @@ fn dialect_decides_the_context() {
 
 /// `render --backend gl` for each canonical program: the original source in GL and every
 /// GLSL output in GL, against lavapipe's render and the f64 reference. The README's table
-/// "The GL oracle" holds these figures.
-fn gl_rows(program: Program) -> canonical::GlReport {
+/// "The GL oracle" holds these figures. With the rows, lavapipe's measurement (its analytic
+/// truth included).
+fn gl_rows(program: Program) -> (canonical::GlReport, accuracy::Measured) {
     let scene = Scene {
         program,
         ..small_scene(128, 128)
@@ -119,7 +123,38 @@ fn gl_rows(program: Program) -> canonical::GlReport {
     let compiled = CompiledProgram::canonical(program, Via::Naga).unwrap();
     let measured = accuracy::measure(&mut gpu(), &compiled, program, Via::Naga, &scene)
         .unwrap_or_else(|e| panic!("{e}"));
-    canonical::measure(&compiled, program, &measured, &scene).unwrap_or_else(|e| panic!("{e}"))
+    let report =
+        canonical::measure(&compiled, program, &measured, &scene).unwrap_or_else(|e| panic!("{e}"));
+    (report, measured)
+}
+
+/// GL's image of a row against the analytic truth, away from silhouettes: the check that sees
+/// a GLSL output's vertex stage or varyings gone wrong, which the identical-inputs reference
+/// (shaded at lavapipe's captured varyings) cannot. Measured at 128×128: per fragment 97.11%
+/// within 1 LSB, max 5 LSB (the `mediump` original 96.28%, 5 LSB); Gouraud 33.9 dB, max 34
+/// LSB (it interpolates colours).
+fn assert_gl_row_near_the_analytic_truth(
+    program: Program,
+    row: &canonical::GlRow,
+    m: &accuracy::Measured,
+) {
+    let truth = &m.analytic;
+    let interior = AnalyticRender::and(&truth.covered, &truth.interior_mask(1));
+    let a = compare::compare_unorm8(&row.image, &truth.image, Some(&interior));
+    eprintln!(
+        "{program:?} {}: analytic {:.4} within 1 LSB, max {} LSB, {:.1} dB",
+        row.source, a.share_within_1_lsb, a.max_lsb, a.psnr_db
+    );
+    assert!(a.pixels_compared > 5000, "{program:?} {}: {a}", row.source);
+    let close = match (program, row.source.as_str()) {
+        (Program::BlinnPhongGouraud, _) => a.psnr_db >= 33.0 && a.max_lsb <= 35,
+        _ => a.share_within_1_lsb >= 0.96 && a.max_lsb <= 5,
+    };
+    assert!(
+        close,
+        "{program:?} {} against the analytic truth: {a}",
+        row.source
+    );
 }
 
 #[test]
@@ -129,7 +164,7 @@ fn every_glsl_output_drawn_by_gl_matches_lavapipe_and_the_reference() {
         Program::BlinnPhongGouraud,
         Program::Hlsl,
     ] {
-        let report = gl_rows(program);
+        let (report, measured) = gl_rows(program);
         let outputs: Vec<_> = report
             .rows
             .iter()
@@ -147,19 +182,21 @@ fn every_glsl_output_drawn_by_gl_matches_lavapipe_and_the_reference() {
                     row.source
                 );
             }
+            assert_gl_row_near_the_analytic_truth(program, row, &measured);
         }
     }
 }
 
 #[test]
 fn gouraud_original_in_gl_matches_lavapipe_within_1_lsb() {
-    let report = gl_rows(Program::BlinnPhongGouraud);
+    let (report, measured) = gl_rows(Program::BlinnPhongGouraud);
     let row = &report.rows[0];
     assert_eq!(row.source, "original");
     assert_eq!(row.api, Api::Gles2);
     for m in [&row.vs_lavapipe, &row.vs_reference] {
         assert!(m.max_lsb <= 1 && m.share_within_1_lsb == 1.0, "{m}");
     }
+    assert_gl_row_near_the_analytic_truth(Program::BlinnPhongGouraud, row, &measured);
 }
 
 /// `blinn_phong.frag` says `precision mediump float`: Mesa's GL ES honours it on llvmpipe
@@ -168,9 +205,10 @@ fn gouraud_original_in_gl_matches_lavapipe_within_1_lsb() {
 /// 1 LSB; as written, they differ by at most 4 LSB (the README's figure).
 #[test]
 fn per_fragment_original_differs_only_by_mediump() {
-    let report = gl_rows(Program::BlinnPhong);
+    let (report, measured) = gl_rows(Program::BlinnPhong);
     let row = &report.rows[0];
     assert_eq!(row.source, "original");
+    assert_gl_row_near_the_analytic_truth(Program::BlinnPhong, row, &measured);
     assert!(
         row.vs_lavapipe.max_lsb > 1,
         "mediump made no difference: {}",
@@ -183,11 +221,14 @@ fn per_fragment_original_differs_only_by_mediump() {
         .text()
         .unwrap()
         .replace("precision mediump float;", "precision highp float;");
-    let report = check(
+    // The oracle table's "100% / 1 LSB": 99.994% exact, one pixel 1 LSB off.
+    let report = check_within(
         Some(vert.text().unwrap()),
         &highp,
         "",
         small_scene(128, 128),
+        false,
+        1,
     );
     assert_match(&report);
 }
@@ -202,7 +243,7 @@ fn gl_frag_data_0() {
 #[test]
 fn gl_frag_coord() {
     let frag = "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(gl_FragCoord.x / 96.0, gl_FragCoord.y / 48.0, gl_FragCoord.z, 1.0);\n}\n";
-    assert_match(&check(None, frag, "", small_scene(96, 48)));
+    assert_match(&check_within(None, frag, "", small_scene(96, 48), false, 1));
 }
 
 /// The vertex shader mirrors the upper half of the sphere, so its triangles turn their
@@ -458,252 +499,8 @@ fn desktop_glsl_120_pair_in_a_compatibility_context() {
     assert_match(&report);
 }
 
-/// The generated texture has its full chain (32 down to 1), each level its own blue (what
-/// `assert_mip_levels_seen` counts), each cube face its own texels.
-#[test]
-fn generated_texture_has_distinct_levels_and_faces() {
-    let t = Texture::generated(TextureKind::Cube, "env");
-    assert_eq!(t.level_count(), 6);
-    for (level, faces) in t.levels.iter().enumerate() {
-        let s = t.level_size(level as u32) as usize;
-        assert_eq!(s, 32 >> level);
-        assert_eq!(faces.len(), 6);
-        assert!(faces.iter().all(|f| f.len() == s * s * 4));
-        for (i, a) in faces.iter().enumerate() {
-            for b in &faces[i + 1..] {
-                assert_ne!(a, b, "two faces of level {level} are equal");
-            }
-        }
-    }
-    let blues: Vec<u8> = t.levels.iter().map(|l| l[0][2]).collect();
-    assert_eq!(blues, [20, 60, 100, 140, 180, 220]);
-}
-
-/// The pattern depends on the sampler's name (two samplers swapped would show) and on
-/// nothing else (both runners generate the same bytes).
-#[test]
-fn generated_texture_depends_on_the_name_only() {
-    let a = Texture::generated(TextureKind::TwoD, "a");
-    assert_ne!(
-        a.levels[0],
-        Texture::generated(TextureKind::TwoD, "b").levels[0]
-    );
-    assert_eq!(a, Texture::generated(TextureKind::TwoD, "a"));
-}
-
-/// An array of samplers is refused by the GL runner, located at its declaration: never a
-/// silent black texture.
-#[test]
-fn sampler_array_is_a_located_refusal() {
-    let frag = "precision highp float;\nvarying vec2 uv;\nuniform sampler2D tex[2];\nvoid main() { gl_FragColor = texture2D(tex[0], uv) + texture2D(tex[1], uv); }\n";
-    // The GL runner alone (halfway's lowering refuses sampler arrays too, first, in a
-    // cross-check; that is the lowering's test): this is the GL runner's refusal.
-    use halfway_run::feed::{Geometry, SceneFeed};
-    use halfway_run::gl::GlShader;
-    let vert = "attribute vec3 position;\nvarying vec2 uv;\nvoid main() { uv = position.xy; gl_Position = vec4(position, 1.0); }\n";
-    let scene = small_scene(16, 16);
-    let geometry = Geometry::full_screen_quad();
-    let feed =
-        SceneFeed::new(&scene, halfway_run::ClipDepth::MinusOneToOne).with_geometry(&geometry);
-    let drawn = halfway_run::gl::render(
-        GlShader {
-            file: "tex.vert",
-            text: vert,
-        },
-        GlShader {
-            file: "tex.frag",
-            text: frag,
-        },
-        &feed,
-        false,
-        &geometry,
-        &scene,
-    );
-    match drawn {
-        Err(halfway_run::Error::Shader(d)) => {
-            assert_eq!(d.0[0].line_col(frag), Some((3, 19)), "{}", d.0[0].message);
-            assert!(
-                d.0[0].message.contains("no arrays of samplers"),
-                "{}",
-                d.0[0].message
-            );
-        }
-        other => panic!("expected a located refusal, got {other:?}"),
-    }
-}
-
-/// The generated textures code each mip level in blue (20, 60, 100, ...): GL's image of the
-/// original must show at least `levels` of them blended, or a lost bias or `Lod` could not
-/// show in the comparison.
-fn assert_mip_levels_seen(report: &CrosscheckReport, levels: usize) {
-    let mut blues: Vec<u8> = report.gl_image.pixels.iter().map(|p| p[2]).collect();
-    blues.sort_unstable();
-    blues.dedup();
-    assert!(
-        blues.len() >= levels,
-        "GL's image shows blues {blues:?}: fewer than {levels} mip levels sampled"
-    );
-}
-
-const TEXTURED_QUAD: &str = "precision highp float;\nvarying vec2 uv;\nuniform sampler2D tex;\n";
-
-/// `texture2D` on the full-screen quad, the coordinates scaled past 1 (GL's repeat wrap)
-/// so that the 32-texel texture is minified: every pixel blends level 1 into level 0.
-#[test]
-fn texture_2d() {
-    let frag = format!(
-        "{TEXTURED_QUAD}void main() {{ gl_FragColor = texture2D(tex, uv * 2.5 - 0.25); }}\n"
-    );
-    let report = check(None, &frag, "", small_scene(64, 64));
-    assert_match(&report);
-    let level_0_blue = 20;
-    assert!(
-        report.gl_image.pixels.iter().all(|p| p[2] > level_0_blue),
-        "GL sampled level 0 alone: no mipmapping was compared"
-    );
-}
-
-/// `texture2D` with a bias growing across the image to 1.5: levels 0 to 2 blended.
-#[test]
-fn texture_2d_bias() {
-    let frag = format!(
-        "{TEXTURED_QUAD}void main() {{ gl_FragColor = texture2D(tex, uv * 2.0, 1.5 * uv.x); }}\n"
-    );
-    let report = check(None, &frag, "", small_scene(64, 64));
-    assert_match(&report);
-    assert_mip_levels_seen(&report, 3);
-}
-
-/// The coordinates of the projective tests: s and t over a q that varies across the image.
-const PROJ_VEC3: &str = "vec3(uv * 3.0, 1.0 + uv.y)";
-const PROJ_VEC4: &str = "vec4(uv * 3.0, 7.0, 1.0 + uv.x)";
-
-/// A perspective division feeding texture coordinates is where GL's and lavapipe's
-/// drawings of the same shader differ by up to 2 LSB on 2 % of the pixels: the same 2 LSB
-/// appear with the division written out (`texture2D(tex, p.xy / p.z)`), which the
-/// `texture_2d_proj_is_the_division_on_both_sides` test shows draws exactly what
-/// `texture2DProj` draws, on each side. So the bound of the two projective tests is 2 LSB,
-/// and what is proven about the lowering is that exact equality.
-const PROJ_TOLERANCE_LSB: u32 = 2;
-
-/// `texture2DProj` with a `vec3`: s and t divided by the third component.
-#[test]
-fn texture_2d_proj_vec3() {
-    let frag = format!(
-        "{TEXTURED_QUAD}void main() {{ gl_FragColor = texture2DProj(tex, {PROJ_VEC3}); }}\n"
-    );
-    let report = check_within(
-        None,
-        &frag,
-        "",
-        small_scene(64, 64),
-        false,
-        PROJ_TOLERANCE_LSB,
-    );
-    assert_match(&report);
-    assert_mip_levels_seen(&report, 2);
-}
-
-/// `texture2DProj` with a `vec4` and a bias: divided by the fourth component, the third
-/// ignored (a lowering that divided by z would sample elsewhere).
-#[test]
-fn texture_2d_proj_vec4() {
-    let frag = format!(
-        "{TEXTURED_QUAD}void main() {{ gl_FragColor = texture2DProj(tex, {PROJ_VEC4}, 0.5); }}\n"
-    );
-    let report = check_within(
-        None,
-        &frag,
-        "",
-        small_scene(64, 64),
-        false,
-        PROJ_TOLERANCE_LSB,
-    );
-    assert_match(&report);
-    assert_mip_levels_seen(&report, 2);
-}
-
-/// `texture2DProj(tex, p)` is `texture2D(tex, p.xy / p.z)` (vec3) and
-/// `texture2D(tex, p.xy / p.w, bias)` (vec4) by ESSL 1.00 §8.7: GL's drawing of each Proj
-/// form equals GL's drawing of the division written out, and halfway's translation of it
-/// drawn on lavapipe equals the translation of the division, pixel for pixel.
-#[test]
-fn texture_2d_proj_is_the_division_on_both_sides() {
-    for (proj, division) in [
-        (
-            format!("texture2DProj(tex, {PROJ_VEC3})"),
-            format!("texture2D(tex, {PROJ_VEC3}.xy / {PROJ_VEC3}.z)"),
-        ),
-        (
-            format!("texture2DProj(tex, {PROJ_VEC4}, 0.5)"),
-            format!("texture2D(tex, {PROJ_VEC4}.xy / {PROJ_VEC4}.w, 0.5)"),
-        ),
-    ] {
-        let draw = |call: &str| {
-            let frag = format!("{TEXTURED_QUAD}void main() {{ gl_FragColor = {call}; }}\n");
-            check_within(
-                None,
-                &frag,
-                "",
-                small_scene(64, 64),
-                false,
-                PROJ_TOLERANCE_LSB,
-            )
-        };
-        let (p, d) = (draw(&proj), draw(&division));
-        assert_eq!(
-            max_lsb(&p.gl_image, &d.gl_image),
-            0,
-            "GL: {proj} vs {division}"
-        );
-        for (pp, dp) in p.paths.iter().zip(&d.paths) {
-            assert_eq!(
-                max_lsb(&pp.image, &dp.image),
-                0,
-                "lavapipe via {}: {proj} vs {division}",
-                pp.via
-            );
-        }
-    }
-}
-
-/// `texture2DLod` in the vertex shader (vertex texture fetch: no derivatives there), the
-/// level varying over the sphere from 0 to 4, the colour interpolated to the fragments.
-#[test]
-fn texture_2d_lod_in_the_vertex_shader() {
-    let vert = "attribute vec3 position;\nuniform mat4 projection, modelview;\nuniform sampler2D tex;\nvarying vec4 c;\nvoid main() {\n  c = texture2DLod(tex, position.xy * 0.5 + 0.5, 2.0 + 2.0 * position.y);\n  gl_Position = projection * modelview * vec4(position, 1.0);\n}\n";
-    let frag = "precision highp float;\nvarying vec4 c;\nvoid main() { gl_FragColor = c; }\n";
-    let report = check(Some(vert), frag, "", small_scene(64, 64));
-    assert_match(&report);
-    assert_mip_levels_seen(&report, 3);
-}
-
-const CUBE_VERT: &str = "attribute vec3 position;\nattribute vec3 normal;\nuniform mat4 projection, modelview;\nvarying vec3 n;\nvoid main() { n = normal; gl_Position = projection * modelview * vec4(position, 1.0); }\n";
-
-/// `textureCube` by the sphere's normals: the faces the sphere shows, each tinted its own.
-#[test]
-fn texture_cube() {
-    let frag = "precision highp float;\nvarying vec3 n;\nuniform samplerCube env;\nvoid main() { gl_FragColor = textureCube(env, n); }\n";
-    let report = check(Some(CUBE_VERT), frag, "", small_scene(64, 64));
-    assert_match(&report);
-}
-
-/// `textureCube` with a bias of 2: levels 2 and 3 of each face.
-#[test]
-fn texture_cube_bias() {
-    let frag = "precision highp float;\nvarying vec3 n;\nuniform samplerCube env;\nvoid main() { gl_FragColor = textureCube(env, n, 2.0); }\n";
-    let report = check(Some(CUBE_VERT), frag, "", small_scene(64, 64));
-    assert_match(&report);
-    assert_mip_levels_seen(&report, 2);
-}
-
-/// Two samplers at once, one in each stage's list: each name gets its own texture on both
-/// sides (swapped bindings would show).
-#[test]
-fn two_samplers() {
-    let frag = "precision highp float;\nvarying vec2 uv;\nuniform sampler2D a;\nuniform sampler2D b;\nvoid main() { gl_FragColor = vec4(texture2D(a, uv).rg, texture2D(b, uv * 2.0).rb); }\n";
-    assert_match(&check(None, frag, "", small_scene(64, 64)));
-}
+#[path = "gl_textures.rs"]
+mod textures;
 
 /// The feed file's values: structs flatten to `s.member`, arrays of tables to
 /// `a[i].member`, nested lists flatten in order, and a string that names no role is located.
