@@ -1,7 +1,7 @@
 //! What naga's WGSL writer cannot write, or writes in a form naga's own WGSL parser does not
 //! read back: the WGSL specification's nesting limit, the parser's recursion limit on types
-//! and expressions, `override` initializers the writer panics on, and the 1D textures WGSL
-//! lacks.
+//! and expressions, `override` initializers the writer panics on, and what WebGPU lacks (1D
+//! textures, `f64`, immediate data, subgroup operations without `enable subgroups;`).
 
 use std::ops::Range;
 
@@ -47,6 +47,11 @@ pub(super) fn check(subject: &Subject<'_>) -> Result<(), Diagnostic> {
             "WebGPU has no `var<immediate>` (naga reads it only as a native wgpu extension); use a uniform buffer in the source, or another target",
         ));
     }
+    subject.refuse_found(
+        subgroup_operation(module),
+        "WGSL output cannot hold subgroup operations",
+        "WebGPU needs `enable subgroups;` for them, which naga's WGSL writer does not write and naga's WGSL reader does not yet take (\"the `subgroups` enable-extension is not yet supported\"); SPIR-V 1.3, MSL, GLSL and HLSL output can hold them",
+    )?;
     subject.refuse_found(
         walk::functions(module).find_map(|f| too_deep(&f.body)),
         format!("WGSL allows at most {WGSL_BRACE_NESTING} nested blocks in a function, and this statement is deeper"),
@@ -107,6 +112,25 @@ fn one_d_texture(module: &Module) -> Option<(Handle<GlobalVariable>, &str, &'sta
             (false, _) => return None,
         };
         Some((h, var.name.as_deref().unwrap_or("(unnamed)"), missing))
+    })
+}
+
+/// The first subgroup operation (ballot, collective operation, gather) of any function: where
+/// it is, or `Some(None)` where it has no span.
+fn subgroup_operation(module: &Module) -> Option<Option<Range<usize>>> {
+    walk::functions(module).find_map(|f| {
+        walk::find_statement(&f.body, |statement, span, around| {
+            matches!(
+                statement,
+                naga::Statement::SubgroupBallot { .. }
+                    | naga::Statement::SubgroupCollectiveOperation { .. }
+                    | naga::Statement::SubgroupGather { .. }
+            )
+            .then(|| {
+                span.to_range()
+                    .or_else(|| around.iter().rev().find_map(|e| e.span.to_range()))
+            })
+        })
     })
 }
 

@@ -149,7 +149,8 @@ fn assert_analytic_close(v: &Variant, m: &accuracy::Measured) {
 
 /// The largest difference from its own f64 reference on identical inputs a variant may show
 /// (measured on lavapipe at 96×96): none for most, 1 LSB where the gamma is `sqrt` (99.986%
-/// exact) or the attachment's sRGB curve (93.9% exact), 2 LSB for `f16`'s 16-bit
+/// exact), the fitted cubic (`gamma_fit`: f32's evaluation against f64's, 99.986% exact) or
+/// the attachment's sRGB curve (93.9% exact), 2 LSB for `f16`'s 16-bit
 /// arithmetic (87.0% exact; with `fp16_safe` 1 LSB, 88.5% exact).
 fn own_max_lsb(v: &Variant) -> u32 {
     if v.precision == variant::PrecisionAxis::F16 {
@@ -159,7 +160,7 @@ fn own_max_lsb(v: &Variant) -> u32 {
         } else {
             2
         }
-    } else if matches!(v.forms.gamma, Gamma::Sqrt | Gamma::Srgb) {
+    } else if matches!(v.forms.gamma, Gamma::Sqrt | Gamma::Fit | Gamma::Srgb) {
         1
     } else {
         0
