@@ -210,3 +210,12 @@ fn the_source_s_float_precision_comes_back_when_asked() {
     let vert = write("blinn_phong.vert", EsslPrecision::AsWritten);
     assert!(vert.contains("precision highp float;"), "{vert}");
 }
+
+#[test]
+fn gl_frag_coord_is_refused_at_the_users_read_of_it() {
+    // The module's fragment position runs down from the top, ES 1.00's up from the bottom:
+    // refused where the user's shader reads it (the entry point's argument, which the
+    // lowering made, has no place in the file).
+    let text = "precision mediump float;\nuniform vec2 u_resolution;\nvoid main() {\n    vec2 st = gl_FragCoord.xy / u_resolution;\n    gl_FragColor = vec4(st, 0.0, 1.0);\n}\n";
+    refused("coord.frag", text, "4:15", "`gl_FragCoord`");
+}

@@ -180,6 +180,14 @@ impl Interface {
         match binding {
             Binding::BuiltIn(BuiltIn::FrontFacing) => Ok("gl_FrontFacing".into()),
             Binding::BuiltIn(BuiltIn::PointCoord) => Ok("gl_PointCoord".into()),
+            Binding::BuiltIn(BuiltIn::Position { .. }) => Err(fragment_position_refusal(
+                module,
+                span,
+                Why::new(
+                    "ES 1.00 output cannot read the fragment's position (`gl_FragCoord`) as the module means it",
+                    "the module's y runs down from the top (naga's convention), ES 1.00's gl_FragCoord up from the bottom, and the file would need the viewport's height to turn one into the other; GLSL ES 3.00 output can hold it",
+                ),
+            )),
             Binding::BuiltIn(other) => Err(Refusal::at(
                 span,
                 Why::new(
@@ -479,4 +487,31 @@ fn module_uses_derivatives(module: &Module) -> bool {
             .iter()
             .any(|(_, e)| matches!(e, naga::Expression::Derivative { .. }))
     })
+}
+
+/// The refusal of the fragment's position at the user's reads of it: the entry point's
+/// argument has no place in a legacy source (the lowering made it), but the reads of the
+/// private global the front end keeps it in (`gl_FragCoord`) do.
+fn fragment_position_refusal(module: &Module, argument: naga::Span, why: Why) -> Refusal {
+    let globals: Vec<_> = module
+        .global_variables
+        .iter()
+        .filter(|(_, g)| {
+            g.space == naga::AddressSpace::Private
+                && g.name
+                    .as_deref()
+                    .is_some_and(|n| n.starts_with("gl_FragCoord"))
+        })
+        .map(|(h, _)| h)
+        .collect();
+    let mut spans = vec![argument];
+    for f in crate::walk::functions(module) {
+        spans.extend(f.expressions.iter().filter_map(|(h, e)| match e {
+            naga::Expression::GlobalVariable(g) if globals.contains(g) => {
+                Some(f.expressions.get_span(h))
+            }
+            _ => None,
+        }));
+    }
+    Refusal::at_any(spans, globals.first().copied(), why)
 }
