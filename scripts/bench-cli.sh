@@ -6,7 +6,8 @@
 #   3. glslangValidator -V, then spirv-cross --msl, on that GLSL 450.
 # hyperfine runs each without a shell (-N), after warm-up runs, and prints the ratios. Then
 # halfway and naga run again interleaved, pair by pair (a slow stretch of the machine lands
-# on both), with the median of the pairs' ratios; and `halfway emit` (all 30 outputs).
+# on both), with the median of the pairs' ratios; and `halfway emit` (all 36 outputs: six
+# canonical stages in six targets).
 # Needs: `cargo install naga-cli --version 30.0.1`, `apt-get install hyperfine`, and
 # scripts/setup.sh (glslang, spirv-cross). Usage: scripts/bench-cli.sh [RUNS]
 set -euo pipefail
@@ -39,7 +40,7 @@ print(f"  halfway / naga:                 {h / n:7.2f}   (goal: <= 1.5)")
 print(f"  glslang+spirv-cross / halfway:  {g / h:7.2f}   (goal: >= 20)")
 PY
 python3 - "$halfway" "$runs" <<'PY'
-import statistics, subprocess, sys, time
+import os, statistics, subprocess, sys, time
 halfway, runs = sys.argv[1], int(sys.argv[2])
 ours = [halfway, "translate", "blinn_phong.frag", "-o", "h.metal"]
 naga = ["naga", "--input-kind", "glsl", "--shader-stage", "frag", "--metal-version", "2.1", "lowered.frag", "n.metal"]
@@ -56,5 +57,6 @@ q1, _, q3 = statistics.quantiles(ratios, n=4)
 print(f"interleaved, {runs} pairs: halfway / naga median {statistics.median(ratios):.2f} (quartiles {q1:.2f}, {q3:.2f}; goal: <= 1.25)")
 print("  (each time includes Python's process spawn, the same on both sides, which narrows the ratio)")
 emits = [seconds(emit) for _ in range(30)]
-print(f"halfway emit (30 outputs), median of 30: {statistics.median(emits) * 1e3:.1f} ms (goal: <= 25)")
+outputs = len([n for n in os.listdir("emitted") if not n.endswith(".json")])
+print(f"halfway emit ({outputs} outputs), median of 30: {statistics.median(emits) * 1e3:.1f} ms (goal: <= 25)")
 PY
