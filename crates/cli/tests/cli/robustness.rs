@@ -116,23 +116,30 @@ fn each_stored_input_is_a_located_error_or_a_valid_file() {
         ("unlocated_wgsl_type_too_large.wgsl", WGSL, Some(((1, 37), "type is too large"))),
     ];
     for &(name, target, expected) in cases {
-        let text = read(name);
-        let stage = Source::new(name, text.clone())
-            .stage_from_extension()
-            .unwrap_or(Stage::Fragment);
-        match (
-            translate(name, &text, target, &FrontOptions::default()),
-            expected,
-        ) {
-            (Ok(output), None) => check_output(&output, target, stage),
-            (Err(errors), Some((at, message))) => {
-                let (line_col, first) = located(name, &text, &errors);
-                assert_eq!(line_col, at, "{name}: {first}");
-                assert!(first.contains(message), "{name}: {first}");
-            }
-            (Ok(_), Some(_)) => panic!("{name}: translated, but should be refused"),
-            (Err(e), None) => panic!("{name}: refused, but should translate: {e}"),
+        assert_stored_input(name, target, expected);
+    }
+}
+
+/// The stored input `name` translated to `target`: a file its checker accepts where
+/// `expected` is `None`, else the error at `expected`'s line and column with its words.
+pub(crate) fn assert_stored_input(name: &str, target: Target, expected: Expected) {
+    let text = read(name);
+    let stage = Source::new(name, text.clone())
+        .stage_from_extension()
+        .unwrap_or(Stage::Fragment);
+    let what = format!("{name} → {}", target.name());
+    match (
+        translate(name, &text, target, &FrontOptions::default()),
+        expected,
+    ) {
+        (Ok(output), None) => check_output(&output, target, stage),
+        (Err(errors), Some((at, message))) => {
+            let (line_col, first) = located(name, &text, &errors);
+            assert_eq!(line_col, at, "{what}: {first}");
+            assert!(first.contains(message), "{what}: {first}");
         }
+        (Ok(_), Some(_)) => panic!("{what}: translated, but should be refused"),
+        (Err(e), None) => panic!("{what}: refused, but should translate: {e}"),
     }
 }
 

@@ -10,7 +10,9 @@ use halfway::{FrontOptions, Output, Source, Stage, Target, Via};
 use halfway_run::scene::Scene;
 use halfway_run::smoke::Program;
 
-use crate::robustness::{check_output, halfway_cli, located, read, translate, Expected};
+use crate::robustness::{
+    assert_stored_input, check_output, halfway_cli, located, read, translate, Expected,
+};
 use crate::robustness::{ES300, HLSL, MSL, SPV, WGSL};
 use crate::tools;
 
@@ -31,25 +33,8 @@ fn second_round_inputs_translate_or_name_what_the_target_lacks() {
         ("contained_binding_arrays_dynamic.spv", &[SPV, WGSL, MSL], None),
     ];
     for &(name, targets, expected) in cases {
-        let text = read(name);
-        let stage = Source::new(name, text.clone())
-            .stage_from_extension()
-            .unwrap_or(Stage::Fragment);
         for &target in targets {
-            let what = format!("{name} → {}", target.name());
-            match (
-                translate(name, &text, target, &FrontOptions::default()),
-                expected,
-            ) {
-                (Ok(output), None) => check_output(&output, target, stage),
-                (Err(errors), Some((at, message))) => {
-                    let (line_col, first) = located(name, &text, &errors);
-                    assert_eq!(line_col, at, "{what}: {first}");
-                    assert!(first.contains(message), "{what}: {first}");
-                }
-                (Ok(_), Some(_)) => panic!("{what}: translated, but should be refused"),
-                (Err(e), None) => panic!("{what}: refused, but should translate: {e}"),
-            }
+            assert_stored_input(name, target, expected);
         }
     }
 }
