@@ -8,6 +8,31 @@
 //! first), then instructions, each one's first word holding its word count (high half) and
 //! opcode (low half).
 
+/// The opcodes halfway's SPIR-V passes read, from the `spirv` crate's table of the
+/// specification (one place, not a number per file).
+pub(crate) const OP_CAPABILITY: u32 = spirv::Op::Capability as u32;
+pub(crate) const OP_COMPOSITE_CONSTRUCT: u32 = spirv::Op::CompositeConstruct as u32;
+pub(crate) const OP_CONSTANT: u32 = spirv::Op::Constant as u32;
+pub(crate) const OP_CONSTANT_COMPOSITE: u32 = spirv::Op::ConstantComposite as u32;
+pub(crate) const OP_DECORATE: u32 = spirv::Op::Decorate as u32;
+pub(crate) const OP_FUNCTION: u32 = spirv::Op::Function as u32;
+pub(crate) const OP_FUNCTION_END: u32 = spirv::Op::FunctionEnd as u32;
+pub(crate) const OP_FUNCTION_PARAMETER: u32 = spirv::Op::FunctionParameter as u32;
+pub(crate) const OP_LABEL: u32 = spirv::Op::Label as u32;
+pub(crate) const OP_LINE: u32 = spirv::Op::Line as u32;
+pub(crate) const OP_NO_LINE: u32 = spirv::Op::NoLine as u32;
+pub(crate) const OP_SOURCE: u32 = spirv::Op::Source as u32;
+pub(crate) const OP_SPEC_CONSTANT: u32 = spirv::Op::SpecConstant as u32;
+pub(crate) const OP_SPEC_CONSTANT_COMPOSITE: u32 = spirv::Op::SpecConstantComposite as u32;
+pub(crate) const OP_TYPE_ARRAY: u32 = spirv::Op::TypeArray as u32;
+pub(crate) const OP_TYPE_BOOL: u32 = spirv::Op::TypeBool as u32;
+pub(crate) const OP_TYPE_FLOAT: u32 = spirv::Op::TypeFloat as u32;
+pub(crate) const OP_TYPE_INT: u32 = spirv::Op::TypeInt as u32;
+pub(crate) const OP_TYPE_MATRIX: u32 = spirv::Op::TypeMatrix as u32;
+pub(crate) const OP_TYPE_STRUCT: u32 = spirv::Op::TypeStruct as u32;
+pub(crate) const OP_TYPE_VECTOR: u32 = spirv::Op::TypeVector as u32;
+pub(crate) const OP_VARIABLE: u32 = spirv::Op::Variable as u32;
+
 /// The first word of every SPIR-V module.
 pub const MAGIC: u32 = 0x0723_0203;
 

@@ -17,12 +17,10 @@ use naga::{Expression, Literal, Module, Scalar};
 
 use super::spv;
 use crate::spirv_words;
+use crate::spirv_words::{
+    OP_CONSTANT, OP_CONSTANT_COMPOSITE, OP_DECORATE, OP_SPEC_CONSTANT, OP_SPEC_CONSTANT_COMPOSITE,
+};
 
-const OP_DECORATE: u32 = 71;
-const OP_CONSTANT: u32 = 43;
-const OP_CONSTANT_COMPOSITE: u32 = 44;
-const OP_SPEC_CONSTANT: u32 = 50;
-const OP_SPEC_CONSTANT_COMPOSITE: u32 = 51;
 const DECORATION_SPEC_ID: u32 = 1;
 
 /// An override this pass can keep: the key naga's `process_overrides` takes, its SpecId, its

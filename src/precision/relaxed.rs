@@ -10,14 +10,11 @@
 //! `OpFunction` and `OpFunctionEnd` whose result type is one of them; the `OpDecorate`s go
 //! where the annotations end, just before the first type declaration.
 
+use crate::spirv_words::{
+    OP_DECORATE, OP_FUNCTION, OP_FUNCTION_END, OP_TYPE_FLOAT, OP_TYPE_MATRIX, OP_TYPE_VECTOR,
+};
 use std::collections::HashSet;
 
-const OP_TYPE_FLOAT: u32 = 22;
-const OP_TYPE_VECTOR: u32 = 23;
-const OP_TYPE_MATRIX: u32 = 24;
-const OP_FUNCTION: u32 = 54;
-const OP_FUNCTION_END: u32 = 56;
-const OP_DECORATE: u32 = 71;
 const RELAXED_PRECISION: u32 = 0;
 /// `OpTypeVoid` ..= `OpTypeForwardPointer`: the first of these ends the annotations.
 const TYPES: std::ops::RangeInclusive<u32> = 19..=39;

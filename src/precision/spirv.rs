@@ -2,9 +2,10 @@
 //! declare `Float16`, so the device must have the feature?), on the crate's one instruction
 //! reader, [`crate::spirv_words`].
 
+use crate::spirv_words::OP_CAPABILITY;
+
 /// `OpCapability Float16`: what a module with f16 arithmetic declares.
 pub const FLOAT16: u32 = 9;
-const OP_CAPABILITY: u32 = 17;
 
 /// Whether `words` declare `OpCapability capability` (false for words that are no module).
 pub fn declares(words: &[u32], capability: u32) -> bool {

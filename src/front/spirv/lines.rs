@@ -16,11 +16,8 @@
 use std::ops::Range;
 
 use crate::spirv_words::{instructions, Malformed, HEADER_WORDS};
+use crate::spirv_words::{OP_FUNCTION_END, OP_LINE, OP_NO_LINE, OP_SOURCE};
 
-const OP_SOURCE: u32 = 3;
-const OP_LINE: u32 = 8;
-const OP_FUNCTION_END: u32 = 56;
-const OP_NO_LINE: u32 = 317;
 /// Block terminators: `OpBranch` … `OpUnreachable`, and `OpTerminateInvocation`.
 const TERMINATORS: [u32; 8] = [249, 250, 251, 252, 253, 254, 255, 4416];
 

@@ -8,15 +8,10 @@ use std::collections::HashMap;
 
 use crate::diagnostic::Diagnostic;
 use crate::spirv_words;
-
-const OP_TYPE_BOOL: u32 = 20;
-const OP_TYPE_INT: u32 = 21;
-const OP_TYPE_FLOAT: u32 = 22;
-const OP_TYPE_VECTOR: u32 = 23;
-const OP_TYPE_MATRIX: u32 = 24;
-const OP_TYPE_ARRAY: u32 = 28;
-const OP_TYPE_STRUCT: u32 = 30;
-const OP_CONSTANT: u32 = 43;
+use crate::spirv_words::{
+    OP_CONSTANT, OP_TYPE_ARRAY, OP_TYPE_BOOL, OP_TYPE_FLOAT, OP_TYPE_INT, OP_TYPE_MATRIX,
+    OP_TYPE_STRUCT, OP_TYPE_VECTOR,
+};
 
 /// The first type of `words` whose size is 4 GiB or more, refused at its instruction (a
 /// byte range of the `.spv` file). Sizes are lower bounds (no padding), so nothing naga can

@@ -13,14 +13,11 @@
 use std::collections::HashMap;
 
 use crate::spirv_words;
+use crate::spirv_words::{
+    OP_COMPOSITE_CONSTRUCT, OP_FUNCTION, OP_FUNCTION_END, OP_FUNCTION_PARAMETER, OP_LABEL,
+    OP_SPEC_CONSTANT_COMPOSITE, OP_VARIABLE,
+};
 
-const OP_FUNCTION: u32 = 54;
-const OP_FUNCTION_PARAMETER: u32 = 55;
-const OP_FUNCTION_END: u32 = 56;
-const OP_LABEL: u32 = 248;
-const OP_VARIABLE: u32 = 59;
-const OP_SPEC_CONSTANT_COMPOSITE: u32 = 51;
-const OP_COMPOSITE_CONSTRUCT: u32 = 80;
 /// Debug and annotation instructions name an id without using its value.
 const NAMING: [u32; 4] = [5, 6, 71, 72];
 
