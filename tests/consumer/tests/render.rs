@@ -61,5 +61,5 @@ fn the_generated_struct_fills_the_uniform_block_of_a_smoke_test() {
         .uniform_block(set, binding, uniform_bytes(&u))
         .render()
         .unwrap();
-    assert!(halfway_run::smoke::max_lsb(moved.image(), by_name.image()) > 8);
+    assert!(halfway_run::compare::max_lsb(moved.image(), by_name.image()) > 8);
 }

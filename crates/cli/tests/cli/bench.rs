@@ -196,6 +196,10 @@ mod cli {
         assert_eq!(json["floor"].as_array().unwrap().len(), sizes.len());
         let csv = std::fs::read_to_string(dir.path().join("bench.csv")).unwrap();
         assert_eq!(csv.lines().count(), 1 + rows.len() + sizes.len());
+        let columns = csv.lines().next().unwrap().split(',').count();
+        for line in csv.lines() {
+            assert_eq!(line.split(',').count(), columns, "{line}");
+        }
         for size in sizes {
             let at: Vec<&serde_json::Value> = rows.iter().filter(|r| r["size"] == size).collect();
             let mut seen: Vec<String> = at
@@ -256,6 +260,19 @@ mod cli {
             // budget has a recommendation: a missing one is a bug, not a lean result.
             let canonical_lsb = canonical["canonical"]["max_lsb"].as_u64().unwrap();
             assert_eq!(canonical_lsb, 0, "{canonical}");
+            // What the canonical program draws is the canonical image a swap is measured
+            // from: itself at 0, and, since that image is 0 codes off the f64 one here, every
+            // row exactly as far from it as from the f64 image.
+            for r in &at {
+                assert_eq!(
+                    r["canonical_render_lsb"].as_u64(),
+                    r["canonical"]["max_lsb"].as_u64(),
+                    "{r}"
+                );
+            }
+            assert!(at
+                .iter()
+                .any(|r| r["canonical_render_lsb"].as_u64() > Some(1)));
             for rec in recs {
                 let budget = rec["budget_lsb"].as_u64().unwrap();
                 let name = rec["variant"]

@@ -187,8 +187,8 @@ fn smoke_max_lsb_sees_alpha() {
     };
     let mut b = a.clone();
     b.pixels[1][3] = 250;
-    assert_eq!(smoke::max_lsb(&a, &b), 5);
-    assert_eq!(smoke::max_lsb(&a, &a), 0);
+    assert_eq!(halfway_run::compare::max_lsb(&a, &b), 5);
+    assert_eq!(halfway_run::compare::max_lsb(&a, &a), 0);
 }
 
 #[test]
@@ -465,7 +465,7 @@ fn smoke_a_hosts_uniform_block_bytes_draw_like_the_same_values_by_name() {
         .uniform_block(block.set, block.binding, moved)
         .render()
         .unwrap();
-    assert!(smoke::max_lsb(by_moved.image(), by_name.image()) > 8);
+    assert!(halfway_run::compare::max_lsb(by_moved.image(), by_name.image()) > 8);
     let short = program()
         .uniform_block(block.set, block.binding, bytes[..bytes.len() - 16].to_vec())
         .render()

@@ -139,6 +139,11 @@ pub struct Row {
     pub own: Metrics,
     /// Against the canonical program's f64 image (pixels covered by either).
     pub canonical: Metrics,
+    /// The largest 8-bit distance from what the canonical program itself draws on this
+    /// device, every pixel and channel (0: bit-identical). `canonical` measures the model's
+    /// truth; this measures what a user who swaps the canonical shader for this one sees
+    /// change, which is what `halfway tune`'s budget bounds.
+    pub canonical_render_lsb: u32,
     /// An untimed RGBA32F draw against the variant's own reference: where NaN and Inf are
     /// counted, since the timed 8-bit targets above cannot hold them.
     pub float: Metrics,

@@ -21,13 +21,13 @@ pub fn markdown(report: &BenchReport) -> String {
     );
     for &size in &report.sizes {
         let _ = writeln!(s, "### {size}×{size}\n");
-        s += "| variant | pipeline ms | GPU median ms | spread | × floor | own max LSB | own exact | vs canonical: max LSB | within 1 LSB | RMSE | PSNR dB | NaN/Inf | front |\n";
-        s += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        s += "| variant | pipeline ms | GPU median ms | spread | × floor | own max LSB | own exact | vs canonical: max LSB | within 1 LSB | RMSE | PSNR dB | vs canonical's render: max LSB | NaN/Inf | front |\n";
+        s += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
         for floor in report.floor.iter().filter(|f| f.size == size) {
             let t = &floor.timing;
             let _ = writeln!(
                 s,
-                "| floor (constant colour) | {:.1} | {:.3} | {} | 1.00 | – | – | – | – | – | – | – | |",
+                "| floor (constant colour) | {:.1} | {:.3} | {} | 1.00 | – | – | – | – | – | – | – | – | |",
                 t.pipeline_ms,
                 t.median_ms,
                 pct(t.spread())
@@ -36,7 +36,7 @@ pub fn markdown(report: &BenchReport) -> String {
         for row in report.rows.iter().filter(|r| r.size == size) {
             let _ = writeln!(
                 s,
-                "| {} | {:.1} | {:.3} | {} | {:.2} | {} | {} | {} | {} | {:.2e} | {:.1} | {} | {} |",
+                "| {} | {:.1} | {:.3} | {} | {:.2} | {} | {} | {} | {} | {:.2e} | {:.1} | {} | {} | {} |",
                 row.variant,
                 row.timing.pipeline_ms,
                 row.timing.median_ms,
@@ -48,6 +48,7 @@ pub fn markdown(report: &BenchReport) -> String {
                 pct(row.canonical.share_within_1_lsb),
                 row.canonical.rmse,
                 row.canonical.psnr_db,
+                row.canonical_render_lsb,
                 row.float.nan_inf(),
                 if row.pareto { "◆" } else { "" }
             );
@@ -75,7 +76,7 @@ pub fn markdown(report: &BenchReport) -> String {
     s
 }
 
-const CSV_HEADER: &str = "variant,size,pipeline_ms,gpu_median_ms,gpu_q1_ms,gpu_q3_ms,frames,ratio_to_floor,own_max_lsb,own_share_exact,own_share_within_1_lsb,own_rmse,own_psnr_db,canonical_max_lsb,canonical_share_exact,canonical_share_within_1_lsb,canonical_rmse,canonical_psnr_db,nan,inf,pareto";
+const CSV_HEADER: &str = "variant,size,pipeline_ms,gpu_median_ms,gpu_q1_ms,gpu_q3_ms,frames,ratio_to_floor,own_max_lsb,own_share_exact,own_share_within_1_lsb,own_rmse,own_psnr_db,canonical_max_lsb,canonical_share_exact,canonical_share_within_1_lsb,canonical_rmse,canonical_psnr_db,canonical_render_lsb,nan,inf,pareto";
 
 fn timing_cells(t: &Timing) -> String {
     format!(
@@ -91,7 +92,7 @@ fn count(n: Option<u64>) -> String {
 
 fn row_line(row: &Row) -> String {
     format!(
-        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
         row.variant,
         row.size,
         timing_cells(&row.timing),
@@ -105,6 +106,7 @@ fn row_line(row: &Row) -> String {
         row.canonical.share_within_1_lsb,
         row.canonical.rmse,
         row.canonical.psnr_db,
+        row.canonical_render_lsb,
         count(row.float.nan_count),
         count(row.float.inf_count),
         row.pareto
@@ -118,7 +120,7 @@ pub fn csv(report: &BenchReport) -> String {
     for floor in &report.floor {
         let _ = writeln!(
             s,
-            "floor,{},{},,,,,,,,,,,,,false",
+            "floor,{},{},,,,,,,,,,,,,,false",
             floor.size,
             timing_cells(&floor.timing)
         );

@@ -376,3 +376,22 @@ impl fmt::Display for Metrics {
         Ok(())
     }
 }
+
+/// The largest difference, in 8-bit codes, between two images of one size on any channel,
+/// alpha included.
+///
+/// # Panics
+/// If the sizes differ.
+pub fn max_lsb(a: &Image<u8>, b: &Image<u8>) -> u32 {
+    assert_eq!(
+        (a.width, a.height),
+        (b.width, b.height),
+        "the images differ in size"
+    );
+    a.pixels
+        .iter()
+        .zip(&b.pixels)
+        .flat_map(|(p, q)| p.iter().zip(q).map(|(x, y)| u32::from(x.abs_diff(*y))))
+        .max()
+        .unwrap_or(0)
+}

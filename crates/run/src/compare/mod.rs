@@ -24,7 +24,7 @@ pub mod ulp;
 
 pub use heatmap::{error_colour, heatmap};
 pub use metrics::{
-    compare, compare_f32, compare_srgb8, compare_unorm8, encode_srgb, unorm8, Encoding, Metrics,
-    Stored,
+    compare, compare_f32, compare_srgb8, compare_unorm8, encode_srgb, max_lsb, unorm8, Encoding,
+    Metrics, Stored,
 };
 pub use ulp::{float_error, FloatError};

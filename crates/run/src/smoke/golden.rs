@@ -1,4 +1,4 @@
-//! Golden PNGs: compare with one (by [`max_lsb`], the largest difference in 8-bit codes on
+//! Golden PNGs: compare with one (by [`max_lsb`](crate::compare::max_lsb), the largest difference in 8-bit codes on
 //! any of the four channels, which the other image checks use too), write a heatmap of the
 //! difference on failure, bless a new one on request.
 //!
@@ -8,7 +8,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::compare::{heatmap, Stored};
+use crate::compare::{heatmap, max_lsb, Stored};
 use crate::image::Image;
 
 /// Set to `1` to write the rendered image as the new golden instead of comparing; the check
@@ -83,23 +83,4 @@ fn load(path: &Path) -> Result<Image<u8>, String> {
             path.display()
         )
     })
-}
-
-/// The largest difference, in 8-bit codes, between two images of one size on any channel,
-/// alpha included.
-///
-/// # Panics
-/// If the sizes differ.
-pub fn max_lsb(a: &Image<u8>, b: &Image<u8>) -> u32 {
-    assert_eq!(
-        (a.width, a.height),
-        (b.width, b.height),
-        "the images differ in size"
-    );
-    a.pixels
-        .iter()
-        .zip(&b.pixels)
-        .flat_map(|(p, q)| p.iter().zip(q).map(|(x, y)| u32::from(x.abs_diff(*y))))
-        .max()
-        .unwrap_or(0)
 }

@@ -43,7 +43,7 @@ use crate::{CompiledProgram, Error};
 use halfway::Source;
 use halfway::{FrontOptions, Via};
 
-pub use golden::{max_lsb, BLESS_VAR};
+pub use golden::BLESS_VAR;
 pub use rendered::Rendered;
 
 use devices::gpu;

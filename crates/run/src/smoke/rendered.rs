@@ -5,8 +5,9 @@
 use std::path::Path;
 
 use super::devices::{gpu, wgpu_gpu};
-use super::golden::{self, max_lsb};
+use super::golden;
 use super::{Origin, Program};
+use crate::compare::max_lsb;
 use crate::image::Image;
 use crate::scene;
 use crate::vulkan::{self, Frame};

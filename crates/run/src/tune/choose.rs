@@ -26,9 +26,12 @@ pub struct StressFinding {
 pub struct Tried {
     /// The variant's name.
     pub variant: String,
-    /// Largest 8-bit distance from the canonical f64 image on the scene (`None`: not drawn,
-    /// the scene refused the variant).
+    /// Largest 8-bit distance on the scene from what the canonical program draws on this
+    /// device, what the budget bounds (`None`: not drawn, the scene refused the variant).
     pub scene_max_lsb: Option<u32>,
+    /// Largest 8-bit distance on the scene from the canonical model's f64 image, for the
+    /// report: the canonical program itself may be a code off it somewhere.
+    pub scene_reference_lsb: Option<u32>,
     /// NaN and Inf pixels in its image.
     pub scene_nonfinite: Option<u64>,
     /// The stress check, where the candidate reached it.

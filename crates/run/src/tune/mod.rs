@@ -4,7 +4,9 @@
 //!
 //! The search, each step recorded in the report:
 //! 1. **screen**: each single choice of [`space::searched`] alone, drawn on the scene and
-//!    compared with the canonical f64 image; a choice over the budget is dropped. This is the
+//!    compared with the canonical image, what the canonical program draws on the same device
+//!    (the image a user swaps away from; budget 0 is bit-identical to it); a choice over the
+//!    budget is dropped. The distance from the f64 model is reported beside it. This is the
 //!    search's one assumption, stated in the report: a choice over the budget alone is taken
 //!    to be over it in every combination (errors could cancel; the tuner does not look for
 //!    that).
@@ -114,8 +116,10 @@ pub struct Anchor {
     pub name: String,
     /// Its time over the floor's.
     pub ratio: f64,
-    /// Its largest 8-bit distance from the canonical f64 image.
+    /// Its largest 8-bit distance from what the canonical program draws.
     pub max_lsb: u32,
+    /// Its largest 8-bit distance from the canonical model's f64 image.
+    pub reference_lsb: u32,
 }
 
 impl TuneReport {
@@ -151,12 +155,15 @@ fn draw(options: &Options, variants: Vec<Variant>) -> Result<Vec<Tried>, Error> 
             let nonfinite = row.float.non_finite();
             Tried {
                 variant: row.variant.clone(),
-                scene_max_lsb: Some(row.canonical.max_lsb),
+                scene_max_lsb: Some(row.canonical_render_lsb),
+                scene_reference_lsb: Some(row.canonical.max_lsb),
                 scene_nonfinite: nonfinite,
                 stress: None,
                 ratio: None,
                 rejected: match nonfinite {
-                    Some(n) => choose::scene_verdict(row.canonical.max_lsb, n, options.budget_lsb),
+                    Some(n) => {
+                        choose::scene_verdict(row.canonical_render_lsb, n, options.budget_lsb)
+                    }
                     None => Some("no float draw counted its NaN/Inf".into()),
                 },
             }
@@ -260,7 +267,8 @@ pub fn run(options: &Options, progress: &mut dyn FnMut(&str)) -> Result<TuneRepo
         .map(|r| Anchor {
             name: r.variant.clone(),
             ratio: r.timing.ratio,
-            max_lsb: r.canonical.max_lsb,
+            max_lsb: r.canonical_render_lsb,
+            reference_lsb: r.canonical.max_lsb,
         })
         .collect();
     let ratio_of = |bench: &BenchReport, name: &str| {
@@ -305,6 +313,7 @@ fn refused(variant: &Variant, why: String) -> Tried {
     Tried {
         variant: variant.name(),
         scene_max_lsb: None,
+        scene_reference_lsb: None,
         scene_nonfinite: None,
         stress: None,
         ratio: None,

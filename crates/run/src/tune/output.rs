@@ -15,7 +15,7 @@ pub fn markdown(report: &TuneReport) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "Device: {}; budget {} LSB from the canonical image; {}×{}; stress seed {}; {} timed frames, interleaved.\n",
+        "Device: {}; budget {} LSB from the canonical image (what the canonical program draws on this device); {}×{}; stress seed {}; {} timed frames, interleaved.\n",
         report.device, report.budget_lsb, report.size, report.size, report.seed, report.frames
     );
     let _ = writeln!(
@@ -29,22 +29,24 @@ pub fn markdown(report: &TuneReport) -> String {
     for a in &report.anchors {
         let _ = writeln!(
             s,
-            "Against `{}` (compiled elsewhere, {} LSB from the canonical image): {:.2}× the floor; the winner takes {:.2} of its time.\n",
+            "Against `{}` (compiled elsewhere, {} LSB from the canonical image, {} from the f64 model): {:.2}× the floor; the winner takes {:.2} of its time.\n",
             a.name,
             a.max_lsb,
+            a.reference_lsb,
             a.ratio,
             report.winner_ratio / a.ratio
         );
     }
-    s += "| candidate | scene max LSB | stress in-range records | stress max LSB | × floor | verdict |\n";
-    s += "| --- | --- | --- | --- | --- | --- |\n";
+    s += "| candidate | scene max LSB | from the f64 model | stress in-range records | stress max LSB | × floor | verdict |\n";
+    s += "| --- | --- | --- | --- | --- | --- | --- |\n";
     for t in &report.tried {
         let cell = |v: Option<String>| v.unwrap_or_else(|| "–".into());
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} |",
             t.variant,
             cell(t.scene_max_lsb.map(|l| l.to_string())),
+            cell(t.scene_reference_lsb.map(|l| l.to_string())),
             cell(
                 t.stress
                     .as_ref()

@@ -9,12 +9,12 @@ use std::sync::MutexGuard;
 use halfway::{Source, Via};
 use halfway_run::accuracy;
 use halfway_run::compare;
+use halfway_run::compare::max_lsb;
 use halfway_run::crosscheck::{self, CrosscheckReport, Request};
 use halfway_run::feed::FeedFile;
 use halfway_run::gl::{canonical, Api, GlContext};
 use halfway_run::reference::AnalyticRender;
 use halfway_run::scene::{Program, Scene};
-use halfway_run::smoke::max_lsb;
 use halfway_run::vulkan::Gpu;
 use halfway_run::CompiledProgram;
 

@@ -123,10 +123,10 @@ fn check_pair(vert: &Path, frag: &Path, feed: Option<&Path>) -> Result<String, S
     // The same scene through the scene render and through the cross-check's draw: the one
     // feed gives both the same inputs, so the images are the same.
     let naga = &report.paths[0];
-    if smoke::max_lsb(rendered.image(), &naga.image) != 0 {
+    if halfway_run::compare::max_lsb(rendered.image(), &naga.image) != 0 {
         return Err(format!(
             "smoke's image differs from the cross-check's lavapipe image by {} LSB",
-            smoke::max_lsb(rendered.image(), &naga.image)
+            halfway_run::compare::max_lsb(rendered.image(), &naga.image)
         ));
     }
     Ok(format!(

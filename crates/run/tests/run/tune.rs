@@ -12,6 +12,7 @@ fn tried(variant: &str, ratio: Option<f64>, rejected: Option<&str>) -> Tried {
     Tried {
         variant: variant.into(),
         scene_max_lsb: Some(0),
+        scene_reference_lsb: Some(0),
         scene_nonfinite: Some(0),
         stress: None,
         ratio,
