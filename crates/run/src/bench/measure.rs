@@ -202,6 +202,9 @@ fn measure_size(
         options.via,
         &canon_scene,
     )?;
+    // What the canonical program itself draws (the image a user would swap away from).
+    let canon_render = vulkan::render(gpu, &canonical.program, &canon_scene, false)?;
+    report.messages.extend(canon_render.messages);
     progress.step(format!("{size} px, canonical reference"));
     let mut references = Vec::new();
     for c in candidates.iter().filter(|c| c.variant.is_some()) {
@@ -241,6 +244,7 @@ fn measure_size(
             timing: timed.timing(i, floor_median),
             own: own_metrics(image, own, c.srgb()),
             canonical: canonical_metrics(image, &canon, own),
+            canonical_render_lsb: compare::max_lsb(image, &canon_render.unorm),
             float: compare::compare_f32(&frame.float, &own.reference, Some(&own.covered)),
             coverage_mismatch: own.coverage_mismatch,
             pareto: false,
