@@ -23,21 +23,37 @@ pub struct CanonicalStage {
 /// Reads every canonical shader with `options` (its `via` and isolation, and a variant's
 /// defines, whose forms the GLSL shaders take into their text; stage and entry are set per
 /// shader). HLSL is read only where halfway has glslang.
-///
-/// The HLSL file goes through glslang, whose first compile in a process builds its symbol
-/// tables (most of `emit`'s time): it runs on a thread of its own while this one lowers and
-/// validates the legacy pairs with naga, so the two costs overlap instead of adding up.
 pub fn canonical_stages(
     options: &FrontOptions,
 ) -> Result<Vec<CanonicalStage>, (String, Diagnostics)> {
+    emit(options, &[]).map(|(stages, _)| stages)
+}
+
+/// [`canonical_stages`], each written to each of `targets` as [`write_targets`] writes them,
+/// in the same order: what `halfway emit` makes.
+///
+/// The HLSL file goes through glslang, whose first compile in a process builds its symbol
+/// tables (most of `emit`'s time): its stages are read and written on a thread of their own
+/// while this one reads and writes the legacy pairs with naga, so that only the HLSL stages'
+/// own work waits for glslang.
+pub fn emit(
+    options: &FrontOptions,
+    targets: &[Target],
+) -> Result<(Vec<CanonicalStage>, Vec<Emitted>), (String, Diagnostics)> {
+    type Written = (Vec<CanonicalStage>, Vec<Emitted>);
+    let written = |stages: Vec<CanonicalStage>| -> Result<Written, (String, Diagnostics)> {
+        let files = write_targets(&stages, targets)?;
+        Ok((stages, files))
+    };
     std::thread::scope(|scope| {
-        let hlsl = scope.spawn(|| hlsl_stages(options));
-        let mut stages = legacy_stages(options)?;
-        let hlsl = hlsl
+        let hlsl = scope.spawn(|| written(hlsl_stages(options)?));
+        let (mut stages, mut files) = written(legacy_stages(options)?)?;
+        let (hlsl, hlsl_files) = hlsl
             .join()
             .unwrap_or_else(|panic| std::panic::resume_unwind(panic))?;
         stages.extend(hlsl);
-        Ok(stages)
+        files.extend(hlsl_files);
+        Ok((stages, files))
     })
 }
 

@@ -49,12 +49,8 @@ pub fn run(args: Args) -> i32 {
     let options = front
         .options(false)
         .glslang_isolation(halfway::glslang::Isolation::InProcess);
-    let stages = match emit::canonical_stages(&options) {
-        Ok(stages) => stages,
-        Err((file, diagnostics)) => return report(&file, &diagnostics),
-    };
-    let files = match emit::write_targets(&stages, &targets) {
-        Ok(files) => files,
+    let (stages, files) = match emit::emit(&options, &targets) {
+        Ok(emitted) => emitted,
         Err((file, diagnostics)) => return report(&file, &diagnostics),
     };
     for file in &files {

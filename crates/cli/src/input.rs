@@ -6,7 +6,8 @@ use std::path::Path;
 
 use halfway::{Diagnostics, FrontOptions, InputLanguage, Source, Stage, Via};
 
-/// Front-end options common to `translate`, `validate` and `emit`.
+// Front-end options common to `translate`, `validate` and `emit`: a plain comment, since with
+// `#[command(defer)]` (main.rs) a doc comment here would become their `--help` summary.
 #[derive(clap::Args, Clone, Debug)]
 pub struct FrontArgs {
     /// The stage, where the file name does not tell it (`.glsl`, `.hlsl`, stdin).
@@ -166,7 +167,7 @@ pub fn write_output(path: &str, bytes: &[u8]) -> Result<(), i32> {
                 return Err(1);
             }
         }
-        std::fs::write(path, bytes)
+        replace_file(Path::new(path), bytes)
     };
     match result {
         Ok(()) => Ok(()),
@@ -177,6 +178,28 @@ pub fn write_output(path: &str, bytes: &[u8]) -> Result<(), i32> {
             Err(1)
         }
     }
+}
+
+/// Writes `bytes` as the new content of `path`. A plain file already there (a regular file
+/// with one link: the usual case of `emit` or `translate` run again into the same place) is
+/// removed first and written afresh: truncating it instead makes ext4 wait for the old
+/// content's writeback: 47-160 ms for 40 files of `emit`'s size on the project's 2-core
+/// machine while others built, against 1-10 ms for new files. A symbolic link, a file with
+/// other hard links, a device or a pipe is written through, as before, so that what the user
+/// pointed at gets the output.
+fn replace_file(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    use std::os::unix::fs::MetadataExt;
+    if let Ok(existing) = std::fs::symlink_metadata(path) {
+        if existing.file_type().is_file()
+            && existing.nlink() == 1
+            && std::fs::remove_file(path).is_ok()
+        {
+            // The new file keeps the old one's permissions.
+            std::fs::write(path, bytes)?;
+            return std::fs::set_permissions(path, existing.permissions());
+        }
+    }
+    std::fs::write(path, bytes)
 }
 
 /// Prints `text` on stdout; see [`write_output`].

@@ -37,7 +37,10 @@ struct Cli {
     max_input_size: u64,
 }
 
+/// `defer`: clap builds the arguments of the one subcommand that runs, not of all twelve
+/// (building them all was a tenth of `translate`'s process time).
 #[derive(Subcommand)]
+#[command(defer = true)]
 enum Command {
     /// Translate one shader to another language.
     Translate(translate::Args),

@@ -9,6 +9,7 @@ mod fuzz;
 mod fuzz_spirv;
 mod glslang;
 mod located_errors;
+mod outputs;
 mod precision;
 mod render;
 mod robustness;
