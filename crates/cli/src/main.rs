@@ -38,7 +38,7 @@ struct Cli {
 }
 
 /// `defer`: clap builds the arguments of the one subcommand that runs, not of all twelve
-/// (building them all was a tenth of `translate`'s process time).
+/// (building them all took 6.5% of `translate`'s process CPU time, now 1.5%, perf).
 #[derive(Subcommand)]
 #[command(defer = true)]
 enum Command {
