@@ -187,6 +187,10 @@ pub fn write_output(path: &str, bytes: &[u8]) -> Result<(), i32> {
 /// machine while others built, against 1-10 ms for new files. A symbolic link, a file with
 /// other hard links, a device or a pipe is written through, as before, so that what the user
 /// pointed at gets the output.
+///
+/// Not a temporary file renamed over the old one: ext4 flushes on a rename over a file just as
+/// on a truncation (105-134 ms for the same 40 files, against 3-7 ms removed first).
+#[cfg(unix)]
 fn replace_file(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     use std::os::unix::fs::MetadataExt;
     if let Ok(existing) = std::fs::symlink_metadata(path) {
@@ -199,6 +203,12 @@ fn replace_file(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
             return std::fs::set_permissions(path, existing.permissions());
         }
     }
+    std::fs::write(path, bytes)
+}
+
+/// Elsewhere, where a file's links cannot be counted here, every output is written through.
+#[cfg(not(unix))]
+fn replace_file(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     std::fs::write(path, bytes)
 }
 
