@@ -37,6 +37,20 @@
 // every function here. Errors are the cold path of a translator; boxing them all would only
 // add noise.
 #![allow(clippy::result_large_err)]
+// A build with readers or writers left out (`features.rs`) keeps the helpers only they call;
+// a `cfg` on each would cost more than the few unused functions. The full build is linted.
+#![cfg_attr(
+    not(all(
+        feature = "wgsl",
+        feature = "msl",
+        feature = "glsl",
+        feature = "hlsl",
+        feature = "glsl-in",
+        feature = "wgsl-in",
+        feature = "spv-in"
+    )),
+    allow(dead_code)
+)]
 #![warn(missing_docs)]
 
 mod back;
@@ -44,6 +58,7 @@ pub mod build;
 mod diagnostic;
 pub mod emit;
 pub mod exponent;
+mod features;
 mod front;
 pub mod guard;
 pub mod interface;

@@ -34,6 +34,26 @@ pub fn immediates_target(module: &naga::Module) -> hlsl::BindTarget {
     target(last_set.map_or(0, |set| set.saturating_add(1)), 0)
 }
 
+/// naga's name for a shader model; `None` for one it does not write.
+fn naga_model(model: ShaderModel) -> Option<hlsl::ShaderModel> {
+    use hlsl::ShaderModel as Sm;
+    Some(match (model.0, model.1) {
+        (5, 0) => Sm::V5_0,
+        (5, 1) => Sm::V5_1,
+        (6, 0) => Sm::V6_0,
+        (6, 1) => Sm::V6_1,
+        (6, 2) => Sm::V6_2,
+        (6, 3) => Sm::V6_3,
+        (6, 4) => Sm::V6_4,
+        (6, 5) => Sm::V6_5,
+        (6, 6) => Sm::V6_6,
+        (6, 7) => Sm::V6_7,
+        (6, 8) => Sm::V6_8,
+        (6, 9) => Sm::V6_9,
+        _ => return None,
+    })
+}
+
 /// Writes HLSL for `entry` (`None`: every entry point).
 pub fn write(
     file: &str,
@@ -44,7 +64,12 @@ pub fn write(
     from_hlsl: bool,
 ) -> Result<String, Diagnostic> {
     let options = hlsl::Options {
-        shader_model: model.0,
+        shader_model: naga_model(model).ok_or_else(|| {
+            Diagnostic::error(
+                file,
+                format!("naga writes no HLSL shader model {}.{}", model.0, model.1),
+            )
+        })?,
         binding_map: binding_map(module, from_hlsl),
         sampler_buffer_binding_map: sampler_index_buffers(module),
         fake_missing_bindings: false,

@@ -4,15 +4,26 @@
 //! support check (`support.rs`) first.
 
 mod essl100;
+#[cfg(feature = "glsl")]
 mod glsl;
+#[cfg(feature = "hlsl")]
 mod hlsl;
+#[cfg(any(feature = "msl", feature = "hlsl"))]
 mod inverse;
+#[cfg(feature = "msl")]
 mod msl;
+// Without the MSL writer, the interface map still lists Metal slots: they are halfway's rule,
+// not naga's.
+#[cfg(not(feature = "msl"))]
+mod msl {
+    pub mod slots;
+}
 mod names;
 mod overrides;
 mod spec_constants;
 mod spv;
 mod support;
+#[cfg(feature = "wgsl")]
 mod wgsl;
 mod write;
 
@@ -190,37 +201,25 @@ impl EsslPrecision {
     pub const DEFAULT: EsslPrecision = EsslPrecision::Highp;
 }
 
-/// HLSL shader model. Default 5.1 (naga's): D3D11 and D3D12 both compile it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct ShaderModel(pub naga::back::hlsl::ShaderModel);
+/// HLSL shader model, MAJOR.MINOR (5.0, 5.1, 6.0 to 6.9: what naga writes). Default 5.1
+/// (naga's): D3D11 and D3D12 both compile it. halfway's own pair rather than naga's enum, so
+/// that it exists in builds without the HLSL writer (feature `hlsl`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ShaderModel(pub u8, pub u8);
 
 impl ShaderModel {
     /// Shader model 5.1: the oldest model with register spaces, which the set-to-space rule needs.
-    pub const DEFAULT: ShaderModel = ShaderModel(naga::back::hlsl::ShaderModel::V5_1);
+    pub const DEFAULT: ShaderModel = ShaderModel(5, 1);
 
-    /// Reads a shader model as the CLI spells it (`5.1`, `6.0`, ...); `None` for an unknown one.
+    /// Reads a shader model as the CLI spells it (`5.1`, `6.0`, `sm_6_0`, ...); `None` for one
+    /// naga cannot write.
     pub fn parse(text: &str) -> Option<Self> {
-        use naga::back::hlsl::ShaderModel as Sm;
-        let model = match text
-            .trim_start_matches("sm")
-            .replace(['.', '_'], "")
-            .as_str()
-        {
-            "50" => Sm::V5_0,
-            "51" => Sm::V5_1,
-            "60" => Sm::V6_0,
-            "61" => Sm::V6_1,
-            "62" => Sm::V6_2,
-            "63" => Sm::V6_3,
-            "64" => Sm::V6_4,
-            "65" => Sm::V6_5,
-            "66" => Sm::V6_6,
-            "67" => Sm::V6_7,
-            "68" => Sm::V6_8,
-            "69" => Sm::V6_9,
-            _ => return None,
+        let digits = text.trim_start_matches("sm").replace(['.', '_'], "");
+        let [major, minor] = *digits.as_bytes() else {
+            return None;
         };
-        Some(ShaderModel(model))
+        let model = ShaderModel(major.wrapping_sub(b'0'), minor.wrapping_sub(b'0'));
+        matches!(model, ShaderModel(5, 0 | 1) | ShaderModel(6, 0..=9)).then_some(model)
     }
 }
 

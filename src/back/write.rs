@@ -5,11 +5,21 @@
 
 use std::borrow::Cow;
 
+#[cfg(feature = "glsl")]
+use super::glsl;
+#[cfg(feature = "hlsl")]
+use super::hlsl;
+#[cfg(any(feature = "msl", feature = "hlsl"))]
+use super::inverse;
+#[cfg(feature = "msl")]
+use super::msl;
+#[cfg(feature = "wgsl")]
+use super::wgsl;
 use super::{
-    essl100, glsl, hlsl, inverse, msl, names, overrides, spec_constants, spv, support, wgsl,
-    Output, Target, WriteOptions,
+    essl100, names, overrides, spec_constants, spv, support, Output, Target, WriteOptions,
 };
 use crate::diagnostic::{Diagnostic, Diagnostics};
+use crate::features;
 use crate::guard;
 use crate::parsed::Parsed;
 use crate::source::Language;
@@ -37,6 +47,9 @@ fn write_unguarded(
     options: &WriteOptions,
 ) -> Result<Output, Diagnostics> {
     let file = parsed.file();
+    if let Some(refusal) = features::target_refusal(file, target) {
+        return Err(refusal.into());
+    }
     let single = || parsed.entry_point(parsed.stage());
     // SPIR-V, MSL and HLSL hold several entry points in one file; write them all when the
     // input had several and none was chosen.
@@ -65,7 +78,8 @@ fn write_unguarded(
         support::check_spirv_version(file, &module, &info, version, &map_span)?;
     }
     // Metal and HLSL have no `inverse`: the module gets helpers of its own.
-    let polyfilled = match target {
+    let polyfilled: Option<(naga::Module, naga::valid::ModuleInfo)> = match target {
+        #[cfg(any(feature = "msl", feature = "hlsl"))]
         Target::Msl(_) | Target::Hlsl(_) => inverse::polyfilled(&module, &info)
             .map(|m| {
                 let info = crate::valid::validate(file, &m, &|_| None)?;
@@ -88,6 +102,7 @@ fn write_unguarded(
     };
     // HLSL's registers were mapped to bindings on the way in; the HLSL and GLSL writers take
     // that mapping off again.
+    #[cfg(any(feature = "glsl", feature = "hlsl"))]
     let from_hlsl = parsed.language() == Language::Hlsl;
     let output = match target {
         Target::SpirV => {
@@ -104,11 +119,14 @@ fn write_unguarded(
                 None => Output::SpirV(spv::write(file, module, info, entry, spirv_version)?),
             }
         }
+        #[cfg(feature = "wgsl")]
         Target::Wgsl => Output::Text(wgsl::write(file, module, info)?),
+        #[cfg(feature = "msl")]
         Target::Msl(version) => {
             let slots = &parsed.interface().msl;
             Output::Text(msl::write(file, module, info, version, chosen()?, slots)?)
         }
+        #[cfg(feature = "glsl")]
         Target::Glsl(version) => Output::Text(glsl::write(
             file,
             module,
@@ -117,6 +135,7 @@ fn write_unguarded(
             single()?,
             from_hlsl,
         )?),
+        #[cfg(feature = "hlsl")]
         Target::Hlsl(model) => Output::Text(hlsl::write(
             file,
             module,
@@ -145,6 +164,13 @@ fn write_unguarded(
             Output::Text(essl100::write(&request, module, &|span| {
                 parsed.original_span(span)
             })?)
+        }
+        // Refused at the top, before any work; the arm only completes the match.
+        #[cfg(not(all(feature = "wgsl", feature = "msl", feature = "glsl", feature = "hlsl")))]
+        _ => {
+            return Err(Diagnostics(
+                features::target_refusal(file, target).into_iter().collect(),
+            ))
         }
     };
     Ok(output)

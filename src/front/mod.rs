@@ -12,7 +12,10 @@
 //! itself with its interface map and source map (and for the tests of the lowering alone),
 //! and `glslang`, for its reference check, its worker process and the CLI's worker entry.
 
+#[cfg(feature = "glsl-in")]
 pub(crate) mod glsl;
+#[cfg(not(feature = "glsl-in"))]
+pub(crate) use left_out::glsl;
 #[cfg(feature = "glslang")]
 pub mod glslang;
 #[cfg(not(feature = "glslang"))]
@@ -22,7 +25,43 @@ pub mod legacy;
 pub(crate) mod locate;
 pub(crate) mod macros;
 pub(crate) mod spirv;
+#[cfg(feature = "wgsl-in")]
 pub(crate) mod wgsl;
+#[cfg(not(feature = "wgsl-in"))]
+pub(crate) use left_out::wgsl;
+
+/// The stand-ins for the naga readers a build left out (features `glsl-in`, `wgsl-in`; the
+/// SPIR-V reader's is in `spirv`): same signatures, each refusing with the feature's name, so
+/// that the pipeline around them has no feature to test.
+#[cfg(not(all(feature = "glsl-in", feature = "wgsl-in")))]
+mod left_out {
+    #[cfg(not(feature = "glsl-in"))]
+    pub(crate) mod glsl {
+        use crate::diagnostic::{Diagnostics, SpanMap};
+        use crate::source::Stage;
+
+        /// Refuses: the GLSL reader needs the `glsl-in` feature.
+        pub fn parse(
+            file: &str,
+            _text: &str,
+            _stage: Stage,
+            _defines: &[(String, String)],
+            _map_span: SpanMap<'_>,
+        ) -> Result<naga::Module, Diagnostics> {
+            Err(crate::features::left_out(file, "GLSL reader", "glsl-in").into())
+        }
+    }
+
+    #[cfg(not(feature = "wgsl-in"))]
+    pub(crate) mod wgsl {
+        use crate::diagnostic::Diagnostics;
+
+        /// Refuses: the WGSL reader needs the `wgsl-in` feature.
+        pub fn parse(file: &str, _text: &str) -> Result<naga::Module, Diagnostics> {
+            Err(crate::features::left_out(file, "WGSL reader", "wgsl-in").into())
+        }
+    }
+}
 
 use crate::diagnostic::Diagnostic;
 

@@ -140,6 +140,38 @@ fn msl_and_hlsl_versions_are_honoured() {
     assert!(!msl(MslVersion(2, 0)).contains("packed_char4"));
 }
 
+#[test]
+fn shader_models_are_the_ones_naga_writes_and_another_is_an_error() {
+    // halfway's own MAJOR.MINOR pair (it exists without the `hlsl` feature), read as the CLI
+    // spells it and mapped to naga's enum only by the writer.
+    for (text, model) in [
+        ("5.0", (5, 0)),
+        ("5.1", (5, 1)),
+        ("6.0", (6, 0)),
+        ("sm_6_9", (6, 9)),
+    ] {
+        assert_eq!(
+            ShaderModel::parse(text),
+            Some(ShaderModel(model.0, model.1)),
+            "{text}"
+        );
+    }
+    for text in ["5.2", "7.0", "6", "6.10", "4.0", "x.y", ""] {
+        assert_eq!(ShaderModel::parse(text), None, "{text}");
+    }
+    let parsed = halfway::parse(
+        &halfway::Source::new("f.wgsl", "@fragment fn main() {}"),
+        &FrontOptions::default(),
+    )
+    .unwrap();
+    let error = halfway::write(&parsed, Target::Hlsl(ShaderModel(7, 0))).unwrap_err();
+    assert!(
+        error.first_message().contains("shader model 7.0"),
+        "{}",
+        error.first_message()
+    );
+}
+
 fn text(output: Output) -> String {
     output.as_text().expect("a text target").to_owned()
 }

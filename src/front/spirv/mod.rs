@@ -1,12 +1,14 @@
 //! naga's SPIR-V front end, with the debug lines taken out first ([`lines`]).
 
 pub mod lines;
+#[cfg(feature = "spv-in")]
 mod sizes;
+#[cfg(feature = "spv-in")]
 mod spec_composites;
 
-use crate::diagnostic::{Diagnostic, Diagnostics};
-use crate::guard;
-use crate::valid::full_message;
+use crate::diagnostic::Diagnostics;
+#[cfg(feature = "spv-in")]
+use crate::{diagnostic::Diagnostic, guard, valid::full_message};
 
 /// How the SPIR-V's clip space relates to naga's (y up, like WebGPU, Metal and D3D).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -26,6 +28,7 @@ pub fn parse(file: &str, bytes: &[u8], clip_space: ClipSpace) -> Result<naga::Mo
 }
 
 /// [`parse`], also giving the source lines the module's spans (SPIR-V offsets) came from.
+#[cfg(feature = "spv-in")]
 pub fn parse_with_lines(
     file: &str,
     bytes: &[u8],
@@ -65,4 +68,15 @@ pub fn parse_with_lines(
         );
     }
     Ok((module, lines))
+}
+
+/// The stand-in for a build without naga's SPIR-V reader (feature `spv-in`): refuses, naming
+/// the feature.
+#[cfg(not(feature = "spv-in"))]
+pub fn parse_with_lines(
+    file: &str,
+    _bytes: &[u8],
+    _clip_space: ClipSpace,
+) -> Result<(naga::Module, lines::Lines), Diagnostics> {
+    Err(crate::features::left_out(file, "SPIR-V reader", "spv-in").into())
 }
