@@ -1,7 +1,10 @@
 //! halfway as a build-script dependency: shaders found by glob, translated at build time,
 //! written into `OUT_DIR` with one generated Rust module to `include!`.
 //!
-//! Works with `default-features = false` (naga only). One call in a `build.rs`:
+//! Needs no feature beyond the readers and writers it uses: the example below, GLSL in and
+//! SPIR-V and WGSL out, compiles with `default-features = false, features = ["wgsl",
+//! "glsl-in"]` (naga without its other writers and its SPIR-V reader; the crate's features).
+//! One call in a `build.rs`:
 //!
 //! ```no_run
 //! use halfway::Target;
