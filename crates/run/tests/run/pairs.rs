@@ -17,7 +17,7 @@ use halfway_run::crosscheck::{self, Request};
 use halfway_run::feed::FeedFile;
 use halfway_run::image::Image;
 use halfway_run::scene::{Scene, Shape};
-use halfway_run::smoke::{self, Program};
+use halfway_run::smoke::Program;
 
 /// Mesa's GL computes `mediump` in f16 (NOTES: up to 4 LSB on the canonical pair); halfway's
 /// translation computes in f32.
