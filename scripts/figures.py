@@ -22,9 +22,10 @@ import struct
 import sys
 import tempfile
 
+import figures_build as build
 import figures_quick as quick
 import figures_timed as timed
-from figures_common import DOCS, FIGURE_BLOCK, FIGURES, ROOT, TABLE_END, TABLE_START, Failure
+from figures_common import DOCS, FIGURE_BLOCK, FIGURES, PICTURE_DIR, ROOT, TABLE_END, TABLE_START, Failure
 
 # Every job: its name, whether it is quick (deterministic, rerun by `check`), and what it
 # runs (given the folder its pictures go to).
@@ -39,12 +40,19 @@ JOBS = [
     ("exponent", True, quick.exponent),
     ("hlsl-corpus-repo", True, lambda out: quick.hlsl_corpus_repo()),
     ("specialize-counts", True, lambda out: quick.specialize_counts()),
+    ("specialize-matrix", True, lambda out: quick.specialize_matrix()),
+    ("gl-constructs", True, lambda out: quick.gl_constructs()),
+    ("fuzz", True, lambda out: quick.fuzz()),
     ("bench", False, timed.bench),
     ("bench-axes", False, timed.bench_axes),
     ("stability-cost", False, lambda out: timed.cost("blinn_phong")),
     ("stability-cost-hlsl", False, lambda out: timed.cost("hlsl")),
     ("specialize-gpu", False, lambda out: timed.specialize_gpu()),
     ("bench-cli", False, lambda out: timed.bench_cli()),
+    ("gl-times", False, lambda out: timed.gl_times()),
+    ("fuzz-long", False, lambda out: timed.fuzz_long()),
+    ("build-times", False, lambda out: build.build_times()),
+    ("ci-time", False, lambda out: build.ci_time()),
     ("essl-corpus", False, lambda out: timed.essl_corpus()),
     ("hlsl-corpus", False, lambda out: timed.hlsl_corpus()),
 ]
@@ -210,7 +218,7 @@ def main():
     jobs = [j for j in JOBS if (not args.only or j[0] in args.only) and (not args.quick or j[1])]
     if args.mode == "check" and any(not quick for _, quick, _ in jobs):
         sys.exit("figures: check reruns the quick jobs only (timing and corpus figures have no fixed value)")
-    out = FIGURES if args.mode == "write" else tempfile.mkdtemp(prefix="figures.")
+    out = PICTURE_DIR if args.mode == "write" else tempfile.mkdtemp(prefix="figures.")
     os.makedirs(out, exist_ok=True)
     problems = []
     for name, _, job in jobs:

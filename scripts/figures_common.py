@@ -9,6 +9,9 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FIGURES = os.path.join(ROOT, "docs", "figures")
+# The pictures live in the book's own folder: mdBook copies every file of `src` that is not
+# Markdown into the book, and nothing from outside it.
+PICTURE_DIR = os.path.join(ROOT, "docs", "src", "pictures")
 HALFWAY = os.environ.get("HALFWAY", os.path.join(ROOT, "target", "debug", "halfway"))
 DOCS = [os.path.join(ROOT, "README.md")] + sorted(
     os.path.join(ROOT, "docs", "src", f)
@@ -109,6 +112,13 @@ def printed(output, pattern):
     if not lines:
         raise Failure(f"no line of the command's output matches {pattern!r}")
     return lines
+
+
+def marked(output, marker):
+    """What follows `marker` on each line of a test's output that holds it, in order; a
+    Failure if none does. Where the marker starts is not asked: libtest's own output may
+    share a line with a test's, before it."""
+    return [l[l.index(marker) + len(marker) :] for l in printed(output, re.escape(marker))]
 
 
 def test_output(command):

@@ -12,6 +12,7 @@ from figures_common import (
     device,
     halfway,
     halfway_json,
+    marked,
     pct,
     printed,
     run,
@@ -267,7 +268,7 @@ def exponent(out):
     return {
         "exponent": (
             "The fitted Phong-to-Blinn exponent against 4α and the optimum",
-            [command + " -- --nocapture", "cargo run --example exponent_plot -- docs/figures/exponent.png"],
+            [command + " -- --nocapture", "cargo run --example exponent_plot -- docs/src/pictures/exponent.png"],
             "f64 arithmetic on the CPU: " + device(),
             EXACT,
             "\n".join(lines),
@@ -306,5 +307,106 @@ def specialize_counts():
             "naga, halfway's passes and spirv-opt on the CPU: " + device(),
             EXACT,
             "\n".join(lines),
+        )
+    }
+
+
+def gl_constructs():
+    """The construct table: each test of `crates/run/tests/run/gl.rs` that cross-checks a
+    construct prints its row (`construct_row`); sorted by the test's name."""
+    command = "cargo test --test run gl::"
+    rows = []
+    for line in marked(test_output(command), "gl construct: "):
+        construct, test, size, tolerance, *paths = [c.strip() for c in line.split(" | ")]
+        cells = {}
+        for p in paths:
+            m = re.fullmatch(r"(\w+) (\d+) LSB ([0-9.]+)%", p)
+            if not m:
+                raise Failure(f"cannot read the path {p!r} of {line!r}")
+            cells[m.group(1)] = f"{m.group(2)} LSB / {m.group(3)}%"
+        if set(cells) != {"naga", "glslang"}:
+            raise Failure(f"{test} drew through {sorted(cells)}, not naga and glslang (build with the workspace's features)")
+        rows.append([construct, f"`{test}`", size, tolerance, cells["naga"], cells["glslang"]])
+    rows.sort(key=lambda r: r[1].strip("`"))
+    header = [
+        "construct",
+        "test",
+        "image",
+        "held to",
+        "naga: max / within 1 LSB",
+        "glslang: max / within 1 LSB",
+    ]
+    return {
+        "gl-constructs": (
+            "Each legacy construct drawn by Mesa's GL from its original and by lavapipe from halfway's translation",
+            [command + " -- --nocapture"],
+            device(gl=True),
+            EXACT,
+            table(header, rows),
+        )
+    }
+
+
+def specialize_matrix():
+    """The scene matrix of `crates/cli/tests/cli/specialize_matrix.rs`, one row per scene."""
+    command = "cargo test --test cli specialised_pairs_draw_the_generic_image"
+    rows = [[c.strip() for c in line.split(" | ")] for line in marked(test_output(command), "specialise matrix: ")]
+    header = [
+        "scene",
+        "covered pixels",
+        "generic vs specialised, UNORM8: max / identical",
+        "RGBA32F max abs difference",
+        "specialised vs f64 (identical inputs): within 1 LSB / exact / max",
+        "specialised vs the analytic ray cast (interior): within 1 LSB / max / PSNR",
+    ]
+    if any(len(r) != len(header) for r in rows):
+        raise Failure(f"a matrix line has not {len(header)} cells: {rows}")
+    return {
+        "specialize-matrix": (
+            "The scene matrix: every scene of tests/scenes/, generic against specialised pair on lavapipe, 64×64",
+            [command + " -- --nocapture"],
+            device(),
+            EXACT,
+            table(header, rows),
+        )
+    }
+
+
+TEXT_FUZZ = re.compile(
+    r"(\d+) mutants of (\d+) seeds, seed (0x[0-9a-f]+): (\d+) reached a back end with every output valid, "
+    r"(\d+) refused without a caught panic, (\d+) refused by a known naga panic \(.*?\), (\d+) findings"
+)
+SPIRV_FUZZ = re.compile(r"(\d+) SPIR-V mutants of (\d+) seeds, seed (0x[0-9a-f]+): (\d+) reached a back end, (\d+) findings")
+FUZZ_HEADER = ["fuzzer", "seed", "mutants", "seed inputs", "reached a back end, every output valid", "refused cleanly", "refused by a known naga panic", "findings"]
+
+
+def fuzz_rows(output):
+    """The fuzzers' summary lines as rows (a run of 0 mutants, the verdict's own test, left out)."""
+    rows = []
+    for m in TEXT_FUZZ.finditer(output):
+        cases, seeds, seed, reached, refused, known, findings = m.groups()
+        if cases != "0":
+            rows.append(["text (`fuzz.rs`)", seed, cases, seeds, reached, refused, known, findings])
+    for m in SPIRV_FUZZ.finditer(output):
+        cases, seeds, seed, reached, findings = m.groups()
+        # A mutant that is no finding either reached the back ends or was refused cleanly.
+        refused = str(int(cases) - int(reached)) if findings == "0" else "—"
+        rows.append(["SPIR-V words (`fuzz_spirv.rs`)", seed, cases, seeds, reached, refused, "—", findings])
+    if not rows:
+        raise Failure("no fuzzer printed its summary line")
+    return rows
+
+
+def fuzz():
+    """The fuzzers' runs as `cargo test` runs them: a fixed budget and seed each, so
+    deterministic."""
+    command = "cargo test --test cli fuzz"
+    return {
+        "fuzz": (
+            "The fuzzers' default runs (what `cargo test` runs)",
+            [command + " -- --nocapture"],
+            "halfway's front and back ends, spirv-val, naga, glslangValidator on the CPU: " + device(),
+            EXACT,
+            table(FUZZ_HEADER, fuzz_rows(test_output(command))),
         )
     }

@@ -5,8 +5,11 @@ import difflib
 import os
 import re
 import shutil
+import subprocess
 import sys
 import tempfile
+
+import figures_quick as quick
 
 from figures_common import (
     EXACT,
@@ -14,11 +17,14 @@ from figures_common import (
     FIGURES,
     HALFWAY,
     HLSL_CORPUS,
+    ROOT,
     TIMING,
     Failure,
     device,
     halfway,
+    halfway_json,
     run,
+    table,
 )
 
 def bench_tables(markdown, stem, title, commands):
@@ -178,4 +184,72 @@ def hlsl_corpus():
     }
 
 
-# name, quick, function (taking the folder its pictures go to, where it has any)
+
+GL_RUNS = 3
+
+
+def gl_times():
+    """Draw times of `render --backend gl` (the canonical GLSL program), three runs side by
+    side: lavapipe's single draw (submit to fence), and each GL draw's first draw through
+    `glFinish` (Mesa compiles at the first draw) and the same draw again."""
+    args = "render --backend gl --shader blinn_phong --compare --json"
+    runs = [halfway_json(args) for _ in range(GL_RUNS)]
+    # The report's own `stats` are GL's first row; lavapipe's draw is the accuracy's render.
+    rows = [["lavapipe, halfway's SPIR-V"] + [f"{r['accuracy']['render']['submit_ms']:.1f} ms" for r in runs]]
+    for k, row in enumerate(runs[0]["gl"]["rows"]):
+        cells = []
+        for r in runs:
+            g = r["gl"]["rows"][k]
+            cells.append(f"{g['stats']['submit_ms']:.1f} / {g['again_ms']:.1f} ms")
+        rows.append([f"GL, {row['source']}, first / again"] + cells)
+    header = ["draw"] + [f"run {i + 1}" for i in range(GL_RUNS)]
+    return {
+        "gl-times": (
+            "Draw times of lavapipe and Mesa's GL, canonical scene, 256×256, debug build of halfway",
+            [f"halfway {args}  # {GL_RUNS} times"],
+            device(gl=True),
+            TIMING,
+            table(header, rows),
+        )
+    }
+
+
+# The longer fuzz runs the guide quotes: (fuzzer's test, its cases variable, cases, seeds).
+FUZZ_LONG = [
+    ("fuzz_the_pipeline_with_structured_mutations", "HALFWAY_FUZZ_CASES", 400, [1, 2, 3, 4, 5]),
+    ("fuzz_spirv_binaries_with_word_mutations", "HALFWAY_FUZZ_SPIRV_CASES", 400, [1, 2, 3, 4, 5]),
+]
+# Each run's address space, in KiB: some mutants make naga allocate without bound (seed 5's
+# case 229 asks for 4 GiB at once, and a run without a limit grew past 15 GB), and a run
+# stopped by the limit is a finding, not a machine out of memory.
+FUZZ_MEMORY_KIB = 4_000_000
+
+
+def fuzz_long():
+    """Longer fuzz runs than `cargo test`'s: deterministic (a fixed seed each), but minutes
+    long, so not rerun by `--quick`. A run with findings is a figure too: its test fails
+    after printing its summary line, which is what is kept; a run that dies before it (the
+    memory limit) is a row that says so."""
+    # Built first, outside the memory limit, which is for the runs.
+    run("cargo test --test cli --no-run")
+    rows, commands = [], []
+    for test, cases_var, cases, seeds in FUZZ_LONG:
+        for seed in seeds:
+            command = f"ulimit -v {FUZZ_MEMORY_KIB}; {cases_var}={cases} HALFWAY_FUZZ_SEED={seed} cargo test --test cli {test} -- --nocapture"
+            commands.append(command)
+            p = subprocess.run(command + " 2>&1", shell=True, cwd=ROOT, capture_output=True, text=True)
+            try:
+                rows += quick.fuzz_rows(p.stdout)
+            except Failure:
+                why = "a memory allocation failed" if "memory allocation of" in p.stdout else f"exit {p.returncode}"
+                kind = "text (`fuzz.rs`)" if cases_var == "HALFWAY_FUZZ_CASES" else "SPIR-V words (`fuzz_spirv.rs`)"
+                rows.append([kind, hex(seed), str(cases), "—", "—", "—", "—", f"the run stopped before its summary: {why}"])
+    return {
+        "fuzz-long": (
+            "Longer fuzz runs (a fixed seed each)",
+            commands,
+            "halfway's front and back ends, spirv-val, naga, glslangValidator on the CPU: " + device(),
+            EXACT + " (not rerun by --quick: minutes long)",
+            table(quick.FUZZ_HEADER, rows),
+        )
+    }

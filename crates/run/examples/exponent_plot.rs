@@ -1,5 +1,5 @@
 //! Writes the fitted Phong-to-Blinn exponent's plot (README): `cargo run -p halfway-run --example
-//! exponent_plot -- docs/figures/exponent.png`.
+//! exponent_plot -- docs/src/pictures/exponent.png`.
 
 fn main() -> std::process::ExitCode {
     let Some(path) = std::env::args().nth(1) else {

@@ -278,8 +278,9 @@ fn fuzz(cases: usize, seed_value: u64) -> Tally {
             )),
         }
     }
+    // One line that `scripts/figures.sh` reads (jobs `fuzz`, `fuzz-long`).
     println!(
-        "{cases} mutants of {} seeds: {} reached a back end with every output valid, {} refused without a caught panic, {} refused by a known naga panic (tools::KNOWN_NAGA_PANICS), {} findings",
+        "{cases} mutants of {} seeds, seed {seed_value:#x}: {} reached a back end with every output valid, {} refused without a caught panic, {} refused by a known naga panic (tools::KNOWN_NAGA_PANICS), {} findings",
         seeds.len(),
         tally.reached_back_end,
         tally.refused,

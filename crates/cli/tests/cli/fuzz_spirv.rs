@@ -224,8 +224,9 @@ fn fuzz_spirv_binaries_with_word_mutations() {
             ));
         }
     }
+    // One line that `scripts/figures.sh` reads (jobs `fuzz`, `fuzz-long`).
     println!(
-        "{cases} SPIR-V mutants of {} seeds: {reached} reached a back end, {} findings",
+        "{cases} SPIR-V mutants of {} seeds, seed {seed_value:#x}: {reached} reached a back end, {} findings",
         seeds.len(),
         findings.len()
     );

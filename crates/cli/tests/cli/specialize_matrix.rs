@@ -129,9 +129,38 @@ fn specialised_pairs_draw_the_generic_image() {
                 )
             };
         let (coverage_mismatch, messages) = mismatch;
+        // A sRGB frame is compared in 8 bits only (the attachments differ in encoding).
+        let (d, f32_max) = match &special.srgb {
+            Some(stored) => (
+                specialized::difference_u8(&generic.frame.unorm, stored, covered),
+                "—".to_owned(),
+            ),
+            None => {
+                let d = specialized::difference(&generic.frame, &special, covered);
+                let max = if d.max_f32 == 0.0 {
+                    "0".to_owned()
+                } else {
+                    format!("{:.1e}", d.max_f32)
+                };
+                (d, max)
+            }
+        };
+        // The guide's matrix table, one line per scene (`scripts/figures.sh`, job
+        // `specialize-matrix`), printed before the assertions so that a failing run shows it.
+        println!(
+            "specialise matrix: {name} | {} | {} LSB / {:.3}% | {f32_max} | {:.3}% / {:.3}% / {} LSB | {:.3}% / {} LSB / {:.1} dB",
+            d.pixels,
+            d.max_lsb,
+            100.0 * d.share_identical,
+            100.0 * identical.share_within_1_lsb,
+            100.0 * identical.share_exact,
+            identical.max_lsb,
+            100.0 * analytic.share_within_1_lsb,
+            analytic.max_lsb,
+            analytic.psnr_db
+        );
         assert!(messages.is_empty(), "{name}: {messages:?}");
         assert_eq!(coverage_mismatch, 0, "{name}");
-        eprintln!("{name}: identical inputs {identical:?}; analytic {analytic:?}");
         assert_analytic_close(&name, &scene, &analytic);
         assert_eq!(
             identical.pixels_compared, generic.accuracy.covered_pixels,
@@ -141,19 +170,15 @@ fn specialised_pairs_draw_the_generic_image() {
             identical.max_lsb <= 1 && identical.share_within_1_lsb == 1.0,
             "{name}: {identical:?}"
         );
-        if let Some(stored) = &special.srgb {
+        if special.srgb.is_some() {
             // Measured on lavapipe at 64x64, covered pixels: at most 9 LSB apart, 17.4%
-            // identical (37.6% when the background counted). A broken image (no gamma at all, a wrong colour) is tens of
-            // LSB off.
-            let d = specialized::difference_u8(&generic.frame.unorm, stored, covered);
-            eprintln!("{name} (sRGB attachment vs the shader's pow): {d:?}");
+            // identical (37.6% when the background counted). A broken image (no gamma at
+            // all, a wrong colour) is tens of LSB off.
             assert!(
                 d.max_lsb <= 10 && d.share_identical >= 0.15,
                 "{name}: {d:?}"
             );
         } else {
-            let d = specialized::difference(&generic.frame, &special, covered);
-            eprintln!("{name}: {d:?}");
             assert!(
                 d.max_lsb <= 1 && d.share_identical >= 0.999,
                 "{name}: {d:?}"

@@ -71,10 +71,11 @@ fn check_within(
 }
 
 /// The report must pass, and GL's image must show more than one colour (a blank image on
-/// both sides would match vacuously).
-fn assert_match(report: &CrosscheckReport) {
-    // `cargo test -p halfway-run --test run gl:: -- --nocapture` prints the README's construct table rows.
+/// both sides would match vacuously). `construct` names the report's row of the construct
+/// table ([`construct_row`]).
+fn assert_match(construct: &str, report: &CrosscheckReport) {
     eprintln!("{}", report.summary());
+    println!("{}", construct_row(construct, report));
     let mut colours: Vec<[u8; 4]> = report.gl_image.pixels.clone();
     colours.sort_unstable();
     colours.dedup();
@@ -85,6 +86,33 @@ fn assert_match(report: &CrosscheckReport) {
     );
     assert!(report.passed, "{}", report.summary());
     assert_eq!(report.paths.len(), crosscheck::front_ends().len());
+}
+
+/// One row of the guide's construct table, on one line that `scripts/figures.sh` collects
+/// (job `gl-constructs`): the construct, the test that drew it (the test thread's name), the
+/// image size, the tolerance it is held to, and each front end's largest difference from GL
+/// with its share within 1 LSB. Printed whether or not the row passes, so that a run shows
+/// the figure that failed.
+fn construct_row(construct: &str, report: &CrosscheckReport) -> String {
+    let test = std::thread::current().name().unwrap_or("?").to_owned();
+    let paths: Vec<String> = (report.paths.iter())
+        .map(|p| {
+            let m = &p.metrics;
+            format!(
+                "{} {} LSB {:.3}%",
+                p.via,
+                m.max_lsb,
+                100.0 * m.share_within_1_lsb
+            )
+        })
+        .collect();
+    format!(
+        "gl construct: {construct} | {test} | {}×{} | {} LSB | {}",
+        report.width,
+        report.height,
+        report.tolerance_lsb,
+        paths.join(" | ")
+    )
 }
 
 #[test]
@@ -230,20 +258,29 @@ fn per_fragment_original_differs_only_by_mediump() {
         false,
         1,
     );
-    assert_match(&report);
+    assert_match(
+        "`blinn_phong.frag` written `highp` (the canonical pair, 128×128)",
+        &report,
+    );
 }
 
 #[test]
 fn gl_frag_data_0() {
     let frag = "precision highp float;\nvarying vec2 uv;\nvoid main() { gl_FragData[0] = vec4(uv, 0.25, 1.0); }\n";
-    assert_match(&check(None, frag, "", small_scene(64, 64)));
+    assert_match(
+        "`gl_FragData[0]`",
+        &check(None, frag, "", small_scene(64, 64)),
+    );
 }
 
 /// A non-square image: a wrong `gl_FragCoord` flip or viewport height shows.
 #[test]
 fn gl_frag_coord() {
     let frag = "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(gl_FragCoord.x / 96.0, gl_FragCoord.y / 48.0, gl_FragCoord.z, 1.0);\n}\n";
-    assert_match(&check_within(None, frag, "", small_scene(96, 48), false, 1));
+    assert_match(
+        "`gl_FragCoord` (non-square: a wrong flip shows)",
+        &check_within(None, frag, "", small_scene(96, 48), false, 1),
+    );
 }
 
 /// The vertex shader mirrors the upper half of the sphere, so its triangles turn their
@@ -253,7 +290,7 @@ fn gl_front_facing() {
     let vert = "attribute vec3 inputPosition;\nuniform mat4 projection, modelview;\nvoid main() {\n  gl_Position = projection * modelview * vec4(inputPosition, 1.0);\n  if (inputPosition.y > 0.0) gl_Position.x = -gl_Position.x;\n}\n";
     let frag = "precision highp float;\nvoid main() {\n  gl_FragColor = gl_FrontFacing ? vec4(1.0, 0.5, 0.0, 1.0) : vec4(0.0, 0.25, 1.0, 1.0);\n}\n";
     let report = check(Some(vert), frag, "", small_scene(64, 64));
-    assert_match(&report);
+    assert_match("`gl_FrontFacing` (half the sphere mirrored)", &report);
     let has = |c: [u8; 4]| report.gl_image.pixels.contains(&c);
     assert!(
         has([255, 128, 0, 255]) && has([0, 64, 255, 255]),
@@ -268,7 +305,7 @@ fn gl_point_coord_with_points() {
     let frag =
         "precision highp float;\nvoid main() { gl_FragColor = vec4(gl_PointCoord, 0.5, 1.0); }\n";
     let report = check_drawn(None, frag, "", small_scene(64, 64), true);
-    assert_match(&report);
+    assert_match("`gl_PointCoord` with points", &report);
     // Sixteen 16×16 sprites, each with its own ramp: far more than two colours.
     let mut colours = report.gl_image.pixels.clone();
     colours.sort_unstable();
@@ -279,7 +316,7 @@ fn gl_point_coord_with_points() {
 #[test]
 fn discard() {
     let frag = "precision highp float;\nvarying vec2 uv;\nvoid main() {\n  if (uv.x + uv.y > 1.0) discard;\n  gl_FragColor = vec4(uv, 1.0, 1.0);\n}\n";
-    assert_match(&check(None, frag, "", small_scene(64, 64)));
+    assert_match("`discard`", &check(None, frag, "", small_scene(64, 64)));
 }
 
 /// Precision qualifiers on declarations, parameters and a default statement; the values
@@ -287,7 +324,10 @@ fn discard() {
 #[test]
 fn precision_qualifiers() {
     let frag = "precision mediump float;\nprecision lowp int;\nvarying highp vec2 uv;\nuniform mediump float half_;\nlowp vec4 shade(in mediump vec2 p, highp float k) { return vec4(p * k, k, 1.0); }\nvoid main() {\n  mediump int i = 2;\n  gl_FragColor = shade(uv, half_ * float(i) * 0.5);\n}\n";
-    assert_match(&check(None, frag, "half_ = 0.5", small_scene(64, 64)));
+    assert_match(
+        "precision qualifiers (values exact in f16)",
+        &check(None, frag, "half_ = 0.5", small_scene(64, 64)),
+    );
 }
 
 #[test]
@@ -310,7 +350,10 @@ void main() {
     gl_FragColor = COLOR(c);
 }
 "#;
-    assert_match(&check(None, frag, "", small_scene(64, 64)));
+    assert_match(
+        "`#define`-heavy (function-like macros, `#if`/`defined`)",
+        &check(None, frag, "", small_scene(64, 64)),
+    );
 }
 
 /// Loose uniforms of the scalar, vector and square-matrix types.
@@ -318,14 +361,20 @@ void main() {
 fn loose_uniforms_scalars_vectors_matrices() {
     let frag = "precision highp float;\nvarying vec2 uv;\nuniform float f;\nuniform vec2 v2;\nuniform vec3 v3;\nuniform vec4 v4;\nuniform int i;\nuniform ivec2 i2;\nuniform bool b;\nuniform bvec2 b2;\nuniform mat2 m2;\nuniform mat3 m3;\nuniform mat4 m4;\nvoid main() {\n  vec2 p = m2 * uv;\n  vec3 q = m3 * vec3(uv, 1.0);\n  vec4 r = m4 * vec4(uv, 0.0, 1.0);\n  float s = b ? f : 0.0;\n  if (b2.y) s += 0.125 * float(i + i2.x - i2.y);\n  gl_FragColor = vec4(p.x * v2.x + q.y * v3.z, r.y * v4.w + s, q.z * v3.x + p.y * v2.y, 1.0) * 0.5;\n}\n";
     let uniforms = "f = 0.25\nv2 = [0.5, 0.75]\nv3 = [0.25, 0.5, 0.75]\nv4 = [0.1, 0.2, 0.3, 0.9]\ni = 3\ni2 = [2, 1]\nb = true\nb2 = [false, true]\nm2 = [[0.0, 1.0], [1.0, 0.0]]\nm3 = [[1.0, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 0.25]]\nm4 = [[0.5, 0.0, 0.0, 0.0], [0.0, 0.5, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.25, 0.25, 0.0, 1.0]]\n";
-    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+    assert_match(
+        "loose `float`/`vecN`/`int`/`ivec2`/`bool`/`bvec2`/`mat2`/`mat3`/`mat4` uniforms",
+        &check(None, frag, uniforms, small_scene(64, 64)),
+    );
 }
 
 #[test]
 fn loose_uniform_struct() {
     let frag = "precision highp float;\nvarying vec2 uv;\nstruct Lamp { vec3 color; float power; };\nuniform Lamp lamp;\nvoid main() {\n  gl_FragColor = vec4(lamp.color * uv.x * lamp.power, 1.0);\n}\n";
     let uniforms = "[lamp]\ncolor = [1.0, 0.5, 0.25]\npower = 0.75\n";
-    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+    assert_match(
+        "uniform struct (`vec3`, `float` members)",
+        &check(None, frag, uniforms, small_scene(64, 64)),
+    );
 }
 
 /// ESSL 1.00 §4.1.8/§5.4.1: a `bool` member of a uniform struct; the block stores it as an
@@ -334,21 +383,30 @@ fn loose_uniform_struct() {
 fn loose_uniform_bool_in_struct() {
     let frag = "precision highp float;\nvarying vec2 uv;\nstruct Lamp { vec3 color; bool on; };\nuniform Lamp lamp;\nvoid main() {\n  gl_FragColor = lamp.on ? vec4(lamp.color * uv.x, 1.0) : vec4(1.0);\n}\n";
     let uniforms = "[lamp]\ncolor = [1.0, 0.5, 0.25]\non = true\n";
-    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+    assert_match(
+        "`bool` member in a uniform struct",
+        &check(None, frag, uniforms, small_scene(64, 64)),
+    );
 }
 
 #[test]
 fn loose_uniform_vec4_array() {
     let frag = "precision highp float;\nvarying vec2 uv;\nuniform vec4 colors[3];\nvoid main() {\n  int k = int(uv.x * 2.99);\n  vec4 c = colors[0];\n  if (k == 1) c = colors[1];\n  if (k == 2) c = colors[2];\n  gl_FragColor = c * uv.y;\n}\n";
     let uniforms = "colors = [[1.0, 0.0, 0.0, 1.0], [0.0, 1.0, 0.0, 1.0], [0.0, 0.0, 1.0, 1.0]]\n";
-    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+    assert_match(
+        "uniform array `vec4[3]`",
+        &check(None, frag, uniforms, small_scene(64, 64)),
+    );
 }
 
 #[test]
 fn loose_uniform_float_and_vec2_arrays() {
     let frag = "precision highp float;\nvarying vec2 uv;\nuniform float w[3];\nuniform vec2 o[2];\nvoid main() {\n  gl_FragColor = vec4(uv.x * w[0] + o[0].x, uv.y * w[1] + o[1].y, w[2], 1.0);\n}\n";
     let uniforms = "w = [0.5, 0.75, 0.25]\no = [[0.125, 0.0], [0.0, 0.25]]\n";
-    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+    assert_match(
+        "uniform arrays `float[3]`, `vec2[2]`",
+        &check(None, frag, uniforms, small_scene(64, 64)),
+    );
 }
 
 /// ESSL 1.00 §4.1.8: a `mat2` member of a uniform struct. naga lays out no two-row matrix in
@@ -357,7 +415,10 @@ fn loose_uniform_float_and_vec2_arrays() {
 fn loose_uniform_mat2_in_struct() {
     let frag = "precision highp float;\nvarying vec2 uv;\nstruct Xf { mat2 m; vec2 t; };\nuniform Xf xf;\nvoid main() {\n  gl_FragColor = vec4(xf.m * uv + xf.t, 0.5, 1.0);\n}\n";
     let uniforms = "[xf]\nm = [[0.0, 1.0], [1.0, 0.0]]\nt = [0.125, 0.25]\n";
-    assert_match(&check(None, frag, uniforms, small_scene(64, 64)));
+    assert_match(
+        "`mat2` member in a uniform struct",
+        &check(None, frag, uniforms, small_scene(64, 64)),
+    );
 }
 
 /// ESSL 1.00 §5.4.3 (struct constructors), §5.5–§5.6 (a matrix column `m[i]`, a component
@@ -375,7 +436,10 @@ fn mat2_members_of_local_structs_are_read_and_written() {
           vec2 col = b.m[1] + a.m[0];\n\
           vec2 p = a.m * vec2(a.w, 1.0);\n\
           gl_FragColor = vec4(col * 0.5, p.x * 0.5 + b.m[0].y * 0.25, 1.0);\n}\n";
-    assert_match(&check(None, frag, "", small_scene(32, 32)));
+    assert_match(
+        "`mat2` members of a local struct (every rewritten read and write)",
+        &check(None, frag, "", small_scene(32, 32)),
+    );
 }
 
 /// The built-in constants differ by design: halfway's lowering gives them ESSL 1.00 §7.4's
@@ -391,103 +455,6 @@ fn built_in_constants() {
     assert!(report.passed, "{}", report.summary());
 }
 
-#[test]
-fn attribute_that_means_no_stream_is_a_located_error() {
-    let vert = "attribute vec3 inputPosition;\nattribute float weirdness;\nvarying float w;\nvoid main() { w = weirdness; gl_Position = vec4(inputPosition, 1.0); }\n";
-    let frag =
-        "precision highp float;\nvarying float w;\nvoid main() { gl_FragColor = vec4(w); }\n";
-    let request = Request {
-        vertex: Some(Source::new("test.vert", vert)),
-        fragment: Source::new("test.frag", frag),
-        scene: small_scene(16, 16),
-        feed: Default::default(),
-        points: false,
-        tolerance_lsb: 1,
-        device: None,
-        validation: true,
-    };
-    match crosscheck::crosscheck_on(&mut gpu(), &request) {
-        Err(halfway_run::Error::Shader(d)) => {
-            let d = &d.0[0];
-            assert_eq!(d.file, "test.vert");
-            assert_eq!(d.line_col(vert), Some((2, 17)), "{}", d.message);
-            assert!(d.message.contains("weirdness"), "{}", d.message);
-        }
-        other => panic!("expected a located error, got {other:?}"),
-    }
-}
-
-#[test]
-fn gl_compile_errors_are_located_in_the_source() {
-    let frag =
-        "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(undefined_thing);\n}\n";
-    let request = Request {
-        vertex: None,
-        fragment: Source::new("bad.frag", frag),
-        scene: small_scene(16, 16),
-        feed: Default::default(),
-        points: false,
-        tolerance_lsb: 1,
-        device: None,
-        validation: true,
-    };
-    // halfway's own front end rejects it first (when the quad's vertex shader is made),
-    // located in the same file; either way the error points into bad.frag.
-    match crosscheck::crosscheck_on(&mut gpu(), &request) {
-        Err(halfway_run::Error::Shader(d)) => {
-            assert_eq!(d.0[0].file, "bad.frag");
-            assert_eq!(d.0[0].line_col(frag).map(|(l, _)| l), Some(3));
-        }
-        other => panic!("expected a located error, got {other:?}"),
-    }
-}
-
-/// A shader halfway never sees: GL's own compile log, located in the file GL compiled.
-#[test]
-fn gl_compile_log_is_located() {
-    use halfway_run::feed::{Geometry, SceneFeed};
-    use halfway_run::gl::{self, GlShader};
-    let vert = "attribute vec2 quad_position;\nvoid main() { gl_Position = vec4(quad_position, 0.0, 1.0); }\n";
-    let frag =
-        "precision highp float;\nvoid main() {\n  gl_FragColor = vec4(undefined_thing);\n}\n";
-    let scene = small_scene(8, 8);
-    let geometry = Geometry::full_screen_quad();
-    let feed =
-        SceneFeed::new(&scene, halfway_run::ClipDepth::MinusOneToOne).with_geometry(&geometry);
-    let result = gl::render(
-        GlShader {
-            file: "q.vert",
-            text: vert,
-        },
-        GlShader {
-            file: "bad.frag",
-            text: frag,
-        },
-        &feed,
-        false,
-        &geometry,
-        &scene,
-    );
-    match result {
-        Err(halfway_run::Error::Shader(d)) => {
-            assert_eq!(d.0[0].file, "bad.frag");
-            assert_eq!(
-                d.0[0].line_col(frag).map(|(l, _)| l),
-                Some(3),
-                "{}",
-                d.0[0].message
-            );
-            assert!(
-                d.0[0].message.contains("undefined_thing"),
-                "{}",
-                d.0[0].message
-            );
-        }
-        Err(e) => panic!("expected GL's located error, got {e}"),
-        Ok(_) => panic!("GL compiled an undefined name"),
-    }
-}
-
 /// Desktop GLSL 1.20 (`#version 120`, a `const` initialised by a built-in call) needs a
 /// desktop compatibility context; the scene's mesh feeds `position`/`normal`.
 #[test]
@@ -496,28 +463,14 @@ fn desktop_glsl_120_pair_in_a_compatibility_context() {
     let frag = "#version 120\nvarying vec3 n;\nconst vec3 L = normalize(vec3(1.0, 1.0, 1.0));\nvoid main() { gl_FragColor = vec4(vec3(max(dot(normalize(n), L), 0.0)), 1.0); }\n";
     let report = check(Some(vert), frag, "", small_scene(64, 64));
     assert_eq!(report.gl_api, Api::Gl);
-    assert_match(&report);
+    assert_match("desktop GLSL 1.20 pair (compatibility context)", &report);
 }
 
 #[path = "gl_textures.rs"]
 mod textures;
 
-/// The feed file's values: structs flatten to `s.member`, arrays of tables to
-/// `a[i].member`, nested lists flatten in order, and a string that names no role is located.
-#[test]
-fn uniforms_file_names_and_errors() {
-    use halfway_run::uniforms::Value;
-    let text = "m = [[1, 2], [3, 4]]\nb = true\n[light]\ncolor = [0.5, 0.25, 1.0]\n[[lamps]]\npower = 2.0\n[[lamps]]\npower = 3.0\n";
-    let v = FeedFile::from_toml("u.toml", text).unwrap().uniforms.values;
-    assert_eq!(v["m"], Value::Floats(vec![1.0, 2.0, 3.0, 4.0]));
-    assert_eq!(v["b"], Value::Floats(vec![1.0]));
-    assert_eq!(v["light.color"], Value::Floats(vec![0.5, 0.25, 1.0]));
-    assert_eq!(v["lamps[1].power"], Value::Floats(vec![3.0]));
-    let bad = "tint = [1.0, 0.5]\nname = \"red\"\n";
-    let d = FeedFile::from_toml("u.toml", bad).unwrap_err();
-    assert_eq!(d.line_col(bad), Some((2, 1)), "{}", d.message);
-    assert!(d.message.contains("`name`"), "{}", d.message);
-}
+#[path = "gl_errors.rs"]
+mod errors;
 
 /// ESSL 1.00 §5.4.1: a `bool` or `bvecN` converted by a vector constructor gives 1.0 / 1 per
 /// true component and 0 per false one; §5.4.2: a scalar is splatted, and a vector longer
@@ -532,7 +485,7 @@ fn bool_arguments_of_vector_constructors_convert_per_component() {
         vec4 s = vec4(b.z);\n\
         gl_FragColor = vec4(c.x * 0.2 + float(i.y) * 0.4, c.z, s.w * 0.6, 1.0);\n}\n";
     let report = check(None, frag, "", small_scene(32, 32));
-    assert_match(&report);
+    assert_match("`bool`/`bvec3` arguments of vector constructors", &report);
     let has = |c: [u8; 4]| report.gl_image.pixels.contains(&c);
     // x > 0.5, y < 0.5, x > y: c = (1, 0, 1), i.y = 0, s = 1.
     assert!(has([51, 255, 153, 255]), "{}", report.summary());
@@ -548,7 +501,10 @@ fn functions_called_before_their_definitions_through_prototypes() {
         vec3 tint(float v) { return vec3(v, 1.0 - v, shade(v)); }\n\
         float shade(float p) { return p * 0.5; }\n\
         float shade(vec2 p) { return fract(p.x * 2.0 + p.y); }\n";
-    assert_match(&check(None, frag, "", small_scene(32, 32)));
+    assert_match(
+        "functions called before their definitions (prototypes, overloads)",
+        &check(None, frag, "", small_scene(32, 32)),
+    );
 }
 
 /// ESSL 1.00 §5.7: `==` on structs is true when every member (nested structs included) is
@@ -566,7 +522,7 @@ fn struct_equality_compares_every_member() {
           float differ = (a != Outer(1.0, Inner(false, vec2(0.25, 0.0)))) ? 1.0 : 0.0;\n\
           gl_FragColor = vec4(same, differ, 0.0, 1.0);\n}\n";
     let report = check(None, frag, "", small_scene(32, 32));
-    assert_match(&report);
+    assert_match("struct `==` and `!=` (nested structs)", &report);
     let has = |c: [u8; 4]| report.gl_image.pixels.contains(&c);
     // uv.x > 0.5 and uv.y >= 0.5: equal to b (and not to the other); uv.x <= 0.5 and
     // uv.y < 0.5: equal to the other (and not to b).

@@ -120,7 +120,10 @@ fn texture_2d() {
         "{TEXTURED_QUAD}void main() {{ gl_FragColor = texture2D(tex, uv * 2.5 - 0.25); }}\n"
     );
     let report = check(None, &frag, "", small_scene(64, 64));
-    assert_match(&report);
+    assert_match(
+        "`texture2D` (repeat wrap, minified across levels 0–1)",
+        &report,
+    );
     let level_0_blue = 20;
     assert!(
         report.gl_image.pixels.iter().all(|p| p[2] > level_0_blue),
@@ -135,7 +138,7 @@ fn texture_2d_bias() {
         "{TEXTURED_QUAD}void main() {{ gl_FragColor = texture2D(tex, uv * 2.0, 1.5 * uv.x); }}\n"
     );
     let report = check(None, &frag, "", small_scene(64, 64));
-    assert_match(&report);
+    assert_match("`texture2D` with bias (0 to 1.5 across the image)", &report);
     assert_mip_levels_seen(&report, 3);
 }
 
@@ -165,7 +168,7 @@ fn texture_2d_proj_vec3() {
         false,
         PROJ_TOLERANCE_LSB,
     );
-    assert_match(&report);
+    assert_match("`texture2DProj`, `vec3` (q varies)", &report);
     assert_mip_levels_seen(&report, 2);
 }
 
@@ -184,7 +187,7 @@ fn texture_2d_proj_vec4() {
         false,
         PROJ_TOLERANCE_LSB,
     );
-    assert_match(&report);
+    assert_match("`texture2DProj`, `vec4`, with bias", &report);
     assert_mip_levels_seen(&report, 2);
 }
 
@@ -239,7 +242,10 @@ fn texture_2d_lod_in_the_vertex_shader() {
     let vert = "attribute vec3 position;\nuniform mat4 projection, modelview;\nuniform sampler2D tex;\nvarying vec4 c;\nvoid main() {\n  c = texture2DLod(tex, position.xy * 0.5 + 0.5, 2.0 + 2.0 * position.y);\n  gl_Position = projection * modelview * vec4(position, 1.0);\n}\n";
     let frag = "precision highp float;\nvarying vec4 c;\nvoid main() { gl_FragColor = c; }\n";
     let report = check_within(Some(vert), frag, "", small_scene(64, 64), false, 1);
-    assert_match(&report);
+    assert_match(
+        "`texture2DLod` in the vertex shader (level 0 to 4 over the sphere)",
+        &report,
+    );
     assert_mip_levels_seen(&report, 3);
 }
 
@@ -250,7 +256,7 @@ const CUBE_VERT: &str = "attribute vec3 position;\nattribute vec3 normal;\nunifo
 fn texture_cube() {
     let frag = "precision highp float;\nvarying vec3 n;\nuniform samplerCube env;\nvoid main() { gl_FragColor = textureCube(env, n); }\n";
     let report = check_within(Some(CUBE_VERT), frag, "", small_scene(64, 64), false, 1);
-    assert_match(&report);
+    assert_match("`textureCube` (sphere normals)", &report);
 }
 
 /// `textureCube` with a bias of 2: levels 2 and 3 of each face.
@@ -258,7 +264,7 @@ fn texture_cube() {
 fn texture_cube_bias() {
     let frag = "precision highp float;\nvarying vec3 n;\nuniform samplerCube env;\nvoid main() { gl_FragColor = textureCube(env, n, 2.0); }\n";
     let report = check_within(Some(CUBE_VERT), frag, "", small_scene(64, 64), false, 1);
-    assert_match(&report);
+    assert_match("`textureCube` with bias 2", &report);
     assert_mip_levels_seen(&report, 2);
 }
 
@@ -267,5 +273,8 @@ fn texture_cube_bias() {
 #[test]
 fn two_samplers() {
     let frag = "precision highp float;\nvarying vec2 uv;\nuniform sampler2D a;\nuniform sampler2D b;\nvoid main() { gl_FragColor = vec4(texture2D(a, uv).rg, texture2D(b, uv * 2.0).rb); }\n";
-    assert_match(&check(None, frag, "", small_scene(64, 64)));
+    assert_match(
+        "two `sampler2D`s (each name its own texture)",
+        &check(None, frag, "", small_scene(64, 64)),
+    );
 }
