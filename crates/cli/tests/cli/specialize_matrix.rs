@@ -129,7 +129,7 @@ fn specialised_pairs_draw_the_generic_image() {
                 )
             };
         let (coverage_mismatch, messages) = mismatch;
-        // A sRGB frame is compared in 8 bits only (the attachments differ in encoding).
+        // An sRGB frame is compared in 8 bits only (the attachments differ in encoding).
         let (d, f32_max) = match &special.srgb {
             Some(stored) => (
                 specialized::difference_u8(&generic.frame.unorm, stored, covered),
