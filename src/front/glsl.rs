@@ -72,7 +72,8 @@ pub fn parse(
 /// (`#define X while (false)` used 5,000 times): a text with one is checked again after
 /// expansion by pp-rs, the preprocessor naga uses, under the expansion budget of
 /// `front::macros` (which refuses macro bombs at their use). The error points at the token's origin
-/// (for an expanded token, the macro's body). Preprocessor errors are left to naga to report.
+/// (for an expanded token, the macro's body). Preprocessor errors are left to naga to report,
+/// after the whole text is counted: naga parses on past them.
 /// glslang's inputs (HLSL, `--via glslang`) are checked with it too: HLSL's preprocessor
 /// expands the same C-like macros, and glslang writes SPIR-V as deep as the expansion.
 pub(crate) fn check_expanded_nesting(
@@ -93,7 +94,8 @@ pub(crate) fn check_expanded_nesting(
         let token = match item {
             Ok(token) => token,
             Err(Stop::Budget(diag)) => return Err(diag),
-            Err(Stop::Preprocessor(..)) => return Ok(()),
+            // naga reports it, and reads on past it: so does the count.
+            Err(Stop::Preprocessor(..)) => continue,
         };
         let piece = match &token.value {
             TokenValue::Ident(name) => name.as_str(),

@@ -157,7 +157,10 @@ impl Iterator for Expansion<'_> {
             },
             Err((error, location)) => Err(Stop::Preprocessor(error, location)),
         };
-        self.stopped = item.is_err();
+        // Only the budget ends the stream. pp-rs goes on after a preprocessor error, and so
+        // do naga's parser and glslang, so the expansion after a stray `#endif` must still be
+        // counted: a bomb behind one took naga to a 4 GiB allocation and an abort.
+        self.stopped = matches!(item, Err(Stop::Budget(_)));
         Some(item)
     }
 }

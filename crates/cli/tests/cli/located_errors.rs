@@ -129,6 +129,13 @@ fn macro_bombs_stop_at_the_use_that_crosses_the_budget() {
         ("abort_macro_bomb_chain.frag", &[], (33, 35)),
         ("abort_macro_bomb_450.frag", &[], (34, 24)),
         ("abort_macro_bomb_450.frag", &["--via", "glslang"], (34, 24)),
+        // A stray `#endif` before the bomb: pp-rs's error there must not end the count.
+        ("abort_macro_bomb_stray_endif.frag", &[], (36, 24)),
+        (
+            "abort_macro_bomb_stray_endif.frag",
+            &["--via", "glslang"],
+            (36, 24),
+        ),
         (
             "abort_macro_bomb.hlsl",
             &["--stage", "frag", "--entry", "PSMain"],
