@@ -22,6 +22,7 @@ packages=(
   libgl1-mesa-dri        # Mesa's DRI drivers: llvmpipe for GL
   fonts-dejavu-core      # DejaVu Sans, the font of `halfway bench`'s plot
   python3                # scripts/figures.py: the figures command and its CI check
+  patch                  # the vendored_naga test takes vendor/patches/naga off again
 )
 
 missing=()

@@ -14,3 +14,4 @@ mod tools;
 mod translate;
 mod value;
 mod variants;
+mod vendored_naga;

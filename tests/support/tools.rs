@@ -321,29 +321,3 @@ pub fn workspace_path(relative: &str) -> String {
 pub fn caught_panic(d: &halfway::Diagnostic) -> bool {
     d.message.contains("internal error") || d.notes.iter().any(|n| n.contains("with a panic"))
 }
-
-/// The panics inside naga's GLSL front end that halfway catches and locates but does not yet
-/// refuse on its own, each with the stored input in `tests/robustness/` that shows it, and the
-/// start of the panic as the note quotes it. Not clean: the fuzzer counts and prints them apart
-/// from the clean refusals, and `robustness.rs` asserts that each stored input still gives
-/// exactly this panic, so that the entry goes when the gap is closed.
-pub const KNOWN_NAGA_PANICS: &[(&str, &str)] = &[
-    (
-        "contained_naga_index_oob.frag",
-        "naga stopped with a panic: index out of bounds",
-    ),
-    (
-        "contained_naga_layout_unwrap.frag",
-        "naga stopped with a panic: called `Result::unwrap()` on an `Err` value: LayoutError",
-    ),
-];
-
-/// Whether `d` is one of the [`KNOWN_NAGA_PANICS`] (in its located form).
-pub fn known_naga_panic(d: &halfway::Diagnostic) -> bool {
-    d.message == "naga's GLSL front end cannot read the code here"
-        && d.notes.iter().any(|n| {
-            KNOWN_NAGA_PANICS
-                .iter()
-                .any(|(_, panic)| n.starts_with(panic))
-        })
-}

@@ -114,30 +114,19 @@ fn seeds() -> Vec<Seed> {
 pub(crate) enum Reached {
     Refused,
     BackEnd,
-    /// Refused by one of `tools::KNOWN_NAGA_PANICS`: counted apart, never as clean.
-    KnownPanic,
 }
 
 /// A finding when `errors` holds a caught panic, in either form halfway reports one
-/// (`tools::caught_panic`), unless it is a known one; `Ok(true)` for a known one.
-pub(crate) fn no_panic(errors: &halfway::Diagnostics) -> Result<bool, String> {
+/// (`tools::caught_panic`). None is excused: the two naga panics that once were are errors
+/// with spans in the vendored naga (vendor/README.md).
+pub(crate) fn no_panic(errors: &halfway::Diagnostics) -> Result<(), String> {
     match errors.0.iter().find(|d| tools::caught_panic(d)) {
-        Some(d) if tools::known_naga_panic(d) => Ok(true),
         Some(d) => Err(format!(
             "caught panic: {} ({})",
             d.message,
             d.notes.join("; ")
         )),
-        None => Ok(false),
-    }
-}
-
-/// How far a refused mutant got.
-fn refused(known_panic: bool) -> Reached {
-    if known_panic {
-        Reached::KnownPanic
-    } else {
-        Reached::Refused
+        None => Ok(()),
     }
 }
 
@@ -148,7 +137,7 @@ fn run_case(seed: &Seed, text: &str, worker: &Path) -> Result<Reached, String> {
     options.entry = seed.entry.clone();
     let parsed = match halfway::parse(&Source::new(seed.name.as_str(), text), &options) {
         Ok(parsed) => parsed,
-        Err(errors) => return no_panic(&errors).map(refused),
+        Err(errors) => return no_panic(&errors).map(|()| Reached::Refused),
     };
     check_every_target(&parsed)
 }
@@ -163,11 +152,7 @@ pub(crate) fn check_every_target(parsed: &halfway::Parsed) -> Result<Reached, St
     let mut reached = Reached::Refused;
     for target in Target::ALL {
         match halfway::write(parsed, target) {
-            Err(errors) => {
-                if no_panic(&errors)? {
-                    return Ok(Reached::KnownPanic);
-                }
-            }
+            Err(errors) => no_panic(&errors)?,
             Ok(output) => {
                 reached = Reached::BackEnd;
                 let checked = std::panic::catch_unwind(|| match (&output, target, &single) {
@@ -218,8 +203,6 @@ struct Tally {
     reached_back_end: usize,
     /// Mutants refused with diagnostics, none of them a caught panic.
     refused: usize,
-    /// Mutants that hit one of `tools::KNOWN_NAGA_PANICS`.
-    known_panics: usize,
     findings: Vec<String>,
 }
 
@@ -270,7 +253,6 @@ fn fuzz(cases: usize, seed_value: u64) -> Tally {
         match run_case(seed, &text, &worker) {
             Ok(Reached::BackEnd) => tally.reached_back_end += 1,
             Ok(Reached::Refused) => tally.refused += 1,
-            Ok(Reached::KnownPanic) => tally.known_panics += 1,
             Err(what) => tally.findings.push(format!(
                 "case {case} (seed {}): {what}\n--- input ---\n{}",
                 seed.name,
@@ -279,11 +261,10 @@ fn fuzz(cases: usize, seed_value: u64) -> Tally {
         }
     }
     println!(
-        "{cases} mutants of {} seeds: {} reached a back end with every output valid, {} refused without a caught panic, {} refused by a known naga panic (tools::KNOWN_NAGA_PANICS), {} findings",
+        "{cases} mutants of {} seeds: {} reached a back end with every output valid, {} refused without a caught panic, {} findings",
         seeds.len(),
         tally.reached_back_end,
         tally.refused,
-        tally.known_panics,
         tally.findings.len()
     );
     tally
@@ -322,13 +303,6 @@ fn fuzz_verdict_fails_a_run_that_proves_nothing() {
         "naga failed on this input (internal error: unreachable)",
     );
     assert!(no_panic(&internal.into()).is_err());
-    let known =
-        halfway::Diagnostic::error("f.frag", "naga's GLSL front end cannot read the code here")
-            .with_span(0..1)
-            .with_note(
-                "naga stopped with a panic: index out of bounds: the len is 1 but the index is 1",
-            );
-    assert_eq!(no_panic(&known.into()), Ok(true));
     let plain = halfway::Diagnostic::error("f.frag", "Unknown variable: x").with_span(0..1);
-    assert_eq!(no_panic(&plain.into()), Ok(false));
+    assert_eq!(no_panic(&plain.into()), Ok(()));
 }

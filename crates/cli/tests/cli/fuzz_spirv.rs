@@ -185,13 +185,11 @@ fn run_case(seed: &Seed, words: &[u32]) -> (bool, Result<(), String>) {
     options.stage = seed.stage;
     options.entry = seed.entry.clone();
     match halfway::parse(&Source::new("mutant.spv", bytes), &options) {
-        // A known naga panic (`tools::KNOWN_NAGA_PANICS`) is counted apart by the text
-        // fuzzer; here it is no finding, and the mutant did not reach a back end.
         Ok(parsed) => match check_every_target(&parsed) {
             Ok(reached) => (reached == Reached::BackEnd, Ok(())),
             Err(finding) => (true, Err(finding)),
         },
-        Err(errors) => (false, no_panic(&errors).map(|_| ())),
+        Err(errors) => (false, no_panic(&errors)),
     }
 }
 

@@ -143,34 +143,25 @@ pub(crate) fn assert_stored_input(name: &str, target: Target, expected: Expected
     }
 }
 
-/// The naga panics halfway catches and locates but does not refuse on its own
-/// (`tools::KNOWN_NAGA_PANICS`): each stored input still gives exactly its panic, located, for
-/// every target, so that the list cannot outlive the gap; any other caught panic fails the
-/// test above and the fuzzer.
+/// The two inputs on which naga's GLSL front end panicked (an index looked up in the wrong
+/// arena, an `unwrap` on a layout error) are errors with spans in the vendored naga
+/// (vendor/patches/naga/0002): located, for every target, with naga's own message and no
+/// caught panic (`assert_stored_input` refuses one).
 #[test]
-fn known_naga_panics_are_still_the_only_caught_ones() {
-    let at = [
-        ("contained_naga_index_oob.frag", (4, 24)),
-        ("contained_naga_layout_unwrap.frag", (1, 25)),
+fn former_naga_glsl_panics_are_located_errors() {
+    let cases: &[(&str, Expected)] = &[
+        (
+            "contained_naga_index_oob.frag",
+            Some(((4, 17), "Cannot access the type")),
+        ),
+        (
+            "contained_naga_layout_unwrap.frag",
+            Some(((1, 1), "Array type is too large: Size exceeds limit")),
+        ),
     ];
-    assert_eq!(at.len(), tools::KNOWN_NAGA_PANICS.len());
-    for ((name, panic), (listed, place)) in tools::KNOWN_NAGA_PANICS.iter().zip(at) {
-        assert_eq!(*name, listed);
-        let text = read(name);
-        for target in [WGSL, SPV, MSL] {
-            let errors = translate(name, &text, target, &FrontOptions::default())
-                .expect_err("the known panic is gone: remove it from tools::KNOWN_NAGA_PANICS");
-            let first = &errors.0[0];
-            assert!(
-                tools::caught_panic(first) && tools::known_naga_panic(first),
-                "{name}: {first:?}"
-            );
-            assert!(
-                first.notes.iter().any(|n| n.starts_with(panic)),
-                "{name}: {first:?}"
-            );
-            let line_col = first.line_col(&String::from_utf8_lossy(&text));
-            assert_eq!(line_col, Some(place), "{name}: {first:?}");
+    for &(name, expected) in cases {
+        for target in [WGSL, SPV, MSL, ES300, HLSL] {
+            assert_stored_input(name, target, expected);
         }
     }
 }
