@@ -166,6 +166,37 @@ fn former_naga_glsl_panics_are_located_errors() {
     }
 }
 
+/// naga's SPIR-V reader panicked on these two mutants (`fuzz_spirv`, seeds 1 and 5, then cut
+/// down instruction by instruction): a block that a second conditional branch targets though
+/// it merges nothing (a `debug_assert!`), and an `OpFunctionCall` of an id that no
+/// `OpFunction` defines (an `unwrap`). The vendored naga refuses both with an error that names
+/// the id (vendor/patches/naga/0003); a binary has no lines, so the error names the file, as
+/// every error of naga's SPIR-V reader does.
+#[test]
+fn former_naga_spirv_panics_are_errors_naming_the_id() {
+    let cases = [
+        (
+            "contained_naga_spv_branch_target_twice.spv",
+            "invalid SPIR-V: unsupported control flow %81",
+        ),
+        (
+            "contained_naga_spv_call_undefined.spv",
+            "invalid SPIR-V: invalid id %4121",
+        ),
+    ];
+    for (name, message) in cases {
+        let bytes = read(name);
+        for target in [WGSL, SPV, MSL] {
+            let errors = translate(name, &bytes, target, &FrontOptions::default())
+                .expect_err("a module naga cannot read translated");
+            let first = &errors.0[0];
+            assert!(!tools::caught_panic(first), "{name}: {first:?}");
+            assert!(first.message.starts_with(message), "{name}: {first:?}");
+            assert_eq!(first.file, name, "{name}: {first:?}");
+        }
+    }
+}
+
 /// glslang rejects a file that is only `}` as HLSL; the error names line 1, column 1 (the
 /// stored input was reported without a location once).
 #[test]
