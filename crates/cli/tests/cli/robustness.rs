@@ -166,11 +166,12 @@ fn former_naga_glsl_panics_are_located_errors() {
     }
 }
 
-/// naga's SPIR-V reader panicked on these two mutants (`fuzz_spirv`, seeds 1 and 5, then cut
+/// naga's SPIR-V reader panicked on these mutants (`fuzz_spirv`, seeds 1, 5 and 7, then cut
 /// down instruction by instruction): a block that a second conditional branch targets though
-/// it merges nothing (a `debug_assert!`), and an `OpFunctionCall` of an id that no
-/// `OpFunction` defines (an `unwrap`). The vendored naga refuses both with an error that names
-/// the id (vendor/patches/naga/0003); a binary has no lines, so the error names the file, as
+/// it merges nothing (a `debug_assert!`), an `OpFunctionCall` of an id that no `OpFunction`
+/// defines, and an `OpSampledImage` whose sampler is loaded from an output variable (two
+/// `unwrap`s). The vendored naga refuses each with an error that names the id or the global
+/// (vendor/patches/naga/0003, 0004); a binary has no lines, so the error names the file, as
 /// every error of naga's SPIR-V reader does.
 #[test]
 fn former_naga_spirv_panics_are_errors_naming_the_id() {
@@ -182,6 +183,10 @@ fn former_naga_spirv_panics_are_errors_naming_the_id() {
         (
             "contained_naga_spv_call_undefined.spv",
             "invalid SPIR-V: invalid id %4121",
+        ),
+        (
+            "contained_naga_spv_sampler_from_output.spv",
+            "invalid SPIR-V: invalid global var GlobalVariable(",
         ),
     ];
     for (name, message) in cases {
