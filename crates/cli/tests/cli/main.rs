@@ -9,6 +9,7 @@ mod fuzz;
 mod fuzz_spirv;
 mod glslang;
 mod located_errors;
+mod naga_panics;
 mod precision;
 mod render;
 mod robustness;
