@@ -374,24 +374,24 @@ def specialize_matrix():
 
 TEXT_FUZZ = re.compile(
     r"(\d+) mutants of (\d+) seeds, seed (0x[0-9a-f]+): (\d+) reached a back end with every output valid, "
-    r"(\d+) refused without a caught panic, (\d+) refused by a known naga panic \(.*?\), (\d+) findings"
+    r"(\d+) refused without a caught panic, (\d+) findings"
 )
 SPIRV_FUZZ = re.compile(r"(\d+) SPIR-V mutants of (\d+) seeds, seed (0x[0-9a-f]+): (\d+) reached a back end, (\d+) findings")
-FUZZ_HEADER = ["fuzzer", "seed", "mutants", "seed inputs", "reached a back end, every output valid", "refused cleanly", "refused by a known naga panic", "findings"]
+FUZZ_HEADER = ["fuzzer", "seed", "mutants", "seed inputs", "reached a back end, every output valid", "refused cleanly", "findings"]
 
 
 def fuzz_rows(output):
     """The fuzzers' summary lines as rows (a run of 0 mutants, the verdict's own test, left out)."""
     rows = []
     for m in TEXT_FUZZ.finditer(output):
-        cases, seeds, seed, reached, refused, known, findings = m.groups()
+        cases, seeds, seed, reached, refused, findings = m.groups()
         if cases != "0":
-            rows.append(["text (`fuzz.rs`)", seed, cases, seeds, reached, refused, known, findings])
+            rows.append(["text (`fuzz.rs`)", seed, cases, seeds, reached, refused, findings])
     for m in SPIRV_FUZZ.finditer(output):
         cases, seeds, seed, reached, findings = m.groups()
         # A mutant that is no finding either reached the back ends or was refused cleanly.
         refused = str(int(cases) - int(reached)) if findings == "0" else "—"
-        rows.append(["SPIR-V words (`fuzz_spirv.rs`)", seed, cases, seeds, reached, refused, "—", findings])
+        rows.append(["SPIR-V words (`fuzz_spirv.rs`)", seed, cases, seeds, reached, refused, findings])
     if not rows:
         raise Failure("no fuzzer printed its summary line")
     return rows

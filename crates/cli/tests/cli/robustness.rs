@@ -143,38 +143,6 @@ pub(crate) fn assert_stored_input(name: &str, target: Target, expected: Expected
     }
 }
 
-/// The naga panics halfway catches and locates but does not refuse on its own
-/// (`tools::KNOWN_NAGA_PANICS`): each stored input still gives exactly its panic, located, for
-/// every target, so that the list cannot outlive the gap; any other caught panic fails the
-/// test above and the fuzzer.
-#[test]
-fn known_naga_panics_are_still_the_only_caught_ones() {
-    let at = [
-        ("contained_naga_index_oob.frag", (4, 24)),
-        ("contained_naga_layout_unwrap.frag", (1, 25)),
-    ];
-    assert_eq!(at.len(), tools::KNOWN_NAGA_PANICS.len());
-    for ((name, panic), (listed, place)) in tools::KNOWN_NAGA_PANICS.iter().zip(at) {
-        assert_eq!(*name, listed);
-        let text = read(name);
-        for target in [WGSL, SPV, MSL] {
-            let errors = translate(name, &text, target, &FrontOptions::default())
-                .expect_err("the known panic is gone: remove it from tools::KNOWN_NAGA_PANICS");
-            let first = &errors.0[0];
-            assert!(
-                tools::caught_panic(first) && tools::known_naga_panic(first),
-                "{name}: {first:?}"
-            );
-            assert!(
-                first.notes.iter().any(|n| n.starts_with(panic)),
-                "{name}: {first:?}"
-            );
-            let line_col = first.line_col(&String::from_utf8_lossy(&text));
-            assert_eq!(line_col, Some(place), "{name}: {first:?}");
-        }
-    }
-}
-
 /// glslang rejects a file that is only `}` as HLSL; the error names line 1, column 1 (the
 /// stored input was reported without a location once).
 #[test]
