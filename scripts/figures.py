@@ -8,8 +8,9 @@ the device, the date, the load, the noise it is read with, then the table betwee
 `<!-- figure: NAME -->` and `<!-- end figure -->`; `write` copies each file's table there,
 and `check` fails where a quoted block differs from its file, and where a quick job's rerun
 gives numbers other than the committed file's (quick jobs are deterministic on one device:
-their noise is none, so every cell must match). The jobs are in figures_quick.py and
-figures_timed.py, what they share in figures_common.py.
+their noise is none, so every cell must match). The jobs are in figures_quick.py,
+figures_gl.py, figures_timed.py, figures_cpu.py and figures_build.py, what they share in
+figures_common.py.
 """
 
 import argparse
@@ -23,6 +24,8 @@ import sys
 import tempfile
 
 import figures_build as build
+import figures_cpu as cpu
+import figures_gl as gl
 import figures_quick as quick
 import figures_timed as timed
 from figures_common import DOCS, FIGURE_BLOCK, FIGURES, PICTURE_DIR, ROOT, TABLE_END, TABLE_START, Failure
@@ -43,6 +46,8 @@ JOBS = [
     ("specialize-matrix", True, lambda out: quick.specialize_matrix()),
     ("gl-constructs", True, lambda out: quick.gl_constructs()),
     ("fuzz", True, lambda out: quick.fuzz()),
+    ("pairs", True, lambda out: gl.pairs()),
+    ("texture-lod", True, lambda out: gl.texture_lod()),
     ("bench", False, timed.bench),
     ("bench-axes", False, timed.bench_axes),
     ("stability-cost", False, lambda out: timed.cost("blinn_phong")),
@@ -50,6 +55,10 @@ JOBS = [
     ("specialize-gpu", False, lambda out: timed.specialize_gpu()),
     ("bench-cli", False, lambda out: timed.bench_cli()),
     ("gl-times", False, lambda out: timed.gl_times()),
+    ("tune", False, lambda out: timed.tune()),
+    ("cpu-time", False, lambda out: cpu.cpu_time()),
+    ("cargo-bench", False, lambda out: cpu.cargo_bench()),
+    ("statement-growth", False, lambda out: cpu.statement_growth()),
     ("fuzz-long", False, lambda out: timed.fuzz_long()),
     ("build-times", False, lambda out: build.build_times()),
     ("ci-time", False, lambda out: build.ci_time()),

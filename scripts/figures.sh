@@ -3,9 +3,10 @@
 # per table, each with its commands, the device and the date; the pictures as PNG), and
 # copied into the documentation's `<!-- figure: NAME -->` blocks.
 #
-#   scripts/figures.sh                  every figure, written (45 minutes or more on 2 idle
-#                                       cores: the bench, the cost runs, bench-cli.sh, the corpora,
-#                                       the fresh clone's builds and CI, the long fuzz runs)
+#   scripts/figures.sh                  every figure, written (an hour or more on 2 idle
+#                                       cores: the bench, the cost runs, bench-cli.sh, tune, the
+#                                       statement growth, the corpora, the fresh clone's builds
+#                                       and CI, the long fuzz runs)
 #   scripts/figures.sh --only JOB ...   those jobs only, written (scripts/figures.py lists them)
 #   scripts/figures.sh --quick          CI: the quick, deterministic jobs rerun into a
 #                                       temporary folder and compared cell by cell with the
@@ -16,12 +17,14 @@
 #   scripts/figures.sh --sync           no job: every quoted block copied from its file again
 #
 # The timing jobs (bench, bench-axes, stability-cost*, specialize-gpu, bench-cli, gl-times,
-# build-times and ci-time, which time a fresh clone of HEAD) must be run on an idle machine to
+# tune, cpu-time, cargo-bench, statement-growth, build-times and ci-time, which time a fresh
+# clone of HEAD) must be run on an idle machine to
 # be quoted; fuzz-long is deterministic but minutes long, so --quick leaves it out too; the
 # corpus jobs need the corpora, expected at $HALFWAY_ESSL_CORPUS (default /work/corpus/essl)
 # and $HALFWAY_HLSL_CORPUS (default /work/corpus/hlsl), and fail when a corpus is missing,
 # empty or not the pinned one (docs/figures/corpus/README.md). Needs python3 and what
-# scripts/setup.sh installs; bench-cli also naga-cli 30.0.1 and hyperfine.
+# scripts/setup.sh installs; bench-cli also naga-cli 30.0.1 and hyperfine, cpu-time perf and
+# naga-cli.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
@@ -35,7 +38,7 @@ while (($#)); do
         --write) mode=write; explicit_write=1 ;;
         --sync) mode=sync ;;
         --only) args+=(--only "${2:?--only takes a job name}"); shift ;;
-        -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
+        -h|--help) sed -n '2,27p' "$0"; exit 0 ;;
         *) echo "figures: unknown argument $1 (--quick, --write, --only JOB)" >&2; exit 2 ;;
     esac
     shift

@@ -315,8 +315,9 @@ def gl_constructs():
     """The construct table: each test of `crates/run/tests/run/gl.rs` that cross-checks a
     construct prints its row (`construct_row`); sorted by the test's name."""
     command = "cargo test --test run gl::"
+    output = test_output(command)
     rows = []
-    for line in marked(test_output(command), "gl construct: "):
+    for line in marked(output, "gl construct: "):
         construct, test, size, tolerance, *paths = [c.strip() for c in line.split(" | ")]
         cells = {}
         for p in paths:
@@ -343,8 +344,31 @@ def gl_constructs():
             device(gl=True),
             EXACT,
             table(header, rows),
-        )
+        ),
+        "gl-analytic": gl_analytic(output, command),
     }
+
+
+# `assert_gl_row_near_the_analytic_truth`'s line: the program, the row's source, and GL's
+# image against the analytic ray cast away from silhouettes. Several tests check the same row,
+# so a row can be printed more than once.
+ANALYTIC = re.compile(r"\b([A-Z]\w*) (original|glsl [^:]+): analytic ([0-9.]+) within 1 LSB, max (\d+) LSB, ([0-9.]+) dB")
+
+
+def gl_analytic(output, command):
+    """Each GL row of the canonical programs against the analytic truth (128×128), from the
+    same run as the construct table."""
+    found = sorted({m.groups() for m in ANALYTIC.finditer(output)})
+    if not found:
+        raise Failure(f"`{command}` printed no analytic line")
+    rows = [[program, source, pct(float(share)), f"{lsb} LSB", f"{db} dB"] for program, source, share, lsb, db in found]
+    return (
+        "Mesa's GL drawing the canonical programs against the analytic ray cast, 128×128, away from silhouettes",
+        [command + " -- --nocapture"],
+        device(gl=True),
+        EXACT,
+        table(["program", "GL draws", "within 1 LSB", "max", "PSNR"], rows),
+    )
 
 
 def specialize_matrix():

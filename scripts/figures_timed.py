@@ -253,3 +253,57 @@ def fuzz_long():
             table(quick.FUZZ_HEADER, rows),
         )
     }
+
+
+def tune_figure(markdown):
+    """What a tune.md says of the result: its settings line, the winner line, each anchor's
+    line, and the candidates that were timed (a × floor figure), with the table's header."""
+    lines = markdown.splitlines()
+    settings = [l for l in lines if l.startswith("Device: ")]
+    winner = [l for l in lines if l.startswith("**Winner: ")]
+    anchors = [l for l in lines if l.startswith("Against `")]
+    header = next((k for k, l in enumerate(lines) if l.startswith("| candidate |")), None)
+    if not winner or header is None:
+        raise Failure("tune.md has no winner line or no candidate table")
+    columns = [c.strip() for c in lines[header].strip("|").split("|")]
+    floor = columns.index("× floor")
+    timed_rows = []
+    for l in lines[header + 2 :]:
+        if not l.startswith("|"):
+            break
+        if l.strip("|").split("|")[floor].strip() not in ("–", ""):
+            timed_rows.append(l)
+    if not timed_rows:
+        raise Failure("tune.md's candidate table has no timed candidate")
+    # The device is the figure file's own line; the settings line keeps the budget, size,
+    # seed and frames.
+    settings = [re.sub(r"^Device: [^;]*; ", "", s) for s in settings]
+    return "\n\n".join(settings + winner + anchors + ["\n".join(lines[header : header + 2] + timed_rows)])
+
+
+TUNE = "tune --budget {budget} --size 1024 --frames 30 --spv spirv-opt={peer}/blinn_phong.vert.spv,{peer}/blinn_phong.frag.spv -o {out}"
+
+
+def tune():
+    """`halfway tune` at 1024×1024 with the glslang + spirv-opt build as its anchor, at a
+    budget of 1 LSB and of 0 (about 6 minutes each on 2 cores)."""
+    work = tempfile.mkdtemp(prefix="figures-tune.")
+    peer = os.path.join(work, "peer")
+    figures = {}
+    try:
+        run(f"scripts/peer-build.sh {peer}", env={"HALFWAY": HALFWAY})
+        for budget in (1, 0):
+            out = os.path.join(work, f"tune-{budget}")
+            halfway(TUNE.format(budget=budget, peer=peer, out=out))
+            with open(os.path.join(out, "tune.md")) as f:
+                body = tune_figure(f.read())
+            figures[f"tune-{budget}"] = (
+                f"`halfway tune --budget {budget}` at 1024×1024, the peer build as the anchor",
+                ["scripts/peer-build.sh P", "halfway " + TUNE.format(budget=budget, peer="P", out="DIR")],
+                device(),
+                TIMING + "; the LSB columns are deterministic",
+                body,
+            )
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    return figures
