@@ -121,8 +121,9 @@ def marked(output, marker):
     return [l[l.index(marker) + len(marker) :] for l in printed(output, re.escape(marker))]
 
 
-def test_output(command):
-    """A test run with --nocapture: stdout and stderr together (tests print to either). The
-    commands name no package (`cargo test --test run`, not `-p halfway-run`), so that they
-    build with the workspace's features and reuse what `cargo test` built."""
-    return run(f"{command} -- --nocapture 2>&1")
+def test_output(command, test_args=""):
+    """A test run with --nocapture (and `test_args` for libtest): stdout and stderr together
+    (tests print to either). The commands name no package (`cargo test --test run`, not `-p
+    halfway-run`), so that they build with the workspace's features and reuse what `cargo
+    test` built."""
+    return run(f"{command} -- --nocapture {test_args} 2>&1")

@@ -314,8 +314,10 @@ def specialize_counts():
 def gl_constructs():
     """The construct table: each test of `crates/run/tests/run/gl.rs` that cross-checks a
     construct prints its row (`construct_row`); sorted by the test's name."""
+    # One test at a time: the tests' lines go to stderr in pieces, and another test's
+    # `test … ok` line on stdout can land between two of them, which loses a row.
     command = "cargo test --test run gl::"
-    output = test_output(command)
+    output = test_output(command, "--test-threads=1")
     rows = []
     for line in marked(output, "gl construct: "):
         construct, test, size, tolerance, *paths = [c.strip() for c in line.split(" | ")]
@@ -340,7 +342,7 @@ def gl_constructs():
     return {
         "gl-constructs": (
             "Each legacy construct drawn by Mesa's GL from its original and by lavapipe from halfway's translation",
-            [command + " -- --nocapture"],
+            [command + " -- --nocapture --test-threads=1"],
             device(gl=True),
             EXACT,
             table(header, rows),
@@ -361,10 +363,11 @@ def gl_analytic(output, command):
     found = sorted({m.groups() for m in ANALYTIC.finditer(output)})
     if not found:
         raise Failure(f"`{command}` printed no analytic line")
-    rows = [[program, source, pct(float(share)), f"{lsb} LSB", f"{db} dB"] for program, source, share, lsb, db in found]
+    # The test prints the share to 4 places: 2 in percent, no more.
+    rows = [[program, source, f"{100 * float(share):.2f}%", f"{lsb} LSB", f"{db} dB"] for program, source, share, lsb, db in found]
     return (
         "Mesa's GL drawing the canonical programs against the analytic ray cast, 128×128, away from silhouettes",
-        [command + " -- --nocapture"],
+        [command + " -- --nocapture --test-threads=1"],
         device(gl=True),
         EXACT,
         table(["program", "GL draws", "within 1 LSB", "max", "PSNR"], rows),
