@@ -314,9 +314,12 @@ def specialize_counts():
 def gl_constructs():
     """The construct table: each test of `crates/run/tests/run/gl.rs` that cross-checks a
     construct prints its row (`construct_row`); sorted by the test's name."""
+    # One test at a time: the tests' lines go to stderr in pieces, and another test's
+    # `test … ok` line on stdout can land between two of them, which loses a row.
     command = "cargo test --test run gl::"
+    output = test_output(command, "--test-threads=1")
     rows = []
-    for line in marked(test_output(command), "gl construct: "):
+    for line in marked(output, "gl construct: "):
         construct, test, size, tolerance, *paths = [c.strip() for c in line.split(" | ")]
         cells = {}
         for p in paths:
@@ -339,12 +342,36 @@ def gl_constructs():
     return {
         "gl-constructs": (
             "Each legacy construct drawn by Mesa's GL from its original and by lavapipe from halfway's translation",
-            [command + " -- --nocapture"],
+            [command + " -- --nocapture --test-threads=1"],
             device(gl=True),
             EXACT,
             table(header, rows),
-        )
+        ),
+        "gl-analytic": gl_analytic(output, command),
     }
+
+
+# `assert_gl_row_near_the_analytic_truth`'s line: the program, the row's source, and GL's
+# image against the analytic ray cast away from silhouettes. Several tests check the same row,
+# so a row can be printed more than once.
+ANALYTIC = re.compile(r"\b([A-Z]\w*) (original|glsl [^:]+): analytic ([0-9.]+) within 1 LSB, max (\d+) LSB, ([0-9.]+) dB")
+
+
+def gl_analytic(output, command):
+    """Each GL row of the canonical programs against the analytic truth (128×128), from the
+    same run as the construct table."""
+    found = sorted({m.groups() for m in ANALYTIC.finditer(output)})
+    if not found:
+        raise Failure(f"`{command}` printed no analytic line")
+    # The test prints the share to 4 places: 2 in percent, no more.
+    rows = [[program, source, f"{100 * float(share):.2f}%", f"{lsb} LSB", f"{db} dB"] for program, source, share, lsb, db in found]
+    return (
+        "Mesa's GL drawing the canonical programs against the analytic ray cast, 128×128, away from silhouettes",
+        [command + " -- --nocapture --test-threads=1"],
+        device(gl=True),
+        EXACT,
+        table(["program", "GL draws", "within 1 LSB", "max", "PSNR"], rows),
+    )
 
 
 def specialize_matrix():
