@@ -221,7 +221,7 @@ impl Tally {
         if self.cases == 0 {
             return Err("no mutant was run (HALFWAY_FUZZ_CASES=0): nothing was tested".into());
         }
-        // Measured on the fixed seed: 27 of 300 mutants reach a back end; a fuzzer whose
+        // On the fixed seed about 1 in 10 mutants reaches a back end (docs/figures/fuzz.md); one whose
         // mutants nearly all fail to parse checks no writer (at least 1 in 20 must).
         if self.reached_back_end * 20 < self.cases {
             return Err(format!(
