@@ -99,6 +99,8 @@ fn each_stored_input_is_a_located_error_or_a_valid_file() {
         ("glsl_out_bitcount.frag", ES300, Some(((5, 9), "GLSL ES 3.00 has no `bitCount`"))),
         ("invalid_spv_case_construct_min.wgsl", SPV, Some(((12, 17), "two `switch` statements that `continue`"))),
         ("invalid_spv_samplemask_min.wgsl", SPV, Some(((2, 31), "`sample_mask` built-in"))),
+        ("invalid_spv_workgroup_in_fragment.wgsl", SPV, Some(((4, 1), "the fragment entry point `main` uses the workgroup variable `shared_sum`"))),
+        ("invalid_spv_workgroup_in_fragment.wgsl", WGSL, Some(((4, 1), "only compute shaders have workgroup memory"))),
         ("invalid_wgsl_array_nesting.frag", WGSL, Some(((3, 7), "array types nested more than 190 deep"))),
         ("invalid_wgsl_legacy_if_127.frag", WGSL, Some(((3, 1286), "at most 127 nested blocks"))),
         ("invalid_wgsl_uniform_array.frag", WGSL, None),
